@@ -1,0 +1,98 @@
+cmake_minimum_required(VERSION 3.20)
+project(cgem VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CGEM_BUILD_TESTS "Build the unit tests" ON)
+option(CGEM_WERROR "Treat warnings as errors" OFF)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+# pkg-config rather than the CMake packages: Debian's OpenImageIOConfig.cmake
+# names /usr/include/opencv4 (absent without libopencv-dev), and yaml-cpp's
+# target name differs between versions.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(YAMLCPP REQUIRED IMPORTED_TARGET yaml-cpp)
+find_package(glm CONFIG QUIET)
+if(NOT TARGET glm::glm)
+  # Debian's libglm-dev ships glmConfig.cmake under share/; fall back to the header path.
+  find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
+  add_library(glm::glm INTERFACE IMPORTED)
+  target_include_directories(glm::glm INTERFACE ${GLM_INCLUDE_DIR})
+endif()
+
+function(cgem_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(CGEM_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# One static library per layer, so the dependency rules of the architecture are
+# enforced by the linker: math knows nothing of GL or FFmpeg, the renderer nothing
+# of files, the encoder nothing of scenes.
+function(cgem_module name)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
+  add_library(cgem_${name} STATIC ${sources})
+  target_include_directories(cgem_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_definitions(cgem_${name} PUBLIC GLM_FORCE_XYZW_ONLY)
+  cgem_warnings(cgem_${name})
+endfunction()
+
+cgem_module(core)
+target_link_libraries(cgem_core PUBLIC glm::glm)
+
+cgem_module(math)
+target_link_libraries(cgem_math PUBLIC cgem_core glm::glm)
+
+cgem_module(scene)
+target_link_libraries(cgem_scene PUBLIC cgem_core cgem_math PRIVATE PkgConfig::YAMLCPP)
+
+cgem_module(render)
+target_link_libraries(cgem_render PUBLIC cgem_core cgem_math PRIVATE PkgConfig::OSMESA)
+
+cgem_module(encode)
+target_link_libraries(cgem_encode PUBLIC cgem_core PRIVATE PkgConfig::FFMPEG)
+
+cgem_module(imageio)
+target_link_libraries(cgem_imageio PUBLIC cgem_core PRIVATE PkgConfig::OIIO)
+
+cgem_module(cli)
+target_link_libraries(cgem_cli PUBLIC cgem_core cgem_math cgem_scene cgem_render cgem_encode cgem_imageio)
+
+add_executable(cgem src/main.cpp)
+target_link_libraries(cgem PRIVATE cgem_cli)
+cgem_warnings(cgem)
+
+if(CGEM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  # One test binary per layer; tests that need a GL context carry the label "gl".
+  function(cgem_tests name)
+    file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${name}/*.cpp)
+    if(NOT sources)
+      message(WARNING "no tests in tests/${name}")
+      return()
+    endif()
+    add_executable(test_${name} ${sources})
+    target_link_libraries(test_${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+    target_compile_definitions(test_${name} PRIVATE
+      CGEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+      CGEM_BINARY="$<TARGET_FILE:cgem>")
+    cgem_warnings(test_${name})
+    gtest_discover_tests(test_${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60)
+  endfunction()
+  cgem_tests(math cgem_math)
+  cgem_tests(scene cgem_scene)
+  cgem_tests(render cgem_render cgem_imageio)
+  cgem_tests(encode cgem_encode PkgConfig::FFMPEG)
+  cgem_tests(cli cgem_cli)
+  add_dependencies(test_cli cgem)
+endif()

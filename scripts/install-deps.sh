@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs the Debian packages cgem needs to build, test and render. Idempotent:
+# installs only what is missing, runs `apt-get update` only when something is.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libosmesa6-dev                 # offscreen OpenGL (Mesa llvmpipe)
+  libglm-dev                     # vector and matrix math
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev   # in-process encoding
+  libopenimageio-dev             # PNG stills
+  libyaml-cpp-dev                # scene files
+  libfreetype-dev libharfbuzz-dev fonts-dejavu-core   # label text
+  libgtest-dev                   # unit tests
+  ffmpeg                         # ffprobe, used by tests/scripts to check what we wrote
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+echo "install-deps: installing ${missing[*]}"
+"${sudo_cmd[@]}" apt-get update -q
+DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"

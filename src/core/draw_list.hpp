@@ -1,0 +1,91 @@
+#pragma once
+// One evaluated frame, as plain data: what to draw and from where, every
+// position in world space (right-handed, z up). The scene evaluator produces
+// it; the renderer consumes it. No GL, no scene-file concepts.
+#include <glm/glm.hpp>
+
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace cgem {
+
+// Display colour, components in [0, 1] (sRGB-encoded, as in the scene file).
+struct Color {
+    float r = 0, g = 0, b = 0;
+    friend bool operator==(const Color&, const Color&) = default;
+};
+
+struct CameraView {
+    glm::dvec3 eye{6, 4, 3};
+    glm::dvec3 target{0, 0, 0};
+    glm::dvec3 upHint{0, 0, 1};  // need not be perpendicular to the view direction
+    double fovYDeg = 30.0;
+};
+
+// Common look of every primitive.
+struct Material {
+    Color color;
+    double opacity = 1.0;  // 1 opaque, 0 invisible
+};
+
+// A shaded 3D arrow: a cylinder shaft and a cone head ending exactly at `to`.
+struct ArrowPrim {
+    glm::dvec3 from{0}, to{0};
+    double shaftRadius = 0.02;  // world units; the head scales with it
+    Material material;
+};
+
+// A cylinder between two points (guide lines); dashLength > 0 makes it dashed.
+struct SegmentPrim {
+    glm::dvec3 from{0}, to{0};
+    double radius = 0.01;
+    double dashLength = 0.0;
+    Material material;
+};
+
+// The surface swept by the segment apex->apex+startEdge when it turns about
+// unitAxis (through apex) by sweepRad. Drawn two-sided.
+struct ConeSurfacePrim {
+    glm::dvec3 apex{0};
+    glm::dvec3 unitAxis{0, 0, 1};
+    glm::dvec3 startEdge{1, 0, 0};
+    double sweepRad = 0.0;
+    Material material;
+};
+
+// A circular arc drawn as a tube: from center+startRadial, turning about
+// unitNormal (right-handed) by sweepRad.
+struct ArcPrim {
+    glm::dvec3 center{0};
+    glm::dvec3 unitNormal{0, 0, 1};
+    glm::dvec3 startRadial{1, 0, 0};
+    double sweepRad = 0.0;
+    double tubeRadius = 0.01;
+    Material material;
+};
+
+// A flat disk (two-sided), e.g. the plane perpendicular to the axis.
+struct DiskPrim {
+    glm::dvec3 center{0};
+    glm::dvec3 unitNormal{0, 0, 1};
+    double radius = 1.0;
+    Material material;
+};
+
+// A small sphere marking a point.
+struct PointPrim {
+    glm::dvec3 position{0};
+    double radius = 0.04;
+    Material material;
+};
+
+using Primitive = std::variant<ArrowPrim, SegmentPrim, ConeSurfacePrim, ArcPrim, DiskPrim, PointPrim>;
+
+struct DrawList {
+    Color background{1, 1, 1};
+    CameraView camera;
+    std::vector<Primitive> primitives;
+};
+
+}  // namespace cgem

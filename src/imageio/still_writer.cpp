@@ -1,0 +1,54 @@
+#include "imageio/still_writer.hpp"
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+
+#include <OpenImageIO/imageio.h>
+
+namespace cgem::imageio {
+
+namespace OIIO = OIIO_NAMESPACE;
+
+void writeStill(const std::string& path, const ImageRGBA8& image) {
+    AtomicOutputPath out(path);
+    auto writer = OIIO::ImageOutput::create(path);  // chooses the format by the final name
+    if (!writer)
+        throw InputError("cannot write still '" + path + "': " + OIIO::geterror() +
+                         " (use .png, .tif, .jpg or .exr)");
+    OIIO::ImageSpec spec(image.width(), image.height(), 4, OIIO::TypeDesc::UINT8);
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    spec.attribute("Software", "cgem");
+    if (!writer->open(out.tempPath().string(), spec))
+        throw RuntimeError("OpenImageIO could not open " + out.tempPath().string() + ": " + writer->geterror());
+    if (!writer->write_image(OIIO::TypeDesc::UINT8, image.data()))
+        throw RuntimeError("OpenImageIO could not write " + path + ": " + writer->geterror());
+    if (!writer->close())
+        throw RuntimeError("OpenImageIO could not close " + path + ": " + writer->geterror());
+    out.commit();
+}
+
+ImageRGBA8 readImage(const std::string& path) {
+    auto reader = OIIO::ImageInput::open(path);
+    if (!reader) throw RuntimeError("OpenImageIO could not open " + path + ": " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = reader->spec();
+    ImageRGBA8 image(spec.width, spec.height);
+    // Ask for 4 channels; OIIO fills missing alpha... it does not, so read what exists and expand.
+    std::vector<unsigned char> raw(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
+    if (!reader->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, raw.data()))
+        throw RuntimeError("OpenImageIO could not read " + path + ": " + reader->geterror());
+    reader->close();
+    const int n = spec.nchannels;
+    for (int y = 0; y < spec.height; ++y)
+        for (int x = 0; x < spec.width; ++x) {
+            const unsigned char* p = &raw[(static_cast<size_t>(y) * spec.width + x) * n];
+            Rgba8 c;
+            c.r = p[0];
+            c.g = n > 1 ? p[1] : p[0];
+            c.b = n > 2 ? p[2] : p[0];
+            c.a = n > 3 ? p[3] : 255;
+            image.set(x, y, c);
+        }
+    return image;
+}
+
+}  // namespace cgem::imageio

@@ -1,0 +1,190 @@
+#include "render/mesh_builder.hpp"
+
+#include "math/rotation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cgem::render {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kArrowSides = 28;
+constexpr int kTubeSides = 14;
+// Segments per full turn for arcs and cone surfaces: smooth at 1080p.
+constexpr int kSegmentsPerTurn = 180;
+
+int segmentsFor(double sweepRad) {
+    return std::max(1, static_cast<int>(std::ceil(std::abs(sweepRad) / (2 * kPi) * kSegmentsPerTurn)));
+}
+}  // namespace
+
+void orthonormalBasis(const glm::dvec3& n, glm::dvec3& u, glm::dvec3& w) {
+    // Pick the world axis least aligned with n, so the basis is stable.
+    const glm::dvec3 an = glm::abs(n);
+    glm::dvec3 helper = (an.x <= an.y && an.x <= an.z) ? glm::dvec3(1, 0, 0)
+                        : (an.y <= an.z)               ? glm::dvec3(0, 1, 0)
+                                                       : glm::dvec3(0, 0, 1);
+    u = glm::normalize(glm::cross(helper, n));
+    w = glm::cross(n, u);
+}
+
+void MeshBuilder::addTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                              const glm::dvec3& na, const glm::dvec3& nb, const glm::dvec3& nc) {
+    vertices_.push_back({glm::vec3(a), glm::vec3(na)});
+    vertices_.push_back({glm::vec3(b), glm::vec3(nb)});
+    vertices_.push_back({glm::vec3(c), glm::vec3(nc)});
+}
+
+void MeshBuilder::addFrustum(const glm::dvec3& p0, double r0, const glm::dvec3& p1, double r1, int sides,
+                             bool capStart, bool capEnd) {
+    const glm::dvec3 axisVec = p1 - p0;
+    const double len = glm::length(axisVec);
+    if (len <= 0) return;
+    const glm::dvec3 dir = axisVec / len;
+    glm::dvec3 u, w;
+    orthonormalBasis(dir, u, w);
+    // Side normals tilt towards the narrow end by the slope of the side.
+    const double slope = (r0 - r1) / len;
+    for (int i = 0; i < sides; ++i) {
+        const double t0 = 2 * kPi * i / sides, t1 = 2 * kPi * (i + 1) / sides;
+        const glm::dvec3 d0 = std::cos(t0) * u + std::sin(t0) * w;
+        const glm::dvec3 d1 = std::cos(t1) * u + std::sin(t1) * w;
+        const glm::dvec3 n0 = glm::normalize(d0 + slope * dir);
+        const glm::dvec3 n1 = glm::normalize(d1 + slope * dir);
+        const glm::dvec3 a0 = p0 + r0 * d0, a1 = p0 + r0 * d1;
+        const glm::dvec3 b0 = p1 + r1 * d0, b1 = p1 + r1 * d1;
+        if (r1 > 0) {
+            addTriangle(a0, a1, b1, n0, n1, n1);
+            addTriangle(a0, b1, b0, n0, n1, n0);
+        } else {
+            // Apex: the mid normal keeps the tip shading smooth.
+            addTriangle(a0, a1, b1, n0, n1, glm::normalize(n0 + n1));
+        }
+        if (capStart && r0 > 0) addTriangle(p0, a1, a0, -dir, -dir, -dir);
+        if (capEnd && r1 > 0) addTriangle(p1, b0, b1, dir, dir, dir);
+    }
+}
+
+void MeshBuilder::addArrow(const ArrowPrim& arrow) {
+    const glm::dvec3 d = arrow.to - arrow.from;
+    const double len = glm::length(d);
+    if (len < 1e-12) return;
+    const glm::dvec3 dir = d / len;
+    double r = arrow.shaftRadius;
+    double headLen = kHeadLengthPerShaft * r;
+    // A short arrow keeps its head proportions but shrinks so the head is at
+    // most 60% of it: it stays an arrow while growing from zero length.
+    const double maxHead = 0.6 * len;
+    if (headLen > maxHead) {
+        r *= maxHead / headLen;
+        headLen = maxHead;
+    }
+    const double headRadius = kHeadRadiusPerShaft * r;
+    const glm::dvec3 headBase = arrow.to - headLen * dir;
+    addFrustum(arrow.from, r, headBase, r, kArrowSides, true, false);
+    addFrustum(headBase, headRadius, arrow.to, 0.0, kArrowSides, true, false);
+}
+
+void MeshBuilder::addSegment(const SegmentPrim& s) {
+    const glm::dvec3 d = s.to - s.from;
+    const double len = glm::length(d);
+    if (len < 1e-12) return;
+    if (s.dashLength <= 0) {
+        addFrustum(s.from, s.radius, s.to, s.radius, kTubeSides, true, true);
+        return;
+    }
+    // Dash and gap of equal length, starting and ending with a dash.
+    const int dashes = std::max(1, static_cast<int>(std::round((len / s.dashLength + 1) / 2)));
+    const double period = len / (2 * dashes - 1);
+    for (int i = 0; i < dashes; ++i) {
+        const double a = 2 * i * period, b = a + period;
+        addFrustum(s.from + d * (a / len), s.radius, s.from + d * (b / len), s.radius, kTubeSides, true, true);
+    }
+}
+
+void MeshBuilder::addConeSurface(const ConeSurfacePrim& cone) {
+    const int n = segmentsFor(cone.sweepRad);
+    if (std::abs(cone.sweepRad) < 1e-9 || glm::length(cone.startEdge) < 1e-12) return;
+    const glm::dvec3 a = cone.unitAxis;
+    // Rim points follow the exact rotation the scene describes.
+    std::vector<glm::dvec3> rim(n + 1);
+    for (int i = 0; i <= n; ++i)
+        rim[i] = cone.apex + math::rotateAbout(cone.startEdge, a, cone.sweepRad * i / n);
+    // Shading normal of the exact cone at each rim point: perpendicular to the
+    // generator and to the tangent of the rim circle.
+    const double sign = cone.sweepRad >= 0 ? 1.0 : -1.0;
+    auto normalAt = [&](const glm::dvec3& edge) {
+        // Same orientation as the triangles' winding (apex, rim i, rim i+1).
+        const glm::dvec3 tangent = sign * glm::cross(a, edge);
+        glm::dvec3 nrm = glm::cross(edge, tangent);
+        const double l = glm::length(nrm);
+        return l > 1e-12 ? nrm / l : a;
+    };
+    for (int i = 0; i < n; ++i) {
+        const glm::dvec3 e0 = rim[i] - cone.apex, e1 = rim[i + 1] - cone.apex;
+        const glm::dvec3 n0 = normalAt(e0), n1 = normalAt(e1);
+        addTriangle(cone.apex, rim[i], rim[i + 1], glm::normalize(n0 + n1), n0, n1);
+    }
+}
+
+void MeshBuilder::addArc(const ArcPrim& arc) {
+    const double radius = glm::length(arc.startRadial);
+    if (std::abs(arc.sweepRad) < 1e-9 || radius < 1e-12) return;
+    const int n = segmentsFor(arc.sweepRad);
+    const glm::dvec3 axis = arc.unitNormal;
+    std::vector<glm::dvec3> ring(n + 1);
+    for (int i = 0; i <= n; ++i) ring[i] = math::rotateAbout(arc.startRadial, axis, arc.sweepRad * i / n);
+    const double r = arc.tubeRadius;
+    for (int i = 0; i < n; ++i) {
+        // A tube around the arc: a cross-section circle in the plane spanned by
+        // the radial direction and the normal at each end.
+        const glm::dvec3 radial0 = ring[i] / radius, radial1 = ring[i + 1] / radius;
+        for (int k = 0; k < kTubeSides; ++k) {
+            const double t0 = 2 * kPi * k / kTubeSides, t1 = 2 * kPi * (k + 1) / kTubeSides;
+            const glm::dvec3 n00 = std::cos(t0) * radial0 + std::sin(t0) * axis;
+            const glm::dvec3 n01 = std::cos(t1) * radial0 + std::sin(t1) * axis;
+            const glm::dvec3 n10 = std::cos(t0) * radial1 + std::sin(t0) * axis;
+            const glm::dvec3 n11 = std::cos(t1) * radial1 + std::sin(t1) * axis;
+            const glm::dvec3 p00 = arc.center + ring[i] + r * n00, p01 = arc.center + ring[i] + r * n01;
+            const glm::dvec3 p10 = arc.center + ring[i + 1] + r * n10, p11 = arc.center + ring[i + 1] + r * n11;
+            addTriangle(p00, p10, p11, n00, n10, n11);
+            addTriangle(p00, p11, p01, n00, n11, n01);
+        }
+    }
+    // Round the ends so the growing tip looks finished.
+    addPoint(PointPrim{arc.center + ring[0], r, arc.material});
+    addPoint(PointPrim{arc.center + ring[n], r, arc.material});
+}
+
+void MeshBuilder::addDisk(const DiskPrim& disk) {
+    if (disk.radius <= 0) return;
+    glm::dvec3 u, w;
+    orthonormalBasis(disk.unitNormal, u, w);
+    const int n = kSegmentsPerTurn;
+    const glm::dvec3 nrm = disk.unitNormal;
+    for (int i = 0; i < n; ++i) {
+        const double t0 = 2 * kPi * i / n, t1 = 2 * kPi * (i + 1) / n;
+        const glm::dvec3 p0 = disk.center + disk.radius * (std::cos(t0) * u + std::sin(t0) * w);
+        const glm::dvec3 p1 = disk.center + disk.radius * (std::cos(t1) * u + std::sin(t1) * w);
+        addTriangle(disk.center, p0, p1, nrm, nrm, nrm);
+    }
+}
+
+void MeshBuilder::addPoint(const PointPrim& point) {
+    const int stacks = 12, slices = 20;
+    auto at = [&](int i, int j) {
+        const double phi = kPi * i / stacks, lam = 2 * kPi * j / slices;
+        return glm::dvec3(std::sin(phi) * std::cos(lam), std::sin(phi) * std::sin(lam), std::cos(phi));
+    };
+    for (int i = 0; i < stacks; ++i)
+        for (int j = 0; j < slices; ++j) {
+            const glm::dvec3 a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+            const glm::dvec3 p = point.position;
+            const double r = point.radius;
+            if (i > 0) addTriangle(p + r * a, p + r * b, p + r * d, a, b, d);
+            if (i < stacks - 1) addTriangle(p + r * b, p + r * c, p + r * d, b, c, d);
+        }
+}
+
+}  // namespace cgem::render

@@ -1,0 +1,47 @@
+#pragma once
+// Tessellates the draw-list primitives into triangles, in world space, on the
+// CPU. Pure geometry: no GL here, so it can be tested on its own.
+#include "core/draw_list.hpp"
+
+#include <glm/glm.hpp>
+
+#include <vector>
+
+namespace cgem::render {
+
+struct Vertex {
+    glm::vec3 position;  // world space
+    glm::vec3 normal;    // world space, unit
+};
+
+// Triangles (every three vertices one triangle, counter-clockwise seen from
+// the side the normal points to).
+class MeshBuilder {
+public:
+    void addArrow(const ArrowPrim& arrow);
+    void addSegment(const SegmentPrim& segment);
+    void addConeSurface(const ConeSurfacePrim& cone);
+    void addArc(const ArcPrim& arc);
+    void addDisk(const DiskPrim& disk);
+    void addPoint(const PointPrim& point);
+
+    const std::vector<Vertex>& vertices() const { return vertices_; }
+    void clear() { vertices_.clear(); }
+
+    // Head proportions relative to the shaft radius (exposed for tests).
+    static constexpr double kHeadRadiusPerShaft = 2.6;
+    static constexpr double kHeadLengthPerShaft = 7.0;
+
+private:
+    // A capped or open frustum from p0 (radius r0) to p1 (radius r1).
+    void addFrustum(const glm::dvec3& p0, double r0, const glm::dvec3& p1, double r1, int sides,
+                    bool capStart, bool capEnd);
+    void addTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                     const glm::dvec3& na, const glm::dvec3& nb, const glm::dvec3& nc);
+    std::vector<Vertex> vertices_;
+};
+
+// Two unit vectors completing unitDir to a right-handed orthonormal basis.
+void orthonormalBasis(const glm::dvec3& unitDir, glm::dvec3& u, glm::dvec3& w);
+
+}  // namespace cgem::render

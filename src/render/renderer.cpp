@@ -1,0 +1,330 @@
+#include "render/renderer.hpp"
+
+#include "core/error.hpp"
+#include "math/camera.hpp"
+#include "render/gl.hpp"
+#include "render/mesh_builder.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace cgem::render {
+
+namespace {
+
+constexpr double kNear = 0.05;
+constexpr double kFar = 200.0;
+constexpr int kMaxSize = 16384;
+
+const char* kVertexShader = R"(#version 450 core
+layout(location = 0) in vec3 worldPosition;
+layout(location = 1) in vec3 worldNormal;
+uniform mat4 clipFromWorld;
+uniform mat4 viewFromWorld;
+out vec3 viewNormal;
+out vec3 viewPosition;
+void main() {
+    gl_Position = clipFromWorld * vec4(worldPosition, 1.0);
+    viewPosition = (viewFromWorld * vec4(worldPosition, 1.0)).xyz;
+    viewNormal = mat3(viewFromWorld) * worldNormal;  // rigid view: no inverse-transpose needed
+}
+)";
+
+// Lit in view space: a key light from the upper left behind the viewer, a soft
+// fill, hemisphere ambient and a small highlight, so arrows read as 3D.
+const char* kFragmentShader = R"(#version 450 core
+in vec3 viewNormal;
+in vec3 viewPosition;
+uniform vec3 baseColor;
+uniform float opacity;
+uniform bool twoSided;
+out vec4 fragColor;
+void main() {
+    vec3 n = normalize(viewNormal);
+    if (twoSided && !gl_FrontFacing) n = -n;
+    vec3 toEye = normalize(-viewPosition);
+    if (twoSided && dot(n, toEye) < 0.0) n = -n;  // open surfaces: light the side we see
+    const vec3 key = normalize(vec3(-0.45, 0.65, 0.6));
+    const vec3 fill = normalize(vec3(0.6, -0.2, 0.5));
+    float diffuse = max(dot(n, key), 0.0) * 0.62 + max(dot(n, fill), 0.0) * 0.18;
+    float ambient = mix(0.30, 0.42, n.y * 0.5 + 0.5);
+    vec3 h = normalize(key + toEye);
+    float specular = pow(max(dot(n, h), 0.0), 48.0) * 0.28;
+    vec3 color = baseColor * (ambient + diffuse) + vec3(specular);
+    fragColor = vec4(min(color, vec3(1.0)), opacity);
+}
+)";
+
+GLuint compileShader(GLenum type, const char* source) {
+    GLuint shader = glCreateShader(type);
+    glShaderSource(shader, 1, &source, nullptr);
+    glCompileShader(shader);
+    GLint ok = 0;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[4096] = {};
+        glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+        glDeleteShader(shader);
+        throw RuntimeError(std::string("GL shader compilation failed: ") + log);
+    }
+    return shader;
+}
+
+GLuint linkProgram() {
+    GLuint vs = compileShader(GL_VERTEX_SHADER, kVertexShader);
+    GLuint fs = compileShader(GL_FRAGMENT_SHADER, kFragmentShader);
+    GLuint program = glCreateProgram();
+    glAttachShader(program, vs);
+    glAttachShader(program, fs);
+    glLinkProgram(program);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[4096] = {};
+        glGetProgramInfoLog(program, sizeof log, nullptr, log);
+        glDeleteProgram(program);
+        throw RuntimeError(std::string("GL program link failed: ") + log);
+    }
+    return program;
+}
+
+// One primitive's slice of the frame's vertex buffer and how to draw it.
+struct DrawItem {
+    GLint first = 0;
+    GLsizei count = 0;
+    Material material;
+    bool twoSided = false;  // open surfaces (cone, disk) are seen from both sides
+    double viewDepth = 0;   // distance of the slice's centroid from the eye, for sorting
+};
+
+bool isOpenSurface(const Primitive& p) {
+    return std::holds_alternative<ConeSurfacePrim>(p) || std::holds_alternative<DiskPrim>(p);
+}
+
+const Material& materialOf(const Primitive& p) {
+    return std::visit([](const auto& prim) -> const Material& { return prim.material; }, p);
+}
+
+void addToMesh(MeshBuilder& mesh, const Primitive& p) {
+    std::visit(
+        [&](const auto& prim) {
+            using T = std::decay_t<decltype(prim)>;
+            if constexpr (std::is_same_v<T, ArrowPrim>) mesh.addArrow(prim);
+            else if constexpr (std::is_same_v<T, SegmentPrim>) mesh.addSegment(prim);
+            else if constexpr (std::is_same_v<T, ConeSurfacePrim>) mesh.addConeSurface(prim);
+            else if constexpr (std::is_same_v<T, ArcPrim>) mesh.addArc(prim);
+            else if constexpr (std::is_same_v<T, DiskPrim>) mesh.addDisk(prim);
+            else if constexpr (std::is_same_v<T, PointPrim>) mesh.addPoint(prim);
+        },
+        p);
+}
+
+}  // namespace
+
+glm::dmat4 clipFromWorld(const CameraView& camera, double aspect) {
+    const glm::dmat4 viewFromWorld = math::lookAtGuarded(camera.eye, camera.target, camera.upHint);
+    const glm::dmat4 clipFromView = glm::perspective(glm::radians(camera.fovYDeg), aspect, kNear, kFar);
+    return clipFromView * viewFromWorld;
+}
+
+struct Renderer::Impl {
+    GlContext& context;
+    RenderSettings settings;
+    GLint samples = 1;
+    GLuint program = 0;
+    GLuint vao = 0, vbo = 0;
+    GLuint msaaFbo = 0, msaaColor = 0, msaaDepth = 0;
+    GLuint resolveFbo = 0, resolveColor = 0;
+    GLint locClipFromWorld = -1, locViewFromWorld = -1, locBaseColor = -1, locOpacity = -1, locTwoSided = -1;
+    MeshBuilder mesh;
+    std::vector<unsigned char> readback;
+
+    Impl(GlContext& ctx, const RenderSettings& s) : context(ctx), settings(s) {
+        context.makeCurrent();
+        program = linkProgram();
+        locClipFromWorld = glGetUniformLocation(program, "clipFromWorld");
+        locViewFromWorld = glGetUniformLocation(program, "viewFromWorld");
+        locBaseColor = glGetUniformLocation(program, "baseColor");
+        locOpacity = glGetUniformLocation(program, "opacity");
+        locTwoSided = glGetUniformLocation(program, "twoSided");
+
+        glGenVertexArrays(1, &vao);
+        glGenBuffers(1, &vbo);
+        glBindVertexArray(vao);
+        glBindBuffer(GL_ARRAY_BUFFER, vbo);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                              reinterpret_cast<void*>(offsetof(Vertex, position)));
+        glEnableVertexAttribArray(1);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                              reinterpret_cast<void*>(offsetof(Vertex, normal)));
+        checkGl("vertex buffer set-up");
+
+        GLint maxSamples = 1;
+        glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+        samples = std::clamp(settings.msaaSamples, 1, std::max(1, static_cast<int>(maxSamples)));
+        createFramebuffers();
+    }
+
+    void createFramebuffers() {
+        const int w = settings.width, h = settings.height;
+        // Multisampled colour + depth to draw into...
+        // One sample means plain storage: Mesa rounds a multisample request of 1 up to 4.
+        auto storage = [&](GLenum format) {
+            if (samples > 1) glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, w, h);
+            else glRenderbufferStorage(GL_RENDERBUFFER, format, w, h);
+        };
+        glGenRenderbuffers(1, &msaaColor);
+        glBindRenderbuffer(GL_RENDERBUFFER, msaaColor);
+        storage(GL_RGBA8);
+        if (samples > 1) glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &samples);
+        glGenRenderbuffers(1, &msaaDepth);
+        glBindRenderbuffer(GL_RENDERBUFFER, msaaDepth);
+        storage(GL_DEPTH_COMPONENT24);
+        glGenFramebuffers(1, &msaaFbo);
+        glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaaColor);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaaDepth);
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw RuntimeError("multisampled framebuffer is incomplete (" + std::to_string(samples) + " samples, " +
+                               std::to_string(w) + "x" + std::to_string(h) + ")");
+        // ...resolved into a single-sample colour buffer that is read back.
+        glGenRenderbuffers(1, &resolveColor);
+        glBindRenderbuffer(GL_RENDERBUFFER, resolveColor);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+        glGenFramebuffers(1, &resolveFbo);
+        glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolveColor);
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw RuntimeError("resolve framebuffer is incomplete");
+        checkGl("framebuffer set-up");
+    }
+
+    ~Impl() {
+        context.makeCurrent();
+        glDeleteFramebuffers(1, &msaaFbo);
+        glDeleteFramebuffers(1, &resolveFbo);
+        glDeleteRenderbuffers(1, &msaaColor);
+        glDeleteRenderbuffers(1, &msaaDepth);
+        glDeleteRenderbuffers(1, &resolveColor);
+        glDeleteBuffers(1, &vbo);
+        glDeleteVertexArrays(1, &vao);
+        glDeleteProgram(program);
+    }
+
+    ImageRGBA8 render(const DrawList& frame) {
+        context.makeCurrent();
+        const int w = settings.width, h = settings.height;
+        const glm::dmat4 viewFromWorld =
+            math::lookAtGuarded(frame.camera.eye, frame.camera.target, frame.camera.upHint);
+        const glm::mat4 clip(clipFromWorld(frame.camera, static_cast<double>(w) / h));
+        const glm::mat4 view(viewFromWorld);
+
+        // Tessellate every visible primitive into one buffer, remembering slices.
+        mesh.clear();
+        std::vector<DrawItem> opaque, translucent;
+        for (const Primitive& p : frame.primitives) {
+            const Material& m = materialOf(p);
+            if (m.opacity <= 0.0) continue;
+            const auto first = mesh.vertices().size();
+            addToMesh(mesh, p);
+            const auto count = mesh.vertices().size() - first;
+            if (count == 0) continue;
+            DrawItem item{static_cast<GLint>(first), static_cast<GLsizei>(count), m, isOpenSurface(p), 0.0};
+            glm::dvec3 centroid(0);
+            for (auto i = first; i < first + count; ++i) centroid += glm::dvec3(mesh.vertices()[i].position);
+            centroid /= static_cast<double>(count);
+            item.viewDepth = glm::length(centroid - frame.camera.eye);
+            (m.opacity >= 1.0 ? opaque : translucent).push_back(item);
+        }
+        // Translucent surfaces are blended back to front over the opaque scene.
+        std::stable_sort(translucent.begin(), translucent.end(),
+                         [](const DrawItem& a, const DrawItem& b) { return a.viewDepth > b.viewDepth; });
+
+        glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo);
+        glViewport(0, 0, w, h);
+        glClearColor(frame.background.r, frame.background.g, frame.background.b, 1.0f);
+        glClearDepth(1.0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        if (samples > 1) glEnable(GL_MULTISAMPLE);
+
+        glUseProgram(program);
+        glUniformMatrix4fv(locClipFromWorld, 1, GL_FALSE, glm::value_ptr(clip));
+        glUniformMatrix4fv(locViewFromWorld, 1, GL_FALSE, glm::value_ptr(view));
+        glBindVertexArray(vao);
+        glBindBuffer(GL_ARRAY_BUFFER, vbo);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices().size() * sizeof(Vertex)),
+                     mesh.vertices().data(), GL_STREAM_DRAW);
+
+        auto draw = [&](const DrawItem& item) {
+            glUniform3f(locBaseColor, item.material.color.r, item.material.color.g, item.material.color.b);
+            glUniform1f(locOpacity, static_cast<float>(item.material.opacity));
+            glUniform1i(locTwoSided, item.twoSided ? 1 : 0);
+            glDrawArrays(GL_TRIANGLES, item.first, item.count);
+        };
+
+        glDisable(GL_BLEND);
+        glDepthMask(GL_TRUE);
+        for (const DrawItem& item : opaque) draw(item);
+
+        glEnable(GL_BLEND);
+        // Alpha stays 1 in the framebuffer: the picture is opaque.
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+        glDepthMask(GL_FALSE);
+        glEnable(GL_CULL_FACE);
+        for (const DrawItem& item : translucent) {
+            // Far side first, then near side, so a closed or convex surface
+            // blends in the right order with itself.
+            glCullFace(GL_FRONT);
+            draw(item);
+            glCullFace(GL_BACK);
+            draw(item);
+        }
+        glDisable(GL_CULL_FACE);
+        glDepthMask(GL_TRUE);
+        glDisable(GL_BLEND);
+        checkGl("drawing the frame");
+
+        // Resolve the samples, then read back.
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo);
+        glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        readback.resize(static_cast<size_t>(w) * h * 4);
+        glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, readback.data());
+        checkGl("reading back the frame");
+
+        // Rows come bottom-up from glReadPixels; images are top-down.
+        ImageRGBA8 image(w, h);
+        const size_t row = image.rowBytes();
+        for (int y = 0; y < h; ++y)
+            std::memcpy(image.data() + static_cast<size_t>(y) * row,
+                        readback.data() + static_cast<size_t>(h - 1 - y) * row, row);
+        return image;
+    }
+};
+
+Renderer::Renderer(GlContext& context, const RenderSettings& settings) {
+    if (settings.width <= 0 || settings.height <= 0 || settings.width > kMaxSize || settings.height > kMaxSize)
+        throw InputError("frame size " + std::to_string(settings.width) + "x" + std::to_string(settings.height) +
+                         " is out of range (1.." + std::to_string(kMaxSize) + " per side)");
+    impl_ = std::make_unique<Impl>(context, settings);
+}
+
+Renderer::~Renderer() = default;
+
+ImageRGBA8 Renderer::render(const DrawList& frame) { return impl_->render(frame); }
+
+int Renderer::samples() const { return impl_->samples; }
+
+}  // namespace cgem::render

@@ -1,0 +1,41 @@
+#pragma once
+// Turns one evaluated frame (DrawList) into an RGBA image with OpenGL. Knows
+// nothing of files, scenes or encoders.
+#include "core/draw_list.hpp"
+#include "core/image.hpp"
+#include "render/gl_context.hpp"
+
+#include <memory>
+
+namespace cgem::render {
+
+struct RenderSettings {
+    int width = 1280;
+    int height = 720;
+    int msaaSamples = 4;  // clamped to what the driver offers; 1 disables MSAA
+};
+
+class Renderer {
+public:
+    // The context must outlive the renderer. Throws InputError for a bad size,
+    // RuntimeError when GL set-up fails.
+    Renderer(GlContext& context, const RenderSettings& settings);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Draws the frame and reads it back, rows top to bottom, alpha 255.
+    ImageRGBA8 render(const DrawList& frame);
+
+    int samples() const;  // MSAA samples actually in use
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// clipFromWorld for a camera and an aspect ratio (also used by tests to know
+// where a world point lands).
+glm::dmat4 clipFromWorld(const CameraView& camera, double aspect);
+
+}  // namespace cgem::render

@@ -1,0 +1,230 @@
+#include "scene/evaluate.hpp"
+
+#include "math/rotation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cgem::scene {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+[[noreturn]] void fail(const SourceLoc& loc, const std::string& message) {
+    throw InputError(loc.str() + ": error: " + message);
+}
+
+glm::dvec3 asVector(const Value& v, const Expr& e, const char* role) {
+    if (v.type != ValueType::Vector) fail(e.loc, std::string(role) + " must be a vector, got a scalar");
+    return v.vector;
+}
+
+double asScalar(const Value& v, const Expr& e, const char* role) {
+    if (v.type != ValueType::Scalar) fail(e.loc, std::string(role) + " must be a scalar, got a vector");
+    return v.scalar;
+}
+
+Value scalar(double s) { return Value{ValueType::Scalar, s, glm::dvec3(0)}; }
+Value vector(const glm::dvec3& v) { return Value{ValueType::Vector, 0, v}; }
+
+// The handout's warning, enforced: an axis is unit or we say so.
+glm::dvec3 unitAxisOf(const Value& v, const Expr& e, const WarningSink& warn) {
+    const glm::dvec3 axis = asVector(v, e, "axis");
+    math::CheckedAxis checked;
+    try {
+        checked = math::checkAxis(axis, "axis");
+    } catch (const InputError& err) {
+        fail(e.loc, err.what());
+    }
+    if (!checked.wasUnit && warn) warn(e.loc.str() + ": warning: " + math::nonUnitAxisWarning(checked, "axis"));
+    return checked.unitAxis;
+}
+
+}  // namespace
+
+double ease(Easing easing, double u) {
+    u = std::clamp(u, 0.0, 1.0);
+    switch (easing) {
+        case Easing::Linear: return u;
+        case Easing::EaseIn: return u * u * u;
+        case Easing::EaseOut: return 1 - (1 - u) * (1 - u) * (1 - u);
+        case Easing::EaseInOut: return u * u * (3 - 2 * u);  // smoothstep
+        case Easing::Hold: return u < 1.0 ? 0.0 : 1.0;
+    }
+    return u;
+}
+
+double sampleTrack(const std::vector<Keyframe>& keys, double t) {
+    if (keys.empty()) return 0;
+    if (t <= keys.front().timeSec) return keys.front().value;
+    if (t >= keys.back().timeSec) return keys.back().value;
+    // First key strictly after t; keys are sorted by the loader.
+    auto next = std::upper_bound(keys.begin(), keys.end(), t,
+                                 [](double time, const Keyframe& k) { return time < k.timeSec; });
+    const Keyframe& b = *next;
+    const Keyframe& a = *(next - 1);
+    const double span = b.timeSec - a.timeSec;
+    const double u = span > 0 ? (t - a.timeSec) / span : 1.0;
+    return a.value + (b.value - a.value) * ease(b.easing, u);
+}
+
+Value evaluateExpr(const Expr& e, const Environment& env, double t, const WarningSink& warn) {
+    switch (e.kind) {
+        case Expr::Kind::Number: return scalar(e.number);
+        case Expr::Kind::Vector: return vector(e.vector);
+        case Expr::Kind::Track: return scalar(sampleTrack(e.keys, t));
+        case Expr::Kind::Ref: {
+            auto it = env.find(e.ref);
+            if (it == env.end()) fail(e.loc, "'" + e.ref + "' is not defined");
+            return it->second;
+        }
+        case Expr::Kind::Op: break;
+    }
+    std::vector<Value> a;
+    a.reserve(e.args.size());
+    for (const Expr& arg : e.args) a.push_back(evaluateExpr(arg, env, t, warn));
+    auto vec = [&](size_t i, const char* role) { return asVector(a[i], e.args[i], role); };
+    auto num = [&](size_t i, const char* role) { return asScalar(a[i], e.args[i], role); };
+    switch (e.op) {
+        case Op::Normalize: {
+            const glm::dvec3 v = vec(0, "normalize's operand");
+            const double len = glm::length(v);
+            if (!(len >= math::kMinAxisLength) || !std::isfinite(len)) fail(e.loc, "cannot normalize a zero vector");
+            return vector(v / len);
+        }
+        case Op::Parallel: return vector(math::parallelPart(vec(0, "vector"), unitAxisOf(a[1], e.args[1], warn)));
+        case Op::Perpendicular:
+            return vector(math::perpendicularPart(vec(0, "vector"), unitAxisOf(a[1], e.args[1], warn)));
+        case Op::Rotate:
+            return vector(math::rotateAbout(vec(0, "vector"), unitAxisOf(a[1], e.args[1], warn), num(2, "angle")));
+        case Op::Cross: return vector(glm::cross(vec(0, "cross operand"), vec(1, "cross operand")));
+        case Op::Dot: return scalar(glm::dot(vec(0, "dot operand"), vec(1, "dot operand")));
+        case Op::Add: {
+            if (a[0].type == ValueType::Scalar) {
+                double s = 0;
+                for (size_t i = 0; i < a.size(); ++i) s += num(i, "sum term");
+                return scalar(s);
+            }
+            glm::dvec3 s(0);
+            for (size_t i = 0; i < a.size(); ++i) s += vec(i, "sum term");
+            return vector(s);
+        }
+        case Op::Subtract:
+            if (a[0].type == ValueType::Scalar) return scalar(num(0, "difference term") - num(1, "difference term"));
+            return vector(vec(0, "difference term") - vec(1, "difference term"));
+        case Op::Scale:
+            if (a[0].type == ValueType::Scalar) return scalar(num(0, "scaled value") * num(1, "factor"));
+            return vector(vec(0, "scaled vector") * num(1, "factor"));
+        case Op::Length: return scalar(glm::length(vec(0, "length operand")));
+        case Op::AngleBetween: {
+            const glm::dvec3 u = vec(0, "angle operand"), v = vec(1, "angle operand");
+            if (glm::length(u) < 1e-12 || glm::length(v) < 1e-12) fail(e.loc, "angle with a zero vector is undefined");
+            return scalar(math::angleBetween(u, v));
+        }
+    }
+    fail(e.loc, "unknown operation");
+}
+
+Environment evaluateValues(const Scene& scene, double t, const WarningSink& warn) {
+    Environment env;
+    for (const NamedValue& nv : scene.values) env[nv.name] = evaluateExpr(nv.expr, env, t, warn);
+    return env;
+}
+
+namespace {
+
+struct ObjectEvaluator {
+    const ObjectDef& obj;
+    const Environment& env;
+    double t;
+    const WarningSink& warn;
+
+    const Expr* find(const char* key) const {
+        auto it = obj.props.find(key);
+        return it == obj.props.end() ? nullptr : &it->second;
+    }
+    double num(const char* key, double fallback) const {
+        const Expr* e = find(key);
+        return e ? asScalar(evaluateExpr(*e, env, t, warn), *e, key) : fallback;
+    }
+    glm::dvec3 vec(const char* key, const glm::dvec3& fallback) const {
+        const Expr* e = find(key);
+        return e ? asVector(evaluateExpr(*e, env, t, warn), *e, key) : fallback;
+    }
+    glm::dvec3 axis(const char* key) const {
+        const Expr* e = find(key);
+        return unitAxisOf(evaluateExpr(*e, env, t, warn), *e, warn);  // required: the loader checked
+    }
+    Material material(double defaultOpacity) const {
+        return Material{obj.color, std::clamp(num("opacity", defaultOpacity), 0.0, 1.0)};
+    }
+};
+
+void addObject(DrawList& out, const ObjectEvaluator& o) {
+    switch (o.obj.kind) {
+        case ObjectKind::Arrow: {
+            const glm::dvec3 from = o.vec("from", glm::dvec3(0));
+            const glm::dvec3 to = o.vec("to", glm::dvec3(0));
+            const double grow = std::clamp(o.num("grow", 1.0), 0.0, 1.0);  // draw-on, from the tail
+            out.primitives.push_back(ArrowPrim{from, from + grow * (to - from), o.num("radius", 0.025), o.material(1)});
+            return;
+        }
+        case ObjectKind::Line: {
+            const glm::dvec3 from = o.vec("from", glm::dvec3(0));
+            const glm::dvec3 to = o.vec("to", glm::dvec3(0));
+            const double dash = o.obj.dashed ? o.num("dash", 0.07) : 0.0;
+            out.primitives.push_back(SegmentPrim{from, to, o.num("radius", 0.008), dash, o.material(1)});
+            return;
+        }
+        case ObjectKind::Cone:
+            out.primitives.push_back(ConeSurfacePrim{o.vec("apex", glm::dvec3(0)), o.axis("axis"),
+                                                     o.vec("edge", glm::dvec3(0)), o.num("angle", 2 * kPi),
+                                                     o.material(0.3)});
+            return;
+        case ObjectKind::Arc:
+            out.primitives.push_back(ArcPrim{o.vec("center", glm::dvec3(0)), o.axis("axis"),
+                                             o.vec("start", glm::dvec3(0)), o.num("angle", 2 * kPi),
+                                             o.num("radius", 0.012), o.material(1)});
+            return;
+        case ObjectKind::Disk:
+            out.primitives.push_back(DiskPrim{o.vec("center", glm::dvec3(0)), o.axis("normal"), o.num("radius", 1.0),
+                                              o.material(0.2)});
+            return;
+        case ObjectKind::Point:
+            out.primitives.push_back(PointPrim{o.vec("at", glm::dvec3(0)), o.num("radius", 0.035), o.material(1)});
+            return;
+        case ObjectKind::Axes: {
+            const double len = o.num("length", 1.5);
+            const double r = o.num("radius", 0.012);
+            const Material m = o.material(1);
+            for (const glm::dvec3& e : {glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1)})
+                out.primitives.push_back(ArrowPrim{glm::dvec3(0), len * e, r, m});
+            return;
+        }
+    }
+}
+
+}  // namespace
+
+DrawList evaluate(const Scene& scene, double t, const WarningSink& warn) {
+    const Environment env = evaluateValues(scene, t, warn);
+    DrawList out;
+    out.background = scene.settings.background;
+
+    auto camNum = [&](const Expr& e, const char* role) { return asScalar(evaluateExpr(e, env, t, warn), e, role); };
+    const double az = camNum(scene.camera.azimuthRad, "azimuth");
+    const double el = camNum(scene.camera.elevationRad, "elevation");
+    const double dist = camNum(scene.camera.distance, "distance");
+    const glm::dvec3 target = asVector(evaluateExpr(scene.camera.target, env, t, warn), scene.camera.target, "target");
+    // Orbit about the target, z up: azimuth from +x towards +y, elevation above the xy plane.
+    out.camera.target = target;
+    out.camera.eye = target + dist * glm::dvec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    out.camera.upHint = glm::dvec3(0, 0, 1);
+    out.camera.fovYDeg = camNum(scene.camera.fovYRad, "fov") * 180.0 / kPi;
+
+    for (const ObjectDef& obj : scene.objects) addObject(out, ObjectEvaluator{obj, env, t, warn});
+    return out;
+}
+
+}  // namespace cgem::scene

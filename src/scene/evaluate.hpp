@@ -1,0 +1,39 @@
+#pragma once
+// Evaluates a scene at a time: a pure function of (scene, t). Frame i of a
+// render is evaluate(scene, i / fps); nothing accumulates between frames, so
+// any frame can be rendered alone and output is deterministic.
+#include "core/diagnostics.hpp"
+#include "core/draw_list.hpp"
+#include "scene/scene.hpp"
+
+#include <map>
+#include <string>
+
+namespace cgem::scene {
+
+struct Value {
+    ValueType type = ValueType::Scalar;
+    double scalar = 0;
+    glm::dvec3 vector{0};
+};
+
+using Environment = std::map<std::string, Value>;
+
+// Easing curve on u in [0, 1], mapping 0 to 0 and 1 to 1.
+double ease(Easing easing, double u);
+
+// The track's value at time t: held before the first and after the last key.
+double sampleTrack(const std::vector<Keyframe>& keys, double timeSec);
+
+// Evaluates one expression against already-evaluated named values. Non-unit
+// axes given to parallel/perpendicular/rotate are normalized and reported to
+// `warn` with the expression's position; zero axes throw InputError.
+Value evaluateExpr(const Expr& expr, const Environment& env, double timeSec, const WarningSink& warn);
+
+// All named values at time t, in dependency order.
+Environment evaluateValues(const Scene& scene, double timeSec, const WarningSink& warn);
+
+// The frame at time t, ready for the renderer.
+DrawList evaluate(const Scene& scene, double timeSec, const WarningSink& warn);
+
+}  // namespace cgem::scene

@@ -1,0 +1,609 @@
+#include "scene/load_yaml.hpp"
+
+#include "scene/evaluate.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
+
+namespace cgem::scene {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Named colours of the lesson's palette. Every symbol keeps one colour across
+// all media; scenes name them rather than repeat RGB values.
+const std::map<std::string, Color>& palette() {
+    static const std::map<std::string, Color> p = {
+        {"red", {0.86f, 0.13f, 0.13f}},    {"blue", {0.13f, 0.37f, 0.85f}},   {"green", {0.12f, 0.62f, 0.30f}},
+        {"orange", {0.95f, 0.55f, 0.10f}}, {"purple", {0.52f, 0.28f, 0.76f}}, {"teal", {0.05f, 0.60f, 0.62f}},
+        {"gold", {0.85f, 0.68f, 0.10f}},   {"gray", {0.55f, 0.55f, 0.57f}},   {"black", {0.08f, 0.08f, 0.09f}},
+        {"white", {1.0f, 1.0f, 1.0f}},     {"magenta", {0.80f, 0.18f, 0.60f}}, {"brown", {0.55f, 0.35f, 0.18f}},
+    };
+    return p;
+}
+
+std::string trim(const std::string& s) {
+    size_t b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
+    return b == std::string::npos ? "" : s.substr(b, e - b + 1);
+}
+
+// A plain decimal number, whole string.
+bool parseDecimal(const std::string& s, double& out) {
+    if (s.empty()) return false;
+    char* end = nullptr;
+    out = std::strtod(s.c_str(), &end);
+    return end == s.c_str() + s.size() && std::isfinite(out);
+}
+
+class Loader {
+public:
+    Loader(std::string file, const WarningSink& warn) : file_(std::move(file)), warn_(warn) {}
+
+    Scene load(const std::string& text) {
+        YAML::Node root;
+        try {
+            root = YAML::Load(text);
+        } catch (const YAML::ParserException& e) {
+            throw InputError(locOf(e.mark).str() + ": error: YAML syntax: " + e.msg);
+        }
+        Scene scene;
+        scene.file = file_;
+        if (!root.IsMap()) {
+            error(root, "a scene file must be a mapping with keys settings, values, camera, objects");
+            finish();
+        }
+        checkKeys(root, {"cgem", "settings", "values", "camera", "objects"}, "top level");
+        if (root["cgem"]) {
+            int version = 0;
+            if (!readInt(root["cgem"], version) || version != 1) error(root["cgem"], "unsupported scene format version (expected cgem: 1)");
+        }
+        if (root["settings"]) readSettings(root["settings"], scene.settings);
+        if (root["values"]) readValues(root["values"], scene);
+        readCamera(root["camera"], scene.camera);
+        if (root["objects"]) readObjects(root["objects"], scene);
+        finish();
+        orderValues(scene);
+        finish();
+        checkTypes(scene);
+        finish();
+        // Evaluate the first and last frames once: catches zero axes early and
+        // reports non-unit axes at load time, with their positions.
+        evaluate(scene, 0.0, warn_);
+        evaluate(scene, scene.settings.durationSec, warn_);
+        return scene;
+    }
+
+private:
+    std::string file_;
+    const WarningSink& warn_;
+    std::vector<std::string> errors_;
+    std::map<std::string, ValueType> types_;
+
+    SourceLoc locOf(const YAML::Mark& m) const {
+        if (m.is_null()) return SourceLoc{file_, 0, 0};
+        return SourceLoc{file_, m.line + 1, m.column + 1};
+    }
+    SourceLoc locOf(const YAML::Node& n) const { return locOf(n.Mark()); }
+
+    void error(const SourceLoc& loc, const std::string& msg) { errors_.push_back(loc.str() + ": error: " + msg); }
+    void error(const YAML::Node& n, const std::string& msg) { error(locOf(n), msg); }
+
+    void finish() {
+        if (errors_.empty()) return;
+        std::string all;
+        for (const auto& e : errors_) all += (all.empty() ? "" : "\n") + e;
+        throw InputError(all);
+    }
+
+    // Unknown and repeated keys are errors, so a typo fails loudly.
+    void checkKeys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& where) {
+        std::set<std::string> seen;
+        for (auto it = map.begin(); it != map.end(); ++it) {
+            const std::string key = it->first.Scalar();
+            if (!seen.insert(key).second) error(it->first, "duplicate key '" + key + "' in " + where);
+            if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+                std::string list;
+                for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+                error(it->first, "unknown key '" + key + "' in " + where + " (expected one of: " + list + ")");
+            }
+        }
+    }
+
+    bool readInt(const YAML::Node& n, int& out) {
+        double d;
+        if (!n.IsScalar() || !parseDecimal(n.Scalar(), d) || d != std::floor(d) || std::abs(d) > 1e9) return false;
+        out = static_cast<int>(d);
+        return true;
+    }
+
+    bool readNumber(const YAML::Node& n, double& out) { return n.IsScalar() && parseNumber(n.Scalar(), out); }
+
+    Color readColor(const YAML::Node& n) {
+        if (n.IsScalar()) {
+            const std::string s = n.Scalar();
+            auto it = palette().find(s);
+            if (it != palette().end()) return it->second;
+            if (s.size() == 7 && s[0] == '#' && s.find_first_not_of("0123456789abcdefABCDEF", 1) == std::string::npos) {
+                auto byte = [&](int i) { return std::stoi(s.substr(1 + 2 * i, 2), nullptr, 16) / 255.0f; };
+                return {byte(0), byte(1), byte(2)};
+            }
+        } else if (n.IsSequence() && n.size() == 3) {
+            double c[3];
+            bool ok = true;
+            for (int i = 0; i < 3; ++i) ok = ok && readNumber(n[i], c[i]) && c[i] >= 0 && c[i] <= 1;
+            if (ok) return {float(c[0]), float(c[1]), float(c[2])};
+        }
+        std::string names;
+        for (const auto& [k, v] : palette()) names += (names.empty() ? "" : ", ") + k;
+        error(n, "expected a colour: a name (" + names + "), \"#rrggbb\", or [r, g, b] in 0..1");
+        return {};
+    }
+
+    void readSettings(const YAML::Node& n, Settings& s) {
+        if (!n.IsMap()) return error(n, "settings must be a mapping");
+        checkKeys(n, {"size", "fps", "duration", "theme", "background"}, "settings");
+        if (auto size = n["size"]) {
+            if (!size.IsSequence() || size.size() != 2 || !readInt(size[0], s.width) || !readInt(size[1], s.height))
+                error(size, "size must be [width, height] in pixels");
+            else if (s.width <= 0 || s.height <= 0 || s.width > 16384 || s.height > 16384)
+                error(size, "size must be between 1 and 16384 pixels per side, got " + std::to_string(s.width) + "x" +
+                                std::to_string(s.height));
+        }
+        if (auto fps = n["fps"]) {
+            if (!readInt(fps, s.fps) || s.fps <= 0 || s.fps > 240) error(fps, "fps must be a whole number in 1..240");
+        }
+        if (auto d = n["duration"]) {
+            if (!readNumber(d, s.durationSec) || s.durationSec <= 0 || s.durationSec > 3600)
+                error(d, "duration must be a number of seconds in (0, 3600]");
+        }
+        if (auto th = n["theme"]) {
+            if (!th.IsScalar() || (th.Scalar() != "light" && th.Scalar() != "dark"))
+                error(th, "theme must be light or dark");
+            else {
+                s.theme = th.Scalar();
+                if (s.theme == "dark") s.background = {0.09f, 0.10f, 0.12f};
+            }
+        }
+        if (auto bg = n["background"]) s.background = readColor(bg);
+    }
+
+    // ---- expressions -----------------------------------------------------
+
+    Expr numberExpr(double v, const YAML::Node& n) {
+        Expr e;
+        e.kind = Expr::Kind::Number;
+        e.number = v;
+        e.loc = locOf(n);
+        return e;
+    }
+
+    Expr readExpr(const YAML::Node& n) {
+        Expr e;
+        e.loc = locOf(n);
+        if (n.IsScalar()) {
+            double v;
+            if (parseNumber(n.Scalar(), v)) return numberExpr(v, n);
+            const std::string& s = n.Scalar();
+            if (!s.empty() && (std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_') &&
+                s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") ==
+                    std::string::npos) {
+                e.kind = Expr::Kind::Ref;
+                e.ref = s;
+                return e;
+            }
+            error(n, "expected a number (e.g. 1.5, 90deg, 2pi/3), a vector [x, y, z], a value name, or an operation; got '" + s + "'");
+            return e;
+        }
+        if (n.IsSequence()) {
+            e.kind = Expr::Kind::Vector;
+            if (n.size() != 3) {
+                error(n, "a vector needs exactly 3 numbers [x, y, z], got " + std::to_string(n.size()));
+                return e;
+            }
+            for (int i = 0; i < 3; ++i)
+                if (!readNumber(n[i], e.vector[i])) error(n[i], "vector component must be a number");
+            return e;
+        }
+        if (n.IsMap()) return readOp(n);
+        error(n, "expected a value");
+        return e;
+    }
+
+    Expr readOp(const YAML::Node& n) {
+        Expr e;
+        e.kind = Expr::Kind::Op;
+        e.loc = locOf(n);
+        // The operation is the one key that names an operation.
+        struct OpSpec { const char* key; Op op; std::vector<std::string> extra; bool list; size_t minArgs, maxArgs; };
+        static const std::vector<OpSpec> specs = {
+            {"normalize", Op::Normalize, {}, false, 1, 1},
+            {"parallel", Op::Parallel, {"axis"}, false, 1, 1},
+            {"perpendicular", Op::Perpendicular, {"axis"}, false, 1, 1},
+            {"rotate", Op::Rotate, {"axis", "angle"}, false, 1, 1},
+            {"cross", Op::Cross, {}, true, 2, 2},
+            {"dot", Op::Dot, {}, true, 2, 2},
+            {"add", Op::Add, {}, true, 2, 16},
+            {"subtract", Op::Subtract, {}, true, 2, 2},
+            {"scale", Op::Scale, {"by"}, false, 1, 1},
+            {"length", Op::Length, {}, false, 1, 1},
+            {"angle_between", Op::AngleBetween, {}, true, 2, 2},
+        };
+        if (n["track"]) return readTrack(n);
+        const OpSpec* spec = nullptr;
+        for (const auto& s : specs)
+            if (n[s.key]) {
+                if (spec) {
+                    error(n, std::string("an operation has one operation key; found both '") + spec->key + "' and '" + s.key + "'");
+                    return e;
+                }
+                spec = &s;
+            }
+        if (!spec) {
+            std::string names = "track";
+            for (const auto& s : specs) names += std::string(", ") + s.key;
+            error(n, "unknown operation (expected one of: " + names + ")");
+            return e;
+        }
+        e.op = spec->op;
+        std::vector<std::string> allowed{spec->key};
+        allowed.insert(allowed.end(), spec->extra.begin(), spec->extra.end());
+        checkKeys(n, allowed, std::string("'") + spec->key + "' operation");
+        const YAML::Node main = n[spec->key];
+        if (spec->list) {
+            if (!main.IsSequence() || main.size() < spec->minArgs || main.size() > spec->maxArgs) {
+                error(main, std::string("'") + spec->key + "' takes a list of " +
+                                (spec->minArgs == spec->maxArgs ? std::to_string(spec->minArgs)
+                                                                : "at least " + std::to_string(spec->minArgs)) +
+                                " operands, e.g. " + spec->key + ": [u, v]");
+                return e;
+            }
+            for (const auto& item : main) e.args.push_back(readExpr(item));
+        } else {
+            e.args.push_back(readExpr(main));
+        }
+        for (const auto& key : spec->extra) {
+            if (!n[key]) {
+                error(n, std::string("'") + spec->key + "' needs '" + key + "'");
+                e.args.push_back(Expr{});
+            } else {
+                e.args.push_back(readExpr(n[key]));
+            }
+        }
+        return e;
+    }
+
+    Expr readTrack(const YAML::Node& n) {
+        Expr e;
+        e.kind = Expr::Kind::Track;
+        e.loc = locOf(n);
+        checkKeys(n, {"track"}, "track");
+        const YAML::Node keys = n["track"];
+        if (!keys.IsSequence() || keys.size() == 0) {
+            error(keys, "track takes a list of keyframes [time, value] or [time, value, easing]");
+            return e;
+        }
+        for (const auto& k : keys) {
+            Keyframe key;
+            key.loc = locOf(k);
+            if (!k.IsSequence() || k.size() < 2 || k.size() > 3) {
+                error(k, "a keyframe is [time, value] or [time, value, easing]");
+                continue;
+            }
+            if (!readNumber(k[0], key.timeSec) || key.timeSec < 0) error(k[0], "keyframe time must be a number of seconds >= 0");
+            if (!readNumber(k[1], key.value)) error(k[1], "keyframe value must be a number (e.g. 1.5, 90deg, 2pi/3)");
+            if (k.size() == 3) {
+                static const std::map<std::string, Easing> easings = {
+                    {"linear", Easing::Linear},         {"ease-in", Easing::EaseIn}, {"ease-out", Easing::EaseOut},
+                    {"ease-in-out", Easing::EaseInOut}, {"smooth", Easing::EaseInOut}, {"hold", Easing::Hold}};
+                auto it = k[2].IsScalar() ? easings.find(k[2].Scalar()) : easings.end();
+                if (it == easings.end())
+                    error(k[2], "unknown easing (expected linear, ease-in, ease-out, ease-in-out, smooth or hold)");
+                else
+                    key.easing = it->second;
+            }
+            if (!e.keys.empty() && key.timeSec <= e.keys.back().timeSec)
+                error(k, "keyframes must be in increasing time order (" + std::to_string(key.timeSec) +
+                             " s comes after " + std::to_string(e.keys.back().timeSec) + " s)");
+            e.keys.push_back(key);
+        }
+        return e;
+    }
+
+    // ---- values ----------------------------------------------------------
+
+    void readValues(const YAML::Node& n, Scene& scene) {
+        if (!n.IsMap()) return error(n, "values must be a mapping of name: value");
+        std::set<std::string> seen;
+        for (auto it = n.begin(); it != n.end(); ++it) {
+            const std::string name = it->first.Scalar();
+            if (!seen.insert(name).second) {
+                error(it->first, "value '" + name + "' is defined twice");
+                continue;
+            }
+            Expr probe;
+            double dummy;
+            if (name.empty() || parseNumber(name, dummy) || palette().count(name) ||
+                name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
+                    std::string::npos ||
+                std::isdigit(static_cast<unsigned char>(name[0])))
+                error(it->first, "'" + name + "' is not a valid value name (letters, digits and _, not starting with a digit; pi is reserved)");
+            scene.values.push_back(NamedValue{name, readExpr(it->second), ValueType::Scalar, locOf(it->first)});
+        }
+    }
+
+    static void collectRefs(const Expr& e, std::vector<const Expr*>& out) {
+        if (e.kind == Expr::Kind::Ref) out.push_back(&e);
+        for (const auto& a : e.args) collectRefs(a, out);
+    }
+
+    // Sorts values so each comes after what it uses; reports undefined names and cycles.
+    void orderValues(Scene& scene) {
+        std::map<std::string, size_t> index;
+        for (size_t i = 0; i < scene.values.size(); ++i) index[scene.values[i].name] = i;
+        auto checkRefsDefined = [&](const Expr& e) {
+            std::vector<const Expr*> refs;
+            collectRefs(e, refs);
+            for (const Expr* r : refs)
+                if (!index.count(r->ref)) error(r->loc, "'" + r->ref + "' is not defined (define it under values:)");
+        };
+        for (const auto& v : scene.values) checkRefsDefined(v.expr);
+        for (const auto& o : scene.objects)
+            for (const auto& [k, e] : o.props) checkRefsDefined(e);
+        for (const Expr* e : {&scene.camera.azimuthRad, &scene.camera.elevationRad, &scene.camera.distance,
+                              &scene.camera.target, &scene.camera.fovYRad})
+            checkRefsDefined(*e);
+        if (!errors_.empty()) return;
+
+        enum Mark { Unvisited, Active, Done };
+        std::vector<Mark> mark(scene.values.size(), Unvisited);
+        std::vector<size_t> order, stack;
+        std::function<void(size_t)> visit = [&](size_t i) {
+            if (mark[i] == Done) return;
+            if (mark[i] == Active) {
+                std::string cycle;
+                auto start = std::find(stack.begin(), stack.end(), i);
+                for (auto it = start; it != stack.end(); ++it) cycle += scene.values[*it].name + " -> ";
+                cycle += scene.values[i].name;
+                error(scene.values[i].loc, "values depend on each other in a cycle: " + cycle);
+                return;
+            }
+            mark[i] = Active;
+            stack.push_back(i);
+            std::vector<const Expr*> refs;
+            collectRefs(scene.values[i].expr, refs);
+            for (const Expr* r : refs) {
+                visit(index[r->ref]);
+                if (!errors_.empty()) break;
+            }
+            stack.pop_back();
+            mark[i] = Done;
+            order.push_back(i);
+        };
+        for (size_t i = 0; i < scene.values.size() && errors_.empty(); ++i) visit(i);
+        if (!errors_.empty()) return;
+        std::vector<NamedValue> sorted;
+        for (size_t i : order) sorted.push_back(std::move(scene.values[i]));
+        scene.values = std::move(sorted);
+    }
+
+    // Static types, so a vector used where a number belongs fails at load with its position.
+    std::optional<ValueType> typeOf(const Expr& e) {
+        switch (e.kind) {
+            case Expr::Kind::Number:
+            case Expr::Kind::Track: return ValueType::Scalar;
+            case Expr::Kind::Vector: return ValueType::Vector;
+            case Expr::Kind::Ref: {
+                auto it = types_.find(e.ref);
+                if (it == types_.end()) return std::nullopt;
+                return it->second;
+            }
+            case Expr::Kind::Op: break;
+        }
+        std::vector<std::optional<ValueType>> t;
+        for (const auto& a : e.args) t.push_back(typeOf(a));
+        for (const auto& x : t)
+            if (!x) return std::nullopt;
+        auto need = [&](size_t i, ValueType want, const char* role) {
+            if (*t[i] != want) {
+                error(e.args[i].loc, std::string(role) + " must be a " + (want == ValueType::Vector ? "vector" : "number"));
+                return false;
+            }
+            return true;
+        };
+        const ValueType V = ValueType::Vector, S = ValueType::Scalar;
+        switch (e.op) {
+            case Op::Normalize: return need(0, V, "normalize's operand") ? std::optional(V) : std::nullopt;
+            case Op::Parallel:
+            case Op::Perpendicular:
+                return need(0, V, "the vector") && need(1, V, "the axis") ? std::optional(V) : std::nullopt;
+            case Op::Rotate:
+                return need(0, V, "the vector") && need(1, V, "the axis") && need(2, S, "the angle") ? std::optional(V)
+                                                                                                      : std::nullopt;
+            case Op::Cross: return need(0, V, "cross operand") && need(1, V, "cross operand") ? std::optional(V) : std::nullopt;
+            case Op::Dot: return need(0, V, "dot operand") && need(1, V, "dot operand") ? std::optional(S) : std::nullopt;
+            case Op::Add:
+            case Op::Subtract:
+                for (size_t i = 1; i < t.size(); ++i)
+                    if (!need(i, *t[0], "every term")) return std::nullopt;
+                return t[0];
+            case Op::Scale: return need(1, S, "the factor 'by'") ? t[0] : std::nullopt;
+            case Op::Length: return need(0, V, "length's operand") ? std::optional(S) : std::nullopt;
+            case Op::AngleBetween:
+                return need(0, V, "angle operand") && need(1, V, "angle operand") ? std::optional(S) : std::nullopt;
+        }
+        return std::nullopt;
+    }
+
+    void expectType(const Expr& e, ValueType want, const std::string& what) {
+        auto t = typeOf(e);
+        if (t && *t != want) error(e.loc, what + " must be a " + (want == ValueType::Vector ? "vector [x, y, z]" : "number"));
+    }
+
+    void checkTypes(Scene& scene) {
+        for (auto& v : scene.values) {
+            auto t = typeOf(v.expr);
+            if (t) v.type = *t;
+            types_[v.name] = v.type;
+        }
+        for (const auto& o : scene.objects)
+            for (const auto& [key, e] : o.props)
+                expectType(e, vectorKeys().count(key) ? ValueType::Vector : ValueType::Scalar, "'" + key + "'");
+        expectType(scene.camera.azimuthRad, ValueType::Scalar, "camera azimuth");
+        expectType(scene.camera.elevationRad, ValueType::Scalar, "camera elevation");
+        expectType(scene.camera.distance, ValueType::Scalar, "camera distance");
+        expectType(scene.camera.fovYRad, ValueType::Scalar, "camera fov");
+        expectType(scene.camera.target, ValueType::Vector, "camera target");
+    }
+
+    // ---- camera and objects ---------------------------------------------
+
+    static const std::set<std::string>& vectorKeys() {
+        static const std::set<std::string> k = {"from", "to", "apex", "axis", "edge", "center", "start", "normal", "at"};
+        return k;
+    }
+
+    void readCamera(const YAML::Node& n, OrbitCamera& cam) {
+        // Defaults: an oblique view of the origin from the +x, -y side, above.
+        auto num = [](double v) { Expr e; e.kind = Expr::Kind::Number; e.number = v; return e; };
+        cam.azimuthRad = num(-55.0 * kPi / 180);
+        cam.elevationRad = num(25.0 * kPi / 180);
+        cam.distance = num(7.0);
+        cam.fovYRad = num(30.0 * kPi / 180);
+        cam.target.kind = Expr::Kind::Vector;
+        cam.target.vector = glm::dvec3(0);
+        if (!n) return;
+        if (!n.IsMap()) return error(n, "camera must be a mapping, e.g. camera: {orbit: {azimuth: -55deg, elevation: 25deg}}");
+        checkKeys(n, {"orbit", "fov"}, "camera");
+        if (n["fov"]) cam.fovYRad = readExpr(n["fov"]);
+        if (auto o = n["orbit"]) {
+            if (!o.IsMap()) return error(o, "orbit must be a mapping with azimuth, elevation, distance, target");
+            checkKeys(o, {"azimuth", "elevation", "distance", "target"}, "camera orbit");
+            if (o["azimuth"]) cam.azimuthRad = readExpr(o["azimuth"]);
+            if (o["elevation"]) cam.elevationRad = readExpr(o["elevation"]);
+            if (o["distance"]) cam.distance = readExpr(o["distance"]);
+            if (o["target"]) cam.target = readExpr(o["target"]);
+        }
+    }
+
+    void readObjects(const YAML::Node& n, Scene& scene) {
+        if (!n.IsSequence()) return error(n, "objects must be a list, e.g. objects: [ {arrow: {to: v}} ]");
+        struct KindSpec { const char* name; ObjectKind kind; std::vector<std::string> props; std::vector<std::string> required; };
+        static const std::vector<KindSpec> kinds = {
+            {"arrow", ObjectKind::Arrow, {"from", "to", "radius", "opacity", "grow"}, {"to"}},
+            {"line", ObjectKind::Line, {"from", "to", "radius", "opacity", "dash"}, {"from", "to"}},
+            {"cone", ObjectKind::Cone, {"apex", "axis", "edge", "angle", "opacity"}, {"axis", "edge"}},
+            {"arc", ObjectKind::Arc, {"center", "axis", "start", "angle", "radius", "opacity"}, {"axis", "start"}},
+            {"disk", ObjectKind::Disk, {"center", "normal", "radius", "opacity"}, {"normal"}},
+            {"point", ObjectKind::Point, {"at", "radius", "opacity"}, {"at"}},
+            {"axes", ObjectKind::Axes, {"length", "radius", "opacity"}, {}},
+        };
+        for (const auto& item : n) {
+            if (!item.IsMap() || item.size() != 1) {
+                error(item, "each object is a one-key mapping such as '- arrow: {to: v, color: blue}'");
+                continue;
+            }
+            const std::string kindName = item.begin()->first.Scalar();
+            const YAML::Node body = item.begin()->second;
+            auto spec = std::find_if(kinds.begin(), kinds.end(), [&](const KindSpec& k) { return kindName == k.name; });
+            if (spec == kinds.end()) {
+                std::string names;
+                for (const auto& k : kinds) names += (names.empty() ? "" : ", ") + std::string(k.name);
+                error(item.begin()->first, "unknown object kind '" + kindName + "' (expected one of: " + names + ")");
+                continue;
+            }
+            ObjectDef obj;
+            obj.kind = spec->kind;
+            obj.loc = locOf(item.begin()->first);
+            obj.color = palette().at(spec->kind == ObjectKind::Axes ? "gray" : "black");
+            if (!body.IsMap() && !(body.IsNull() && spec->required.empty())) {
+                error(body, std::string(spec->name) + " takes a mapping of properties");
+                continue;
+            }
+            std::vector<std::string> allowed = spec->props;
+            allowed.insert(allowed.end(), {"id", "color"});
+            if (spec->kind == ObjectKind::Line) allowed.push_back("dashed");
+            if (body.IsMap()) {
+                checkKeys(body, allowed, spec->name);
+                for (auto it = body.begin(); it != body.end(); ++it) {
+                    const std::string key = it->first.Scalar();
+                    if (key == "id") obj.id = it->second.Scalar();
+                    else if (key == "color") obj.color = readColor(it->second);
+                    else if (key == "dashed") {
+                        if (!it->second.IsScalar() || (it->second.Scalar() != "true" && it->second.Scalar() != "false"))
+                            error(it->second, "dashed must be true or false");
+                        obj.dashed = it->second.Scalar() == "true";
+                    } else if (std::find(spec->props.begin(), spec->props.end(), key) != spec->props.end())
+                        obj.props[key] = readExpr(it->second);
+                }
+            }
+            for (const auto& req : spec->required)
+                if (!obj.props.count(req)) error(obj.loc, std::string(spec->name) + " needs '" + req + "'");
+            scene.objects.push_back(std::move(obj));
+        }
+    }
+};
+
+}  // namespace
+
+bool parseNumber(const std::string& raw, double& out) {
+    std::string s = trim(raw);
+    if (s.empty()) return false;
+    double unit = 1.0;
+    auto endsWith = [&](const char* suffix) {
+        const size_t n = std::strlen(suffix);
+        return s.size() > n && s.compare(s.size() - n, n, suffix) == 0;
+    };
+    if (endsWith("deg")) {
+        unit = kPi / 180.0;
+        s = trim(s.substr(0, s.size() - 3));
+    } else if (endsWith("rad")) {
+        s = trim(s.substr(0, s.size() - 3));
+    }
+    // [sign][number][pi][/number]
+    double denom = 1.0;
+    if (auto slash = s.find('/'); slash != std::string::npos) {
+        if (!parseDecimal(trim(s.substr(slash + 1)), denom) || denom == 0) return false;
+        s = trim(s.substr(0, slash));
+    }
+    double factor = 1.0;
+    if (s.size() >= 2 && s.compare(s.size() - 2, 2, "pi") == 0) {
+        factor = kPi;
+        s = trim(s.substr(0, s.size() - 2));
+        if (s.empty() || s == "+") s = "1";
+        else if (s == "-") s = "-1";
+    }
+    double value;
+    if (!parseDecimal(s, value)) return false;
+    out = value * factor / denom * unit;
+    return std::isfinite(out);
+}
+
+Scene loadSceneString(const std::string& text, const std::string& fileName, const WarningSink& warn) {
+    if (text.size() > kMaxSceneFileBytes)
+        throw InputError(fileName + ": error: scene file is " + std::to_string(text.size()) + " bytes; the limit is " +
+                         std::to_string(kMaxSceneFileBytes));
+    return Loader(fileName, warn).load(text);
+}
+
+Scene loadSceneFile(const std::string& path, const WarningSink& warn) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path + ": error: cannot open scene file: " + std::strerror(errno));
+    in.seekg(0, std::ios::end);
+    const auto size = static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg()));
+    if (size > kMaxSceneFileBytes)
+        throw InputError(path + ": error: scene file is " + std::to_string(size) + " bytes; the limit is " +
+                         std::to_string(kMaxSceneFileBytes));
+    in.seekg(0);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return loadSceneString(text.str(), path, warn);
+}
+
+}  // namespace cgem::scene

@@ -1,0 +1,110 @@
+#pragma once
+// The scene description as plain data: what a scene file says, with where each
+// part came from. No GL, no FFmpeg, no YAML types. Values and object
+// properties are expressions, evaluated for each frame as a pure function of
+// time by evaluate.hpp.
+#include "core/draw_list.hpp"
+#include "core/error.hpp"
+
+#include <glm/glm.hpp>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cgem::scene {
+
+enum class Easing { Linear, EaseIn, EaseOut, EaseInOut, Hold };
+
+// A keyframe of a scalar track. `easing` shapes the segment arriving at this key
+// from the previous one.
+struct Keyframe {
+    double timeSec = 0;
+    double value = 0;
+    Easing easing = Easing::EaseInOut;
+    SourceLoc loc;
+};
+
+// Operations that build a value from other values, computed every frame by the
+// math core (never baked at load time).
+enum class Op {
+    Normalize,      // normalize(v)
+    Parallel,       // (a.v) a             args: v, unit axis
+    Perpendicular,  // v - (a.v) a         args: v, unit axis
+    Rotate,         // R(a, angle) v       args: v, unit axis, angle
+    Cross,          // u x v
+    Dot,            // u . v
+    Add,            // u + v (+ ...)
+    Subtract,       // u - v
+    Scale,          // s v                 args: v, s
+    Length,         // |v|
+    AngleBetween,   // angle between u and v, radians
+};
+
+enum class ValueType { Scalar, Vector };
+
+struct Expr {
+    enum class Kind { Number, Vector, Ref, Op, Track };
+    Kind kind = Kind::Number;
+    double number = 0;
+    glm::dvec3 vector{0};
+    std::string ref;            // Kind::Ref: the named value
+    Op op = Op::Add;            // Kind::Op
+    std::vector<Expr> args;     // Kind::Op operands, in the order listed in Op
+    std::vector<Keyframe> keys; // Kind::Track, sorted by time
+    SourceLoc loc;
+};
+
+struct NamedValue {
+    std::string name;
+    Expr expr;
+    ValueType type = ValueType::Scalar;  // inferred by the loader
+    SourceLoc loc;
+};
+
+enum class ObjectKind { Arrow, Line, Cone, Arc, Disk, Point, Axes };
+
+// One drawable. `props` holds every numeric or vector property by its key in
+// the scene file; which keys a kind takes is fixed by the loader.
+struct ObjectDef {
+    ObjectKind kind = ObjectKind::Arrow;
+    std::string id;  // optional, for error messages and later references
+    std::map<std::string, Expr> props;
+    Color color;
+    bool dashed = false;
+    SourceLoc loc;
+};
+
+struct OrbitCamera {
+    Expr azimuthRad;    // about +z, from +x
+    Expr elevationRad;  // above the xy plane
+    Expr distance;
+    Expr target;        // vector
+    Expr fovYRad;       // vertical field of view
+};
+
+struct Settings {
+    int width = 1280;
+    int height = 720;
+    int fps = 30;
+    double durationSec = 1.0;
+    Color background{1, 1, 1};
+    std::string theme = "light";
+};
+
+struct Scene {
+    std::string file;  // the file it came from, for messages
+    Settings settings;
+    std::vector<NamedValue> values;  // in dependency order (the loader sorts them)
+    std::vector<ObjectDef> objects;
+    OrbitCamera camera;
+};
+
+// Number of frames in the scene: frames sit at t = i / fps for i in [0, count).
+inline long long frameCount(const Settings& s) {
+    return static_cast<long long>(s.durationSec * s.fps + 0.5);
+}
+
+}  // namespace cgem::scene

@@ -1,0 +1,201 @@
+// Renders tiny frames with llvmpipe and asserts on pixels. On failure the
+// actual image is written next to the test binary for a look.
+#include "core/error.hpp"
+#include "imageio/still_writer.hpp"
+#include "render/renderer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+using namespace cgem;
+
+namespace {
+
+constexpr int kW = 96, kH = 64;
+const Color kRed{0.85f, 0.1f, 0.1f};
+const Color kWhite{1, 1, 1};
+
+render::GlContext& context() {
+    static auto ctx = render::createOffscreenContext();
+    return *ctx;
+}
+
+// Where a world point lands in the image (x right, y down), as the renderer projects it.
+glm::dvec2 project(const CameraView& cam, const glm::dvec3& p, int w, int h) {
+    glm::dvec4 clip = render::clipFromWorld(cam, static_cast<double>(w) / h) * glm::dvec4(p, 1.0);
+    glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
+    return {(ndc.x * 0.5 + 0.5) * w, (1.0 - (ndc.y * 0.5 + 0.5)) * h};
+}
+
+void keepForInspection(const ImageRGBA8& img, const std::string& name) {
+    imageio::writeStill(std::string(::testing::TempDir()) + "/" + name + ".png", img);
+}
+
+CameraView frontCamera() {
+    // Looking along +y at the origin, z up: world x is image right, world z image up.
+    CameraView cam;
+    cam.eye = {0, -6, 0};
+    cam.target = {0, 0, 0};
+    cam.upHint = {0, 0, 1};
+    cam.fovYDeg = 30;
+    return cam;
+}
+
+// Red in hue, whatever the shading: lit or shadowed sides of a red arrow.
+bool isReddish(Rgba8 c) { return c.r > 60 && c.r > 2.5 * c.g && c.r > 2.5 * c.b; }
+
+bool reddishNear(const ImageRGBA8& img, glm::dvec2 p) {
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            const int x = static_cast<int>(p.x) + dx, y = static_cast<int>(p.y) + dy;
+            if (x >= 0 && y >= 0 && x < img.width() && y < img.height() && isReddish(img.at(x, y))) return true;
+        }
+    return false;
+}
+
+}  // namespace
+
+TEST(Renderer, ContextIsGl45Core) {
+    const std::string d = context().description();
+    EXPECT_NE(d.find("4.5"), std::string::npos) << d;
+    EXPECT_NE(d.find("Core"), std::string::npos) << d;
+}
+
+TEST(Renderer, EmptyFrameIsBackgroundEverywhere) {
+    render::Renderer r(context(), {kW, kH, 4});
+    DrawList frame;
+    frame.background = {0.2f, 0.4f, 0.6f};
+    ImageRGBA8 img = r.render(frame);
+    ASSERT_EQ(img.width(), kW);
+    ASSERT_EQ(img.height(), kH);
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+            Rgba8 c = img.at(x, y);
+            ASSERT_NEAR(c.r, 51, 1);
+            ASSERT_NEAR(c.g, 102, 1);
+            ASSERT_NEAR(c.b, 153, 1);
+            ASSERT_EQ(c.a, 255);
+        }
+}
+
+TEST(Renderer, RedAxisArrowAppearsWhereItProjects) {
+    render::Renderer r(context(), {kW, kH, 4});
+    DrawList frame;
+    frame.background = kWhite;
+    frame.camera.eye = {5, 4, 3};
+    frame.camera.target = {0, 0, 0};
+    const glm::dvec3 a = glm::dvec3(1, 2, 2) / 3.0;
+    frame.primitives.push_back(ArrowPrim{{0, 0, 0}, 1.6 * a, 0.05, {kRed, 1.0}});
+    ImageRGBA8 img = r.render(frame);
+    // Background at the corners.
+    for (auto [x, y] : {std::pair{0, 0}, {kW - 1, 0}, {0, kH - 1}, {kW - 1, kH - 1}})
+        EXPECT_EQ(img.at(x, y), (Rgba8{255, 255, 255, 255})) << x << "," << y;
+    // Red along the projected shaft.
+    for (double t : {0.2, 0.4, 0.6}) {
+        glm::dvec2 p = project(frame.camera, t * 1.6 * a, kW, kH);
+        EXPECT_TRUE(reddishNear(img, p)) << "t=" << t << " at " << p.x << "," << p.y;
+    }
+    if (HasFailure()) keepForInspection(img, "red_axis_arrow");
+}
+
+TEST(Renderer, ObjectPlacedTopLeftAppearsTopLeft) {
+    render::Renderer r(context(), {kW, kH, 4});
+    DrawList frame;
+    frame.background = kWhite;
+    frame.camera = frontCamera();
+    // World -x is image left, +z is image up: a point there must land top-left.
+    frame.primitives.push_back(PointPrim{{-1.6, 0, 1.0}, 0.2, {kRed, 1.0}});
+    ImageRGBA8 img = r.render(frame);
+    glm::dvec2 p = project(frame.camera, {-1.6, 0, 1.0}, kW, kH);
+    ASSERT_LT(p.x, kW / 2.0);
+    ASSERT_LT(p.y, kH / 2.0);
+    EXPECT_TRUE(isReddish(img.at(int(p.x), int(p.y))));
+    // Nothing red in the other three quadrants: the image is not flipped.
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+            if (x >= kW / 2 || y >= kH / 2) {
+                ASSERT_FALSE(isReddish(img.at(x, y))) << x << "," << y;
+            }
+        }
+    if (HasFailure()) keepForInspection(img, "top_left");
+}
+
+TEST(Renderer, MsaaGivesIntermediateValuesOnEdges) {
+    DrawList frame;
+    frame.background = kWhite;
+    frame.camera = frontCamera();
+    // A flat dark disk facing the camera: its inside shades evenly, so with
+    // MSAA only its rim holds values between the inside and the background.
+    frame.primitives.push_back(DiskPrim{{0, 0, 0}, {0, -1, 0}, 0.8, {{0, 0, 0}, 1.0}});
+    auto countIntermediate = [&](int samples) {
+        render::Renderer r(context(), {kW, kH, samples});
+        ImageRGBA8 img = r.render(frame);
+        const int inside = img.at(kW / 2, kH / 2).g;
+        int n = 0;
+        for (int y = 0; y < kH; ++y)
+            for (int x = 0; x < kW; ++x) {
+                const int v = img.at(x, y).g;
+                if (v > inside + 25 && v < 230) ++n;
+            }
+        return n;
+    };
+    {
+        render::Renderer r(context(), {kW, kH, 4});
+        EXPECT_EQ(r.samples(), 4);
+    }
+    const int withMsaa = countIntermediate(4);
+    const int without = countIntermediate(1);
+    EXPECT_GT(withMsaa, 20);
+    EXPECT_GT(withMsaa, 4 * std::max(without, 1)) << "without MSAA: " << without;
+}
+
+TEST(Renderer, DepthHidesFartherOpaqueObject) {
+    render::Renderer r(context(), {kW, kH, 4});
+    DrawList frame;
+    frame.background = kWhite;
+    frame.camera = frontCamera();
+    // Near blue sphere drawn first, far red sphere drawn second behind it.
+    frame.primitives.push_back(PointPrim{{0, -1, 0}, 0.4, {{0.1f, 0.2f, 0.9f}, 1.0}});
+    frame.primitives.push_back(PointPrim{{0, 1, 0}, 0.6, {kRed, 1.0}});
+    ImageRGBA8 img = r.render(frame);
+    Rgba8 c = img.at(kW / 2, kH / 2);
+    EXPECT_GT(c.b, c.r) << int(c.r) << "," << int(c.g) << "," << int(c.b);
+}
+
+TEST(Renderer, TranslucentSurfaceBlendsOverOpaque) {
+    render::Renderer r(context(), {kW, kH, 4});
+    DrawList frame;
+    frame.background = kWhite;
+    frame.camera = frontCamera();
+    // An opaque red sphere behind a half-transparent blue disk, listed first.
+    frame.primitives.push_back(DiskPrim{{0, -1, 0}, {0, -1, 0}, 1.0, {{0.1f, 0.2f, 0.9f}, 0.5}});
+    frame.primitives.push_back(PointPrim{{0, 1, 0}, 0.6, {kRed, 1.0}});
+    ImageRGBA8 img = r.render(frame);
+    Rgba8 center = img.at(kW / 2, kH / 2);
+    // Both contribute: red from behind, blue from the disk.
+    EXPECT_GT(center.r, 60) << int(center.r) << "," << int(center.g) << "," << int(center.b);
+    EXPECT_GT(center.b, 60) << int(center.r) << "," << int(center.g) << "," << int(center.b);
+    // Off the sphere, the disk tints white towards blue but stays lighter than opaque.
+    Rgba8 side = img.at(kW / 2 + 18, kH / 2);
+    EXPECT_GT(side.b, side.r);
+    EXPECT_GT(side.r, 80);
+    EXPECT_EQ(center.a, 255);
+    if (HasFailure()) keepForInspection(img, "translucent");
+}
+
+TEST(Renderer, SameFrameRendersIdentically) {
+    render::Renderer r(context(), {kW, kH, 4});
+    DrawList frame;
+    frame.camera.eye = {5, 4, 3};
+    frame.primitives.push_back(ConeSurfacePrim{{0, 0, 0}, glm::dvec3(1, 2, 2) / 3.0, {1, 0, 0}, 4.0, {kRed, 0.4}});
+    frame.primitives.push_back(ArcPrim{{0.1, 0.2, 0.2}, glm::dvec3(1, 2, 2) / 3.0, {0.9, -0.2, -0.2}, 4.0, 0.02, {kRed, 1}});
+    EXPECT_TRUE(r.render(frame) == r.render(frame));
+}
+
+TEST(Renderer, RejectsBadSize) {
+    EXPECT_THROW(render::Renderer(context(), {0, 10, 4}), cgem::InputError);
+    EXPECT_THROW(render::Renderer(context(), {10, -1, 4}), cgem::InputError);
+}

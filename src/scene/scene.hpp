@@ -103,8 +103,10 @@ struct Scene {
 };
 
 // Number of frames in the scene: frames sit at t = i / fps for i in [0, count).
+// At least one, so even a very short scene makes a valid video.
 inline long long frameCount(const Settings& s) {
-    return static_cast<long long>(s.durationSec * s.fps + 0.5);
+    const auto n = static_cast<long long>(s.durationSec * s.fps + 0.5);
+    return n > 0 ? n : 1;
 }
 
 }  // namespace cgem::scene

@@ -1,0 +1,51 @@
+# Animation 2 of the handout: the cone sweep.
+# v sweeps out a cone about the unit axis a through a full turn; the tip of v
+# traces a circle perpendicular to a, centred on a at (a.v) a.
+cgem: 1
+
+settings:
+  size: [1280, 720]
+  fps: 30
+  duration: 8          # 1 s hold, 6 s sweep, 1 s hold
+
+values:
+  a: {normalize: [1, 2, 2]}          # the unit axis (1, 2, 2)/3
+  v: [1.6, 0, 0]                     # the x axis, scaled for visibility
+  theta:                             # the swept angle
+    track:
+      - [0, 0]
+      - [1, 0]
+      - [7, 2pi, ease-in-out]
+  Rv: {rotate: v, axis: a, angle: theta}        # where v is now: M_R(a, theta) v
+  center: {parallel: v, axis: a}                # (a.v) a, the circle's centre
+  radial: {perpendicular: v, axis: a}           # v_perp, from the centre to the tip
+  axis_tip: {scale: a, by: 2.3}
+  axis_tail: {scale: a, by: -0.9}
+  fade_in:                                      # cone and circle appear as the sweep starts
+    track:
+      - [0.6, 0]
+      - [1.2, 1]
+
+camera:
+  orbit:
+    azimuth: {track: [[0, -8deg], [8, 22deg, ease-in-out]]}
+    elevation: 22deg
+    distance: 7.0
+    target: [0.3, 0.55, 0.3]
+  fov: 30deg
+
+objects:
+  - axes: {length: 1.9, color: gray}
+  # the axis of rotation, always red, and its line through the origin
+  - line: {from: axis_tail, to: axis_tip, color: red, dashed: true, radius: 0.006, opacity: 0.6}
+  - arrow: {to: axis_tip, color: red, radius: 0.03}
+  # a faint ghost of v where it started
+  - arrow: {to: v, color: blue, radius: 0.022, opacity: 0.3}
+  # the cone v sweeps, and the circle its tip traces, both growing with theta
+  - cone: {axis: a, edge: v, angle: theta, color: blue, opacity: {scale: fade_in, by: 0.22}}
+  - arc: {center: center, axis: a, start: radial, angle: theta, color: gold, radius: 0.016, opacity: fade_in}
+  # the circle's centre on a, and its radius to the tip of v
+  - point: {at: center, color: black, radius: 0.045, opacity: fade_in}
+  - line: {from: center, to: Rv, color: gold, dashed: true, radius: 0.007, opacity: fade_in}
+  # v itself, turning about a
+  - arrow: {to: Rv, color: blue, radius: 0.03}

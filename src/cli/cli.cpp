@@ -1,0 +1,301 @@
+#include "cli/cli.hpp"
+
+#include "cli/progress.hpp"
+#include "core/error.hpp"
+#include "encode/frame_sink.hpp"
+#include "imageio/still_writer.hpp"
+#include "math/rotation.hpp"
+#include "render/renderer.hpp"
+#include "scene/evaluate.hpp"
+#include "scene/load_yaml.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <charconv>
+#include <cmath>
+#include <csignal>
+#include <iomanip>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+namespace cgem::cli {
+
+namespace {
+
+constexpr const char* kVersion = "0.1.0";
+
+// Set by SIGINT/SIGTERM; the render loop stops at the next frame and the
+// outputs' destructors remove their temporary files.
+std::atomic<int> gStopSignal{0};
+
+extern "C" void onStopSignal(int sig) { gStopSignal = sig; }
+
+struct SignalGuard {
+    using Handler = void (*)(int);
+    Handler oldInt, oldTerm, oldPipe;
+    SignalGuard()
+        : oldInt(std::signal(SIGINT, onStopSignal)), oldTerm(std::signal(SIGTERM, onStopSignal)),
+          oldPipe(std::signal(SIGPIPE, SIG_IGN)) {
+        gStopSignal = 0;
+    }
+    ~SignalGuard() {
+        std::signal(SIGINT, oldInt);
+        std::signal(SIGTERM, oldTerm);
+        std::signal(SIGPIPE, oldPipe);
+    }
+};
+
+struct Interrupted {
+    int signal;
+};
+
+// Prints each warning once per source position: a non-unit axis used in every
+// frame is reported once, not once per frame.
+class WarningPrinter {
+public:
+    explicit WarningPrinter(std::ostream& err) : err_(err) {}
+    WarningSink sink() {
+        return [this](const std::string& m) {
+            const auto cut = m.find(": warning:");
+            if (seen_.insert(cut == std::string::npos ? m : m.substr(0, cut)).second) err_ << m << "\n";
+        };
+    }
+
+private:
+    std::ostream& err_;
+    std::set<std::string> seen_;
+};
+
+// Shortest text that reads back as the same double.
+std::string exact(double v) {
+    char buf[64];
+    auto res = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, res.ptr);
+}
+
+struct FrameOptions {
+    std::string size;  // "WxH"
+    int fps = 0;
+    std::string quality;
+    int samples = 4;
+};
+
+void addFrameOptions(CLI::App* cmd, FrameOptions& o, bool withFps) {
+    cmd->add_option("-q,--quality", o.quality, "Preset: l 854x480@15, m 1280x720@30, h 1920x1080@60, k 3840x2160@60")
+        ->check(CLI::IsMember({"l", "m", "h", "k"}));
+    cmd->add_option("--size", o.size, "Frame size WxH (overrides the scene and -q)");
+    if (withFps) cmd->add_option("--fps", o.fps, "Frames per second (overrides the scene and -q)")->check(CLI::Range(1, 240));
+    cmd->add_option("--samples", o.samples, "MSAA samples per pixel (1 = off)")->capture_default_str()->check(CLI::Range(1, 16));
+}
+
+void applyFrameOptions(const FrameOptions& o, scene::Settings& s) {
+    if (o.quality == "l") s.width = 854, s.height = 480, s.fps = 15;
+    if (o.quality == "m") s.width = 1280, s.height = 720, s.fps = 30;
+    if (o.quality == "h") s.width = 1920, s.height = 1080, s.fps = 60;
+    if (o.quality == "k") s.width = 3840, s.height = 2160, s.fps = 60;
+    if (!o.size.empty()) {
+        int w = 0, h = 0;
+        char x = 0, extra = 0;
+        std::istringstream in(o.size);
+        if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w <= 0 || h <= 0 || w > 16384 ||
+            h > 16384)
+            throw InputError("--size: expected WxH with each side in 1..16384, e.g. 1280x720; got '" + o.size + "'");
+        s.width = w, s.height = h;
+    }
+    if (o.fps > 0) s.fps = o.fps;
+}
+
+// ---- render ---------------------------------------------------------------
+
+int cmdRender(const std::string& scenePath, const std::vector<std::string>& outputs, const FrameOptions& fo,
+              std::ostream& err) {
+    WarningPrinter warnings(err);
+    scene::Scene sc = scene::loadSceneFile(scenePath, warnings.sink());
+    applyFrameOptions(fo, sc.settings);
+    const scene::Settings& s = sc.settings;
+
+    if (std::count(outputs.begin(), outputs.end(), "-") > 1)
+        throw InputError("-o -: standard output can be given only once");
+
+    encode::VideoSettings vs;
+    vs.width = s.width;
+    vs.height = s.height;
+    vs.fps = s.fps;
+    // Open every output before rendering, so a bad path fails in milliseconds.
+    std::vector<std::unique_ptr<encode::FrameSink>> sinks;
+    for (const auto& o : outputs) sinks.push_back(encode::openVideoOutput(o, vs));
+
+    auto context = render::createOffscreenContext();
+    render::Renderer renderer(*context, {s.width, s.height, fo.samples});
+    const long long frames = scene::frameCount(s);
+    SignalGuard signals;  // also ignores SIGPIPE: a closed pipe becomes a write error, not a silent death
+    Progress progress(scenePath, frames);
+    for (long long i = 0; i < frames; ++i) {
+        if (gStopSignal) throw Interrupted{gStopSignal};
+        // Time is an argument: frame i is at i / fps, nothing accumulates.
+        const double t = static_cast<double>(i) / s.fps;
+        const ImageRGBA8 image = renderer.render(scene::evaluate(sc, t, warnings.sink()));
+        for (auto& sink : sinks) sink->write(image);
+        progress.update(i + 1);
+    }
+    for (auto& sink : sinks) sink->finish();
+    progress.finish();
+    for (const auto& o : outputs)
+        if (o != "-") err << "wrote " << o << " (" << s.width << "x" << s.height << ", " << s.fps << " fps, " << frames
+                          << " frames)\n";
+    return 0;
+}
+
+// ---- still ----------------------------------------------------------------
+
+int cmdStill(const std::string& scenePath, double timeSec, const std::string& output, const FrameOptions& fo,
+             std::ostream& err) {
+    WarningPrinter warnings(err);
+    scene::Scene sc = scene::loadSceneFile(scenePath, warnings.sink());
+    applyFrameOptions(fo, sc.settings);
+    if (!(timeSec >= 0) || timeSec > sc.settings.durationSec)
+        throw InputError("--time " + exact(timeSec) + ": must be within the scene's duration, 0.." +
+                         exact(sc.settings.durationSec) + " s");
+    auto context = render::createOffscreenContext();
+    render::Renderer renderer(*context, {sc.settings.width, sc.settings.height, fo.samples});
+    imageio::writeStill(output, renderer.render(scene::evaluate(sc, timeSec, warnings.sink())));
+    err << "wrote " << output << " (" << sc.settings.width << "x" << sc.settings.height << ", t = " << timeSec
+        << " s)\n";
+    return 0;
+}
+
+// ---- check ----------------------------------------------------------------
+
+int cmdCheck(const std::string& scenePath, std::ostream& out, std::ostream& err) {
+    WarningPrinter warnings(err);
+    scene::Scene sc = scene::loadSceneFile(scenePath, warnings.sink());
+    const long long frames = scene::frameCount(sc.settings);
+    // Evaluate every frame: catches failures that only appear mid-animation.
+    for (long long i = 0; i < frames; ++i) scene::evaluate(sc, static_cast<double>(i) / sc.settings.fps, warnings.sink());
+    out << scenePath << ": ok (" << sc.settings.width << "x" << sc.settings.height << ", " << sc.settings.fps
+        << " fps, " << frames << " frames, " << sc.values.size() << " values, " << sc.objects.size() << " objects)\n";
+    return 0;
+}
+
+// ---- matrix ---------------------------------------------------------------
+
+math::Vec3 parseAxis(const std::string& text) {
+    std::vector<double> parts;
+    std::string item;
+    std::istringstream in(text);
+    while (std::getline(in, item, ',')) {
+        double v;
+        if (!scene::parseNumber(item, v)) throw InputError("--axis: '" + item + "' is not a number (expected X,Y,Z)");
+        parts.push_back(v);
+    }
+    if (parts.size() != 3) throw InputError("--axis: expected three numbers X,Y,Z, got '" + text + "'");
+    return {parts[0], parts[1], parts[2]};
+}
+
+double parseAngle(const std::string& text) {
+    double v;
+    const bool hasUnit = text.find("deg") != std::string::npos || text.find("rad") != std::string::npos ||
+                         text.find("pi") != std::string::npos;
+    if (!hasUnit || !scene::parseNumber(text, v))
+        throw InputError("--angle: expected an angle with a unit, e.g. 90deg, 1.5708rad or pi/2; got '" + text + "'");
+    return v;
+}
+
+int cmdMatrix(const std::string& axisText, const std::string& angleText, bool json, std::ostream& out,
+              std::ostream& err) {
+    const math::Vec3 axis = parseAxis(axisText);
+    const double angle = parseAngle(angleText);
+    const math::CheckedAxis checked = math::checkAxis(axis, "--axis");
+    if (!checked.wasUnit) err << "cgem: warning: " << math::nonUnitAxisWarning(checked, "--axis") << "\n";
+    const math::Mat3 m = math::rotationMatrix(checked.unitAxis, angle);
+    if (json) {
+        const math::Vec3& a = checked.unitAxis;
+        out << "{\"axis\": [" << exact(a.x) << ", " << exact(a.y) << ", " << exact(a.z) << "], \"axis_length\": "
+            << exact(checked.length) << ", \"angle_rad\": " << exact(angle) << ", \"matrix\": [";
+        for (int r = 0; r < 3; ++r)
+            out << (r ? ", " : "") << "[" << exact(m[0][r]) << ", " << exact(m[1][r]) << ", " << exact(m[2][r]) << "]";
+        out << "]}\n";
+    } else {
+        // Rows of M_R (GLM stores columns: m[col][row]).
+        for (int r = 0; r < 3; ++r) {
+            for (int c = 0; c < 3; ++c) {
+                const double v = std::abs(m[c][r]) < 5e-16 ? 0.0 : m[c][r];  // no "-0.000000000"
+                out << (c ? "  " : "") << std::setw(13) << std::fixed << std::setprecision(9) << v;
+            }
+            out << "\n";
+        }
+    }
+    return 0;
+}
+
+}  // namespace
+
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    CLI::App app{"cgem: renders the media of \"Rotation About an Arbitrary Axis\" from scene files, headless.", "cgem"};
+    app.set_version_flag("--version", kVersion);
+    app.require_subcommand(1);
+    app.fallthrough(false);
+
+    std::string scenePath, axisText, angleText, stillOut;
+    std::vector<std::string> outputs;
+    double timeSec = 0;
+    bool json = false;
+    FrameOptions fo;
+
+    auto* render = app.add_subcommand("render", "Render a scene to video (.mp4, .y4m, or - for y4m on stdout)");
+    render->add_option("scene", scenePath, "Scene file (YAML)")->required();
+    render->add_option("-o,--output", outputs, "Output file; repeat for several outputs from one render")->required();
+    addFrameOptions(render, fo, true);
+
+    auto* still = app.add_subcommand("still", "Render one frame of a scene to an image (.png)");
+    still->add_option("scene", scenePath, "Scene file (YAML)")->required();
+    still->add_option("-t,--time", timeSec, "Time in seconds")->required();
+    still->add_option("-o,--output", stillOut, "Output image")->required();
+    addFrameOptions(still, fo, false);
+
+    auto* check = app.add_subcommand("check", "Validate a scene without rendering (no GL needed)");
+    check->add_option("scene", scenePath, "Scene file (YAML)")->required();
+
+    auto* matrix = app.add_subcommand("matrix", "Print M_R, the matrix of the rotation about an axis");
+    matrix->add_option("--axis", axisText, "Rotation axis X,Y,Z (a non-unit axis is normalized, with a warning)")
+        ->required()
+        ->allow_extra_args(false);
+    matrix->add_option("--angle", angleText, "Angle with unit: 90deg, 1.5708rad, pi/2")->required();
+    matrix->add_flag("--json", json, "Print JSON: axis, axis_length, angle_rad, matrix (rows)");
+
+    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes arguments in reverse
+    try {
+        app.parse(reversed);
+    } catch (const CLI::ParseError& e) {
+        if (e.get_exit_code() == 0) {  // --help, --version
+            app.exit(e, out, err);
+            return 0;
+        }
+        err << "cgem: " << e.what() << "\nRun 'cgem --help' for usage.\n";
+        return 2;
+    }
+
+    try {
+        if (*render) return cmdRender(scenePath, outputs, fo, err);
+        if (*still) return cmdStill(scenePath, timeSec, stillOut, fo, err);
+        if (*check) return cmdCheck(scenePath, out, err);
+        if (*matrix) return cmdMatrix(axisText, angleText, json, out, err);
+    } catch (const InputError& e) {
+        const std::string msg = e.what();
+        // Scene errors already start with file:line:column.
+        err << (msg.rfind(scenePath, 0) == 0 && !scenePath.empty() ? "" : "cgem: error: ") << msg << "\n";
+        return 2;
+    } catch (const Interrupted& i) {
+        err << "\ncgem: interrupted by signal " << i.signal << "; no output was left behind\n";
+        return 128 + i.signal;
+    } catch (const std::exception& e) {
+        err << "cgem: error: " << e.what() << "\n";
+        return 1;
+    }
+    return 2;
+}
+
+}  // namespace cgem::cli

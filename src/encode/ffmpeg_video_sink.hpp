@@ -1,0 +1,69 @@
+#pragma once
+// The FFmpeg-backed FrameSink behind openVideoOutput, in the shape of FFmpeg's
+// doc/examples/mux.c: one video stream, RGBA converted with libswscale, frames
+// encoded in order and muxed as they come out.
+#include "core/atomic_file.hpp"
+#include "encode/ffmpeg_support.hpp"
+#include "encode/frame_sink.hpp"
+#include "encode/video_formats.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace cgem::encode {
+
+// The colour description the sink writes, chosen from the frame size.
+struct ColourTags {
+    AVColorSpace matrix = AVCOL_SPC_UNSPECIFIED;
+    AVColorPrimaries primaries = AVCOL_PRI_UNSPECIFIED;
+    AVColorTransferCharacteristic transfer = AVCOL_TRC_UNSPECIFIED;
+    AVColorRange range = AVCOL_RANGE_UNSPECIFIED;
+};
+// BT.709 matrix for HD (width >= 1280 or height > 576), BT.601 (SMPTE 170M)
+// below: the same rule players apply to untagged video, so files whose tags
+// are lost (y4m cannot carry a matrix at all) still decode right. Primaries
+// and transfer are BT.709 (what sRGB renders use), range limited.
+ColourTags colourTagsFor(int width, int height);
+
+class FfmpegVideoSink final : public FrameSink {
+public:
+    // Writes to `path` through a temporary file, or to standard output when
+    // path is "-". Settings must already be validated (see openVideoOutput).
+    FfmpegVideoSink(const std::string& path, const ContainerSpec& container, const CodecSpec& codec,
+                    const VideoSettings& settings);
+    ~FfmpegVideoSink() override;
+
+    FfmpegVideoSink(const FfmpegVideoSink&) = delete;
+    FfmpegVideoSink& operator=(const FfmpegVideoSink&) = delete;
+
+    void write(const ImageRGBA8& frame) override;
+    void finish() override;
+    std::int64_t framesWritten() const override { return framesWritten_; }
+
+private:
+    enum class State { Open, Finished, Failed };
+
+    void openEncoder(const CodecSpec& codec);
+    void openConverter();
+    // Sends a frame (null: flush) and muxes every packet the encoder has ready.
+    void encode(const AVFrame* frame);
+    int check(int ret, const char* call) const { return avCheck(ret, call, displayName_); }
+
+    std::string displayName_;  // the user's path, for messages
+    VideoSettings settings_;
+    ColourTags colour_;
+    State state_ = State::Failed;  // Open once the constructor succeeds
+    std::int64_t framesWritten_ = 0;
+
+    // Declared before the FFmpeg state so it is destroyed after the file is closed.
+    std::unique_ptr<AtomicOutputPath> atomic_;  // null when writing to stdout
+    OutputFormatContextPtr format_;
+    AVStream* stream_ = nullptr;  // owned by format_
+    CodecContextPtr codec_;
+    FramePtr frame_;
+    PacketPtr packet_;
+    SwsContextPtr sws_;
+};
+
+}  // namespace cgem::encode

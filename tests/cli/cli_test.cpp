@@ -1,0 +1,260 @@
+// Drives the CLI in-process through cli::run (same code path as the binary),
+// asserting exit codes, messages and outputs.
+#include "cli/cli.hpp"
+#include "imageio/still_writer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+    int code;
+    std::string out, err;
+};
+
+Result run(std::vector<std::string> args) {
+    std::ostringstream out, err;
+    int code = cgem::cli::run(args, out, err);
+    return {code, out.str(), err.str()};
+}
+
+// A fresh directory per test, removed afterwards.
+class CliTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("cgem_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    std::string write(const std::string& name, const std::string& text) {
+        const fs::path p = dir_ / name;
+        std::ofstream(p) << text;
+        return p.string();
+    }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    std::vector<std::string> listDir() const {
+        std::vector<std::string> names;
+        for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename().string());
+        std::sort(names.begin(), names.end());
+        return names;
+    }
+    fs::path dir_;
+};
+
+const char* kTinyScene = R"(cgem: 1
+settings: {size: [64, 48], fps: 10, duration: 0.5}
+values:
+  a: {normalize: [1, 2, 2]}
+  theta: {track: [[0, 0], [0.5, 90deg]]}
+  Rv: {rotate: [1, 0, 0], axis: a, angle: theta}
+camera: {orbit: {azimuth: 20deg, elevation: 20deg, distance: 5}}
+objects:
+  - arrow: {to: {scale: a, by: 1.5}, color: red, radius: 0.06}
+  - arrow: {to: Rv, color: blue, radius: 0.06}
+)";
+
+std::vector<double> numbersIn(const std::string& s) {
+    std::vector<double> v;
+    std::regex num(R"(-?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?)");
+    for (auto it = std::sregex_iterator(s.begin(), s.end(), num); it != std::sregex_iterator(); ++it)
+        v.push_back(std::stod(it->str()));
+    return v;
+}
+
+}  // namespace
+
+TEST_F(CliTest, HelpListsCommands) {
+    Result r = run({"--help"});
+    EXPECT_EQ(r.code, 0);
+    for (const char* cmd : {"render", "still", "matrix", "check"}) EXPECT_NE(r.out.find(cmd), std::string::npos) << cmd;
+}
+
+TEST_F(CliTest, SubcommandHelpShowsItsFlags) {
+    Result r = run({"render", "--help"});
+    EXPECT_EQ(r.code, 0);
+    for (const char* flag : {"--size", "--fps", "--output", "--quality"})
+        EXPECT_NE(r.out.find(flag), std::string::npos) << flag << "\n" << r.out;
+}
+
+TEST_F(CliTest, UnknownFlagIsUsageError) {
+    Result r = run({"render", "x.yaml", "-o", "x.mp4", "--frobnicate"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("frobnicate"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, NoCommandIsUsageError) { EXPECT_EQ(run({}).code, 2); }
+
+TEST_F(CliTest, MatrixJsonMatchesClosedFormAndWarnsAboutLength) {
+    Result r = run({"matrix", "--axis", "1,2,2", "--angle", "90deg", "--json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("length 3"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
+    for (const char* key : {"\"axis\"", "\"axis_length\"", "\"angle_rad\"", "\"matrix\""})
+        EXPECT_NE(r.out.find(key), std::string::npos) << key;
+    const std::vector<double> n = numbersIn(r.out);
+    ASSERT_EQ(n.size(), 3u + 1 + 1 + 9) << r.out;
+    const double ax = 1 / 3.0, ay = 2 / 3.0, az = 2 / 3.0, th = std::acos(-1.0) / 2, c = std::cos(th), s = std::sin(th);
+    EXPECT_NEAR(n[0], ax, 1e-15);
+    EXPECT_NEAR(n[1], ay, 1e-15);
+    EXPECT_NEAR(n[2], az, 1e-15);
+    EXPECT_DOUBLE_EQ(n[3], 3.0);
+    EXPECT_NEAR(n[4], th, 1e-15);
+    // The storyboard's closed form, row by row.
+    const double expected[9] = {
+        c + (1 - c) * ax * ax,      (1 - c) * ax * ay - s * az, (1 - c) * ax * az + s * ay,
+        (1 - c) * ax * ay + s * az, c + (1 - c) * ay * ay,      (1 - c) * ay * az - s * ax,
+        (1 - c) * ax * az - s * ay, (1 - c) * ay * az + s * ax, c + (1 - c) * az * az,
+    };
+    for (int i = 0; i < 9; ++i) EXPECT_NEAR(n[5 + i], expected[i], 1e-15) << "entry " << i;
+}
+
+TEST_F(CliTest, MatrixTextPrintsThreeRows) {
+    Result r = run({"matrix", "--axis", "0,0,1", "--angle", "pi/2"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << "a unit axis must not warn: " << r.err;
+    std::istringstream in(r.out);
+    std::string line;
+    std::vector<std::vector<double>> rows;
+    while (std::getline(in, line)) rows.push_back(numbersIn(line));
+    ASSERT_EQ(rows.size(), 3u);
+    // Rotation by 90 degrees about z: x -> y.
+    EXPECT_NEAR(rows[0][0], 0, 1e-9);
+    EXPECT_NEAR(rows[0][1], -1, 1e-9);
+    EXPECT_NEAR(rows[1][0], 1, 1e-9);
+    EXPECT_NEAR(rows[2][2], 1, 1e-9);
+}
+
+TEST_F(CliTest, MatrixRejectsBadInput) {
+    Result zero = run({"matrix", "--axis", "0,0,0", "--angle", "1rad"});
+    EXPECT_EQ(zero.code, 2);
+    EXPECT_NE(zero.err.find("zero"), std::string::npos) << zero.err;
+    Result noUnit = run({"matrix", "--axis", "1,0,0", "--angle", "90"});
+    EXPECT_EQ(noUnit.code, 2);
+    EXPECT_NE(noUnit.err.find("90deg"), std::string::npos) << noUnit.err;
+    Result twoParts = run({"matrix", "--axis", "1,0", "--angle", "1rad"});
+    EXPECT_EQ(twoParts.code, 2);
+    EXPECT_NE(twoParts.err.find("three numbers"), std::string::npos) << twoParts.err;
+}
+
+TEST_F(CliTest, UnknownTopLevelKeyNamesKeyAndLine) {
+    const std::string scene = write("bad.yaml", std::string(kTinyScene) + "extras: 1\n");
+    Result r = run({"render", scene, "-o", path("out.mp4")});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("'extras'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(scene + ":11:1:"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("out.mp4")));
+}
+
+TEST_F(CliTest, YamlSyntaxErrorGivesFileLineColumn) {
+    const std::string scene = write("syntax.yaml", "settings:\n  size: [64, 48\n  fps: 10\n");
+    Result r = run({"render", scene, "-o", path("out.mp4")});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(std::regex_search(r.err, std::regex(std::regex_replace(scene, std::regex(R"([.])"), R"(\.)") +
+                                                    R"(:[0-9]+:[0-9]+: error: YAML syntax)")))
+        << r.err;
+}
+
+TEST_F(CliTest, MissingSceneFileIsInputError) {
+    Result r = run({"render", path("nope.yaml"), "-o", path("out.mp4")});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("nope.yaml"), std::string::npos);
+}
+
+TEST_F(CliTest, CheckValidatesWithoutRendering) {
+    Result r = run({"check", write("ok.yaml", kTinyScene)});
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("ok (64x48, 10 fps, 5 frames"), std::string::npos) << r.out;
+}
+
+TEST_F(CliTest, RenderWritesVideoAndLeavesNoTemporaries) {
+    const std::string scene = write("tiny.yaml", kTinyScene);
+    Result r = run({"render", scene, "-o", path("tiny.mp4"), "-o", path("tiny.y4m")});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_GT(fs::file_size(path("tiny.mp4")), 100u);
+    // y4m: a header line then 5 frames of 64x48 yuv420p, each behind "FRAME\n".
+    const auto y4mSize = fs::file_size(path("tiny.y4m"));
+    const std::uintmax_t frameBytes = 64 * 48 * 3 / 2 + 6;
+    EXPECT_GT(y4mSize, 5 * frameBytes);
+    EXPECT_LT(y4mSize, 5 * frameBytes + 200);
+    EXPECT_EQ(listDir(), (std::vector<std::string>{"tiny.mp4", "tiny.y4m", "tiny.yaml"}));
+    EXPECT_NE(r.err.find("5 frames"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, FailedRenderKeepsExistingOutput) {
+    const std::string existing = write("keep.mp4", "precious");
+    // The scene is bad, so nothing may touch keep.mp4.
+    const std::string scene = write("bad.yaml", "settings: {fps: 0}\n");
+    Result r = run({"render", scene, "-o", existing});
+    EXPECT_EQ(r.code, 2);
+    std::ifstream in(existing);
+    std::string content((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_EQ(content, "precious");
+    EXPECT_EQ(listDir(), (std::vector<std::string>{"bad.yaml", "keep.mp4"}));
+}
+
+TEST_F(CliTest, UnknownOutputExtensionListsChoices) {
+    Result r = run({"render", write("tiny.yaml", kTinyScene), "-o", path("clip.xyz")});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find(".mp4"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, OutputIntoMissingDirectoryIsInputError) {
+    Result r = run({"render", write("tiny.yaml", kTinyScene), "-o", path("no/such/dir/clip.mp4")});
+    EXPECT_EQ(r.code, 2) << r.err;
+}
+
+TEST_F(CliTest, StillWritesPngOfTheSceneAtThatTime) {
+    const std::string scene = write("tiny.yaml", kTinyScene);
+    Result r = run({"still", scene, "--time", "0.25", "-o", path("frame.png"), "--size", "80x60"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    cgem::ImageRGBA8 img = cgem::imageio::readImage(path("frame.png"));
+    EXPECT_EQ(img.width(), 80);
+    EXPECT_EQ(img.height(), 60);
+    int red = 0, blue = 0;
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x) {
+            const auto c = img.at(x, y);
+            red += c.r > 100 && c.r > 2 * c.g && c.r > 2 * c.b;
+            blue += c.b > 100 && c.b > 2 * c.r;
+        }
+    EXPECT_GT(red, 10);
+    EXPECT_GT(blue, 10);
+    EXPECT_EQ(img.at(0, 0), (cgem::Rgba8{255, 255, 255, 255}));  // light theme background
+}
+
+TEST_F(CliTest, StillRejectsTimeOutsideTheScene) {
+    Result r = run({"still", write("tiny.yaml", kTinyScene), "--time", "3", "-o", path("f.png")});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("duration"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("f.png")));
+}
+
+TEST_F(CliTest, SizeOverrideIsValidated) {
+    Result r = run({"still", write("tiny.yaml", kTinyScene), "--time", "0", "-o", path("f.png"), "--size", "12by5"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--size"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, NonUnitAxisInSceneWarnsOnceWithPosition) {
+    std::string text = kTinyScene;
+    text.replace(text.find("{normalize: [1, 2, 2]}"), std::string("{normalize: [1, 2, 2]}").size(), "[1, 2, 2]");
+    const std::string scene = write("nonunit.yaml", text);
+    Result r = run({"render", scene, "-o", path("x.y4m")});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string needle = scene + ":6:";
+    const auto first = r.err.find(needle);
+    ASSERT_NE(first, std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("length 3", first), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find(needle, first + 1), std::string::npos) << "warned more than once:\n" << r.err;
+}

@@ -1,0 +1,453 @@
+#include "core/error.hpp"
+#include "encode/ffmpeg_video_sink.hpp"
+#include "encode/frame_sink.hpp"
+#include "video_test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fcntl.h>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace cgem::encode {
+namespace {
+
+namespace fs = std::filesystem;
+using test::TempDir;
+
+constexpr int kW = 64;
+constexpr int kH = 48;
+constexpr int kFrames = 10;
+constexpr int kFps = 24;
+
+VideoSettings settings(int w = kW, int h = kH, int fps = kFps) {
+    VideoSettings s;
+    s.width = w;
+    s.height = h;
+    s.fps = fps;
+    return s;
+}
+
+std::vector<ImageRGBA8> makeFrames(int w, int h, int n) {
+    std::vector<ImageRGBA8> frames;
+    for (int i = 0; i < n; ++i) frames.push_back(test::makeFrame(w, h, i));
+    return frames;
+}
+
+void encodeTo(const std::string& path, const VideoSettings& s, const std::vector<ImageRGBA8>& frames) {
+    auto sink = openVideoOutput(path, s);
+    for (const auto& f : frames) sink->write(f);
+    EXPECT_EQ(sink->framesWritten(), static_cast<std::int64_t>(frames.size()));
+    sink->finish();
+}
+
+bool rationalIs(AVRational r, int num, int den) {
+    return static_cast<std::int64_t>(r.num) * den == static_cast<std::int64_t>(num) * r.den && r.den != 0;
+}
+
+// The message of the InputError fn throws ("" and a test failure otherwise).
+template <class Fn>
+std::string inputErrorOf(Fn fn) {
+    try {
+        fn();
+    } catch (const InputError& e) {
+        return e.what();
+    } catch (const std::exception& e) {
+        ADD_FAILURE() << "expected InputError, got: " << e.what();
+        return "";
+    }
+    ADD_FAILURE() << "expected InputError, nothing thrown";
+    return "";
+}
+
+void expectFramesClose(const std::vector<ImageRGBA8>& expected, const std::vector<ImageRGBA8>& actual,
+                       double maxMean, int maxAbs) {
+    ASSERT_EQ(actual.size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        const test::PixelError e = test::compareRgb(expected[i], actual[i]);
+        EXPECT_LT(e.meanAbs, maxMean) << "frame " << i;
+        EXPECT_LT(e.maxAbs, maxAbs) << "frame " << i;
+    }
+}
+
+// ---------------------------------------------------------------- round trips
+
+TEST(VideoOutput, Mp4RoundTrip) {
+    TempDir dir;
+    const auto frames = makeFrames(kW, kH, kFrames);
+    encodeTo((dir / "out.mp4").string(), settings(), frames);
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.mp4"});
+
+    const test::DecodedVideo v = test::decodeVideo(dir / "out.mp4");
+    EXPECT_NE(v.formatName.find("mp4"), std::string::npos) << v.formatName;
+    EXPECT_EQ(v.codecId, AV_CODEC_ID_H264);
+    EXPECT_EQ(v.profile, FF_PROFILE_H264_HIGH);
+    EXPECT_EQ(v.width, kW);
+    EXPECT_EQ(v.height, kH);
+    EXPECT_EQ(v.pixFmt, AV_PIX_FMT_YUV420P);
+    EXPECT_TRUE(rationalIs(v.avgFrameRate, kFps, 1)) << v.avgFrameRate.num << "/" << v.avgFrameRate.den;
+    EXPECT_TRUE(rationalIs(v.rFrameRate, kFps, 1)) << v.rFrameRate.num << "/" << v.rFrameRate.den;
+    EXPECT_EQ(v.nbFrames, kFrames);
+    // SD: BT.601 matrix, tagged, with BT.709 primaries and transfer, limited range.
+    EXPECT_EQ(v.colorspace, AVCOL_SPC_SMPTE170M);
+    EXPECT_EQ(v.primaries, AVCOL_PRI_BT709);
+    EXPECT_EQ(v.transfer, AVCOL_TRC_BT709);
+    EXPECT_EQ(v.range, AVCOL_RANGE_MPEG);
+    EXPECT_EQ(v.chromaLocation, AVCHROMA_LOC_LEFT);
+    ASSERT_EQ(v.frames.size(), static_cast<std::size_t>(kFrames));
+    expectFramesClose(frames, v.frames, 3.0, 40);
+}
+
+TEST(VideoOutput, Mp4IsFastStart) {
+    TempDir dir;
+    encodeTo((dir / "out.mp4").string(), settings(), makeFrames(kW, kH, 3));
+    const auto bytes = test::readBytes(dir / "out.mp4");
+    const std::string s(bytes.begin(), bytes.end());
+    const auto moov = s.find("moov");
+    const auto mdat = s.find("mdat");
+    ASSERT_NE(moov, std::string::npos);
+    ASSERT_NE(mdat, std::string::npos);
+    EXPECT_LT(moov, mdat) << "the moov index should precede the media data";
+}
+
+TEST(VideoOutput, Mp4HdIsTaggedBt709AndDecodesToTheSameColours) {
+    TempDir dir;
+    const auto frames = makeFrames(1280, 720, 3);
+    encodeTo((dir / "hd.mp4").string(), settings(1280, 720, 30), frames);
+    const test::DecodedVideo v = test::decodeVideo(dir / "hd.mp4");
+    EXPECT_EQ(v.colorspace, AVCOL_SPC_BT709);
+    EXPECT_EQ(v.primaries, AVCOL_PRI_BT709);
+    EXPECT_EQ(v.transfer, AVCOL_TRC_BT709);
+    EXPECT_EQ(v.range, AVCOL_RANGE_MPEG);
+    EXPECT_TRUE(rationalIs(v.avgFrameRate, 30, 1));
+    // The decoder side converts with the tagged matrix; a matrix mismatch
+    // would shift these colours by well over the tolerance.
+    expectFramesClose(frames, v.frames, 2.0, 40);
+}
+
+TEST(VideoOutput, Y4mRoundTrip) {
+    TempDir dir;
+    const auto frames = makeFrames(kW, kH, kFrames);
+    encodeTo((dir / "out.y4m").string(), settings(), frames);
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.y4m"});
+
+    const std::string head = test::readText(dir / "out.y4m").substr(0, 80);
+    EXPECT_EQ(head.rfind("YUV4MPEG2 W64 H48 F24:1 ", 0), 0u) << head;
+    EXPECT_NE(head.find("C420mpeg2"), std::string::npos) << head;
+    EXPECT_NE(head.find("XCOLORRANGE=LIMITED"), std::string::npos) << head;
+
+    const test::DecodedVideo v = test::decodeVideo(dir / "out.y4m");
+    EXPECT_EQ(v.formatName, "yuv4mpegpipe");
+    EXPECT_EQ(v.codecId, AV_CODEC_ID_RAWVIDEO);
+    EXPECT_EQ(v.width, kW);
+    EXPECT_EQ(v.height, kH);
+    EXPECT_EQ(v.pixFmt, AV_PIX_FMT_YUV420P);
+    EXPECT_TRUE(rationalIs(v.avgFrameRate, kFps, 1));
+    EXPECT_TRUE(rationalIs(v.rFrameRate, kFps, 1));
+    EXPECT_EQ(v.range, AVCOL_RANGE_MPEG);
+    EXPECT_EQ(v.chromaLocation, AVCHROMA_LOC_LEFT);
+    // Y4M carries no matrix: the decoder assumes BT.601, which is what SD gets.
+    EXPECT_EQ(v.colorspace, AVCOL_SPC_UNSPECIFIED);
+    ASSERT_EQ(v.frames.size(), static_cast<std::size_t>(kFrames));
+    expectFramesClose(frames, v.frames, 0.6, 6);
+
+    // (Mean 0.6 also catches a chroma siting mismatch, which gives ~0.66 here.)
+    // Exactly header + N * ("FRAME\n" + Y + U + V): nothing but the frames.
+    const auto size = fs::file_size(dir / "out.y4m");
+    const auto header = test::readText(dir / "out.y4m").find('\n') + 1;
+    EXPECT_EQ(size, header + kFrames * (6 + kW * kH * 3 / 2));
+}
+
+// Redirects fd 1 to a file for the lifetime of the object.
+class StdoutToFile {
+public:
+    explicit StdoutToFile(const fs::path& file) {
+        std::fflush(stdout);
+        saved_ = ::dup(STDOUT_FILENO);
+        const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (saved_ < 0 || fd < 0 || ::dup2(fd, STDOUT_FILENO) < 0) ok_ = false;
+        if (fd >= 0) ::close(fd);
+    }
+    ~StdoutToFile() {
+        std::fflush(stdout);
+        if (saved_ >= 0) {
+            ::dup2(saved_, STDOUT_FILENO);
+            ::close(saved_);
+        }
+    }
+    bool ok() const { return ok_; }
+
+private:
+    int saved_ = -1;
+    bool ok_ = true;
+};
+
+TEST(VideoOutput, DashWritesY4mToStandardOutput) {
+    TempDir dir;
+    const auto frames = makeFrames(kW, kH, kFrames);
+    bool stdoutStillOpen = false;
+    {
+        StdoutToFile redirect(dir / "captured.y4m");
+        ASSERT_TRUE(redirect.ok());
+        encodeTo("-", settings(), frames);
+        // FFmpeg's pipe protocol must not close our standard output.
+        stdoutStillOpen = ::fcntl(STDOUT_FILENO, F_GETFD) != -1;
+    }
+    EXPECT_TRUE(stdoutStillOpen);
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"captured.y4m"});  // no file named "-"
+    const test::DecodedVideo v = test::decodeVideo(dir / "captured.y4m");
+    EXPECT_EQ(v.formatName, "yuv4mpegpipe");
+    EXPECT_EQ(v.width, kW);
+    EXPECT_EQ(v.height, kH);
+    ASSERT_EQ(v.frames.size(), static_cast<std::size_t>(kFrames));
+    expectFramesClose(frames, v.frames, 0.6, 6);
+}
+
+TEST(VideoOutput, FailedWriteToStandardOutputIsARuntimeErrorNamingTheCall) {
+    std::string msg;
+    {
+        // Standard output opened read-only: every write fails with EBADF.
+        std::fflush(stdout);
+        const int saved = ::dup(STDOUT_FILENO);
+        const int fd = ::open("/dev/null", O_RDONLY);
+        ASSERT_GE(saved, 0);
+        ASSERT_GE(fd, 0);
+        ::dup2(fd, STDOUT_FILENO);
+        ::close(fd);
+        try {
+            encodeTo("-", settings(), makeFrames(kW, kH, kFrames));
+        } catch (const RuntimeError& e) {
+            msg = e.what();
+        } catch (...) {
+            msg = "wrong exception type";
+        }
+        ::dup2(saved, STDOUT_FILENO);
+        ::close(saved);
+    }
+    EXPECT_NE(msg.find("standard output"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("failed: Bad file descriptor"), std::string::npos) << msg;
+}
+
+// ---------------------------------------------------------------- determinism
+
+TEST(VideoOutput, Mp4IsByteIdenticalWhenReencoded) {
+    TempDir dir;
+    const auto frames = makeFrames(kW, kH, kFrames);
+    encodeTo((dir / "a.mp4").string(), settings(), frames);
+    encodeTo((dir / "b.mp4").string(), settings(), frames);
+    EXPECT_EQ(test::readBytes(dir / "a.mp4"), test::readBytes(dir / "b.mp4"));
+}
+
+TEST(VideoOutput, Y4mIsByteIdenticalWhenReencoded) {
+    TempDir dir;
+    const auto frames = makeFrames(kW, kH, 4);
+    encodeTo((dir / "a.y4m").string(), settings(), frames);
+    encodeTo((dir / "b.y4m").string(), settings(), frames);
+    EXPECT_EQ(test::readBytes(dir / "a.y4m"), test::readBytes(dir / "b.y4m"));
+}
+
+// ---------------------------------------------------------------- settings
+
+TEST(VideoOutput, CrfAndBitRateChangeTheMp4) {
+    TempDir dir;
+    const auto frames = makeFrames(kW, kH, kFrames);
+    VideoSettings fine = settings();
+    fine.crf = 5;
+    VideoSettings coarse = settings();
+    coarse.crf = 45;
+    encodeTo((dir / "fine.mp4").string(), fine, frames);
+    encodeTo((dir / "coarse.mp4").string(), coarse, frames);
+    EXPECT_GT(fs::file_size(dir / "fine.mp4"), fs::file_size(dir / "coarse.mp4"));
+
+    VideoSettings abr = settings();
+    abr.bitRate = 200'000;
+    encodeTo((dir / "abr.mp4").string(), abr, frames);
+    EXPECT_EQ(test::decodeVideo(dir / "abr.mp4").frames.size(), static_cast<std::size_t>(kFrames));
+}
+
+TEST(VideoOutput, CodecNamesPerContainer) {
+    TempDir dir;
+    const auto frames = makeFrames(kW, kH, 2);
+    for (const char* name : {"", "h264", "libx264", "H264"}) {
+        VideoSettings s = settings();
+        s.codec = name;
+        EXPECT_NO_THROW(encodeTo((dir / "c.mp4").string(), s, frames)) << name;
+    }
+    for (const char* name : {"", "rawvideo"}) {
+        VideoSettings s = settings();
+        s.codec = name;
+        EXPECT_NO_THROW(encodeTo((dir / "c.y4m").string(), s, frames)) << name;
+    }
+
+    VideoSettings vp9 = settings();
+    vp9.codec = "vp9";
+    std::string msg = inputErrorOf([&] { openVideoOutput((dir / "x.mp4").string(), vp9); });
+    EXPECT_NE(msg.find("vp9"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("h264"), std::string::npos) << msg;
+
+    VideoSettings h264 = settings();
+    h264.codec = "h264";
+    msg = inputErrorOf([&] { openVideoOutput((dir / "x.y4m").string(), h264); });
+    EXPECT_NE(msg.find("rawvideo"), std::string::npos) << msg;
+    EXPECT_EQ(dir.entries(), (std::vector<std::string>{"c.mp4", "c.y4m"}));
+}
+
+TEST(VideoOutput, UnknownExtensionListsTheChoices) {
+    TempDir dir;
+    for (const std::string name : {"out.avi", "out.webm", "out", "out.mp4.part"}) {
+        const std::string msg = inputErrorOf([&] { openVideoOutput((dir / name).string(), settings()); });
+        EXPECT_NE(msg.find(".mp4"), std::string::npos) << msg;
+        EXPECT_NE(msg.find(".y4m"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("standard output"), std::string::npos) << msg;
+    }
+    EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(VideoOutput, IsVideoPath) {
+    EXPECT_TRUE(isVideoPath("a.mp4"));
+    EXPECT_TRUE(isVideoPath("dir/a.MP4"));
+    EXPECT_TRUE(isVideoPath("a.y4m"));
+    EXPECT_TRUE(isVideoPath("-"));
+    EXPECT_FALSE(isVideoPath("a.png"));
+    EXPECT_FALSE(isVideoPath("a.avi"));
+    EXPECT_FALSE(isVideoPath("mp4"));
+    EXPECT_FALSE(isVideoPath(""));
+}
+
+TEST(VideoOutput, OddSizeIsRejected) {
+    TempDir dir;
+    for (const char* name : {"odd.mp4", "odd.y4m"}) {
+        for (const auto& size : {std::pair{33, 24}, std::pair{32, 25}}) {
+            const int w = size.first, h = size.second;  // not a structured binding: clang < 16 cannot capture those
+            const std::string msg = inputErrorOf([&] { openVideoOutput((dir / name).string(), settings(w, h)); });
+            EXPECT_NE(msg.find("even"), std::string::npos) << msg;
+            EXPECT_NE(msg.find(std::to_string(w) + "x" + std::to_string(h)), std::string::npos) << msg;
+        }
+    }
+    EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(VideoOutput, BadSettingsAreInputErrors) {
+    TempDir dir;
+    const std::string mp4 = (dir / "x.mp4").string();
+    const std::string y4m = (dir / "x.y4m").string();
+    EXPECT_FALSE(inputErrorOf([&] { openVideoOutput(mp4, settings(0, 48)); }).empty());
+    EXPECT_FALSE(inputErrorOf([&] { openVideoOutput(mp4, settings(64, -2)); }).empty());
+    EXPECT_FALSE(inputErrorOf([&] { openVideoOutput(mp4, settings(64, 48, 0)); }).empty());
+
+    VideoSettings s = settings();
+    s.crf = 52;
+    EXPECT_NE(inputErrorOf([&] { openVideoOutput(mp4, s); }).find("0..51"), std::string::npos);
+    s.crf = 20;
+    EXPECT_NE(inputErrorOf([&] { openVideoOutput(y4m, s); }).find("crf"), std::string::npos);
+    s.bitRate = 1'000'000;
+    EXPECT_NE(inputErrorOf([&] { openVideoOutput(mp4, s); }).find("not both"), std::string::npos);
+    s.crf.reset();
+    EXPECT_NE(inputErrorOf([&] { openVideoOutput(y4m, s); }).find("bit rate"), std::string::npos);
+    s.bitRate = 10;
+    EXPECT_NE(inputErrorOf([&] { openVideoOutput(mp4, s); }).find("bit rate"), std::string::npos);
+    EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(VideoOutput, MissingDirectoryIsAnInputError) {
+    TempDir dir;
+    const std::string msg =
+        inputErrorOf([&] { openVideoOutput((dir / "no" / "such" / "out.mp4").string(), settings()); });
+    EXPECT_NE(msg.find("does not exist"), std::string::npos) << msg;
+}
+
+TEST(VideoOutput, PathWithColonIsAFileNotAProtocol) {
+    TempDir dir;
+    fs::create_directory(dir / "a:b");
+    encodeTo((dir / "a:b" / "x.y4m").string(), settings(), makeFrames(kW, kH, 2));
+    EXPECT_TRUE(fs::exists(dir / "a:b" / "x.y4m"));
+}
+
+// ---------------------------------------------------------------- lifetime
+
+TEST(VideoOutput, AbandonedSinkLeavesNothingBehind) {
+    TempDir dir;
+    for (const char* name : {"new.mp4", "new.y4m"}) {
+        auto sink = openVideoOutput((dir / name).string(), settings());
+        for (const auto& f : makeFrames(kW, kH, 3)) sink->write(f);
+        sink.reset();  // no finish()
+    }
+    EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(VideoOutput, AbandonedSinkLeavesAnExistingFileUntouched) {
+    TempDir dir;
+    test::writeText(dir / "keep.mp4", "the user's old video");
+    {
+        auto sink = openVideoOutput((dir / "keep.mp4").string(), settings());
+        for (const auto& f : makeFrames(kW, kH, 3)) sink->write(f);
+    }
+    EXPECT_EQ(test::readText(dir / "keep.mp4"), "the user's old video");
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"keep.mp4"});
+}
+
+TEST(VideoOutput, FinishReplacesAnExistingFileAndLeavesNoTempFiles) {
+    TempDir dir;
+    test::writeText(dir / "out.mp4", "old");
+    auto sink = openVideoOutput((dir / "out.mp4").string(), settings());
+    for (const auto& f : makeFrames(kW, kH, 3)) sink->write(f);
+    // While encoding, only a hidden temp file exists besides the old one.
+    EXPECT_EQ(test::readText(dir / "out.mp4"), "old");
+    EXPECT_EQ(dir.entries().size(), 2u);
+    sink->finish();
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.mp4"});
+    EXPECT_EQ(test::decodeVideo(dir / "out.mp4").frames.size(), 3u);
+    EXPECT_NO_THROW(sink->finish());  // a second finish() is a no-op
+}
+
+TEST(VideoOutput, WrongFrameSizeAndWriteAfterFinish) {
+    TempDir dir;
+    auto sink = openVideoOutput((dir / "x.y4m").string(), settings());
+    EXPECT_EQ(sink->framesWritten(), 0);
+    const std::string msg = inputErrorOf([&] { sink->write(ImageRGBA8(kW + 2, kH)); });
+    EXPECT_NE(msg.find("66x48"), std::string::npos) << msg;
+    sink->write(test::makeFrame(kW, kH, 0));
+    EXPECT_EQ(sink->framesWritten(), 1);
+    sink->finish();
+    EXPECT_THROW(sink->write(test::makeFrame(kW, kH, 1)), RuntimeError);
+    EXPECT_EQ(sink->framesWritten(), 1);
+}
+
+TEST(VideoOutput, FinishWithoutFramesFailsAndLeavesNoFile) {
+    TempDir dir;
+    {
+        auto sink = openVideoOutput((dir / "empty.mp4").string(), settings());
+        EXPECT_THROW(sink->finish(), RuntimeError);
+    }
+    EXPECT_TRUE(dir.entries().empty());
+}
+
+// ---------------------------------------------------------------- helpers
+
+TEST(FfmpegSupport, NegativeReturnsBecomeRuntimeErrorsNamingTheCall) {
+    EXPECT_EQ(avCheck(3, "whatever", "ctx"), 3);
+    try {
+        avCheck(AVERROR(EINVAL), "avcodec_open2", "out.mp4");
+        FAIL() << "no throw";
+    } catch (const RuntimeError& e) {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("out.mp4"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("avcodec_open2"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("Invalid argument"), std::string::npos) << msg;
+    }
+    EXPECT_NE(avErrorText(AVERROR_EOF).find("End of file"), std::string::npos);
+}
+
+TEST(ColourTags, MatrixFollowsTheSizeRulePlayersUseForUntaggedVideo) {
+    EXPECT_EQ(colourTagsFor(640, 480).matrix, AVCOL_SPC_SMPTE170M);
+    EXPECT_EQ(colourTagsFor(720, 576).matrix, AVCOL_SPC_SMPTE170M);
+    EXPECT_EQ(colourTagsFor(1280, 720).matrix, AVCOL_SPC_BT709);
+    EXPECT_EQ(colourTagsFor(1920, 1080).matrix, AVCOL_SPC_BT709);
+    EXPECT_EQ(colourTagsFor(1080, 1920).matrix, AVCOL_SPC_BT709);  // portrait HD
+    EXPECT_EQ(colourTagsFor(64, 48).range, AVCOL_RANGE_MPEG);
+}
+
+}  // namespace
+}  // namespace cgem::encode

@@ -1,0 +1,68 @@
+#pragma once
+// Test helpers: a scratch directory, synthetic frames, and an independent
+// decoder (libavformat + libavcodec + libswscale) to read the encoder's output
+// back as RGBA.
+#include "core/image.hpp"
+#include "encode/ffmpeg_support.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace cgem::encode::test {
+
+// A fresh directory under the system temp dir, removed with its contents.
+class TempDir {
+public:
+    TempDir();
+    ~TempDir();
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    const std::filesystem::path& path() const { return path_; }
+    std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+    // Names of the entries in the directory, sorted.
+    std::vector<std::string> entries() const;
+
+private:
+    std::filesystem::path path_;
+};
+
+// Smooth gradients that shift with the frame index plus a brighter square that
+// moves; opaque. Smooth so 4:2:0 and H.264 errors stay small and predictable.
+ImageRGBA8 makeFrame(int width, int height, int index);
+
+struct DecodedVideo {
+    std::string formatName;
+    AVCodecID codecId = AV_CODEC_ID_NONE;
+    int width = 0;
+    int height = 0;
+    AVPixelFormat pixFmt = AV_PIX_FMT_NONE;
+    int profile = 0;
+    AVRational avgFrameRate{0, 1};
+    AVRational rFrameRate{0, 1};
+    std::int64_t nbFrames = 0;  // from the container, 0 when it does not say
+    AVColorSpace colorspace = AVCOL_SPC_UNSPECIFIED;
+    AVColorPrimaries primaries = AVCOL_PRI_UNSPECIFIED;
+    AVColorTransferCharacteristic transfer = AVCOL_TRC_UNSPECIFIED;
+    AVColorRange range = AVCOL_RANGE_UNSPECIFIED;
+    AVChromaLocation chromaLocation = AVCHROMA_LOC_UNSPECIFIED;
+    std::vector<ImageRGBA8> frames;  // every decoded frame, converted to RGBA
+};
+
+// Decodes every frame of the file's first video stream. Frames are converted
+// with the matrix and range their tags say, FFmpeg's defaults when untagged.
+DecodedVideo decodeVideo(const std::filesystem::path& file);
+
+struct PixelError {
+    double meanAbs = 0;
+    int maxAbs = 0;
+};
+// Over the R, G and B channels of all pixels.
+PixelError compareRgb(const ImageRGBA8& a, const ImageRGBA8& b);
+
+std::vector<std::uint8_t> readBytes(const std::filesystem::path& file);
+void writeText(const std::filesystem::path& file, const std::string& text);
+std::string readText(const std::filesystem::path& file);
+
+}  // namespace cgem::encode::test

@@ -11,6 +11,7 @@ packages=(
   libopenimageio-dev             # PNG stills
   libyaml-cpp-dev                # scene files
   libfreetype-dev libharfbuzz-dev fonts-dejavu-core   # label text
+  libcli11-dev                   # command-line parsing (header-only)
   libgtest-dev                   # unit tests
   ffmpeg                         # ffprobe, used by tests/scripts to check what we wrote
 )

@@ -18,6 +18,7 @@
 #include <csignal>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -79,6 +80,8 @@ std::string exact(double v) {
 struct FrameOptions {
     std::string size;  // "WxH"
     int fps = 0;
+    std::string codec;
+    std::optional<int> crf;
     std::string quality;
     int samples = 4;
 };
@@ -124,6 +127,8 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     vs.width = s.width;
     vs.height = s.height;
     vs.fps = s.fps;
+    vs.codec = fo.codec;
+    vs.crf = fo.crf;
     // Open every output before rendering, so a bad path fails in milliseconds.
     std::vector<std::unique_ptr<encode::FrameSink>> sinks;
     for (const auto& o : outputs) sinks.push_back(encode::openVideoOutput(o, vs));
@@ -249,6 +254,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     render->add_option("scene", scenePath, "Scene file (YAML)")->required();
     render->add_option("-o,--output", outputs, "Output file; repeat for several outputs from one render")->required();
     addFrameOptions(render, fo, true);
+    render->add_option("--codec", fo.codec, "Codec (default: the container's; .mp4: h264, .y4m: rawvideo)");
+    render->add_option("--crf", fo.crf, "Constant-quality factor where the codec has one (H.264: 0..51, default 18)");
 
     auto* still = app.add_subcommand("still", "Render one frame of a scene to an image (.png)");
     still->add_option("scene", scenePath, "Scene file (YAML)")->required();

@@ -29,6 +29,11 @@ endif()
 
 function(cgem_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
+    # GCC 12's -Wrestrict misfires inside libstdc++'s std::string operator+ at -O2
+    # (GCC bug 105329); it flags correct code, so it is off for GCC 12 and later.
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(CGEM_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -19,6 +19,7 @@ pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavut
 # target name differs between versions.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(YAMLCPP REQUIRED IMPORTED_TARGET yaml-cpp)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 find_package(glm CONFIG QUIET)
 if(NOT TARGET glm::glm)
   # Debian's libglm-dev ships glmConfig.cmake under share/; fall back to the header path.
@@ -56,11 +57,14 @@ target_link_libraries(cgem_core PUBLIC glm::glm)
 cgem_module(math)
 target_link_libraries(cgem_math PUBLIC cgem_core glm::glm)
 
+cgem_module(text)
+target_link_libraries(cgem_text PUBLIC cgem_core PRIVATE PkgConfig::FREETYPE)
+
 cgem_module(scene)
-target_link_libraries(cgem_scene PUBLIC cgem_core cgem_math PRIVATE PkgConfig::YAMLCPP)
+target_link_libraries(cgem_scene PUBLIC cgem_core cgem_math PRIVATE cgem_text PkgConfig::YAMLCPP)
 
 cgem_module(render)
-target_link_libraries(cgem_render PUBLIC cgem_core cgem_math PRIVATE PkgConfig::OSMESA)
+target_link_libraries(cgem_render PUBLIC cgem_core cgem_math cgem_text PRIVATE PkgConfig::OSMESA)
 
 cgem_module(encode)
 target_link_libraries(cgem_encode PUBLIC cgem_core PRIVATE PkgConfig::FFMPEG)
@@ -96,6 +100,7 @@ if(CGEM_BUILD_TESTS)
   endfunction()
   cgem_tests(math cgem_math)
   cgem_tests(scene cgem_scene)
+  cgem_tests(text cgem_text cgem_imageio)
   cgem_tests(render cgem_render cgem_imageio)
   cgem_tests(encode cgem_encode PkgConfig::FFMPEG)
   cgem_tests(cli cgem_cli)

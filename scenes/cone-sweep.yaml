@@ -38,14 +38,15 @@ objects:
   - axes: {length: 1.9, color: gray}
   # the axis of rotation, always red, and its line through the origin
   - line: {from: axis_tail, to: axis_tip, color: red, dashed: true, radius: 0.006, opacity: 0.6}
-  - arrow: {to: axis_tip, color: red, radius: 0.03}
+  - arrow: {to: axis_tip, color: red, radius: 0.03, label: "**a**"}
   # a faint ghost of v where it started
-  - arrow: {to: v, color: blue, radius: 0.022, opacity: 0.3}
+  - arrow: {to: v, color: blue, radius: 0.022, opacity: 0.35}
   # the cone v sweeps, and the circle its tip traces, both growing with theta
   - cone: {axis: a, edge: v, angle: theta, color: blue, opacity: {scale: fade_in, by: 0.22}}
   - arc: {center: center, axis: a, start: radial, angle: theta, color: gold, radius: 0.016, opacity: fade_in}
   # the circle's centre on a, and its radius to the tip of v
   - point: {at: center, color: black, radius: 0.045, opacity: fade_in}
+  - label: {text: "(**a**·**v**) **a**", at: center, offset: [62, 20], size: 24, color: black, opacity: fade_in}
   - line: {from: center, to: Rv, color: gold, dashed: true, radius: 0.007, opacity: fade_in}
-  # v itself, turning about a
-  - arrow: {to: Rv, color: blue, radius: 0.03}
+  # v itself, turning about a: at angle theta it is R(v) = M_R(a, theta) v
+  - arrow: {to: Rv, color: blue, radius: 0.03, label: "**v**"}

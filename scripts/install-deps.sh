@@ -10,7 +10,7 @@ packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev   # in-process encoding
   libopenimageio-dev             # PNG stills
   libyaml-cpp-dev                # scene files
-  libfreetype-dev libharfbuzz-dev fonts-dejavu-core   # label text
+  libfreetype-dev fonts-stix     # label text: FreeType and the STIX math fonts
   libcli11-dev                   # command-line parsing (header-only)
   libgtest-dev                   # unit tests
   ffmpeg                         # ffprobe, used by tests/scripts to check what we wrote

@@ -111,6 +111,12 @@ void applyFrameOptions(const FrameOptions& o, scene::Settings& s) {
     if (o.fps > 0) s.fps = o.fps;
 }
 
+// Fonts are loaded only for scenes that have text.
+std::unique_ptr<text::Typesetter> typesetterFor(const scene::Scene& sc) {
+    if (!scene::usesLabels(sc)) return nullptr;
+    return std::make_unique<text::Typesetter>(text::Typesetter::defaultFonts());
+}
+
 // ---- render ---------------------------------------------------------------
 
 int cmdRender(const std::string& scenePath, const std::vector<std::string>& outputs, const FrameOptions& fo,
@@ -134,7 +140,8 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     for (const auto& o : outputs) sinks.push_back(encode::openVideoOutput(o, vs));
 
     auto context = render::createOffscreenContext();
-    render::Renderer renderer(*context, {s.width, s.height, fo.samples});
+    const auto typesetter = typesetterFor(sc);
+    render::Renderer renderer(*context, {s.width, s.height, fo.samples}, typesetter.get());
     const long long frames = scene::frameCount(s);
     SignalGuard signals;  // also ignores SIGPIPE: a closed pipe becomes a write error, not a silent death
     Progress progress(scenePath, frames);
@@ -165,7 +172,8 @@ int cmdStill(const std::string& scenePath, double timeSec, const std::string& ou
         throw InputError("--time " + exact(timeSec) + ": must be within the scene's duration, 0.." +
                          exact(sc.settings.durationSec) + " s");
     auto context = render::createOffscreenContext();
-    render::Renderer renderer(*context, {sc.settings.width, sc.settings.height, fo.samples});
+    const auto typesetter = typesetterFor(sc);
+    render::Renderer renderer(*context, {sc.settings.width, sc.settings.height, fo.samples}, typesetter.get());
     imageio::writeStill(output, renderer.render(scene::evaluate(sc, timeSec, warnings.sink())));
     err << "wrote " << output << " (" << sc.settings.width << "x" << sc.settings.height << ", t = " << timeSec
         << " s)\n";

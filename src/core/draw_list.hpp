@@ -82,10 +82,24 @@ struct PointPrim {
 
 using Primitive = std::variant<ArrowPrim, SegmentPrim, ConeSurfacePrim, ArcPrim, DiskPrim, PointPrim>;
 
+// Text drawn over the 3D picture, so it never hides under geometry. Placed
+// beside a world-space anchor: when `awayFrom` differs from the anchor (e.g. an
+// arrow's tail), the label sits beyond the anchor on the screen, continuing the
+// line awayFrom -> anchor; otherwise it is centred on the anchor plus offsetPx.
+struct LabelPrim {
+    std::string markup;             // see text/markup.hpp: **v**_⊥, *θ*, ...
+    glm::dvec3 anchor{0};
+    glm::dvec3 awayFrom{0};
+    glm::dvec2 offsetPx{0, 0};      // x right, y down, in pixels at 720 rows
+    double sizePx = 30;             // em size in pixels at 720 rows; scales with the frame
+    Material material;
+};
+
 struct DrawList {
     Color background{1, 1, 1};
     CameraView camera;
     std::vector<Primitive> primitives;
+    std::vector<LabelPrim> labels;
 };
 
 }  // namespace cgem

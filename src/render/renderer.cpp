@@ -134,9 +134,49 @@ glm::dmat4 clipFromWorld(const CameraView& camera, double aspect) {
     return clipFromView * viewFromWorld;
 }
 
+ScreenPoint projectToScreen(const CameraView& camera, const glm::dvec3& world, int width, int height) {
+    const glm::dvec4 clip = clipFromWorld(camera, static_cast<double>(width) / height) * glm::dvec4(world, 1.0);
+    if (clip.w <= kNear * 0.5) return {};
+    const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
+    // NDC y points up; image rows go down.
+    return {{(ndc.x * 0.5 + 0.5) * width, (0.5 - ndc.y * 0.5) * height}, true};
+}
+
+namespace {
+
+// Lays labels over the finished picture. Sizes are given at 720 rows and
+// scale with the frame, so every resolution looks alike.
+void drawLabels(ImageRGBA8& image, const DrawList& frame, const text::Typesetter& typesetter) {
+    const double scale = image.height() / 720.0;
+    const int halo = std::max(1, static_cast<int>(std::lround(3 * scale)));
+    for (const LabelPrim& label : frame.labels) {
+        if (label.material.opacity <= 0 || label.markup.empty()) continue;
+        const ScreenPoint anchor = projectToScreen(frame.camera, label.anchor, image.width(), image.height());
+        if (!anchor.visible) continue;
+        const text::TextBitmap bitmap = typesetter.layout(text::parseMarkup(label.markup), label.sizePx * scale, halo);
+        glm::dvec2 center = anchor.px + label.offsetPx * scale;
+        const ScreenPoint away = projectToScreen(frame.camera, label.awayFrom, image.width(), image.height());
+        if (away.visible && glm::length(anchor.px - away.px) > 1.0) {
+            // Continue the on-screen direction of the arrow past its tip, far
+            // enough that the label's box clears the tip.
+            const glm::dvec2 dir = glm::normalize(anchor.px - away.px);
+            const double halfW = bitmap.width / 2.0, halfH = bitmap.height / 2.0;
+            const double reach = std::min(std::abs(dir.x) > 1e-9 ? halfW / std::abs(dir.x) : 1e9,
+                                          std::abs(dir.y) > 1e-9 ? halfH / std::abs(dir.y) : 1e9);
+            center += dir * (reach + 6 * scale);
+        }
+        text::blendText(image, bitmap, static_cast<int>(std::lround(center.x - bitmap.width / 2.0)),
+                        static_cast<int>(std::lround(center.y - bitmap.height / 2.0)), label.material.color,
+                        frame.background, halo, label.material.opacity);
+    }
+}
+
+}  // namespace
+
 struct Renderer::Impl {
     GlContext& context;
     RenderSettings settings;
+    const text::Typesetter* typesetter = nullptr;
     GLint samples = 1;
     GLuint program = 0;
     GLuint vao = 0, vbo = 0;
@@ -146,7 +186,7 @@ struct Renderer::Impl {
     MeshBuilder mesh;
     std::vector<unsigned char> readback;
 
-    Impl(GlContext& ctx, const RenderSettings& s) : context(ctx), settings(s) {
+    Impl(GlContext& ctx, const RenderSettings& s, const text::Typesetter* t) : context(ctx), settings(s), typesetter(t) {
         context.makeCurrent();
         program = linkProgram();
         locClipFromWorld = glGetUniformLocation(program, "clipFromWorld");
@@ -310,15 +350,19 @@ struct Renderer::Impl {
         for (int y = 0; y < h; ++y)
             std::memcpy(image.data() + static_cast<size_t>(y) * row,
                         readback.data() + static_cast<size_t>(h - 1 - y) * row, row);
+        if (!frame.labels.empty()) {
+            if (!typesetter) throw RuntimeError("the frame has labels but the renderer was given no typesetter");
+            drawLabels(image, frame, *typesetter);
+        }
         return image;
     }
 };
 
-Renderer::Renderer(GlContext& context, const RenderSettings& settings) {
+Renderer::Renderer(GlContext& context, const RenderSettings& settings, const text::Typesetter* typesetter) {
     if (settings.width <= 0 || settings.height <= 0 || settings.width > kMaxSize || settings.height > kMaxSize)
         throw InputError("frame size " + std::to_string(settings.width) + "x" + std::to_string(settings.height) +
                          " is out of range (1.." + std::to_string(kMaxSize) + " per side)");
-    impl_ = std::make_unique<Impl>(context, settings);
+    impl_ = std::make_unique<Impl>(context, settings, typesetter);
 }
 
 Renderer::~Renderer() = default;

@@ -29,15 +29,15 @@ Value scalar(double s) { return Value{ValueType::Scalar, s, glm::dvec3(0)}; }
 Value vector(const glm::dvec3& v) { return Value{ValueType::Vector, 0, v}; }
 
 // The handout's warning, enforced: an axis is unit or we say so.
-glm::dvec3 unitAxisOf(const Value& v, const Expr& e, const WarningSink& warn) {
-    const glm::dvec3 axis = asVector(v, e, "axis");
+glm::dvec3 unitAxisOf(const Value& v, const Expr& e, const WarningSink& warn, const char* role = "axis") {
+    const glm::dvec3 axis = asVector(v, e, role);
     math::CheckedAxis checked;
     try {
-        checked = math::checkAxis(axis, "axis");
+        checked = math::checkAxis(axis, role);
     } catch (const InputError& err) {
         fail(e.loc, err.what());
     }
-    if (!checked.wasUnit && warn) warn(e.loc.str() + ": warning: " + math::nonUnitAxisWarning(checked, "axis"));
+    if (!checked.wasUnit && warn) warn(e.loc.str() + ": warning: " + math::nonUnitAxisWarning(checked, role));
     return checked.unitAxis;
 }
 
@@ -154,7 +154,7 @@ struct ObjectEvaluator {
     }
     glm::dvec3 axis(const char* key) const {
         const Expr* e = find(key);
-        return unitAxisOf(evaluateExpr(*e, env, t, warn), *e, warn);  // required: the loader checked
+        return unitAxisOf(evaluateExpr(*e, env, t, warn), *e, warn, key);  // required: the loader checked
     }
     Material material(double defaultOpacity) const {
         return Material{obj.color, std::clamp(num("opacity", defaultOpacity), 0.0, 1.0)};
@@ -167,7 +167,11 @@ void addObject(DrawList& out, const ObjectEvaluator& o) {
             const glm::dvec3 from = o.vec("from", glm::dvec3(0));
             const glm::dvec3 to = o.vec("to", glm::dvec3(0));
             const double grow = std::clamp(o.num("grow", 1.0), 0.0, 1.0);  // draw-on, from the tail
-            out.primitives.push_back(ArrowPrim{from, from + grow * (to - from), o.num("radius", 0.025), o.material(1)});
+            const glm::dvec3 tip = from + grow * (to - from);
+            const Material m = o.material(1);
+            out.primitives.push_back(ArrowPrim{from, tip, o.num("radius", 0.025), m});
+            if (!o.obj.text.empty() && grow > 0)
+                out.labels.push_back(LabelPrim{o.obj.text, tip, from, o.obj.offsetPx, o.num("label_size", 30), m});
             return;
         }
         case ObjectKind::Line: {
@@ -194,12 +198,22 @@ void addObject(DrawList& out, const ObjectEvaluator& o) {
         case ObjectKind::Point:
             out.primitives.push_back(PointPrim{o.vec("at", glm::dvec3(0)), o.num("radius", 0.035), o.material(1)});
             return;
+        case ObjectKind::Label: {
+            const glm::dvec3 at = o.vec("at", glm::dvec3(0));
+            out.labels.push_back(LabelPrim{o.obj.text, at, at, o.obj.offsetPx, o.num("size", 30), o.material(1)});
+            return;
+        }
         case ObjectKind::Axes: {
             const double len = o.num("length", 1.5);
             const double r = o.num("radius", 0.012);
             const Material m = o.material(1);
-            for (const glm::dvec3& e : {glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1)})
-                out.primitives.push_back(ArrowPrim{glm::dvec3(0), len * e, r, m});
+            const glm::dvec3 unit[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+            for (int i = 0; i < 3; ++i) {
+                out.primitives.push_back(ArrowPrim{glm::dvec3(0), len * unit[i], r, m});
+                if (!o.obj.axisLabels.empty())
+                    out.labels.push_back(LabelPrim{o.obj.axisLabels[i], len * unit[i], glm::dvec3(0), glm::dvec2(0),
+                                                   o.num("label_size", 24), m});
+            }
             return;
         }
     }

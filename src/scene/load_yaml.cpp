@@ -1,6 +1,7 @@
 #include "scene/load_yaml.hpp"
 
 #include "scene/evaluate.hpp"
+#include "text/markup.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -36,9 +37,9 @@ std::string trim(const std::string& s) {
     return b == std::string::npos ? "" : s.substr(b, e - b + 1);
 }
 
-// A plain decimal number, whole string.
+// A plain decimal number, whole string (no hex, inf or nan, which strtod takes).
 bool parseDecimal(const std::string& s, double& out) {
-    if (s.empty()) return false;
+    if (s.empty() || s.find_first_not_of("0123456789+-.eE") != std::string::npos) return false;
     char* end = nullptr;
     out = std::strtod(s.c_str(), &end);
     return end == s.c_str() + s.size() && std::isfinite(out);
@@ -87,6 +88,7 @@ private:
     const WarningSink& warn_;
     std::vector<std::string> errors_;
     std::map<std::string, ValueType> types_;
+    std::set<std::pair<int, int>> emptyValuesReported_;
 
     SourceLoc locOf(const YAML::Mark& m) const {
         if (m.is_null()) return SourceLoc{file_, 0, 0};
@@ -95,7 +97,19 @@ private:
     SourceLoc locOf(const YAML::Node& n) const { return locOf(n.Mark()); }
 
     void error(const SourceLoc& loc, const std::string& msg) { errors_.push_back(loc.str() + ": error: " + msg); }
-    void error(const YAML::Node& n, const std::string& msg) { error(locOf(n), msg); }
+    // An empty value ("fps:") has the position of the token after it, so it is
+    // reported once, at its key, by checkKeys/readValues; later complaints about
+    // the same empty node would point at the wrong line and are dropped.
+    void error(const YAML::Node& n, const std::string& msg) {
+        if (n.IsNull() && emptyValuesReported_.count({n.Mark().line, n.Mark().column})) return;
+        error(locOf(n), msg);
+    }
+    bool reportIfEmpty(const YAML::Node& key, const YAML::Node& value, const std::string& what) {
+        if (!value.IsNull()) return false;
+        error(key, what + " '" + key.Scalar() + "' has no value");
+        emptyValuesReported_.insert({value.Mark().line, value.Mark().column});
+        return true;
+    }
 
     void finish() {
         if (errors_.empty()) return;
@@ -110,6 +124,7 @@ private:
         for (auto it = map.begin(); it != map.end(); ++it) {
             const std::string key = it->first.Scalar();
             if (!seen.insert(key).second) error(it->first, "duplicate key '" + key + "' in " + where);
+            reportIfEmpty(it->first, it->second, "key");
             if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
                 std::string list;
                 for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -146,6 +161,16 @@ private:
         for (const auto& [k, v] : palette()) names += (names.empty() ? "" : ", ") + k;
         error(n, "expected a colour: a name (" + names + "), \"#rrggbb\", or [r, g, b] in 0..1");
         return {};
+    }
+
+    // Label markup is checked at load, so a typo fails with its position.
+    std::string readLabelText(const YAML::Node& n) {
+        try {
+            text::parseMarkup(n.Scalar());
+        } catch (const InputError& e) {
+            error(n, e.what());
+        }
+        return n.Scalar();
     }
 
     void readSettings(const YAML::Node& n, Settings& s) {
@@ -261,8 +286,9 @@ private:
         if (spec->list) {
             if (!main.IsSequence() || main.size() < spec->minArgs || main.size() > spec->maxArgs) {
                 error(main, std::string("'") + spec->key + "' takes a list of " +
-                                (spec->minArgs == spec->maxArgs ? std::to_string(spec->minArgs)
-                                                                : "at least " + std::to_string(spec->minArgs)) +
+                                (spec->minArgs == spec->maxArgs
+                                     ? std::to_string(spec->minArgs)
+                                     : std::to_string(spec->minArgs) + " to " + std::to_string(spec->maxArgs)) +
                                 " operands, e.g. " + spec->key + ": [u, v]");
                 return e;
             }
@@ -329,6 +355,7 @@ private:
                 error(it->first, "value '" + name + "' is defined twice");
                 continue;
             }
+            if (reportIfEmpty(it->first, it->second, "value")) continue;
             Expr probe;
             double dummy;
             if (name.empty() || parseNumber(name, dummy) || palette().count(name) ||
@@ -498,13 +525,14 @@ private:
         if (!n.IsSequence()) return error(n, "objects must be a list, e.g. objects: [ {arrow: {to: v}} ]");
         struct KindSpec { const char* name; ObjectKind kind; std::vector<std::string> props; std::vector<std::string> required; };
         static const std::vector<KindSpec> kinds = {
-            {"arrow", ObjectKind::Arrow, {"from", "to", "radius", "opacity", "grow"}, {"to"}},
+            {"arrow", ObjectKind::Arrow, {"from", "to", "radius", "opacity", "grow", "label_size"}, {"to"}},
             {"line", ObjectKind::Line, {"from", "to", "radius", "opacity", "dash"}, {"from", "to"}},
             {"cone", ObjectKind::Cone, {"apex", "axis", "edge", "angle", "opacity"}, {"axis", "edge"}},
             {"arc", ObjectKind::Arc, {"center", "axis", "start", "angle", "radius", "opacity"}, {"axis", "start"}},
             {"disk", ObjectKind::Disk, {"center", "normal", "radius", "opacity"}, {"normal"}},
             {"point", ObjectKind::Point, {"at", "radius", "opacity"}, {"at"}},
-            {"axes", ObjectKind::Axes, {"length", "radius", "opacity"}, {}},
+            {"axes", ObjectKind::Axes, {"length", "radius", "opacity", "label_size"}, {}},
+            {"label", ObjectKind::Label, {"at", "size", "opacity"}, {"at"}},
         };
         for (const auto& item : n) {
             if (!item.IsMap() || item.size() != 1) {
@@ -524,13 +552,19 @@ private:
             obj.kind = spec->kind;
             obj.loc = locOf(item.begin()->first);
             obj.color = palette().at(spec->kind == ObjectKind::Axes ? "gray" : "black");
-            if (!body.IsMap() && !(body.IsNull() && spec->required.empty())) {
+            if (!body.IsMap() && !body.IsNull()) {
                 error(body, std::string(spec->name) + " takes a mapping of properties");
                 continue;
             }
             std::vector<std::string> allowed = spec->props;
             allowed.insert(allowed.end(), {"id", "color"});
             if (spec->kind == ObjectKind::Line) allowed.push_back("dashed");
+            if (spec->kind == ObjectKind::Arrow) allowed.push_back("label");
+            if (spec->kind == ObjectKind::Label) allowed.insert(allowed.end(), {"text", "offset"});
+            if (spec->kind == ObjectKind::Axes) {
+                allowed.push_back("labels");
+                obj.axisLabels = {"*x*", "*y*", "*z*"};
+            }
             if (body.IsMap()) {
                 checkKeys(body, allowed, spec->name);
                 for (auto it = body.begin(); it != body.end(); ++it) {
@@ -541,12 +575,33 @@ private:
                         if (!it->second.IsScalar() || (it->second.Scalar() != "true" && it->second.Scalar() != "false"))
                             error(it->second, "dashed must be true or false");
                         obj.dashed = it->second.Scalar() == "true";
+                    } else if (key == "text" || key == "label") {
+                        if (!it->second.IsScalar() || it->second.Scalar().empty())
+                            error(it->second, key + " must be non-empty text, e.g. \"**v**_⊥\"");
+                        else
+                            obj.text = readLabelText(it->second);
+                    } else if (key == "labels") {
+                        const YAML::Node l = it->second;
+                        if (l.IsScalar() && l.Scalar() == "none") {
+                            obj.axisLabels.clear();
+                        } else if (l.IsSequence() && l.size() == 3 && l[0].IsScalar() && l[1].IsScalar() &&
+                                   l[2].IsScalar()) {
+                            for (int i = 0; i < 3; ++i) obj.axisLabels[i] = readLabelText(l[i]);
+                        } else {
+                            error(l, "labels must be three texts [x, y, z] or none");
+                        }
+                    } else if (key == "offset") {
+                        const YAML::Node off = it->second;
+                        if (!off.IsSequence() || off.size() != 2 || !readNumber(off[0], obj.offsetPx.x) ||
+                            !readNumber(off[1], obj.offsetPx.y))
+                            error(off, "offset must be [dx, dy] in pixels at 720 rows (x right, y down)");
                     } else if (std::find(spec->props.begin(), spec->props.end(), key) != spec->props.end())
                         obj.props[key] = readExpr(it->second);
                 }
             }
             for (const auto& req : spec->required)
                 if (!obj.props.count(req)) error(obj.loc, std::string(spec->name) + " needs '" + req + "'");
+            if (spec->kind == ObjectKind::Label && obj.text.empty()) error(obj.loc, "label needs 'text'");
             scene.objects.push_back(std::move(obj));
         }
     }

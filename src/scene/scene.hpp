@@ -64,7 +64,7 @@ struct NamedValue {
     SourceLoc loc;
 };
 
-enum class ObjectKind { Arrow, Line, Cone, Arc, Disk, Point, Axes };
+enum class ObjectKind { Arrow, Line, Cone, Arc, Disk, Point, Axes, Label };
 
 // One drawable. `props` holds every numeric or vector property by its key in
 // the scene file; which keys a kind takes is fixed by the loader.
@@ -74,6 +74,9 @@ struct ObjectDef {
     std::map<std::string, Expr> props;
     Color color;
     bool dashed = false;
+    std::string text;             // label markup: a label's text, or an arrow's tip label
+    glm::dvec2 offsetPx{0, 0};    // label: shift on screen, pixels at 720 rows (x right, y down)
+    std::vector<std::string> axisLabels;  // axes: markup for the x, y, z tips (empty: none)
     SourceLoc loc;
 };
 
@@ -101,6 +104,12 @@ struct Scene {
     std::vector<ObjectDef> objects;
     OrbitCamera camera;
 };
+
+inline bool usesLabels(const Scene& scene) {
+    for (const ObjectDef& o : scene.objects)
+        if (!o.text.empty() || !o.axisLabels.empty()) return true;
+    return false;
+}
 
 // Number of frames in the scene: frames sit at t = i / fps for i in [0, count).
 // At least one, so even a very short scene makes a valid video.

@@ -199,3 +199,40 @@ TEST(Renderer, RejectsBadSize) {
     EXPECT_THROW(render::Renderer(context(), {0, 10, 4}), cgem::InputError);
     EXPECT_THROW(render::Renderer(context(), {10, -1, 4}), cgem::InputError);
 }
+
+TEST(Renderer, LabelIsDrawnBeyondTheArrowTipOverGeometry) {
+    text::Typesetter typesetter(text::Typesetter::defaultFonts());
+    const int w = 240, h = 160;
+    render::Renderer r(context(), {w, h, 4}, &typesetter);
+    DrawList frame;
+    frame.background = kWhite;
+    frame.camera = frontCamera();
+    // An arrow pointing right, its red label beyond the tip, over a large blue disk behind.
+    frame.primitives.push_back(DiskPrim{{0, 1, 0}, {0, -1, 0}, 3.0, {{0.1f, 0.2f, 0.9f}, 1.0}});
+    frame.primitives.push_back(ArrowPrim{{-1, 0, 0}, {0.6, 0, 0}, 0.03, {{0.1f, 0.6f, 0.1f}, 1.0}});
+    // 150 px at 720 rows is about 33 px in this 160-row frame.
+    frame.labels.push_back(LabelPrim{"**a**", {0.6, 0, 0}, {-1, 0, 0}, {0, 0}, 150, {kRed, 1.0}});
+    ImageRGBA8 img = r.render(frame);
+    const glm::dvec2 tip = project(frame.camera, {0.6, 0, 0}, w, h);
+    int redRight = 0, redLeft = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if (isReddish(img.at(x, y))) (x > tip.x ? redRight : redLeft)++;
+    EXPECT_GT(redRight, 30) << "label missing beyond the tip";
+    EXPECT_EQ(redLeft, 0) << "label overlaps the arrow";
+    if (HasFailure()) keepForInspection(img, "label");
+}
+
+TEST(Renderer, LabelsWithoutTypesetterAreAnError) {
+    render::Renderer r(context(), {kW, kH, 4});
+    DrawList frame;
+    frame.labels.push_back(LabelPrim{"x", {0, 0, 0}, {0, 0, 0}, {0, 0}, 20, {kRed, 1.0}});
+    EXPECT_THROW(r.render(frame), cgem::RuntimeError);
+}
+
+TEST(Renderer, ProjectToScreenIsBehindCameraAware) {
+    const CameraView cam = frontCamera();
+    EXPECT_TRUE(render::projectToScreen(cam, {0, 0, 0}, 100, 100).visible);
+    EXPECT_NEAR(render::projectToScreen(cam, {0, 0, 0}, 100, 100).px.x, 50, 1e-9);
+    EXPECT_FALSE(render::projectToScreen(cam, {0, -10, 0}, 100, 100).visible);
+}

@@ -1,0 +1,169 @@
+#include "text/typesetter.hpp"
+
+#include "core/error.hpp"
+
+#include <ft2build.h>
+#include FT_FREETYPE_H
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+namespace cgem::text {
+
+namespace {
+
+constexpr double kScriptScale = 0.7;       // sub/superscripts, relative to the em
+constexpr double kSubscriptDrop = 0.22;    // em below the baseline
+constexpr double kSuperscriptRise = 0.42;  // em above the baseline
+
+std::string ftError(FT_Error e) {
+    const char* s = FT_Error_String(e);
+    return s ? s : "FreeType error " + std::to_string(e);
+}
+
+// One glyph, rasterized, with its pen position.
+struct PlacedGlyph {
+    int x = 0, y = 0;  // top-left of the bitmap relative to the pen start / baseline
+    int w = 0, h = 0;
+    std::vector<std::uint8_t> pixels;
+};
+
+}  // namespace
+
+struct Typesetter::Impl {
+    FT_Library library = nullptr;
+    std::array<FT_Face, 4> faces{};
+
+    ~Impl() {
+        for (FT_Face f : faces)
+            if (f) FT_Done_Face(f);
+        if (library) FT_Done_FreeType(library);
+    }
+};
+
+Typesetter::Typesetter(const FontPaths& fonts) : impl_(std::make_unique<Impl>()) {
+    if (FT_Error e = FT_Init_FreeType(&impl_->library)) throw RuntimeError("FT_Init_FreeType failed: " + ftError(e));
+    for (size_t i = 0; i < 4; ++i) {
+        if (FT_Error e = FT_New_Face(impl_->library, fonts.byStyle[i].c_str(), 0, &impl_->faces[i]))
+            throw RuntimeError("FT_New_Face failed for " + fonts.byStyle[i] + ": " + ftError(e));
+    }
+}
+
+Typesetter::~Typesetter() = default;
+
+FontPaths Typesetter::defaultFonts() {
+    const std::string dir = "/usr/share/fonts/opentype/stix/";
+    FontPaths p{{dir + "STIXGeneral-Regular.otf", dir + "STIXGeneral-Bold.otf", dir + "STIXGeneral-Italic.otf",
+                 dir + "STIXGeneral-BoldItalic.otf"}};
+    for (const auto& f : p.byStyle)
+        if (!std::filesystem::exists(f))
+            throw RuntimeError("label font " + f + " is missing (install Debian's fonts-stix: scripts/install-deps.sh)");
+    return p;
+}
+
+TextBitmap Typesetter::layout(const std::vector<Run>& runs, double sizePx, int marginPx) const {
+    std::vector<PlacedGlyph> glyphs;
+    double pen = 0;
+    FT_UInt previous = 0;
+    FT_Face previousFace = nullptr;
+    for (const Run& run : runs) {
+        const double scale = run.shift == Shift::Baseline ? 1.0 : kScriptScale;
+        const double shiftEm = run.shift == Shift::Subscript ? -kSubscriptDrop
+                               : run.shift == Shift::Superscript ? kSuperscriptRise
+                                                                 : 0.0;
+        const int px = std::max(1, static_cast<int>(std::lround(sizePx * scale)));
+        const int rise = static_cast<int>(std::lround(shiftEm * sizePx));
+        for (char32_t c : run.text) {
+            // Fall back to the regular face for symbols a style lacks.
+            FT_Face face = impl_->faces[static_cast<size_t>(run.style)];
+            FT_UInt index = FT_Get_Char_Index(face, c);
+            if (index == 0) {
+                face = impl_->faces[0];
+                index = FT_Get_Char_Index(face, c);
+            }
+            if (FT_Error e = FT_Set_Pixel_Sizes(face, 0, static_cast<FT_UInt>(px)))
+                throw RuntimeError("FT_Set_Pixel_Sizes failed: " + ftError(e));
+            if (previous && previousFace == face && FT_HAS_KERNING(face)) {
+                FT_Vector k;
+                if (!FT_Get_Kerning(face, previous, index, FT_KERNING_DEFAULT, &k)) pen += k.x / 64.0;
+            }
+            if (FT_Error e = FT_Load_Glyph(face, index, FT_LOAD_RENDER | FT_LOAD_TARGET_NORMAL))
+                throw RuntimeError("FT_Load_Glyph failed for U+" + std::to_string(static_cast<unsigned>(c)) + ": " +
+                                   ftError(e));
+            const FT_GlyphSlot g = face->glyph;
+            PlacedGlyph pg;
+            pg.x = static_cast<int>(std::lround(pen)) + g->bitmap_left;
+            pg.y = -(g->bitmap_top + rise);  // rows below the baseline are positive
+            pg.w = static_cast<int>(g->bitmap.width);
+            pg.h = static_cast<int>(g->bitmap.rows);
+            pg.pixels.resize(static_cast<size_t>(pg.w) * pg.h);
+            for (int r = 0; r < pg.h; ++r)
+                std::copy_n(g->bitmap.buffer + r * g->bitmap.pitch, pg.w, pg.pixels.data() + static_cast<size_t>(r) * pg.w);
+            glyphs.push_back(std::move(pg));
+            pen += g->advance.x / 64.0;
+            previous = index;
+            previousFace = face;
+        }
+    }
+    // Bounds of all glyphs, and at least the em box, so empty labels still work.
+    int minX = 0, maxX = static_cast<int>(std::ceil(pen)), minY = -static_cast<int>(std::lround(0.7 * sizePx)), maxY = 0;
+    for (const auto& g : glyphs) {
+        minX = std::min(minX, g.x);
+        maxX = std::max(maxX, g.x + g.w);
+        minY = std::min(minY, g.y);
+        maxY = std::max(maxY, g.y + g.h);
+    }
+    TextBitmap out;
+    out.width = maxX - minX + 2 * marginPx;
+    out.height = maxY - minY + 2 * marginPx;
+    out.originX = marginPx - minX;
+    out.baselineY = marginPx - minY;
+    out.coverage.assign(static_cast<size_t>(out.width) * out.height, 0);
+    for (const auto& g : glyphs)
+        for (int r = 0; r < g.h; ++r)
+            for (int c = 0; c < g.w; ++c) {
+                auto& dst = out.coverage[static_cast<size_t>(out.baselineY + g.y + r) * out.width + out.originX + g.x + c];
+                dst = std::max(dst, g.pixels[static_cast<size_t>(r) * g.w + c]);
+            }
+    return out;
+}
+
+void blendText(ImageRGBA8& image, const TextBitmap& text, int x0, int y0, Color color, Color halo, int haloPx,
+               double opacity) {
+    if (text.width == 0 || opacity <= 0) return;
+    // Halo: the coverage dilated by a disc of radius haloPx.
+    std::vector<std::uint8_t> haloCov(text.coverage.size(), 0);
+    if (haloPx > 0) {
+        for (int y = 0; y < text.height; ++y)
+            for (int x = 0; x < text.width; ++x) {
+                std::uint8_t m = 0;
+                for (int dy = -haloPx; dy <= haloPx; ++dy)
+                    for (int dx = -haloPx; dx <= haloPx; ++dx) {
+                        if (dx * dx + dy * dy > haloPx * haloPx) continue;
+                        const int sx = x + dx, sy = y + dy;
+                        if (sx >= 0 && sy >= 0 && sx < text.width && sy < text.height) m = std::max(m, text.at(sx, sy));
+                    }
+                haloCov[static_cast<size_t>(y) * text.width + x] = m;
+            }
+    }
+    auto blend = [](std::uint8_t dst, float src, double a) {
+        return static_cast<std::uint8_t>(std::lround(dst + (src * 255.0 - dst) * a));
+    };
+    for (int y = 0; y < text.height; ++y) {
+        const int iy = y0 + y;
+        if (iy < 0 || iy >= image.height()) continue;
+        for (int x = 0; x < text.width; ++x) {
+            const int ix = x0 + x;
+            if (ix < 0 || ix >= image.width()) continue;
+            Rgba8 p = image.at(ix, iy);
+            const double ha = haloCov[static_cast<size_t>(y) * text.width + x] / 255.0 * opacity * 0.85;
+            if (ha > 0) p = {blend(p.r, halo.r, ha), blend(p.g, halo.g, ha), blend(p.b, halo.b, ha), p.a};
+            const double ta = text.at(x, y) / 255.0 * opacity;
+            if (ta > 0) p = {blend(p.r, color.r, ta), blend(p.g, color.g, ta), blend(p.b, color.b, ta), p.a};
+            image.set(ix, iy, p);
+        }
+    }
+}
+
+}  // namespace cgem::text

@@ -1,0 +1,59 @@
+#pragma once
+// Sets label markup into an 8-bit coverage bitmap with FreeType, and blends
+// such bitmaps into images. Fonts are loaded once, from paths the caller gives
+// (or the default math fonts found on the system).
+#include "core/draw_list.hpp"
+#include "core/image.hpp"
+#include "text/markup.hpp"
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace cgem::text {
+
+// Coverage (0..255) of typeset text; the pen started at (originX, baselineY).
+struct TextBitmap {
+    int width = 0;
+    int height = 0;
+    int originX = 0;    // pixel column of the pen's start
+    int baselineY = 0;  // pixel row of the baseline
+    std::vector<std::uint8_t> coverage;
+    std::uint8_t at(int x, int y) const { return coverage[static_cast<size_t>(y) * width + x]; }
+};
+
+struct FontPaths {
+    std::array<std::string, 4> byStyle;  // indexed by Style: regular, bold, italic, bold italic
+};
+
+class Typesetter {
+public:
+    // Throws RuntimeError when a font cannot be loaded.
+    explicit Typesetter(const FontPaths& fonts);
+    ~Typesetter();
+    Typesetter(const Typesetter&) = delete;
+    Typesetter& operator=(const Typesetter&) = delete;
+
+    // The STIX fonts (Debian's fonts-stix), which cover the handout's symbols
+    // (bold vectors, italic Greek, ∥ ⊥ ×). Throws RuntimeError naming the
+    // package when they are missing.
+    static FontPaths defaultFonts();
+
+    // Sets the runs at sizePx pixels per em. The bitmap has a margin of
+    // `marginPx` on every side (room for a halo).
+    TextBitmap layout(const std::vector<Run>& runs, double sizePx, int marginPx = 0) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// Blends text into an image with its top-left at (x, y): first a halo of
+// `halo` colour `haloPx` wide (keeps labels legible over geometry), then the
+// text. `opacity` scales both.
+void blendText(ImageRGBA8& image, const TextBitmap& text, int x, int y, Color color, Color halo, int haloPx,
+               double opacity);
+
+}  // namespace cgem::text

@@ -1,0 +1,124 @@
+#include "core/error.hpp"
+#include "text/markup.hpp"
+#include "text/typesetter.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace cgem;
+using TextRun = text::Run;
+using text::Shift;
+using text::Style;
+
+TEST(Markup, BoldVectorWithSubscript) {
+    const auto runs = text::parseMarkup("**v**_⊥");
+    ASSERT_EQ(runs.size(), 2u);
+    EXPECT_EQ(runs[0], (TextRun{U"v", Style::Bold, Shift::Baseline}));
+    EXPECT_EQ(runs[1], (TextRun{U"⊥", Style::Regular, Shift::Subscript}));
+}
+
+TEST(Markup, GreekIsItalicUnlessBold) {
+    const auto runs = text::parseMarkup("cos θ **θ**");
+    ASSERT_EQ(runs.size(), 4u);
+    EXPECT_EQ(runs[0], (TextRun{U"cos ", Style::Regular, Shift::Baseline}));
+    EXPECT_EQ(runs[1], (TextRun{U"θ", Style::Italic, Shift::Baseline}));
+    EXPECT_EQ(runs[2], (TextRun{U" ", Style::Regular, Shift::Baseline}));
+    EXPECT_EQ(runs[3], (TextRun{U"θ", Style::Bold, Shift::Baseline}));
+}
+
+TEST(Markup, GroupsEscapesAndItalic) {
+    const auto runs = text::parseMarkup("*x*^{n+1} a\\*b");
+    ASSERT_EQ(runs.size(), 3u);
+    EXPECT_EQ(runs[0], (TextRun{U"x", Style::Italic, Shift::Baseline}));
+    EXPECT_EQ(runs[1], (TextRun{U"n+1", Style::Regular, Shift::Superscript}));
+    EXPECT_EQ(runs[2], (TextRun{U" a*b", Style::Regular, Shift::Baseline}));
+}
+
+TEST(Markup, MalformedIsInputErrorQuotingTheText) {
+    for (const char* bad : {"**v", "*x", "v_{par", "v_", "a\\"}) {
+        try {
+            text::parseMarkup(bad);
+            ADD_FAILURE() << "accepted " << bad;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+        }
+    }
+    EXPECT_THROW(text::decodeUtf8("\xff"), InputError);
+    EXPECT_THROW(text::decodeUtf8("\xe2\x8a"), InputError);  // truncated
+}
+
+TEST(Markup, DecodesUtf8) { EXPECT_EQ(text::decodeUtf8("a×θ∥"), U"a×θ∥"); }
+
+class TypesetterTest : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() { ts_ = new text::Typesetter(text::Typesetter::defaultFonts()); }
+    static void TearDownTestSuite() { delete ts_; }
+    static text::Typesetter* ts_;
+
+    static int inkRows(const text::TextBitmap& b, bool below) {
+        int rows = 0;
+        for (int y = 0; y < b.height; ++y) {
+            bool any = false;
+            for (int x = 0; x < b.width; ++x) any = any || b.at(x, y) > 128;
+            if (any && (below ? y > b.baselineY : y <= b.baselineY)) ++rows;
+        }
+        return rows;
+    }
+    static long ink(const text::TextBitmap& b) {
+        long s = 0;
+        for (auto c : b.coverage) s += c;
+        return s;
+    }
+};
+text::Typesetter* TypesetterTest::ts_ = nullptr;
+
+TEST_F(TypesetterTest, TextHasInkAndGrowsWithSize) {
+    const auto small = ts_->layout(text::parseMarkup("R(**v**)"), 20);
+    const auto big = ts_->layout(text::parseMarkup("R(**v**)"), 40);
+    EXPECT_GT(ink(small), 0);
+    EXPECT_NEAR(static_cast<double>(big.width) / small.width, 2.0, 0.3);
+    EXPECT_GT(ink(big), 3 * ink(small));
+}
+
+TEST_F(TypesetterTest, BoldHasMoreInkThanRegular) {
+    EXPECT_GT(ink(ts_->layout(text::parseMarkup("**v**"), 40)), ink(ts_->layout(text::parseMarkup("v"), 40)));
+}
+
+TEST_F(TypesetterTest, SubscriptSitsBelowTheBaseline) {
+    // "x" has no descender; its subscript x must put ink below the baseline.
+    EXPECT_EQ(inkRows(ts_->layout(text::parseMarkup("x"), 40), true), 0);
+    EXPECT_GT(inkRows(ts_->layout(text::parseMarkup("x_x"), 40), true), 3);
+}
+
+TEST_F(TypesetterTest, SymbolsOfTheHandoutAreCovered) {
+    // Each must render with ink (a missing glyph would draw an empty box or nothing).
+    for (const char* s : {"∥", "⊥", "×", "θ", "φ"}) EXPECT_GT(ink(ts_->layout(text::parseMarkup(s), 30)), 1000) << s;
+}
+
+TEST_F(TypesetterTest, HaloWidensAndBlendStaysInsideImage) {
+    const auto b = ts_->layout(text::parseMarkup("**a**"), 30, 3);
+    ImageRGBA8 img(40, 40);
+    for (int y = 0; y < 40; ++y)
+        for (int x = 0; x < 40; ++x) img.set(x, y, {0, 0, 0, 255});
+    // Partly off the image: must clip, not crash.
+    text::blendText(img, b, 30, -5, {1, 0, 0}, {1, 1, 1}, 3, 1.0);
+    bool red = false, white = false;
+    for (int y = 0; y < 40; ++y)
+        for (int x = 0; x < 40; ++x) {
+            auto c = img.at(x, y);
+            red = red || (c.r > 200 && c.g < 60);
+            white = white || (c.r > 200 && c.g > 200);
+            EXPECT_EQ(c.a, 255);
+        }
+    EXPECT_TRUE(red);
+    EXPECT_TRUE(white);
+}
+
+TEST(Typesetter, MissingFontIsRuntimeErrorNamingIt) {
+    text::FontPaths p{{"/nonexistent/a.otf", "/nonexistent/a.otf", "/nonexistent/a.otf", "/nonexistent/a.otf"}};
+    try {
+        text::Typesetter t(p);
+        ADD_FAILURE();
+    } catch (const RuntimeError& e) {
+        EXPECT_NE(std::string(e.what()).find("/nonexistent/a.otf"), std::string::npos);
+    }
+}

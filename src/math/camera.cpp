@@ -2,6 +2,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace cgem::math {
@@ -21,6 +22,48 @@ glm::dvec3 guardedUp(const glm::dvec3& forward, const glm::dvec3& upHint) {
 
 glm::dmat4 lookAtGuarded(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& upHint) {
     return glm::lookAt(eye, target, guardedUp(target - eye, upHint));
+}
+
+}  // namespace cgem::math
+
+namespace cgem::math {
+
+ViewFrame orbitFrame(double az, double el) {
+    ViewFrame f;
+    f.back = glm::dvec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    // Right is horizontal, perpendicular to the azimuth: defined at the poles too.
+    f.right = glm::dvec3(-std::sin(az), std::cos(az), 0.0);
+    f.up = glm::cross(f.back, f.right);
+    return f;
+}
+
+ViewFrame lookAlongFrame(const glm::dvec3& unitAxis, const glm::dvec3& rightHint) {
+    ViewFrame f;
+    f.back = unitAxis;
+    glm::dvec3 r = rightHint - glm::dot(rightHint, unitAxis) * unitAxis;
+    if (glm::length(r) < 1e-9 * std::max(1.0, glm::length(rightHint))) {
+        // No usable hint: the world axis least aligned with the view.
+        r = guardedUp(unitAxis, glm::dvec3(0, 0, 1));
+    }
+    f.right = glm::normalize(r);
+    f.up = glm::cross(f.back, f.right);
+    return f;
+}
+
+glm::dquat orientationOf(const ViewFrame& f) {
+    // Columns: where the camera's x (right), y (up), z (back) axes point.
+    return glm::normalize(glm::quat_cast(glm::dmat3(f.right, f.up, f.back)));
+}
+
+ViewFrame frameOf(const glm::dquat& q) {
+    const glm::dmat3 m = glm::mat3_cast(glm::normalize(q));
+    return ViewFrame{m[0], m[1], m[2]};
+}
+
+glm::dquat slerpShortest(const glm::dquat& from, const glm::dquat& to, double u) {
+    // q and -q are the same orientation; take the nearer one so moves never go the long way round.
+    const glm::dquat target = glm::dot(from, to) < 0 ? -to : to;
+    return glm::normalize(glm::slerp(from, target, u));
 }
 
 }  // namespace cgem::math

@@ -1,5 +1,6 @@
 #include "scene/evaluate.hpp"
 
+#include "math/camera.hpp"
 #include "math/rotation.hpp"
 
 #include <algorithm>
@@ -50,6 +51,8 @@ double ease(Easing easing, double u) {
         case Easing::EaseIn: return u * u * u;
         case Easing::EaseOut: return 1 - (1 - u) * (1 - u) * (1 - u);
         case Easing::EaseInOut: return u * u * (3 - 2 * u);  // smoothstep
+        case Easing::Cubic:  // cubic ease-in-out: flatter ends than smoothstep
+            return u < 0.5 ? 4 * u * u * u : 1 - std::pow(-2 * u + 2, 3) / 2;
         case Easing::Hold: return u < 1.0 ? 0.0 : 1.0;
     }
     return u;
@@ -221,21 +224,61 @@ void addObject(DrawList& out, const ObjectEvaluator& o) {
 
 }  // namespace
 
+namespace {
+
+struct EvaluatedView {
+    glm::dquat orientation;
+    double distance = 0;
+    glm::dvec3 target{0};
+};
+
+EvaluatedView evaluateView(const ViewDef& v, const Environment& env, double t, const WarningSink& warn) {
+    auto num = [&](const Expr& e, const char* role) { return asScalar(evaluateExpr(e, env, t, warn), e, role); };
+    auto vec = [&](const Expr& e, const char* role) { return asVector(evaluateExpr(e, env, t, warn), e, role); };
+    const math::ViewFrame frame =
+        v.kind == ViewDef::Kind::Orbit
+            ? math::orbitFrame(num(v.azimuthRad, "azimuth"), num(v.elevationRad, "elevation"))
+            : math::lookAlongFrame(unitAxisOf(evaluateExpr(v.along, env, t, warn), v.along, warn, "look_along axis"),
+                                   vec(v.right, "look_along right"));
+    const double distance = num(v.distance, "distance");
+    if (!(distance > 0)) fail(v.distance.loc, "camera distance must be greater than 0");
+    return {math::orientationOf(frame), distance, vec(v.target, "target")};
+}
+
+}  // namespace
+
+CameraView evaluateCamera(const CameraDef& cam, const Environment& env, double t, const WarningSink& warn) {
+    // The keys around t; before the first and after the last the view holds.
+    const auto& keys = cam.keys;
+    auto next = std::upper_bound(keys.begin(), keys.end(), t,
+                                 [](double time, const CameraKey& k) { return time < k.timeSec; });
+    EvaluatedView view;
+    if (next == keys.begin() || next == keys.end()) {
+        view = evaluateView((next == keys.end() ? keys.back() : keys.front()).view, env, t, warn);
+    } else {
+        const CameraKey& a = *(next - 1);
+        const CameraKey& b = *next;
+        const double u = ease(b.easing, (t - a.timeSec) / (b.timeSec - a.timeSec));
+        const EvaluatedView va = evaluateView(a.view, env, t, warn), vb = evaluateView(b.view, env, t, warn);
+        view.orientation = math::slerpShortest(va.orientation, vb.orientation, u);
+        view.distance = va.distance + (vb.distance - va.distance) * u;
+        view.target = va.target + (vb.target - va.target) * u;
+    }
+    const math::ViewFrame frame = math::frameOf(view.orientation);
+    CameraView out;
+    out.target = view.target;
+    out.eye = view.target + view.distance * frame.back;
+    out.upHint = frame.up;  // exact: the renderer's lookAt keeps it
+    out.fovYDeg = asScalar(evaluateExpr(cam.fovYRad, env, t, warn), cam.fovYRad, "fov") * 180.0 / kPi;
+    return out;
+}
+
 DrawList evaluate(const Scene& scene, double t, const WarningSink& warn) {
     const Environment env = evaluateValues(scene, t, warn);
     DrawList out;
     out.background = scene.settings.background;
 
-    auto camNum = [&](const Expr& e, const char* role) { return asScalar(evaluateExpr(e, env, t, warn), e, role); };
-    const double az = camNum(scene.camera.azimuthRad, "azimuth");
-    const double el = camNum(scene.camera.elevationRad, "elevation");
-    const double dist = camNum(scene.camera.distance, "distance");
-    const glm::dvec3 target = asVector(evaluateExpr(scene.camera.target, env, t, warn), scene.camera.target, "target");
-    // Orbit about the target, z up: azimuth from +x towards +y, elevation above the xy plane.
-    out.camera.target = target;
-    out.camera.eye = target + dist * glm::dvec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-    out.camera.upHint = glm::dvec3(0, 0, 1);
-    out.camera.fovYDeg = camNum(scene.camera.fovYRad, "fov") * 180.0 / kPi;
+    out.camera = evaluateCamera(scene.camera, env, t, warn);
 
     for (const ObjectDef& obj : scene.objects) addObject(out, ObjectEvaluator{obj, env, t, warn});
     return out;

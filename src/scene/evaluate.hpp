@@ -33,6 +33,9 @@ Value evaluateExpr(const Expr& expr, const Environment& env, double timeSec, con
 // All named values at time t, in dependency order.
 Environment evaluateValues(const Scene& scene, double timeSec, const WarningSink& warn);
 
+// The camera at time t: between keys, orientation by shortest-arc slerp.
+CameraView evaluateCamera(const CameraDef& camera, const Environment& env, double timeSec, const WarningSink& warn);
+
 // The frame at time t, ready for the renderer.
 DrawList evaluate(const Scene& scene, double timeSec, const WarningSink& warn);
 

@@ -307,6 +307,17 @@ private:
         return e;
     }
 
+    Easing readEasing(const YAML::Node& n) {
+        static const std::map<std::string, Easing> easings = {
+            {"linear", Easing::Linear},       {"ease-in", Easing::EaseIn},       {"ease-out", Easing::EaseOut},
+            {"ease-in-out", Easing::EaseInOut}, {"smooth", Easing::EaseInOut}, {"cubic", Easing::Cubic},
+            {"hold", Easing::Hold}};
+        auto it = n.IsScalar() ? easings.find(n.Scalar()) : easings.end();
+        if (it != easings.end()) return it->second;
+        error(n, "unknown easing (expected linear, ease-in, ease-out, ease-in-out, smooth, cubic or hold)");
+        return Easing::EaseInOut;
+    }
+
     Expr readTrack(const YAML::Node& n) {
         Expr e;
         e.kind = Expr::Kind::Track;
@@ -326,16 +337,7 @@ private:
             }
             if (!readNumber(k[0], key.timeSec) || key.timeSec < 0) error(k[0], "keyframe time must be a number of seconds >= 0");
             if (!readNumber(k[1], key.value)) error(k[1], "keyframe value must be a number (e.g. 1.5, 90deg, 2pi/3)");
-            if (k.size() == 3) {
-                static const std::map<std::string, Easing> easings = {
-                    {"linear", Easing::Linear},         {"ease-in", Easing::EaseIn}, {"ease-out", Easing::EaseOut},
-                    {"ease-in-out", Easing::EaseInOut}, {"smooth", Easing::EaseInOut}, {"hold", Easing::Hold}};
-                auto it = k[2].IsScalar() ? easings.find(k[2].Scalar()) : easings.end();
-                if (it == easings.end())
-                    error(k[2], "unknown easing (expected linear, ease-in, ease-out, ease-in-out, smooth or hold)");
-                else
-                    key.easing = it->second;
-            }
+            if (k.size() == 3) key.easing = readEasing(k[2]);
             if (!e.keys.empty() && key.timeSec <= e.keys.back().timeSec)
                 error(k, "keyframes must be in increasing time order (" + std::to_string(key.timeSec) +
                              " s comes after " + std::to_string(e.keys.back().timeSec) + " s)");
@@ -385,9 +387,7 @@ private:
         for (const auto& v : scene.values) checkRefsDefined(v.expr);
         for (const auto& o : scene.objects)
             for (const auto& [k, e] : o.props) checkRefsDefined(e);
-        for (const Expr* e : {&scene.camera.azimuthRad, &scene.camera.elevationRad, &scene.camera.distance,
-                              &scene.camera.target, &scene.camera.fovYRad})
-            checkRefsDefined(*e);
+        for (const Expr* e : cameraExprs(scene.camera)) checkRefsDefined(*e);
         if (!errors_.empty()) return;
 
         enum Mark { Unvisited, Active, Done };
@@ -484,11 +484,18 @@ private:
         for (const auto& o : scene.objects)
             for (const auto& [key, e] : o.props)
                 expectType(e, vectorKeys().count(key) ? ValueType::Vector : ValueType::Scalar, "'" + key + "'");
-        expectType(scene.camera.azimuthRad, ValueType::Scalar, "camera azimuth");
-        expectType(scene.camera.elevationRad, ValueType::Scalar, "camera elevation");
-        expectType(scene.camera.distance, ValueType::Scalar, "camera distance");
         expectType(scene.camera.fovYRad, ValueType::Scalar, "camera fov");
-        expectType(scene.camera.target, ValueType::Vector, "camera target");
+        for (const CameraKey& k : scene.camera.keys) {
+            if (k.view.kind == ViewDef::Kind::Orbit) {
+                expectType(k.view.azimuthRad, ValueType::Scalar, "camera azimuth");
+                expectType(k.view.elevationRad, ValueType::Scalar, "camera elevation");
+            } else {
+                expectType(k.view.along, ValueType::Vector, "look_along axis");
+                expectType(k.view.right, ValueType::Vector, "look_along right");
+            }
+            expectType(k.view.distance, ValueType::Scalar, "camera distance");
+            expectType(k.view.target, ValueType::Vector, "camera target");
+        }
     }
 
     // ---- camera and objects ---------------------------------------------
@@ -498,27 +505,110 @@ private:
         return k;
     }
 
-    void readCamera(const YAML::Node& n, OrbitCamera& cam) {
-        // Defaults: an oblique view of the origin from the +x, -y side, above.
-        auto num = [](double v) { Expr e; e.kind = Expr::Kind::Number; e.number = v; return e; };
-        cam.azimuthRad = num(-55.0 * kPi / 180);
-        cam.elevationRad = num(25.0 * kPi / 180);
-        cam.distance = num(7.0);
-        cam.fovYRad = num(30.0 * kPi / 180);
-        cam.target.kind = Expr::Kind::Vector;
-        cam.target.vector = glm::dvec3(0);
-        if (!n) return;
-        if (!n.IsMap()) return error(n, "camera must be a mapping, e.g. camera: {orbit: {azimuth: -55deg, elevation: 25deg}}");
-        checkKeys(n, {"orbit", "fov"}, "camera");
-        if (n["fov"]) cam.fovYRad = readExpr(n["fov"]);
-        if (auto o = n["orbit"]) {
-            if (!o.IsMap()) return error(o, "orbit must be a mapping with azimuth, elevation, distance, target");
-            checkKeys(o, {"azimuth", "elevation", "distance", "target"}, "camera orbit");
-            if (o["azimuth"]) cam.azimuthRad = readExpr(o["azimuth"]);
-            if (o["elevation"]) cam.elevationRad = readExpr(o["elevation"]);
-            if (o["distance"]) cam.distance = readExpr(o["distance"]);
-            if (o["target"]) cam.target = readExpr(o["target"]);
+    static Expr constant(double v) {
+        Expr e;
+        e.kind = Expr::Kind::Number;
+        e.number = v;
+        return e;
+    }
+    static Expr constant(const glm::dvec3& v) {
+        Expr e;
+        e.kind = Expr::Kind::Vector;
+        e.vector = v;
+        return e;
+    }
+
+    // Defaults: an oblique view of the origin from the +x, -y side, above.
+    static ViewDef defaultView() {
+        ViewDef v;
+        v.azimuthRad = constant(-55.0 * kPi / 180);
+        v.elevationRad = constant(25.0 * kPi / 180);
+        v.distance = constant(7.0);
+        v.target = constant(glm::dvec3(0));
+        v.along = constant(glm::dvec3(0, 0, 1));
+        v.right = constant(glm::dvec3(1, 0, 0));
+        return v;
+    }
+
+    // `orbit: {...}` or `look_along: {...}` inside `node` (one of them).
+    bool readView(const YAML::Node& node, ViewDef& view, const YAML::Node& where) {
+        view = defaultView();
+        view.loc = locOf(where);
+        const YAML::Node o = node["orbit"], l = node["look_along"];
+        if (o && l) {
+            error(l, "a camera view is either orbit or look_along, not both");
+            return false;
         }
+        if (o) {
+            if (!o.IsMap()) {
+                error(o, "orbit must be a mapping with azimuth, elevation, distance, target");
+                return false;
+            }
+            checkKeys(o, {"azimuth", "elevation", "distance", "target"}, "camera orbit");
+            view.kind = ViewDef::Kind::Orbit;
+            if (o["azimuth"]) view.azimuthRad = readExpr(o["azimuth"]);
+            if (o["elevation"]) view.elevationRad = readExpr(o["elevation"]);
+            if (o["distance"]) view.distance = readExpr(o["distance"]);
+            if (o["target"]) view.target = readExpr(o["target"]);
+            return true;
+        }
+        if (l) {
+            if (!l.IsMap() || !l["axis"]) {
+                error(l, "look_along must be a mapping with axis (seen end-on), and optionally right, distance, target");
+                return false;
+            }
+            checkKeys(l, {"axis", "right", "distance", "target"}, "camera look_along");
+            view.kind = ViewDef::Kind::LookAlong;
+            view.along = readExpr(l["axis"]);
+            if (l["right"]) view.right = readExpr(l["right"]);
+            if (l["distance"]) view.distance = readExpr(l["distance"]);
+            if (l["target"]) view.target = readExpr(l["target"]);
+            return true;
+        }
+        return false;
+    }
+
+    void readCamera(const YAML::Node& n, CameraDef& cam) {
+        cam.fovYRad = constant(30.0 * kPi / 180);
+        CameraKey single;
+        single.view = defaultView();
+        if (!n) {
+            cam.keys.push_back(single);
+            return;
+        }
+        if (!n.IsMap()) {
+            cam.keys.push_back(single);
+            return error(n, "camera must be a mapping, e.g. camera: {orbit: {azimuth: -55deg, elevation: 25deg}}");
+        }
+        checkKeys(n, {"orbit", "look_along", "keys", "fov"}, "camera");
+        if (n["fov"]) cam.fovYRad = readExpr(n["fov"]);
+        if (const YAML::Node keys = n["keys"]) {
+            if (n["orbit"] || n["look_along"]) error(keys, "give either one view (orbit or look_along) or keys, not both");
+            if (!keys.IsSequence() || keys.size() == 0) {
+                cam.keys.push_back(single);
+                return error(keys, "camera keys is a list of {time: T, orbit: {...}} or {time: T, look_along: {...}}");
+            }
+            for (const auto& k : keys) {
+                CameraKey key;
+                key.loc = locOf(k);
+                if (!k.IsMap()) {
+                    error(k, "a camera key is a mapping {time: T, orbit: {...} or look_along: {...}, easing: E}");
+                    continue;
+                }
+                checkKeys(k, {"time", "orbit", "look_along", "easing"}, "camera key");
+                if (!k["time"] || !readNumber(k["time"], key.timeSec) || key.timeSec < 0)
+                    error(k["time"] ? k["time"] : k, "a camera key needs time: seconds >= 0");
+                if (!readView(k, key.view, k) && !(k["orbit"] || k["look_along"]))
+                    error(k, "a camera key needs a view: orbit: {...} or look_along: {...}");
+                if (k["easing"]) key.easing = readEasing(k["easing"]);
+                if (!cam.keys.empty() && key.timeSec <= cam.keys.back().timeSec)
+                    error(k, "camera keys must be in increasing time order");
+                cam.keys.push_back(key);
+            }
+            return;
+        }
+        readView(n, single.view, n);
+        cam.keys.push_back(single);
     }
 
     void readObjects(const YAML::Node& n, Scene& scene) {

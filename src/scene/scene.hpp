@@ -16,7 +16,7 @@
 
 namespace cgem::scene {
 
-enum class Easing { Linear, EaseIn, EaseOut, EaseInOut, Hold };
+enum class Easing { Linear, EaseIn, EaseOut, EaseInOut, Cubic, Hold };
 
 // A keyframe of a scalar track. `easing` shapes the segment arriving at this key
 // from the previous one.
@@ -80,12 +80,32 @@ struct ObjectDef {
     SourceLoc loc;
 };
 
-struct OrbitCamera {
-    Expr azimuthRad;    // about +z, from +x
-    Expr elevationRad;  // above the xy plane
-    Expr distance;
+// One camera view, as the scene describes it; its expressions are evaluated at
+// the frame's time, so a view can itself move.
+struct ViewDef {
+    enum class Kind { Orbit, LookAlong };
+    Kind kind = Kind::Orbit;
+    Expr azimuthRad;    // orbit: about +z, from +x
+    Expr elevationRad;  // orbit: above the xy plane
+    Expr along;         // look along: the axis seen end-on, pointing at the viewer
+    Expr right;         // look along: this vector's perpendicular part points right
+    Expr distance;      // from the target
     Expr target;        // vector
-    Expr fovYRad;       // vertical field of view
+    SourceLoc loc;
+};
+
+// The camera at keyed times; between keys the orientation moves by slerp
+// (never through Euler angles), distance and target by eased interpolation.
+struct CameraKey {
+    double timeSec = 0;
+    ViewDef view;
+    Easing easing = Easing::EaseInOut;  // shapes the move arriving at this key
+    SourceLoc loc;
+};
+
+struct CameraDef {
+    std::vector<CameraKey> keys;  // at least one, sorted by time
+    Expr fovYRad;                 // vertical field of view
 };
 
 struct Settings {
@@ -102,8 +122,18 @@ struct Scene {
     Settings settings;
     std::vector<NamedValue> values;  // in dependency order (the loader sorts them)
     std::vector<ObjectDef> objects;
-    OrbitCamera camera;
+    CameraDef camera;
 };
+
+// Every expression the camera uses, for checks that walk all expressions.
+inline std::vector<const Expr*> cameraExprs(const CameraDef& c) {
+    std::vector<const Expr*> out{&c.fovYRad};
+    for (const CameraKey& k : c.keys)
+        for (const Expr* e : {&k.view.azimuthRad, &k.view.elevationRad, &k.view.along, &k.view.right, &k.view.distance,
+                              &k.view.target})
+            out.push_back(e);
+    return out;
+}
 
 inline bool usesLabels(const Scene& scene) {
     for (const ObjectDef& o : scene.objects)

@@ -9,7 +9,7 @@
 namespace cgem::scene {
 namespace {
 
-constexpr Easing kAll[] = {Easing::Linear, Easing::EaseIn, Easing::EaseOut, Easing::EaseInOut, Easing::Hold};
+constexpr Easing kAll[] = {Easing::Linear, Easing::EaseIn, Easing::EaseOut, Easing::EaseInOut, Easing::Cubic, Easing::Hold};
 
 const char* name(Easing e) {
     switch (e) {
@@ -17,6 +17,7 @@ const char* name(Easing e) {
         case Easing::EaseIn: return "ease-in";
         case Easing::EaseOut: return "ease-out";
         case Easing::EaseInOut: return "ease-in-out";
+        case Easing::Cubic: return "cubic";
         case Easing::Hold: return "hold";
     }
     return "?";
@@ -35,6 +36,9 @@ TEST(Ease, Midpoints) {
     EXPECT_DOUBLE_EQ(ease(Easing::EaseIn, 0.5), 0.125);   // u^3
     EXPECT_DOUBLE_EQ(ease(Easing::EaseOut, 0.5), 0.875);  // 1 - (1-u)^3
     EXPECT_EQ(ease(Easing::Hold, 0.5), 0.0);
+    EXPECT_DOUBLE_EQ(ease(Easing::Cubic, 0.5), 0.5);
+    EXPECT_DOUBLE_EQ(ease(Easing::Cubic, 0.25), 4 * 0.25 * 0.25 * 0.25);  // 4u^3 in the first half
+    EXPECT_NEAR(ease(Easing::Cubic, 0.75), 1 - 4 * 0.25 * 0.25 * 0.25, 1e-15);
 }
 
 TEST(Ease, KnownValues) {

@@ -171,7 +171,12 @@ TEST(Evaluate, CameraOrbitIsASphericalPositionAboutTheTarget) {
                      kTol));
     EXPECT_NEAR(glm::distance(d.camera.eye, d.camera.target), 5.0, kTol);
     EXPECT_TRUE(near(d.camera.target, glm::dvec3(1, 2, 3), 0));
-    EXPECT_TRUE(near(d.camera.upHint, glm::dvec3(0, 0, 1), 0));
+    // Up is exact: perpendicular to the view, in the vertical plane of the eye, tilted towards +z.
+    const glm::dvec3 back = glm::normalize(d.camera.eye - d.camera.target);
+    EXPECT_NEAR(glm::dot(d.camera.upHint, back), 0.0, kTol);
+    EXPECT_NEAR(glm::length(d.camera.upHint), 1.0, kTol);
+    EXPECT_NEAR(glm::dot(glm::cross(back, glm::dvec3(0, 0, 1)), d.camera.upHint), 0.0, kTol);
+    EXPECT_GT(d.camera.upHint.z, 0.0);
     EXPECT_NEAR(d.camera.fovYDeg, 40.0, kTol);
     EXPECT_TRUE(d.primitives.empty());
 }

@@ -151,11 +151,11 @@ TEST(LoadGood, DefaultCameraIsAnObliqueViewOfTheOrigin) {
     const Scene s = load("cgem: 1\n", log);
     const Environment env;
     auto scalarOf = [&](const Expr& e) { return evaluateExpr(e, env, 0.0, log.sink()).scalar; };
-    EXPECT_NEAR(scalarOf(s.camera.azimuthRad), -55 * kPi / 180, 1e-15);
-    EXPECT_NEAR(scalarOf(s.camera.elevationRad), 25 * kPi / 180, 1e-15);
-    EXPECT_DOUBLE_EQ(scalarOf(s.camera.distance), 7.0);
+    EXPECT_NEAR(scalarOf(s.camera.keys.at(0).view.azimuthRad), -55 * kPi / 180, 1e-15);
+    EXPECT_NEAR(scalarOf(s.camera.keys.at(0).view.elevationRad), 25 * kPi / 180, 1e-15);
+    EXPECT_DOUBLE_EQ(scalarOf(s.camera.keys.at(0).view.distance), 7.0);
     EXPECT_NEAR(scalarOf(s.camera.fovYRad), 30 * kPi / 180, 1e-15);
-    const Value target = evaluateExpr(s.camera.target, env, 0.0, log.sink());
+    const Value target = evaluateExpr(s.camera.keys.at(0).view.target, env, 0.0, log.sink());
     EXPECT_EQ(target.type, ValueType::Vector);
     EXPECT_EQ(target.vector, glm::dvec3(0));
 }
@@ -456,7 +456,7 @@ TEST(LoadBad, UnknownKeyInCameraOrbitAndTrack) {
     EXPECT_TRUE(allLinesAre(what, "error"));
     EXPECT_TRUE(hasError(what, "2:32", {"unknown key 'easing' in track"}));
     EXPECT_TRUE(hasError(what, "4:27", {"unknown key 'elev' in camera orbit"}));
-    EXPECT_TRUE(hasError(what, "5:3", {"unknown key 'zoom' in camera", "orbit, fov"}));
+    EXPECT_TRUE(hasError(what, "5:3", {"unknown key 'zoom' in camera", "orbit, look_along, keys, fov"}));
     EXPECT_EQ(splitLines(what).size(), 3u);
 }
 

@@ -95,11 +95,35 @@ struct LabelPrim {
     Material material;
 };
 
+// Text fixed to the screen (titles, live formulas, matrix entries). Position in
+// pixels at 720 rows from the top-left corner; negative x or y count from the
+// right or bottom edge. The anchor says which point of the text's box sits there.
+enum class HAlign { Left, Center, Right };
+enum class VAlign { Top, Middle, Bottom };
+
+struct ScreenText {
+    std::string markup;
+    glm::dvec2 positionPx{0, 0};
+    HAlign halign = HAlign::Left;
+    VAlign valign = VAlign::Top;
+    double sizePx = 30;
+    Material material;
+};
+
+// A filled rectangle on the screen (matrix brackets, rules), same units.
+struct ScreenRect {
+    glm::dvec2 topLeftPx{0, 0};
+    glm::dvec2 sizePx{0, 0};
+    Material material;
+};
+
 struct DrawList {
     Color background{1, 1, 1};
     CameraView camera;
     std::vector<Primitive> primitives;
     std::vector<LabelPrim> labels;
+    std::vector<ScreenText> texts;
+    std::vector<ScreenRect> rects;
 };
 
 }  // namespace cgem

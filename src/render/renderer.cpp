@@ -171,6 +171,44 @@ void drawLabels(ImageRGBA8& image, const DrawList& frame, const text::Typesetter
     }
 }
 
+// Screen-space text and rectangles, in pixels at 720 rows; negative
+// coordinates count from the right or bottom edge.
+void drawOverlays(ImageRGBA8& image, const DrawList& frame, const text::Typesetter* typesetter) {
+    const double scale = image.height() / 720.0;
+    auto place = [&](double v, int extent) { return v < 0 ? extent + v * scale : v * scale; };
+    for (const ScreenRect& r : frame.rects) {
+        if (r.material.opacity <= 0) continue;
+        const int x0 = static_cast<int>(std::lround(place(r.topLeftPx.x, image.width())));
+        const int y0 = static_cast<int>(std::lround(place(r.topLeftPx.y, image.height())));
+        const int x1 = x0 + std::max(1, static_cast<int>(std::lround(r.sizePx.x * scale)));
+        const int y1 = y0 + std::max(1, static_cast<int>(std::lround(r.sizePx.y * scale)));
+        const double a = std::min(1.0, r.material.opacity);
+        for (int y = std::max(0, y0); y < std::min(image.height(), y1); ++y)
+            for (int x = std::max(0, x0); x < std::min(image.width(), x1); ++x) {
+                Rgba8 p = image.at(x, y);
+                auto mix = [&](std::uint8_t d, float c) { return static_cast<std::uint8_t>(std::lround(d + (c * 255.0 - d) * a)); };
+                image.set(x, y, {mix(p.r, r.material.color.r), mix(p.g, r.material.color.g), mix(p.b, r.material.color.b), p.a});
+            }
+    }
+    if (frame.texts.empty()) return;
+    if (!typesetter) throw RuntimeError("the frame has text but the renderer was given no typesetter");
+    const int halo = std::max(1, static_cast<int>(std::lround(2 * scale)));
+    for (const ScreenText& t : frame.texts) {
+        if (t.material.opacity <= 0 || t.markup.empty()) continue;
+        const text::TextBitmap b = typesetter->layout(text::parseMarkup(t.markup), t.sizePx * scale, halo);
+        double x = place(t.positionPx.x, image.width()), y = place(t.positionPx.y, image.height());
+        // Align by the ink box without the halo margin; vertical middle is the x-height's middle.
+        const double inkW = b.width - 2.0 * halo;
+        x -= halo + (t.halign == HAlign::Center ? inkW / 2 : t.halign == HAlign::Right ? inkW : 0.0);
+        const double topToBaseline = t.valign == VAlign::Top      ? 0.8 * t.sizePx * scale
+                                     : t.valign == VAlign::Middle ? 0.3 * t.sizePx * scale
+                                                                  : -0.2 * t.sizePx * scale;
+        y += topToBaseline - b.baselineY;
+        text::blendText(image, b, static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)), t.material.color,
+                        frame.background, halo, t.material.opacity);
+    }
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -354,6 +392,7 @@ struct Renderer::Impl {
             if (!typesetter) throw RuntimeError("the frame has labels but the renderer was given no typesetter");
             drawLabels(image, frame, *typesetter);
         }
+        drawOverlays(image, frame, typesetter);
         return image;
     }
 };

@@ -2,6 +2,7 @@
 
 #include "math/camera.hpp"
 #include "math/rotation.hpp"
+#include "scene/text_template.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -162,7 +163,69 @@ struct ObjectEvaluator {
     Material material(double defaultOpacity) const {
         return Material{obj.color, std::clamp(num("opacity", defaultOpacity), 0.0, 1.0)};
     }
+    // The object's text with each ${field} replaced by the value's current number.
+    std::string text() const {
+        std::string out = obj.text;
+        const auto fields = parseTemplate(obj.text);
+        for (size_t i = fields.size(); i-- > 0;) {
+            const Expr& e = obj.props.at("$" + std::to_string(i));
+            const Value v = evaluateExpr(e, env, t, warn);
+            std::string s;
+            if (v.type == ValueType::Scalar) {
+                s = formatNumber(v.scalar, fields[i], obj.decimals);
+            } else {
+                s = "(" + formatNumber(v.vector.x, fields[i], obj.decimals) + ", " +
+                    formatNumber(v.vector.y, fields[i], obj.decimals) + ", " +
+                    formatNumber(v.vector.z, fields[i], obj.decimals) + ")";
+            }
+            out.replace(fields[i].begin, fields[i].end - fields[i].begin, s);
+        }
+        return out;
+    }
 };
+
+// A bracketed 3x3 matrix on the screen, its columns given as vectors (so it
+// shows exactly what the math core computed) and coloured per column.
+void addMatrix(DrawList& out, const ObjectEvaluator& o) {
+    const double size = o.num("size", 28);
+    const Material m = o.material(1);
+    const int decimals = o.obj.decimals;
+    const double cellW = size * 0.56 * (decimals + 3), rowH = size * 1.3, gap = size * 0.5;
+    const double bracketW = std::max(1.5, size * 0.07), serif = size * 0.3, pad = size * 0.25;
+    const double width = 2 * (bracketW + pad) + 3 * cellW + 2 * gap, height = 3 * rowH + pad;
+    // The anchor applies to the bracketed block.
+    glm::dvec2 topLeft = o.obj.positionPx;
+    if (o.obj.halign == HAlign::Center) topLeft.x -= width / 2;
+    if (o.obj.halign == HAlign::Right) topLeft.x -= width;
+    if (o.obj.valign == VAlign::Middle) topLeft.y -= height / 2;
+    if (o.obj.valign == VAlign::Bottom) topLeft.y -= height;
+    const double x0 = topLeft.x, y0 = topLeft.y;
+    // Brackets: a bar with two serifs on each side.
+    for (double side : {0.0, 1.0}) {
+        const double bx = side == 0 ? x0 : x0 + width - bracketW;
+        const double sx = side == 0 ? x0 : x0 + width - serif;
+        out.rects.push_back(ScreenRect{{bx, y0}, {bracketW, height}, m});
+        out.rects.push_back(ScreenRect{{sx, y0}, {serif, bracketW}, m});
+        out.rects.push_back(ScreenRect{{sx, y0 + height - bracketW}, {serif, bracketW}, m});
+    }
+    for (int c = 0; c < 3; ++c) {
+        const glm::dvec3 col = o.vec(("column" + std::to_string(c)).c_str(), glm::dvec3(0));
+        const Material cm{o.obj.columnColors.empty() ? m.color : o.obj.columnColors[c], m.opacity};
+        const double right = x0 + bracketW + pad + (c + 1) * cellW + c * gap;
+        for (int r = 0; r < 3; ++r) {
+            TemplateField f;
+            out.texts.push_back(ScreenText{formatNumber(col[r], f, decimals),
+                                           {right, y0 + pad / 2 + (r + 0.5) * rowH},
+                                           HAlign::Right,
+                                           VAlign::Middle,
+                                           size,
+                                           cm});
+        }
+    }
+    if (!o.obj.text.empty())
+        out.texts.push_back(ScreenText{o.obj.text, {x0 - size * 0.4, y0 + height / 2}, HAlign::Right, VAlign::Middle,
+                                       size, m});
+}
 
 void addObject(DrawList& out, const ObjectEvaluator& o) {
     switch (o.obj.kind) {
@@ -174,7 +237,7 @@ void addObject(DrawList& out, const ObjectEvaluator& o) {
             const Material m = o.material(1);
             out.primitives.push_back(ArrowPrim{from, tip, o.num("radius", 0.025), m});
             if (!o.obj.text.empty() && grow > 0)
-                out.labels.push_back(LabelPrim{o.obj.text, tip, from, o.obj.offsetPx, o.num("label_size", 30), m});
+                out.labels.push_back(LabelPrim{o.text(), tip, from, o.obj.offsetPx, o.num("label_size", 30), m});
             return;
         }
         case ObjectKind::Line: {
@@ -203,9 +266,14 @@ void addObject(DrawList& out, const ObjectEvaluator& o) {
             return;
         case ObjectKind::Label: {
             const glm::dvec3 at = o.vec("at", glm::dvec3(0));
-            out.labels.push_back(LabelPrim{o.obj.text, at, at, o.obj.offsetPx, o.num("size", 30), o.material(1)});
+            out.labels.push_back(LabelPrim{o.text(), at, at, o.obj.offsetPx, o.num("size", 30), o.material(1)});
             return;
         }
+        case ObjectKind::Text:
+            out.texts.push_back(ScreenText{o.text(), o.obj.positionPx, o.obj.halign, o.obj.valign, o.num("size", 30),
+                                           o.material(1)});
+            return;
+        case ObjectKind::Matrix: addMatrix(out, o); return;
         case ObjectKind::Axes: {
             const double len = o.num("length", 1.5);
             const double r = o.num("radius", 0.012);

@@ -1,6 +1,7 @@
 #include "scene/load_yaml.hpp"
 
 #include "scene/evaluate.hpp"
+#include "scene/text_template.hpp"
 #include "text/markup.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -163,10 +164,47 @@ private:
         return {};
     }
 
+    // ${name} fields in an object's text become expressions "$0", "$1", ...
+    // so undefined names are caught like any other reference.
+    void addTemplateFields(ObjectDef& obj, const YAML::Node& where) {  // where: the text's node
+        if (obj.text.empty()) return;
+        try {
+            const auto fields = parseTemplate(obj.text);
+            for (size_t i = 0; i < fields.size(); ++i) {
+                Expr ref;
+                ref.kind = Expr::Kind::Ref;
+                ref.ref = fields[i].name;
+                ref.loc = locOf(where);
+                obj.props["$" + std::to_string(i)] = ref;
+            }
+        } catch (const InputError&) {
+            // Already reported with the text by readLabelText.
+        }
+    }
+
+    void readAnchor(const YAML::Node& n, ObjectDef& obj) {
+        static const std::map<std::string, std::pair<HAlign, VAlign>> anchors = {
+            {"top-left", {HAlign::Left, VAlign::Top}},         {"top", {HAlign::Center, VAlign::Top}},
+            {"top-right", {HAlign::Right, VAlign::Top}},       {"left", {HAlign::Left, VAlign::Middle}},
+            {"center", {HAlign::Center, VAlign::Middle}},      {"right", {HAlign::Right, VAlign::Middle}},
+            {"bottom-left", {HAlign::Left, VAlign::Bottom}},   {"bottom", {HAlign::Center, VAlign::Bottom}},
+            {"bottom-right", {HAlign::Right, VAlign::Bottom}},
+        };
+        auto it = n.IsScalar() ? anchors.find(n.Scalar()) : anchors.end();
+        if (it == anchors.end())
+            return error(n, "anchor must be one of top-left, top, top-right, left, center, right, bottom-left, bottom, bottom-right");
+        obj.halign = it->second.first;
+        obj.valign = it->second.second;
+    }
+
     // Label markup is checked at load, so a typo fails with its position.
     std::string readLabelText(const YAML::Node& n) {
         try {
-            text::parseMarkup(n.Scalar());
+            // Fields are checked separately; the markup is checked with them filled in.
+            std::string sample = n.Scalar();
+            const auto fields = parseTemplate(sample);
+            for (auto f = fields.rbegin(); f != fields.rend(); ++f) sample.replace(f->begin, f->end - f->begin, "0");
+            text::parseMarkup(sample);
         } catch (const InputError& e) {
             error(n, e.what());
         }
@@ -483,7 +521,8 @@ private:
         }
         for (const auto& o : scene.objects)
             for (const auto& [key, e] : o.props)
-                expectType(e, vectorKeys().count(key) ? ValueType::Vector : ValueType::Scalar, "'" + key + "'");
+                if (key[0] != '$')  // text fields print numbers and vectors alike
+                    expectType(e, vectorKeys().count(key) ? ValueType::Vector : ValueType::Scalar, "'" + key + "'");
         expectType(scene.camera.fovYRad, ValueType::Scalar, "camera fov");
         for (const CameraKey& k : scene.camera.keys) {
             if (k.view.kind == ViewDef::Kind::Orbit) {
@@ -501,7 +540,8 @@ private:
     // ---- camera and objects ---------------------------------------------
 
     static const std::set<std::string>& vectorKeys() {
-        static const std::set<std::string> k = {"from", "to", "apex", "axis", "edge", "center", "start", "normal", "at"};
+        static const std::set<std::string> k = {"from",   "to", "apex",    "axis",    "edge",   "center",
+                                                "start",  "normal", "at", "column0", "column1", "column2"};
         return k;
     }
 
@@ -623,6 +663,8 @@ private:
             {"point", ObjectKind::Point, {"at", "radius", "opacity"}, {"at"}},
             {"axes", ObjectKind::Axes, {"length", "radius", "opacity", "label_size"}, {}},
             {"label", ObjectKind::Label, {"at", "size", "opacity"}, {"at"}},
+            {"text", ObjectKind::Text, {"size", "opacity"}, {}},
+            {"matrix", ObjectKind::Matrix, {"size", "opacity"}, {}},
         };
         for (const auto& item : n) {
             if (!item.IsMap() || item.size() != 1) {
@@ -651,6 +693,10 @@ private:
             if (spec->kind == ObjectKind::Line) allowed.push_back("dashed");
             if (spec->kind == ObjectKind::Arrow) allowed.push_back("label");
             if (spec->kind == ObjectKind::Label) allowed.insert(allowed.end(), {"text", "offset"});
+            if (spec->kind == ObjectKind::Text) allowed.insert(allowed.end(), {"text", "position", "anchor", "decimals"});
+            if (spec->kind == ObjectKind::Matrix)
+                allowed.insert(allowed.end(), {"columns", "colors", "label", "position", "anchor", "decimals"});
+            if (spec->kind == ObjectKind::Matrix || spec->kind == ObjectKind::Text) obj.decimals = spec->kind == ObjectKind::Matrix ? 3 : 2;
             if (spec->kind == ObjectKind::Axes) {
                 allowed.push_back("labels");
                 obj.axisLabels = {"*x*", "*y*", "*z*"};
@@ -680,6 +726,29 @@ private:
                         } else {
                             error(l, "labels must be three texts [x, y, z] or none");
                         }
+                    } else if (key == "position") {
+                        const YAML::Node pos = it->second;
+                        if (!pos.IsSequence() || pos.size() != 2 || !readNumber(pos[0], obj.positionPx.x) ||
+                            !readNumber(pos[1], obj.positionPx.y))
+                            error(pos, "position must be [x, y] in pixels at 720 rows from the top-left (negative: from the right/bottom)");
+                    } else if (key == "anchor") {
+                        readAnchor(it->second, obj);
+                    } else if (key == "decimals") {
+                        if (!readInt(it->second, obj.decimals) || obj.decimals < 0 || obj.decimals > 12)
+                            error(it->second, "decimals must be a whole number in 0..12");
+                    } else if (key == "columns") {
+                        const YAML::Node cols = it->second;
+                        if (!cols.IsSequence() || cols.size() != 3) {
+                            error(cols, "columns must be a list of three vectors, e.g. [Rx, Ry, Rz]");
+                        } else {
+                            for (int c = 0; c < 3; ++c) obj.props["column" + std::to_string(c)] = readExpr(cols[c]);
+                        }
+                    } else if (key == "colors") {
+                        const YAML::Node cols = it->second;
+                        if (!cols.IsSequence() || cols.size() != 3)
+                            error(cols, "colors must be a list of three colours, one per column");
+                        else
+                            for (int c = 0; c < 3; ++c) obj.columnColors.push_back(readColor(cols[c]));
                     } else if (key == "offset") {
                         const YAML::Node off = it->second;
                         if (!off.IsSequence() || off.size() != 2 || !readNumber(off[0], obj.offsetPx.x) ||
@@ -691,7 +760,12 @@ private:
             }
             for (const auto& req : spec->required)
                 if (!obj.props.count(req)) error(obj.loc, std::string(spec->name) + " needs '" + req + "'");
-            if (spec->kind == ObjectKind::Label && obj.text.empty()) error(obj.loc, "label needs 'text'");
+            if ((spec->kind == ObjectKind::Label || spec->kind == ObjectKind::Text) && obj.text.empty())
+                error(obj.loc, std::string(spec->name) + " needs 'text'");
+            if (spec->kind == ObjectKind::Matrix && !obj.props.count("column0"))
+                error(obj.loc, "matrix needs 'columns': three vectors, e.g. [Rx, Ry, Rz]");
+            if (spec->kind == ObjectKind::Label || spec->kind == ObjectKind::Text || spec->kind == ObjectKind::Arrow)
+                addTemplateFields(obj, body.IsMap() ? body[spec->kind == ObjectKind::Arrow ? "label" : "text"] : body);
             scene.objects.push_back(std::move(obj));
         }
     }

@@ -64,7 +64,7 @@ struct NamedValue {
     SourceLoc loc;
 };
 
-enum class ObjectKind { Arrow, Line, Cone, Arc, Disk, Point, Axes, Label };
+enum class ObjectKind { Arrow, Line, Cone, Arc, Disk, Point, Axes, Label, Text, Matrix };
 
 // One drawable. `props` holds every numeric or vector property by its key in
 // the scene file; which keys a kind takes is fixed by the loader.
@@ -77,6 +77,13 @@ struct ObjectDef {
     std::string text;             // label markup: a label's text, or an arrow's tip label
     glm::dvec2 offsetPx{0, 0};    // label: shift on screen, pixels at 720 rows (x right, y down)
     std::vector<std::string> axisLabels;  // axes: markup for the x, y, z tips (empty: none)
+    // Screen-space text and matrices: position in pixels at 720 rows from the
+    // top-left (negative: from the right/bottom), and which point of the box sits there.
+    glm::dvec2 positionPx{40, 40};
+    HAlign halign = HAlign::Left;
+    VAlign valign = VAlign::Top;
+    std::vector<Color> columnColors;  // matrix: one colour per column (empty: the object's colour)
+    int decimals = 3;                 // matrix entries and ${value} fields
     SourceLoc loc;
 };
 
@@ -137,7 +144,7 @@ inline std::vector<const Expr*> cameraExprs(const CameraDef& c) {
 
 inline bool usesLabels(const Scene& scene) {
     for (const ObjectDef& o : scene.objects)
-        if (!o.text.empty() || !o.axisLabels.empty()) return true;
+        if (!o.text.empty() || !o.axisLabels.empty() || o.kind == ObjectKind::Matrix) return true;
     return false;
 }
 

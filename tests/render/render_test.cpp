@@ -236,3 +236,27 @@ TEST(Renderer, ProjectToScreenIsBehindCameraAware) {
     EXPECT_NEAR(render::projectToScreen(cam, {0, 0, 0}, 100, 100).px.x, 50, 1e-9);
     EXPECT_FALSE(render::projectToScreen(cam, {0, -10, 0}, 100, 100).visible);
 }
+
+TEST(Renderer, ScreenTextAndRectsLandWhereTheyArePlaced) {
+    text::Typesetter typesetter(text::Typesetter::defaultFonts());
+    const int w = 160, h = 90;  // 1/8 of 1280x720: overlay units scale by 1/8
+    render::Renderer r(context(), {w, h, 4}, &typesetter);
+    DrawList frame;
+    frame.background = kWhite;
+    // Red text at the top-left; a blue bar anchored from the bottom-right edge.
+    frame.texts.push_back(ScreenText{"**M**", {40, 40}, HAlign::Left, VAlign::Top, 200, {kRed, 1.0}});
+    frame.rects.push_back(ScreenRect{{-200, -200}, {160, 80}, {{0.1f, 0.2f, 0.9f}, 1.0}});
+    ImageRGBA8 img = r.render(frame);
+    int redTopLeft = 0, redElsewhere = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if (isReddish(img.at(x, y))) (x < w / 2 && y < h / 2 ? redTopLeft : redElsewhere)++;
+    EXPECT_GT(redTopLeft, 40);
+    EXPECT_EQ(redElsewhere, 0);
+    // The bar spans x in [w - 25, w - 5), y in [h - 25, h - 15).
+    const Rgba8 inBar = img.at(w - 15, h - 20), outside = img.at(w - 15, h - 10);
+    EXPECT_GT(inBar.b, 200);
+    EXPECT_LT(inBar.r, 60);
+    EXPECT_EQ(outside, (Rgba8{255, 255, 255, 255}));
+    if (HasFailure()) keepForInspection(img, "overlays");
+}

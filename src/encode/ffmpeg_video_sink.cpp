@@ -1,6 +1,7 @@
 #include "encode/ffmpeg_video_sink.hpp"
 
 #include "core/error.hpp"
+#include "encode/palette.hpp"
 
 extern "C" {
 #include <libavutil/dict.h>
@@ -9,6 +10,7 @@ extern "C" {
 }
 
 #include <cerrno>
+#include <cstring>
 
 namespace cgem::encode {
 
@@ -36,6 +38,22 @@ void rejectUnused(const AVDictionary* opts, const char* consumer, const std::str
         throw RuntimeError(context + ": " + consumer + " did not accept option " + e->key + "=" + e->value);
 }
 
+// av_get_frame_filename reads '%' in the directory part as a directive.
+std::string escapePercent(const std::string& s) {
+    std::string out;
+    for (char c : s) {
+        if (c == '%') out += '%';
+        out += c;
+    }
+    return out;
+}
+
+// GIF palettes: 255 colours for the picture; the last entry is transparent,
+// which FFmpeg's GIF encoder uses for pixels that did not change since the
+// previous frame (as ffmpeg's palettegen reserves one by default).
+constexpr std::size_t kPaletteColours = 255;
+constexpr int kTransparentIndex = 255;
+
 }  // namespace
 
 ColourTags colourTagsFor(int width, int height) {
@@ -51,6 +69,9 @@ FfmpegVideoSink::FfmpegVideoSink(const std::string& path, const ContainerSpec& c
     std::string url;
     if (path == kStdoutPath) {
         url = "pipe:1";
+    } else if (container.isDirectory()) {
+        atomicDir_ = std::make_unique<AtomicOutputDir>(path, container.framePattern);
+        url = "file:" + escapePercent(atomicDir_->tempPath().string()) + "/" + container.framePattern;
     } else {
         atomic_ = std::make_unique<AtomicOutputPath>(path);
         // "file:" so a ':' in the path is never read as a protocol name.
@@ -60,6 +81,9 @@ FfmpegVideoSink::FfmpegVideoSink(const std::string& path, const ContainerSpec& c
     AVFormatContext* fmt = nullptr;
     check(avformat_alloc_output_context2(&fmt, nullptr, container.muxer, url.c_str()), "avformat_alloc_output_context2");
     format_.reset(fmt);
+    // No random UIDs (Matroska/WebM) and no library version strings: the same
+    // frames give the same bytes.
+    format_->flags |= AVFMT_FLAG_BITEXACT;
 
     stream_ = avformat_new_stream(format_.get(), nullptr);
     if (!stream_) throwAvError("avformat_new_stream", AVERROR(ENOMEM), displayName_);
@@ -95,7 +119,10 @@ FfmpegVideoSink::FfmpegVideoSink(const std::string& path, const ContainerSpec& c
     packet_.reset(av_packet_alloc());
     if (!packet_) throwAvError("av_packet_alloc", AVERROR(ENOMEM), displayName_);
 
-    openConverter();
+    if (codec.buffersFrames())
+        keepLimitBytes_ = codec.bufferLimitBytes;
+    else
+        openConverter(codec_->chroma_sample_location);
     state_ = State::Open;
 }
 
@@ -121,8 +148,9 @@ void FfmpegVideoSink::openEncoder(const CodecSpec& codec) {
         c.color_primaries = colour_.primaries;
         c.color_trc = colour_.transfer;
         c.color_range = colour_.range;
-        // MPEG-2/H.264 siting (co-sited with the left luma sample), matched in openConverter.
-        if (chromaSubsampledHorizontally(codec.pixFmt)) c.chroma_sample_location = AVCHROMA_LOC_LEFT;
+        // The codec's siting (MPEG-2/H.264: co-sited with the left luma
+        // sample), matched in openConverter.
+        if (chromaSubsampledHorizontally(codec.pixFmt)) c.chroma_sample_location = codec.chromaLocation;
     }
     if (format_->oformat->flags & AVFMT_GLOBALHEADER) c.flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
     if (codec.takesBitRate && settings_.bitRate) c.bit_rate = *settings_.bitRate;
@@ -133,7 +161,7 @@ void FfmpegVideoSink::openEncoder(const CodecSpec& codec) {
     rejectUnused(opts.d, "avcodec_open2", displayName_);
 }
 
-void FfmpegVideoSink::openConverter() {
+void FfmpegVideoSink::openConverter(AVChromaLocation chromaLocation) {
     const AVPixelFormat dst = codec_->pix_fmt;
     sws_.reset(sws_alloc_context());
     if (!sws_) throwAvError("sws_alloc_context", AVERROR(ENOMEM), displayName_);
@@ -148,11 +176,12 @@ void FfmpegVideoSink::openConverter() {
     set("dsth", settings_.height);
     set("dst_format", dst);
     set("sws_flags", kSwsFlags);
-    if (codec_->chroma_sample_location == AVCHROMA_LOC_LEFT) {
-        // Positions in 1/256 luma samples: left-aligned horizontally, between
-        // the two lines vertically, as the tag written in openEncoder says.
-        set("dst_h_chr_pos", 0);
-        set("dst_v_chr_pos", 128);
+    int xpos = 0, ypos = 0;
+    if (chromaLocation != AVCHROMA_LOC_UNSPECIFIED && avcodec_enum_to_chroma_pos(&xpos, &ypos, chromaLocation) == 0) {
+        // Positions in 1/256 luma samples (left: 0 across, 128 down, i.e.
+        // between the two lines), as the tag written in openEncoder says.
+        set("dst_h_chr_pos", xpos);
+        set("dst_v_chr_pos", ypos);
     }
     check(sws_init_context(s, nullptr, nullptr), "sws_init_context");
 
@@ -176,6 +205,21 @@ void FfmpegVideoSink::write(const ImageRGBA8& image) {
                          "x" + std::to_string(settings_.height));
 
     state_ = State::Failed;  // until this frame is fully handed over
+    if (keepLimitBytes_ > 0) {
+        const std::size_t pixels = static_cast<std::size_t>(image.width()) * static_cast<std::size_t>(image.height());
+        if (static_cast<std::int64_t>((kept_.size() + 1) * pixels * 3) > keepLimitBytes_)
+            throw InputError(displayName_ + ": GIF output keeps every frame until the end to build the clip's "
+                             "palette, at most " + std::to_string(keepLimitBytes_ >> 20) + " MiB (" +
+                             std::to_string(kept_.size()) + " frames of this size); use a smaller --size or --fps, "
+                             "a shorter clip, or .mp4/.webm");
+        std::vector<std::uint8_t> rgb(pixels * 3);
+        const std::uint8_t* src = image.data();
+        for (std::size_t i = 0; i < pixels; ++i) std::memcpy(&rgb[3 * i], src + 4 * i, 3);
+        kept_.push_back(std::move(rgb));
+        ++framesWritten_;
+        state_ = State::Open;
+        return;
+    }
     // The encoder may still hold a reference to the previous frame's buffers
     // (wrapped_avframe always does); this copies them away if so.
     check(av_frame_make_writable(frame_.get()), "av_frame_make_writable");
@@ -211,11 +255,39 @@ void FfmpegVideoSink::finish() {
     if (framesWritten_ == 0) throw RuntimeError(displayName_ + ": no frames were written");
 
     state_ = State::Failed;
+    if (keepLimitBytes_ > 0) encodeKeptFrames();
     encode(nullptr);  // flush the frames the encoder still holds (B-frames, lookahead)
     check(av_write_trailer(format_.get()), "av_write_trailer");
     if (!(format_->oformat->flags & AVFMT_NOFILE)) check(avio_closep(&format_->pb), "avio_closep");
     if (atomic_) atomic_->commit();
+    if (atomicDir_) atomicDir_->commit();
     state_ = State::Finished;
+}
+
+void FfmpegVideoSink::encodeKeptFrames() {
+    const std::size_t pixels = static_cast<std::size_t>(settings_.width) * static_cast<std::size_t>(settings_.height);
+    std::vector<PackedRgb> colours;
+    {
+        PaletteBuilder builder;  // 64 MiB of counts, gone before mapping starts
+        for (const auto& rgb : kept_) builder.add(rgb.data(), pixels);
+        colours = builder.build(kPaletteColours);
+    }
+    std::uint32_t palette[256];
+    for (int i = 0; i < 256; ++i) {
+        const PackedRgb c = colours[static_cast<std::size_t>(i) < colours.size() ? static_cast<std::size_t>(i) : 0];
+        palette[i] = 0xFF000000u | c;  // AV_PIX_FMT_PAL8 entries are native-endian ARGB
+    }
+    palette[kTransparentIndex] = 0;
+    PaletteMapper mapper(std::move(colours));
+    for (std::size_t i = 0; i < kept_.size(); ++i) {
+        check(av_frame_make_writable(frame_.get()), "av_frame_make_writable");
+        mapper.map(kept_[i].data(), settings_.width, settings_.height, frame_->data[0], frame_->linesize[0]);
+        std::memcpy(frame_->data[1], palette, sizeof palette);
+        frame_->pts = static_cast<std::int64_t>(i);
+        encode(frame_.get());
+        std::vector<std::uint8_t>().swap(kept_[i]);  // memory goes down as frames go out
+    }
+    kept_.clear();
 }
 
 }  // namespace cgem::encode

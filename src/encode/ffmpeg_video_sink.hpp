@@ -1,8 +1,12 @@
 #pragma once
 // The FFmpeg-backed FrameSink behind openVideoOutput, in the shape of FFmpeg's
 // doc/examples/mux.c: one video stream, RGBA converted with libswscale, frames
-// encoded in order and muxed as they come out.
+// encoded in order and muxed as they come out. Two variations: image
+// sequences go into a directory through AtomicOutputDir, and paletted output
+// (GIF) keeps its frames until finish(), which builds the clip's palette
+// (encode/palette.hpp) and only then encodes them.
 #include "core/atomic_file.hpp"
+#include "encode/atomic_dir.hpp"
 #include "encode/ffmpeg_support.hpp"
 #include "encode/frame_sink.hpp"
 #include "encode/video_formats.hpp"
@@ -10,6 +14,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace cgem::encode {
 
@@ -45,7 +50,9 @@ private:
     enum class State { Open, Finished, Failed };
 
     void openEncoder(const CodecSpec& codec);
-    void openConverter();
+    void openConverter(AVChromaLocation chromaLocation);
+    // GIF: palette for all kept frames, then each mapped and encoded.
+    void encodeKeptFrames();
     // Sends a frame (null: flush) and muxes every packet the encoder has ready.
     void encode(const AVFrame* frame);
     int check(int ret, const char* call) const { return avCheck(ret, call, displayName_); }
@@ -57,13 +64,18 @@ private:
     std::int64_t framesWritten_ = 0;
 
     // Declared before the FFmpeg state so it is destroyed after the file is closed.
-    std::unique_ptr<AtomicOutputPath> atomic_;  // null when writing to stdout
+    std::unique_ptr<AtomicOutputPath> atomic_;    // null when writing to stdout or a directory
+    std::unique_ptr<AtomicOutputDir> atomicDir_;  // image sequences only
     OutputFormatContextPtr format_;
     AVStream* stream_ = nullptr;  // owned by format_
     CodecContextPtr codec_;
     FramePtr frame_;
     PacketPtr packet_;
-    SwsContextPtr sws_;
+    SwsContextPtr sws_;  // null for paletted output
+
+    // Paletted output: the frames as RGB24 until finish(), within this many bytes.
+    std::int64_t keepLimitBytes_ = 0;
+    std::vector<std::vector<std::uint8_t>> kept_;
 };
 
 }  // namespace cgem::encode

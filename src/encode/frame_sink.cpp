@@ -8,6 +8,9 @@ extern "C" {
 #include <libavutil/pixdesc.h>
 }
 
+#include <cctype>
+#include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <unistd.h>
 
@@ -19,6 +22,10 @@ std::string sizeText(int w, int h) {
     return std::to_string(w) + "x" + std::to_string(h);
 }
 
+std::string mebibytes(std::int64_t bytes) {
+    return std::to_string(bytes >> 20) + " MiB";
+}
+
 // Everything the user can get wrong is caught here, before a file is created.
 void validate(const ContainerSpec& container, const CodecSpec& codec, const VideoSettings& s) {
     const std::string what = std::string(container.label) + " (" + std::string(codec.names.front()) + ")";
@@ -26,7 +33,7 @@ void validate(const ContainerSpec& container, const CodecSpec& codec, const Vide
         throw InputError("video size must be positive, got " + sizeText(s.width, s.height));
     if (s.fps <= 0) throw InputError("video frame rate must be positive, got " + std::to_string(s.fps));
 
-    if (const AVPixFmtDescriptor* d = av_pix_fmt_desc_get(codec.pixFmt)) {
+    if (const AVPixFmtDescriptor* d = av_pix_fmt_desc_get(codec.pixFmt); d && !(d->flags & AV_PIX_FMT_FLAG_PAL)) {
         const int stepW = 1 << d->log2_chroma_w;
         const int stepH = 1 << d->log2_chroma_h;
         if (s.width % stepW != 0 || s.height % stepH != 0) {
@@ -37,12 +44,35 @@ void validate(const ContainerSpec& container, const CodecSpec& codec, const Vide
                              "; got " + sizeText(s.width, s.height));
         }
     }
+    if (codec.sizeMultiple > 1 && (s.width % codec.sizeMultiple != 0 || s.height % codec.sizeMultiple != 0))
+        throw InputError(what + " output needs width and height that are multiples of " +
+                         std::to_string(codec.sizeMultiple) + "; got " + sizeText(s.width, s.height) +
+                         " (e.g. --size 640x480)");
+    if (codec.minSide > 0 && (s.width < codec.minSide || s.height < codec.minSide))
+        throw InputError(what + " output needs at least " + sizeText(codec.minSide, codec.minSide) + "; got " +
+                         sizeText(s.width, s.height));
+    if (codec.maxFps > 0 && s.fps > codec.maxFps)
+        throw InputError(what + " output plays at most " + std::to_string(codec.maxFps) + " fps (GIF delays are " +
+                         "whole hundredths of a second; browsers slow shorter ones down); got " +
+                         std::to_string(s.fps) + ": use --fps " + std::to_string(codec.maxFps) + " or less, " +
+                         "ideally one that divides 100 (10, 20, 25, 50)");
+    if (codec.buffersFrames() && s.frameCount) {
+        const std::int64_t bytes = *s.frameCount * s.width * s.height * 3;
+        if (bytes > codec.bufferLimitBytes)
+            throw InputError(what + " output keeps every frame until the end to build the clip's palette, at most " +
+                             mebibytes(codec.bufferLimitBytes) + "; " + std::to_string(*s.frameCount) +
+                             " frames of " + sizeText(s.width, s.height) + " need " + mebibytes(bytes) +
+                             ": use a smaller --size or --fps, or .mp4/.webm");
+    }
 
     if (s.crf) {
-        if (!codec.crf) throw InputError(what + " output has no crf setting");
+        if (!codec.crf)
+            throw InputError(what + " output has no quality (--crf) setting" +
+                             (codec.takesBitRate ? std::string("; it takes a bit rate") : std::string()));
         if (*s.crf < codec.crf->min || *s.crf > codec.crf->max)
-            throw InputError("crf for " + what + " must be in " + std::to_string(codec.crf->min) + ".." +
-                             std::to_string(codec.crf->max) + ", got " + std::to_string(*s.crf));
+            throw InputError("crf for " + what + " (its " + codec.crf->meaning + ") must be in " +
+                             std::to_string(codec.crf->min) + ".." + std::to_string(codec.crf->max) + ", got " +
+                             std::to_string(*s.crf));
     }
     if (s.bitRate) {
         if (!codec.takesBitRate) throw InputError(what + " output takes no bit rate");
@@ -50,6 +80,11 @@ void validate(const ContainerSpec& container, const CodecSpec& codec, const Vide
         if (*s.bitRate < 1000) throw InputError("bit rate must be at least 1000 bits per second, got " +
                                                  std::to_string(*s.bitRate));
     }
+}
+
+std::string lower(std::string s) {
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
 }
 
 }  // namespace
@@ -64,10 +99,16 @@ std::unique_ptr<FrameSink> openVideoOutput(const std::string& path, const VideoS
                          "; " + supportedOutputsText());
     }
     const CodecSpec* codec = findCodec(*container, settings.codec);
-    if (!codec)
+    if (!codec) {
+        const std::string elsewhere = containersTaking(settings.codec);
         throw InputError("codec \"" + settings.codec + "\" is not available for " + std::string(container->label) +
-                         " output; supported: " + supportedCodecsText(*container));
+                         " output; supported: " + supportedCodecsText(*container) +
+                         (elsewhere.empty() ? "; " + supportedOutputsText()
+                                            : "; \"" + settings.codec + "\" is for " + elsewhere));
+    }
     validate(*container, *codec, settings);
+    if (!avcodec_find_encoder_by_name(codec->encoder))
+        throw RuntimeError("cannot write " + path + ": " + missingEncoderText(*codec));
     if (path == kStdoutPath && ::isatty(STDOUT_FILENO))
         throw InputError("refusing to write video to a terminal: redirect standard output or pipe it (e.g. | ffplay -)");
     return std::make_unique<FfmpegVideoSink>(path, *container, *codec, settings);
@@ -75,6 +116,39 @@ std::unique_ptr<FrameSink> openVideoOutput(const std::string& path, const VideoS
 
 bool isVideoPath(const std::string& path) {
     return findContainer(path) != nullptr;
+}
+
+OutputRequest parseOutputArgument(const std::string& argument) {
+    const auto colon = argument.find(':');
+    if (colon != std::string::npos && colon + 1 < argument.size()) {
+        const std::string prefix = argument.substr(0, colon);
+        if (isCodecName(prefix)) return {argument.substr(colon + 1), lower(prefix)};
+    }
+    return {argument, ""};
+}
+
+std::int64_t parseBitRate(const std::string& text) {
+    const auto bad = [&] {
+        return InputError("bit rate: expected bits per second like 2500000, 2500k or 2.5M; got '" + text + "'");
+    };
+    double value = 0;
+    const char* begin = text.data();
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(begin, end, value, std::chars_format::fixed);
+    if (ec != std::errc() || ptr == begin) throw bad();
+    double scale = 1;
+    if (ptr != end) {
+        if (ptr + 1 != end) throw bad();
+        switch (*ptr) {
+            case 'k': case 'K': scale = 1e3; break;
+            case 'm': case 'M': scale = 1e6; break;
+            default: throw bad();
+        }
+    }
+    const double bits = value * scale;
+    if (!std::isfinite(bits) || bits < 1000 || bits > 1e12)
+        throw InputError("bit rate must be between 1k and 1000000M bits per second; got '" + text + "'");
+    return static_cast<std::int64_t>(std::llround(bits));
 }
 
 }  // namespace cgem::encode

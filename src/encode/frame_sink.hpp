@@ -18,6 +18,10 @@ struct VideoSettings {
     std::string codec;                 // empty: the container's default codec
     std::optional<int> crf;            // quality override where the codec has one
     std::optional<std::int64_t> bitRate;  // bits per second, where the codec takes one
+    // How many frames the caller will write, when it knows: outputs that keep
+    // frames until finish() (GIF) refuse a clip that would not fit up front
+    // instead of after rendering it.
+    std::optional<std::int64_t> frameCount;
 };
 
 // Something that takes frames: open in the factory, write() each frame, then
@@ -33,13 +37,35 @@ public:
     virtual std::int64_t framesWritten() const = 0;
 };
 
-// Opens an output chosen by the path: ".mp4" (H.264), ".y4m" (raw
-// yuv4mpegpipe), or "-" (y4m on standard output). Throws cgem::InputError for
-// an unknown extension or codec (the message lists the supported choices) and
-// cgem::RuntimeError when FFmpeg fails.
+// Opens an output chosen by the path and settings.codec:
+//   .mp4  h264 (default), hevc          .webm  vp9 (default), av1
+//   .avi  cinepak (default), msmpeg4v3, divx
+//   .gif  gif (one palette for the clip)
+//   DIR/  png: a PNG sequence DIR/frame_00000.png, ... (a path ending in '/')
+//   .y4m  rawvideo;  "-": y4m on standard output
+// Throws cgem::InputError for an unknown extension or codec, a codec the
+// container cannot hold, or settings the codec cannot take (the message lists
+// the supported choices), and cgem::RuntimeError when this FFmpeg lacks the
+// encoder (the message names the package) or FFmpeg fails.
 std::unique_ptr<FrameSink> openVideoOutput(const std::string& path, const VideoSettings& settings);
 
-// True when openVideoOutput knows this path's extension (or it is "-").
+// True when openVideoOutput knows this path's extension (or it is "-" or a
+// directory path ending in '/').
 bool isVideoPath(const std::string& path);
+
+// One -o argument: "PATH" or "CODEC:PATH", where CODEC is one of the codec
+// names openVideoOutput knows (case-insensitive), so one render can feed, say,
+// "cinepak:a.avi" and "divx:b.avi". A prefix that is not a codec name is part
+// of the path ("a:b/x.y4m" is a file in directory "a:b"); write "./h264:x.mp4"
+// for a file whose name starts with a codec name and a colon.
+struct OutputRequest {
+    std::string path;
+    std::string codec;  // empty: none given
+};
+OutputRequest parseOutputArgument(const std::string& argument);
+
+// "2500000", "2500k", "2.5M" (k = 1000, M = 1000000) -> bits per second.
+// Throws cgem::InputError naming the accepted forms.
+std::int64_t parseBitRate(const std::string& text);
 
 }  // namespace cgem::encode

@@ -18,25 +18,44 @@ extern "C" {
 
 namespace cgem::encode {
 
+// The range and default of what VideoSettings::crf sets for a codec.
 struct CrfRange {
     int min = 0;
     int max = 0;
     int defaultValue = 0;
+    // What the number is, for messages: "crf" or "quantizer (qscale)".
+    const char* meaning = "crf";
 };
 
 struct CodecSpec {
     // What VideoSettings::codec accepts; names[0] is the one shown in messages.
     std::vector<std::string_view> names;
     const char* encoder = nullptr;  // avcodec_find_encoder_by_name
+    // Who provides the encoder, for the message when this FFmpeg lacks it:
+    // the external library FFmpeg links ("libx265"), or null for FFmpeg's own.
+    const char* library = nullptr;
+    const char* debianPackage = nullptr;  // the library's Debian 12 package ("libx265-199")
     AVPixelFormat pixFmt = AV_PIX_FMT_NONE;
     const CrfRange* crf = nullptr;  // null: the codec has no quality knob
     bool takesBitRate = false;
     // FourCC to store instead of the muxer's default (e.g. "DX50" for MPEG-4 in
     // AVI); 0 keeps the default.
     std::uint32_t codecTag = 0;
+    // Where 4:2:0 chroma samples sit, written in the stream where the format
+    // can say so and used by the RGB -> YUV conversion.
+    AVChromaLocation chromaLocation = AVCHROMA_LOC_LEFT;
+    // Size rules beyond the pixel format's chroma subsampling (0: none).
+    int sizeMultiple = 0;  // width and height must be multiples of this
+    int minSide = 0;       // width and height must be at least this
+    int maxFps = 0;
+    // GIF: frames are kept (as RGB24) until finish(), which builds one palette
+    // for the clip and then encodes; at most this many bytes of them.
+    std::int64_t bufferLimitBytes = 0;
     // Codec-specific setup after the generic fields are filled in: private
     // options go into opts (passed to avcodec_open2). May be null.
     void (*configure)(AVCodecContext& ctx, AVDictionary*& opts, const VideoSettings& settings) = nullptr;
+
+    bool buffersFrames() const { return bufferLimitBytes > 0; }
 };
 
 struct ContainerSpec {
@@ -46,21 +65,36 @@ struct ContainerSpec {
     // Muxer options in av_dict_parse_string syntax ("key=value:key=value").
     const char* muxerOptions = "";
     std::vector<CodecSpec> codecs;  // codecs[0] is the container's default
+    // An image sequence: the path names a directory ("DIR/") and the muxer
+    // writes one file per frame, named by this av_get_frame_filename pattern.
+    const char* framePattern = nullptr;
+
+    bool isDirectory() const { return framePattern != nullptr; }
 };
 
 // The container that writes y4m to standard output when the path is "-".
 inline constexpr std::string_view kStdoutPath = "-";
 
-// The row for a path (by extension, case-insensitive; "-" means y4m), or null.
+// The row for a path (by extension, case-insensitive; "-" means y4m; a path
+// ending in '/' is a directory for an image sequence), or null.
 const ContainerSpec* findContainer(const std::string& path);
 const ContainerSpec& stdoutContainer();
 
 // The codec row for a VideoSettings::codec name (empty: the default), or null.
 const CodecSpec* findCodec(const ContainerSpec& container, const std::string& name);
 
-// "…; supported: .mp4 (h264), .y4m (rawvideo), - (y4m on standard output)".
+// True when name is any codec name of any container (case-insensitive).
+bool isCodecName(const std::string& name);
+
+// The containers with a codec of this name, "" when none: ".webm" for "vp9".
+std::string containersTaking(const std::string& codecName);
+
+// "supported: .mp4 (h264, hevc), ..., - (y4m on standard output)".
 std::string supportedOutputsText();
-// "h264 (also libx264)".
+// "h264 (also libx264), hevc (also h265, libx265)".
 std::string supportedCodecsText(const ContainerSpec& container);
+
+// "libx265 encoder: ... install ..." for a codec this FFmpeg build lacks.
+std::string missingEncoderText(const CodecSpec& codec);
 
 }  // namespace cgem::encode

@@ -59,25 +59,46 @@ double ease(Easing easing, double u) {
     return u;
 }
 
-double sampleTrack(const std::vector<Keyframe>& keys, double t) {
-    if (keys.empty()) return 0;
-    if (t <= keys.front().timeSec) return keys.front().value;
-    if (t >= keys.back().timeSec) return keys.back().value;
+namespace {
+
+// The keys around t and the eased fraction between them; a == b outside the keys.
+struct TrackSegment {
+    const Keyframe* a;
+    const Keyframe* b;
+    double u;
+};
+
+TrackSegment segmentAt(const std::vector<Keyframe>& keys, double t) {
+    if (t <= keys.front().timeSec) return {&keys.front(), &keys.front(), 0.0};
+    if (t >= keys.back().timeSec) return {&keys.back(), &keys.back(), 0.0};
     // First key strictly after t; keys are sorted by the loader.
     auto next = std::upper_bound(keys.begin(), keys.end(), t,
                                  [](double time, const Keyframe& k) { return time < k.timeSec; });
     const Keyframe& b = *next;
     const Keyframe& a = *(next - 1);
     const double span = b.timeSec - a.timeSec;
-    const double u = span > 0 ? (t - a.timeSec) / span : 1.0;
-    return a.value + (b.value - a.value) * ease(b.easing, u);
+    return {&a, &b, ease(b.easing, span > 0 ? (t - a.timeSec) / span : 1.0)};
+}
+
+}  // namespace
+
+double sampleTrack(const std::vector<Keyframe>& keys, double t) {
+    if (keys.empty()) return 0;
+    const TrackSegment s = segmentAt(keys, t);
+    return s.a->value + (s.b->value - s.a->value) * s.u;
+}
+
+glm::dvec3 sampleVectorTrack(const std::vector<Keyframe>& keys, double t) {
+    if (keys.empty()) return glm::dvec3(0);
+    const TrackSegment s = segmentAt(keys, t);
+    return s.a->vector + (s.b->vector - s.a->vector) * s.u;
 }
 
 Value evaluateExpr(const Expr& e, const Environment& env, double t, const WarningSink& warn) {
     switch (e.kind) {
         case Expr::Kind::Number: return scalar(e.number);
         case Expr::Kind::Vector: return vector(e.vector);
-        case Expr::Kind::Track: return scalar(sampleTrack(e.keys, t));
+        case Expr::Kind::Track: return e.vectorTrack ? vector(sampleVectorTrack(e.keys, t)) : scalar(sampleTrack(e.keys, t));
         case Expr::Kind::Ref: {
             auto it = env.find(e.ref);
             if (it == env.end()) fail(e.loc, "'" + e.ref + "' is not defined");
@@ -227,6 +248,51 @@ void addMatrix(DrawList& out, const ObjectEvaluator& o) {
                                        size, m});
 }
 
+// A curved arrow for an angle: either a turn by `angle` about `axis` starting
+// towards `start`, or the angle between `from` and `to` (like φ between a and v).
+void addAngleMarker(DrawList& out, const ObjectEvaluator& o) {
+    const glm::dvec3 center = o.vec("center", glm::dvec3(0));
+    const double radius = o.num("radius", 0.5);
+    const double tube = o.num("tube", 0.01);
+    const Material m = o.material(1);
+    glm::dvec3 axis, radial;
+    double sweep;
+    bool head;
+    if (o.find("axis")) {
+        axis = o.axis("axis");
+        const glm::dvec3 start = math::perpendicularPart(o.vec("start", glm::dvec3(0)), axis);
+        if (glm::length(start) < 1e-12) fail(o.find("start")->loc, "the angle's start is parallel to its axis");
+        radial = radius * glm::normalize(start);
+        sweep = o.num("angle", 0.0);
+        head = o.obj.head != 0;
+    } else {
+        const glm::dvec3 u = o.vec("from", glm::dvec3(0)), w = o.vec("to", glm::dvec3(0));
+        const glm::dvec3 n = glm::cross(u, w);
+        if (glm::length(u) < 1e-12 || glm::length(w) < 1e-12 || glm::length(n) < 1e-12 * glm::length(u) * glm::length(w))
+            fail(o.obj.loc, "the angle between parallel or zero vectors has no plane to draw in");
+        axis = glm::normalize(n);
+        radial = radius * glm::normalize(u);
+        sweep = math::angleBetween(u, w);
+        head = o.obj.head == 1;
+    }
+    if (std::abs(sweep) < 1e-9) return;
+    const glm::dvec3 end = math::rotateAbout(radial, axis, sweep);
+    double arcSweep = sweep;
+    if (head) {
+        // The head takes the arc's last stretch, pointing along the turn.
+        const double headLen = std::min(0.45 * std::abs(sweep) * radius, 9.0 * tube);
+        const double headAngle = headLen / radius * (sweep > 0 ? 1 : -1);
+        arcSweep = sweep - headAngle;
+        const glm::dvec3 headBase = center + math::rotateAbout(radial, axis, arcSweep);
+        out.primitives.push_back(ArrowPrim{headBase - (center + end - headBase) * 1e-3, center + end, tube * 1.1, m});
+    }
+    out.primitives.push_back(ArcPrim{center, axis, radial, arcSweep, tube, m});
+    if (!o.obj.text.empty()) {
+        const glm::dvec3 mid = center + math::rotateAbout(radial, axis, sweep / 2);
+        out.labels.push_back(LabelPrim{o.text(), mid, center, o.obj.offsetPx, o.num("label_size", 28), m});
+    }
+}
+
 void addObject(DrawList& out, const ObjectEvaluator& o) {
     switch (o.obj.kind) {
         case ObjectKind::Arrow: {
@@ -274,6 +340,8 @@ void addObject(DrawList& out, const ObjectEvaluator& o) {
                                            o.material(1)});
             return;
         case ObjectKind::Matrix: addMatrix(out, o); return;
+        case ObjectKind::Angle: addAngleMarker(out, o); return;
+        case ObjectKind::Ghost: return;  // evaluate() draws ghosts: they need the scene at another time
         case ObjectKind::Axes: {
             const double len = o.num("length", 1.5);
             const double r = o.num("radius", 0.012);
@@ -348,7 +416,24 @@ DrawList evaluate(const Scene& scene, double t, const WarningSink& warn) {
 
     out.camera = evaluateCamera(scene.camera, env, t, warn);
 
-    for (const ObjectDef& obj : scene.objects) addObject(out, ObjectEvaluator{obj, env, t, warn});
+    for (const ObjectDef& obj : scene.objects) {
+        if (obj.kind != ObjectKind::Ghost) {
+            addObject(out, ObjectEvaluator{obj, env, t, warn});
+            continue;
+        }
+        // A faded copy of another object as it was at the ghost's time.
+        const auto original = std::find_if(scene.objects.begin(), scene.objects.end(),
+                                           [&](const ObjectDef& o) { return o.id == obj.ghostOf; });
+        if (original == scene.objects.end()) fail(obj.loc, "ghost of '" + obj.ghostOf + "': no object has that id");
+        DrawList copy;
+        const Environment then = evaluateValues(scene, obj.ghostTimeSec, warn);
+        addObject(copy, ObjectEvaluator{*original, then, obj.ghostTimeSec, warn});
+        const double opacity = std::clamp(ObjectEvaluator{obj, env, t, warn}.num("opacity", 0.3), 0.0, 1.0);
+        for (Primitive& p : copy.primitives) {
+            std::visit([&](auto& prim) { prim.material.opacity *= opacity; }, p);
+            out.primitives.push_back(std::move(p));
+        }
+    }
     return out;
 }
 

@@ -24,6 +24,8 @@ double ease(Easing easing, double u);
 
 // The track's value at time t: held before the first and after the last key.
 double sampleTrack(const std::vector<Keyframe>& keys, double timeSec);
+// The same for a vector track, component by component.
+glm::dvec3 sampleVectorTrack(const std::vector<Keyframe>& keys, double timeSec);
 
 // Evaluates one expression against already-evaluated named values. Non-unit
 // axes given to parallel/perpendicular/rotate are normalized and reported to

@@ -38,6 +38,33 @@ std::string trim(const std::string& s) {
     return b == std::string::npos ? "" : s.substr(b, e - b + 1);
 }
 
+// Edit distance, for "did you mean" hints on typos.
+size_t editDistance(const std::string& a, const std::string& b) {
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+        size_t diag = row[0];
+        row[0] = i;
+        for (size_t j = 1; j <= b.size(); ++j) {
+            const size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+
+// The allowed name nearest to a typo, if it is near enough to be meant.
+std::string closestName(const std::string& typo, const std::vector<std::string>& allowed) {
+    std::string best;
+    size_t bestDistance = std::max<size_t>(1, typo.size() / 3) + 1;
+    for (const auto& name : allowed) {
+        const size_t d = editDistance(typo, name);
+        if (d < bestDistance) bestDistance = d, best = name;
+    }
+    return best;
+}
+
 // A plain decimal number, whole string (no hex, inf or nan, which strtod takes).
 bool parseDecimal(const std::string& s, double& out) {
     if (s.empty() || s.find_first_not_of("0123456789+-.eE") != std::string::npos) return false;
@@ -63,7 +90,8 @@ public:
             error(root, "a scene file must be a mapping with keys settings, values, camera, objects");
             finish();
         }
-        checkKeys(root, {"cgem", "settings", "values", "camera", "objects"}, "top level");
+        checkKeys(root, {"cgem", "settings", "colors", "values", "camera", "objects"}, "top level");
+        if (root["colors"]) readColors(root["colors"]);
         if (root["cgem"]) {
             int version = 0;
             if (!readInt(root["cgem"], version) || version != 1) error(root["cgem"], "unsupported scene format version (expected cgem: 1)");
@@ -72,6 +100,7 @@ public:
         if (root["values"]) readValues(root["values"], scene);
         readCamera(root["camera"], scene.camera);
         if (root["objects"]) readObjects(root["objects"], scene);
+        checkGhosts(scene);
         finish();
         orderValues(scene);
         finish();
@@ -90,6 +119,7 @@ private:
     std::vector<std::string> errors_;
     std::map<std::string, ValueType> types_;
     std::set<std::pair<int, int>> emptyValuesReported_;
+    std::map<std::string, Color> sceneColors_;
 
     SourceLoc locOf(const YAML::Mark& m) const {
         if (m.is_null()) return SourceLoc{file_, 0, 0};
@@ -129,7 +159,10 @@ private:
             if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
                 std::string list;
                 for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-                error(it->first, "unknown key '" + key + "' in " + where + " (expected one of: " + list + ")");
+                const std::string near = closestName(key, allowed);
+                error(it->first, "unknown key '" + key + "' in " + where +
+                                     (near.empty() ? "" : " (did you mean '" + near + "'?)") + " (expected one of: " +
+                                     list + ")");
             }
         }
     }
@@ -143,9 +176,21 @@ private:
 
     bool readNumber(const YAML::Node& n, double& out) { return n.IsScalar() && parseNumber(n.Scalar(), out); }
 
+    // The scene's own colour names, declared once: colors: {parallel: green, ...}
+    void readColors(const YAML::Node& n) {
+        if (!n.IsMap()) return error(n, "colors must be a mapping of name: colour");
+        for (auto it = n.begin(); it != n.end(); ++it) {
+            const std::string name = it->first.Scalar();
+            if (reportIfEmpty(it->first, it->second, "colour")) continue;
+            if (sceneColors_.count(name)) error(it->first, "colour '" + name + "' is defined twice");
+            sceneColors_[name] = readColor(it->second);
+        }
+    }
+
     Color readColor(const YAML::Node& n) {
         if (n.IsScalar()) {
             const std::string s = n.Scalar();
+            if (auto own = sceneColors_.find(s); own != sceneColors_.end()) return own->second;
             auto it = palette().find(s);
             if (it != palette().end()) return it->second;
             if (s.size() == 7 && s[0] == '#' && s.find_first_not_of("0123456789abcdefABCDEF", 1) == std::string::npos) {
@@ -160,8 +205,24 @@ private:
         }
         std::string names;
         for (const auto& [k, v] : palette()) names += (names.empty() ? "" : ", ") + k;
+        for (const auto& [k, v] : sceneColors_) names += ", " + k;
         error(n, "expected a colour: a name (" + names + "), \"#rrggbb\", or [r, g, b] in 0..1");
         return {};
+    }
+
+    // Ids are unique; a ghost copies an object that exists and is no ghost itself.
+    void checkGhosts(const Scene& scene) {
+        std::map<std::string, const ObjectDef*> byId;
+        for (const ObjectDef& o : scene.objects)
+            if (!o.id.empty() && !byId.emplace(o.id, &o).second) error(o.loc, "object id '" + o.id + "' is used twice");
+        for (const ObjectDef& o : scene.objects) {
+            if (o.kind != ObjectKind::Ghost || o.ghostOf.empty()) continue;
+            auto it = byId.find(o.ghostOf);
+            if (it == byId.end()) error(o.loc, "ghost of '" + o.ghostOf + "': no object has that id");
+            else if (it->second->kind == ObjectKind::Ghost) error(o.loc, "a ghost cannot copy another ghost");
+            else if (o.ghostTimeSec > scene.settings.durationSec)
+                error(o.loc, "ghost time is after the end of the scene");
+        }
     }
 
     // ${name} fields in an object's text become expressions "$0", "$1", ...
@@ -374,7 +435,19 @@ private:
                 continue;
             }
             if (!readNumber(k[0], key.timeSec) || key.timeSec < 0) error(k[0], "keyframe time must be a number of seconds >= 0");
-            if (!readNumber(k[1], key.value)) error(k[1], "keyframe value must be a number (e.g. 1.5, 90deg, 2pi/3)");
+            const bool isVector = k[1].IsSequence();
+            if (e.keys.empty()) e.vectorTrack = isVector;
+            if (isVector != e.vectorTrack) {
+                error(k[1], std::string("every keyframe of a track holds the same kind of value; this track holds ") +
+                                (e.vectorTrack ? "vectors" : "numbers"));
+            } else if (isVector) {
+                if (k[1].size() != 3) error(k[1], "a vector keyframe value is [x, y, z]");
+                else
+                    for (int i = 0; i < 3; ++i)
+                        if (!readNumber(k[1][i], key.vector[i])) error(k[1][i], "vector component must be a number");
+            } else if (!readNumber(k[1], key.value)) {
+                error(k[1], "keyframe value must be a number (e.g. 1.5, 90deg, 2pi/3) or a vector [x, y, z]");
+            }
             if (k.size() == 3) key.easing = readEasing(k[2]);
             if (!e.keys.empty() && key.timeSec <= e.keys.back().timeSec)
                 error(k, "keyframes must be in increasing time order (" + std::to_string(key.timeSec) +
@@ -463,8 +536,8 @@ private:
     // Static types, so a vector used where a number belongs fails at load with its position.
     std::optional<ValueType> typeOf(const Expr& e) {
         switch (e.kind) {
-            case Expr::Kind::Number:
-            case Expr::Kind::Track: return ValueType::Scalar;
+            case Expr::Kind::Number: return ValueType::Scalar;
+            case Expr::Kind::Track: return e.vectorTrack ? ValueType::Vector : ValueType::Scalar;
             case Expr::Kind::Vector: return ValueType::Vector;
             case Expr::Kind::Ref: {
                 auto it = types_.find(e.ref);
@@ -664,6 +737,9 @@ private:
             {"axes", ObjectKind::Axes, {"length", "radius", "opacity", "label_size"}, {}},
             {"label", ObjectKind::Label, {"at", "size", "opacity"}, {"at"}},
             {"text", ObjectKind::Text, {"size", "opacity"}, {}},
+            {"angle", ObjectKind::Angle,
+             {"center", "axis", "start", "angle", "from", "to", "radius", "tube", "opacity", "label_size"}, {}},
+            {"ghost", ObjectKind::Ghost, {"opacity"}, {}},
             {"matrix", ObjectKind::Matrix, {"size", "opacity"}, {}},
         };
         for (const auto& item : n) {
@@ -691,7 +767,9 @@ private:
             std::vector<std::string> allowed = spec->props;
             allowed.insert(allowed.end(), {"id", "color"});
             if (spec->kind == ObjectKind::Line) allowed.push_back("dashed");
-            if (spec->kind == ObjectKind::Arrow) allowed.push_back("label");
+            if (spec->kind == ObjectKind::Arrow || spec->kind == ObjectKind::Angle) allowed.push_back("label");
+            if (spec->kind == ObjectKind::Angle) allowed.push_back("head");
+            if (spec->kind == ObjectKind::Ghost) allowed.insert(allowed.end(), {"of", "time"});
             if (spec->kind == ObjectKind::Label) allowed.insert(allowed.end(), {"text", "offset"});
             if (spec->kind == ObjectKind::Text) allowed.insert(allowed.end(), {"text", "position", "anchor", "decimals"});
             if (spec->kind == ObjectKind::Matrix)
@@ -726,6 +804,16 @@ private:
                         } else {
                             error(l, "labels must be three texts [x, y, z] or none");
                         }
+                    } else if (key == "head") {
+                        if (!it->second.IsScalar() || (it->second.Scalar() != "true" && it->second.Scalar() != "false"))
+                            error(it->second, "head must be true or false");
+                        obj.head = it->second.Scalar() == "true" ? 1 : 0;
+                    } else if (key == "of") {
+                        obj.ghostOf = it->second.IsScalar() ? it->second.Scalar() : "";
+                        if (obj.ghostOf.empty()) error(it->second, "of must name an object by its id");
+                    } else if (key == "time") {
+                        if (!readNumber(it->second, obj.ghostTimeSec) || obj.ghostTimeSec < 0)
+                            error(it->second, "time must be a number of seconds >= 0");
                     } else if (key == "position") {
                         const YAML::Node pos = it->second;
                         if (!pos.IsSequence() || pos.size() != 2 || !readNumber(pos[0], obj.positionPx.x) ||
@@ -762,6 +850,14 @@ private:
                 if (!obj.props.count(req)) error(obj.loc, std::string(spec->name) + " needs '" + req + "'");
             if ((spec->kind == ObjectKind::Label || spec->kind == ObjectKind::Text) && obj.text.empty())
                 error(obj.loc, std::string(spec->name) + " needs 'text'");
+            if (spec->kind == ObjectKind::Angle) {
+                const bool rotation = obj.props.count("axis") && obj.props.count("start");
+                const bool between = obj.props.count("from") && obj.props.count("to");
+                if (rotation == between)
+                    error(obj.loc, "angle takes either axis, start and angle (a turn about an axis) or from and to "
+                                   "(the angle between two vectors)");
+            }
+            if (spec->kind == ObjectKind::Ghost && obj.ghostOf.empty()) error(obj.loc, "ghost needs 'of': an object's id");
             if (spec->kind == ObjectKind::Matrix && !obj.props.count("column0"))
                 error(obj.loc, "matrix needs 'columns': three vectors, e.g. [Rx, Ry, Rz]");
             if (spec->kind == ObjectKind::Label || spec->kind == ObjectKind::Text || spec->kind == ObjectKind::Arrow)

@@ -22,7 +22,8 @@ enum class Easing { Linear, EaseIn, EaseOut, EaseInOut, Cubic, Hold };
 // from the previous one.
 struct Keyframe {
     double timeSec = 0;
-    double value = 0;
+    double value = 0;         // a number track's value
+    glm::dvec3 vector{0};     // a vector track's value
     Easing easing = Easing::EaseInOut;
     SourceLoc loc;
 };
@@ -54,6 +55,7 @@ struct Expr {
     Op op = Op::Add;            // Kind::Op
     std::vector<Expr> args;     // Kind::Op operands, in the order listed in Op
     std::vector<Keyframe> keys; // Kind::Track, sorted by time
+    bool vectorTrack = false;   // Kind::Track: keys hold vectors (positions; rotations animate an angle)
     SourceLoc loc;
 };
 
@@ -64,7 +66,7 @@ struct NamedValue {
     SourceLoc loc;
 };
 
-enum class ObjectKind { Arrow, Line, Cone, Arc, Disk, Point, Axes, Label, Text, Matrix };
+enum class ObjectKind { Arrow, Line, Cone, Arc, Disk, Point, Axes, Label, Text, Matrix, Angle, Ghost };
 
 // One drawable. `props` holds every numeric or vector property by its key in
 // the scene file; which keys a kind takes is fixed by the loader.
@@ -84,6 +86,9 @@ struct ObjectDef {
     VAlign valign = VAlign::Top;
     std::vector<Color> columnColors;  // matrix: one colour per column (empty: the object's colour)
     int decimals = 3;                 // matrix entries and ${value} fields
+    int head = -1;                    // angle: arrowhead at the end (-1: the kind's default)
+    std::string ghostOf;              // ghost: the id of the object it copies...
+    double ghostTimeSec = 0;          // ...as that object was at this time
     SourceLoc loc;
 };
 

@@ -60,20 +60,27 @@ std::vector<Run> parseMarkup(const std::string& markup) {
         } else if (c == U'_' || c == U'^') {
             const Shift shift = c == U'_' ? Shift::Subscript : Shift::Superscript;
             if (i + 1 >= in.size()) fail(std::string("ends with '") + (c == U'_' ? "_" : "^") + "' and nothing to shift");
-            if (in[i + 1] == U'{') {
-                size_t close = in.find(U'}', i + 2);
-                if (close == std::u32string::npos) fail("unclosed '{'");
-                for (size_t k = i + 2; k < close; ++k) {
-                    if (in[k] == U'*' && k + 1 < close && in[k + 1] == U'*') {
+            if (in[i + 1] == U'{' || in[i + 1] == U'*') {
+                // A {group}, or a *styled* or **styled** run, all shifted.
+                const bool group = in[i + 1] == U'{';
+                const size_t marks = !group && i + 2 < in.size() && in[i + 2] == U'*' ? 2 : 1;
+                const std::u32string closer = group ? U"}" : std::u32string(marks, U'*');
+                const size_t open = i + 1 + (group ? 1 : marks);
+                const size_t close = in.find(closer, open);
+                if (close == std::u32string::npos) fail(group ? "unclosed '{'" : "unclosed '*' after a sub/superscript mark");
+                if (!group) (marks == 2 ? bold : italic) = !(marks == 2 ? bold : italic);
+                for (size_t k = open; k < close; ++k) {
+                    if (group && in[k] == U'*' && k + 1 < close && in[k + 1] == U'*') {
                         bold = !bold;
                         ++k;
-                    } else if (in[k] == U'*') {
+                    } else if (group && in[k] == U'*') {
                         italic = !italic;
                     } else {
                         emit(in[k], shift);
                     }
                 }
-                i = close;
+                if (!group) (marks == 2 ? bold : italic) = !(marks == 2 ? bold : italic);
+                i = close + closer.size() - 1;
             } else {
                 emit(in[++i], shift);
             }

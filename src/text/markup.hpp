@@ -2,7 +2,7 @@
 // The label markup: plain UTF-8 with a few marks borrowed from Markdown and TeX,
 // enough for the handout's symbols:
 //   **v**      bold (vectors)          *x*     italic
-//   v_⊥, v_{par}  subscript            x^2, x^{n+1}  superscript
+//   v_⊥, v_{par}, e_*i*   subscript     x^2, x^{n+1}  superscript
 //   \* \_ \^ \\   a literal character
 // Lower-case Greek letters are set in italic, as in mathematics, unless bold.
 // Pure: no fonts, no FreeType.

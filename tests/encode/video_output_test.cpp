@@ -30,46 +30,13 @@ VideoSettings settings(int w = kW, int h = kH, int fps = kFps) {
     return s;
 }
 
-std::vector<ImageRGBA8> makeFrames(int w, int h, int n) {
-    std::vector<ImageRGBA8> frames;
-    for (int i = 0; i < n; ++i) frames.push_back(test::makeFrame(w, h, i));
-    return frames;
-}
-
-void encodeTo(const std::string& path, const VideoSettings& s, const std::vector<ImageRGBA8>& frames) {
-    auto sink = openVideoOutput(path, s);
-    for (const auto& f : frames) sink->write(f);
-    EXPECT_EQ(sink->framesWritten(), static_cast<std::int64_t>(frames.size()));
-    sink->finish();
-}
+using test::encodeTo;
+using test::expectFramesClose;
+using test::inputErrorOf;
+using test::makeFrames;
 
 bool rationalIs(AVRational r, int num, int den) {
     return static_cast<std::int64_t>(r.num) * den == static_cast<std::int64_t>(num) * r.den && r.den != 0;
-}
-
-// The message of the InputError fn throws ("" and a test failure otherwise).
-template <class Fn>
-std::string inputErrorOf(Fn fn) {
-    try {
-        fn();
-    } catch (const InputError& e) {
-        return e.what();
-    } catch (const std::exception& e) {
-        ADD_FAILURE() << "expected InputError, got: " << e.what();
-        return "";
-    }
-    ADD_FAILURE() << "expected InputError, nothing thrown";
-    return "";
-}
-
-void expectFramesClose(const std::vector<ImageRGBA8>& expected, const std::vector<ImageRGBA8>& actual,
-                       double maxMean, int maxAbs) {
-    ASSERT_EQ(actual.size(), expected.size());
-    for (std::size_t i = 0; i < expected.size(); ++i) {
-        const test::PixelError e = test::compareRgb(expected[i], actual[i]);
-        EXPECT_LT(e.meanAbs, maxMean) << "frame " << i;
-        EXPECT_LT(e.maxAbs, maxAbs) << "frame " << i;
-    }
 }
 
 // ---------------------------------------------------------------- round trips
@@ -296,11 +263,14 @@ TEST(VideoOutput, CodecNamesPerContainer) {
 
 TEST(VideoOutput, UnknownExtensionListsTheChoices) {
     TempDir dir;
-    for (const std::string name : {"out.avi", "out.webm", "out", "out.mp4.part"}) {
+    for (const std::string name : {"out.mkv", "out.mov", "out", "out.mp4.part", "out.png"}) {
         const std::string msg = inputErrorOf([&] { openVideoOutput((dir / name).string(), settings()); });
         EXPECT_NE(msg.find(".mp4"), std::string::npos) << msg;
         EXPECT_NE(msg.find(".y4m"), std::string::npos) << msg;
         EXPECT_NE(msg.find("standard output"), std::string::npos) << msg;
+        for (const char* also : {".webm (vp9, av1)", ".avi (cinepak, msmpeg4v3, divx)", ".gif (gif)", "DIR/ (png)",
+                                 ".mp4 (h264, hevc)"})
+            EXPECT_NE(msg.find(also), std::string::npos) << also << " in: " << msg;
     }
     EXPECT_TRUE(dir.entries().empty());
 }
@@ -310,8 +280,13 @@ TEST(VideoOutput, IsVideoPath) {
     EXPECT_TRUE(isVideoPath("dir/a.MP4"));
     EXPECT_TRUE(isVideoPath("a.y4m"));
     EXPECT_TRUE(isVideoPath("-"));
-    EXPECT_FALSE(isVideoPath("a.png"));
-    EXPECT_FALSE(isVideoPath("a.avi"));
+    EXPECT_TRUE(isVideoPath("a.avi"));
+    EXPECT_TRUE(isVideoPath("a.webm"));
+    EXPECT_TRUE(isVideoPath("a.GIF"));
+    EXPECT_TRUE(isVideoPath("frames/"));
+    EXPECT_FALSE(isVideoPath("a.png"));  // a still: a PNG sequence is a directory, "frames/"
+    EXPECT_FALSE(isVideoPath("frames"));
+    EXPECT_FALSE(isVideoPath("a.mkv"));
     EXPECT_FALSE(isVideoPath("mp4"));
     EXPECT_FALSE(isVideoPath(""));
 }

@@ -66,6 +66,29 @@ ImageRGBA8 makeFrame(int width, int height, int index) {
     return img;
 }
 
+std::vector<ImageRGBA8> makeFrames(int width, int height, int count) {
+    std::vector<ImageRGBA8> frames;
+    for (int i = 0; i < count; ++i) frames.push_back(makeFrame(width, height, i));
+    return frames;
+}
+
+void encodeTo(const std::string& path, const VideoSettings& settings, const std::vector<ImageRGBA8>& frames) {
+    auto sink = openVideoOutput(path, settings);
+    for (const auto& f : frames) sink->write(f);
+    EXPECT_EQ(sink->framesWritten(), static_cast<std::int64_t>(frames.size()));
+    sink->finish();
+}
+
+void expectFramesClose(const std::vector<ImageRGBA8>& expected, const std::vector<ImageRGBA8>& actual,
+                       double maxMean, int maxAbs) {
+    ASSERT_EQ(actual.size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        const PixelError e = compareRgb(expected[i], actual[i]);
+        EXPECT_LT(e.meanAbs, maxMean) << "frame " << i;
+        EXPECT_LT(e.maxAbs, maxAbs) << "frame " << i;
+    }
+}
+
 namespace {
 
 void must(int ret, const char* call) {
@@ -107,6 +130,12 @@ ImageRGBA8 toRgba(const AVFrame& f) {
 
 }  // namespace
 
+std::string fourccText(std::uint32_t tag) {
+    std::string s;
+    for (int i = 0; i < 4 && tag; ++i) s += static_cast<char>((tag >> (8 * i)) & 0xFF);
+    return s;
+}
+
 DecodedVideo decodeVideo(const fs::path& file) {
     DecodedVideo v;
     AVFormatContext* raw = nullptr;
@@ -119,6 +148,7 @@ DecodedVideo decodeVideo(const fs::path& file) {
     AVStream* st = in->streams[si];
     v.formatName = in->iformat->name;
     v.codecId = st->codecpar->codec_id;
+    v.codecTag = st->codecpar->codec_tag;
     v.width = st->codecpar->width;
     v.height = st->codecpar->height;
     v.pixFmt = static_cast<AVPixelFormat>(st->codecpar->format);

@@ -425,8 +425,8 @@ TEST(LoadGood, UnitAxesDoNotWarn) {
 TEST(LoadBad, UnknownTopLevelKey) {
     const std::string what = loadError("settings: {fps: 30}\nobject:\n  - axes:\n");
     EXPECT_EQ(what,
-              "test.yaml:2:1: error: unknown key 'object' in top level (expected one of: cgem, settings, values, "
-              "camera, objects)");
+              "test.yaml:2:1: error: unknown key 'object' in top level (did you mean 'objects'?) (expected one of: "
+              "cgem, settings, colors, values, camera, objects)");
 }
 
 TEST(LoadBad, UnknownKeyInSettings) {
@@ -702,14 +702,23 @@ TEST(LoadBad, MalformedKeyframes) {
         "values:\n"
         "  t: {track: [[0, 0], [1]]}\n"
         "  s: {track: [[-1, 0]]}\n"
-        "  u: {track: [[0, [1, 2, 3]]]}\n"
+        "  u: {track: [[0, [1, 2, 3]], [1, 2]]}\n"
         "  w: {track: [[0, 0], [1, 1, bouncy]]}\n"
         "  e: {track: []}\n");
     EXPECT_TRUE(hasError(what, "2:23", {"a keyframe is [time, value] or [time, value, easing]"}));
     EXPECT_TRUE(hasError(what, "3:16", {"keyframe time must be a number of seconds >= 0"}));
-    EXPECT_TRUE(hasError(what, "4:19", {"keyframe value must be a number"}));
+    EXPECT_TRUE(hasError(what, "4:35", {"same kind of value", "holds vectors"}));
     EXPECT_TRUE(hasError(what, "5:30", {"unknown easing", "linear, ease-in, ease-out"}));
     EXPECT_TRUE(hasError(what, "6:14", {"track takes a list of keyframes"}));
+}
+
+TEST(LoadGood, VectorTrackMovesAPointComponentByComponent) {
+    WarningLog log;
+    const Scene s = load("values:\n  p: {track: [[0, [0, 0, 0]], [2, [2, 4, -2], linear]]}\n"
+                         "objects:\n  - point: {at: p}\n", log);
+    EXPECT_EQ(s.values[0].type, ValueType::Vector);
+    EXPECT_EQ(evaluateValues(s, 0.5, log.sink()).at("p").vector, glm::dvec3(0.5, 1, -0.5));
+    EXPECT_EQ(evaluateValues(s, 5.0, log.sink()).at("p").vector, glm::dvec3(2, 4, -2));
 }
 
 TEST(LoadBad, MissingRequiredProperties) {

@@ -33,6 +33,16 @@ TEST(Markup, GroupsEscapesAndItalic) {
     EXPECT_EQ(runs[2], (TextRun{U" a*b", Style::Regular, Shift::Baseline}));
 }
 
+TEST(Markup, StyledRunAsSubscript) {
+    const auto runs = text::parseMarkup("**e**_*i* x_**v**");
+    ASSERT_EQ(runs.size(), 4u);
+    EXPECT_EQ(runs[0], (TextRun{U"e", Style::Bold, Shift::Baseline}));
+    EXPECT_EQ(runs[1], (TextRun{U"i", Style::Italic, Shift::Subscript}));
+    EXPECT_EQ(runs[2], (TextRun{U" x", Style::Regular, Shift::Baseline}));
+    EXPECT_EQ(runs[3], (TextRun{U"v", Style::Bold, Shift::Subscript}));
+    EXPECT_THROW(text::parseMarkup("x_*i"), InputError);
+}
+
 TEST(Markup, MalformedIsInputErrorQuotingTheText) {
     for (const char* bad : {"**v", "*x", "v_{par", "v_", "a\\"}) {
         try {

@@ -1,0 +1,116 @@
+// Ghosts, angle markers and the scene's own colour names.
+#include "math/rotation.hpp"
+#include "scene_test_support.hpp"
+
+#include <cmath>
+
+namespace cgem::scene {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+const char* kGhostScene = R"(
+settings: {duration: 2}
+values:
+  a: {normalize: [1, 2, 2]}
+  theta: {track: [[0, 0], [2, pi, linear]]}
+  Rx: {rotate: [1, 0, 0], axis: a, angle: theta}
+objects:
+  - ghost: {of: x, time: 0.5, opacity: 0.5}
+  - arrow: {id: x, to: Rx, color: blue}
+)";
+
+TEST(Ghost, IsTheObjectAsItWasAtItsTimeFaded) {
+    WarningLog log;
+    const Scene s = test::load(kGhostScene, log);
+    const DrawList d = evaluate(s, 1.7, log.sink());
+    ASSERT_EQ(d.primitives.size(), 2u);
+    const auto& ghost = std::get<ArrowPrim>(d.primitives[0]);
+    const auto& live = std::get<ArrowPrim>(d.primitives[1]);
+    const glm::dvec3 a = glm::normalize(glm::dvec3(1, 2, 2));
+    EXPECT_TRUE(test::near(ghost.to, math::rotateAbout({1, 0, 0}, a, kPi * 0.25), 1e-12));
+    EXPECT_TRUE(test::near(live.to, math::rotateAbout({1, 0, 0}, a, kPi * 0.85), 1e-12));
+    EXPECT_DOUBLE_EQ(ghost.material.opacity, 0.5 * live.material.opacity);
+    EXPECT_EQ(ghost.material.color, live.material.color);
+}
+
+TEST(Ghost, BadReferencesAreErrors) {
+    EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - ghost: {of: nobody}\n"), "2:5", {"no object has that id"}));
+    EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - ghost: {opacity: 0.2}\n"), "2:5", {"needs 'of'"}));
+    EXPECT_TRUE(test::hasError(
+        test::loadError("objects:\n  - arrow: {id: p, to: [1,0,0]}\n  - arrow: {id: p, to: [0,1,0]}\n"), "3:5",
+        {"id 'p' is used twice"}));
+    EXPECT_TRUE(test::hasError(test::loadError("settings: {duration: 1}\nobjects:\n  - ghost: {of: p, time: 3}\n"
+                                               "  - point: {id: p, at: [0,0,0]}\n"),
+                               "3:5", {"after the end"}));
+}
+
+TEST(AngleMarker, TurnAboutAnAxisEndsWithAHeadAtTheAngle) {
+    WarningLog log;
+    const Scene s = test::load(
+        "values:\n  a: {normalize: [1, 2, 2]}\n"
+        "objects:\n  - angle: {axis: a, start: [1, 0, 0], angle: 90deg, radius: 0.5, label: \"*θ*\"}\n",
+        log);
+    const DrawList d = evaluate(s, 0.0, log.sink());
+    ASSERT_EQ(d.primitives.size(), 2u);
+    const auto& head = std::get<ArrowPrim>(d.primitives[0]);
+    const auto& arc = std::get<ArcPrim>(d.primitives[1]);
+    const glm::dvec3 a = glm::normalize(glm::dvec3(1, 2, 2));
+    const glm::dvec3 radial = 0.5 * glm::normalize(math::perpendicularPart({1, 0, 0}, a));
+    EXPECT_TRUE(test::near(arc.startRadial, radial, 1e-12));
+    EXPECT_TRUE(test::near(arc.unitNormal, a, 1e-12));
+    // The head's tip is exactly at the angle; the arc stops short of it.
+    EXPECT_TRUE(test::near(head.to, math::rotateAbout(radial, a, kPi / 2), 1e-12));
+    EXPECT_LT(arc.sweepRad, kPi / 2);
+    EXPECT_GT(arc.sweepRad, kPi / 3);
+    ASSERT_EQ(d.labels.size(), 1u);
+    EXPECT_EQ(d.labels[0].markup, "*θ*");
+}
+
+TEST(AngleMarker, BetweenTwoVectorsSpansTheirAngle) {
+    WarningLog log;
+    const Scene s = test::load(
+        "values:\n  a: {normalize: [1, 2, 2]}\n  v: [1.5, 0, 0]\n"
+        "objects:\n  - angle: {from: a, to: v, radius: 0.4}\n",
+        log);
+    const DrawList d = evaluate(s, 0.0, log.sink());
+    ASSERT_EQ(d.primitives.size(), 1u);  // no head by default
+    const auto& arc = std::get<ArcPrim>(d.primitives[0]);
+    EXPECT_NEAR(arc.sweepRad, std::acos(1.0 / 3.0), 1e-12);  // phi between a and x
+    EXPECT_NEAR(glm::length(arc.startRadial), 0.4, 1e-12);
+    // The arc ends along v.
+    const glm::dvec3 end = math::rotateAbout(arc.startRadial, arc.unitNormal, arc.sweepRad);
+    EXPECT_TRUE(test::near(glm::normalize(end), glm::dvec3(1, 0, 0), 1e-12));
+}
+
+TEST(AngleMarker, NeedsOneOfItsTwoForms) {
+    EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - angle: {radius: 1}\n"), "2:5", {"either axis, start and angle"}));
+    EXPECT_TRUE(test::hasError(
+        test::loadError("objects:\n  - angle: {axis: [0,0,1], start: [1,0,0], from: [1,0,0], to: [0,1,0]}\n"), "2:5",
+        {"either"}));
+}
+
+TEST(SceneColors, NamedOnceUsedByName) {
+    WarningLog log;
+    const Scene s = test::load("colors:\n  vpar: \"#2a9d8f\"\n  vperp: orange\n"
+                               "objects:\n  - point: {at: [0,0,0], color: vpar}\n  - point: {at: [1,0,0], color: vperp}\n",
+                               log);
+    const DrawList d = evaluate(s, 0.0, log.sink());
+    EXPECT_NEAR(std::get<PointPrim>(d.primitives[0]).material.color.r, 0x2a / 255.0, 1e-6);
+    EXPECT_EQ(std::get<PointPrim>(d.primitives[1]).material.color,
+              std::get<PointPrim>(evaluate(test::load("objects:\n  - point: {at: [0,0,0], color: orange}\n", log), 0.0,
+                                           log.sink())
+                                      .primitives[0])
+                  .material.color);
+    EXPECT_TRUE(test::hasError(test::loadError("colors:\n  c: nope\n"), "2:6", {"expected a colour"}));
+    const std::string unknown = test::loadError("colors:\n  vpar: green\nobjects:\n  - point: {at: [0,0,0], color: vparr}\n");
+    EXPECT_TRUE(test::hasError(unknown, "4:33", {"vpar"})) << unknown;  // the message lists the scene's names
+}
+
+TEST(UnknownKey, SuggestsTheNearestName) {
+    EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - arrow: {to: [1,0,0], colour: red}\n"), "2:26",
+                               {"unknown key 'colour'", "did you mean 'color'?"}));
+}
+
+}  // namespace
+}  // namespace cgem::scene

@@ -181,8 +181,13 @@ struct ObjectEvaluator {
         const Expr* e = find(key);
         return unitAxisOf(evaluateExpr(*e, env, t, warn), *e, warn, key);  // required: the loader checked
     }
+    Color color() const {
+        if (obj.colorKeys.empty()) return obj.color;
+        const glm::dvec3 c = sampleVectorTrack(obj.colorKeys, t);
+        return {float(c.x), float(c.y), float(c.z)};
+    }
     Material material(double defaultOpacity) const {
-        return Material{obj.color, std::clamp(num("opacity", defaultOpacity), 0.0, 1.0)};
+        return Material{color(), std::clamp(num("opacity", defaultOpacity), 0.0, 1.0)};
     }
     // The object's text with each ${field} replaced by the value's current number.
     std::string text() const {
@@ -231,7 +236,7 @@ void addMatrix(DrawList& out, const ObjectEvaluator& o) {
     }
     for (int c = 0; c < 3; ++c) {
         const glm::dvec3 col = o.vec(("column" + std::to_string(c)).c_str(), glm::dvec3(0));
-        const Material cm{o.obj.columnColors.empty() ? m.color : o.obj.columnColors[c], m.opacity};
+        const Material cm{o.obj.columnColors.empty() ? m.color : o.obj.columnColors[static_cast<size_t>(c)], m.opacity};
         const double right = x0 + bracketW + pad + (c + 1) * cellW + c * gap;
         for (int r = 0; r < 3; ++r) {
             TemplateField f;

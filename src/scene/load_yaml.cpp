@@ -210,6 +210,37 @@ private:
         return {};
     }
 
+    // A colour, or a colour track: color: {track: [[0, blue], [2, red, linear]]}.
+    void readObjectColor(const YAML::Node& n, ObjectDef& obj) {
+        if (!n.IsMap()) {
+            obj.color = readColor(n);
+            return;
+        }
+        checkKeys(n, {"track"}, "colour track");
+        const YAML::Node keys = n["track"];
+        if (!keys || !keys.IsSequence() || keys.size() == 0)
+            return error(n, "a colour track is {track: [[time, colour], [time, colour, easing], ...]}");
+        for (const auto& k : keys) {
+            Keyframe key;
+            key.loc = locOf(k);
+            if (!k.IsSequence() || k.size() < 2 || k.size() > 3) {
+                error(k, "a colour keyframe is [time, colour] or [time, colour, easing]");
+                continue;
+            }
+            if (!readNumber(k[0], key.timeSec) || key.timeSec < 0) error(k[0], "keyframe time must be a number of seconds >= 0");
+            const Color c = readColor(k[1]);
+            key.vector = glm::dvec3(c.r, c.g, c.b);
+            if (k.size() == 3) key.easing = readEasing(k[2]);
+            if (!obj.colorKeys.empty() && key.timeSec <= obj.colorKeys.back().timeSec)
+                error(k, "keyframes must be in increasing time order");
+            obj.colorKeys.push_back(key);
+        }
+        if (!obj.colorKeys.empty()) {
+            const glm::dvec3 first = obj.colorKeys.front().vector;
+            obj.color = {float(first.x), float(first.y), float(first.z)};
+        }
+    }
+
     // Ids are unique; a ghost copies an object that exists and is no ghost itself.
     void checkGhosts(const Scene& scene) {
         std::map<std::string, const ObjectDef*> byId;
@@ -784,7 +815,7 @@ private:
                 for (auto it = body.begin(); it != body.end(); ++it) {
                     const std::string key = it->first.Scalar();
                     if (key == "id") obj.id = it->second.Scalar();
-                    else if (key == "color") obj.color = readColor(it->second);
+                    else if (key == "color") readObjectColor(it->second, obj);
                     else if (key == "dashed") {
                         if (!it->second.IsScalar() || (it->second.Scalar() != "true" && it->second.Scalar() != "false"))
                             error(it->second, "dashed must be true or false");

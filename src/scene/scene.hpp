@@ -75,6 +75,7 @@ struct ObjectDef {
     std::string id;  // optional, for error messages and later references
     std::map<std::string, Expr> props;
     Color color;
+    std::vector<Keyframe> colorKeys;  // a colour track (rgb in `vector`); empty: `color` throughout
     bool dashed = false;
     std::string text;             // label markup: a label's text, or an arrow's tip label
     glm::dvec2 offsetPx{0, 0};    // label: shift on screen, pixels at 720 rows (x right, y down)

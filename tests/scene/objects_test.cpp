@@ -107,6 +107,20 @@ TEST(SceneColors, NamedOnceUsedByName) {
     EXPECT_TRUE(test::hasError(unknown, "4:33", {"vpar"})) << unknown;  // the message lists the scene's names
 }
 
+TEST(ColorTrack, BlendsBetweenKeyedColours) {
+    WarningLog log;
+    const Scene s = test::load(
+        "objects:\n  - point: {at: [0,0,0], color: {track: [[0, [0, 0, 1]], [2, [1, 0, 0], linear]]}}\n", log);
+    const Color mid = std::get<PointPrim>(evaluate(s, 0.5, log.sink()).primitives[0]).material.color;
+    EXPECT_FLOAT_EQ(mid.r, 0.25f);
+    EXPECT_FLOAT_EQ(mid.b, 0.75f);
+    const Color end = std::get<PointPrim>(evaluate(s, 3.0, log.sink()).primitives[0]).material.color;
+    EXPECT_EQ(end, (Color{1, 0, 0}));
+    EXPECT_TRUE(test::hasError(
+        test::loadError("objects:\n  - point: {at: [0,0,0], color: {track: [[1, red], [0, blue]]}}\n"), "2:52",
+        {"increasing time order"}));
+}
+
 TEST(UnknownKey, SuggestsTheNearestName) {
     EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - arrow: {to: [1,0,0], colour: red}\n"), "2:26",
                                {"unknown key 'colour'", "did you mean 'color'?"}));

@@ -9,9 +9,9 @@ settings:
   duration: 8          # 1 s hold, 6 s turn, 1 s hold
 
 colors:
-  rx: purple
-  ry: green
-  rz: orange
+  rx: brown
+  ry: olive
+  rz: navy
 
 values:
   a: {normalize: [1, 2, 2]}

@@ -156,14 +156,18 @@ void drawLabels(ImageRGBA8& image, const DrawList& frame, const text::Typesetter
         const text::TextBitmap bitmap = typesetter.layout(text::parseMarkup(label.markup), label.sizePx * scale, halo);
         glm::dvec2 center = anchor.px + label.offsetPx * scale;
         const ScreenPoint away = projectToScreen(frame.camera, label.awayFrom, image.width(), image.height());
-        if (away.visible && glm::length(anchor.px - away.px) > 1.0) {
+        if (away.visible && glm::length(label.anchor - label.awayFrom) > 1e-12) {
+            // An arrow seen nearly end-on gives no direction worth following:
+            // the label goes up and to the right of its tip instead.
+            const bool endOn = glm::length(anchor.px - away.px) < 1.2 * label.sizePx * scale;
             // Continue the on-screen direction of the arrow past its tip, far
             // enough that the label's box clears the tip.
-            const glm::dvec2 dir = glm::normalize(anchor.px - away.px);
+            const glm::dvec2 dir = endOn ? glm::normalize(glm::dvec2(1, -1)) : glm::normalize(anchor.px - away.px);
             const double halfW = bitmap.width / 2.0, halfH = bitmap.height / 2.0;
             const double reach = std::min(std::abs(dir.x) > 1e-9 ? halfW / std::abs(dir.x) : 1e9,
                                           std::abs(dir.y) > 1e-9 ? halfH / std::abs(dir.y) : 1e9);
-            center += dir * (reach + 6 * scale);
+            // End-on, the arrow's head is a disc around the tip: clear it too.
+            center += dir * (reach + (endOn ? 0.5 * label.sizePx : 6.0) * scale);
         }
         text::blendText(image, bitmap, static_cast<int>(std::lround(center.x - bitmap.width / 2.0)),
                         static_cast<int>(std::lround(center.y - bitmap.height / 2.0)), label.material.color,

@@ -142,6 +142,14 @@ Value evaluateExpr(const Expr& e, const Environment& env, double t, const Warnin
             if (a[0].type == ValueType::Scalar) return scalar(num(0, "scaled value") * num(1, "factor"));
             return vector(vec(0, "scaled vector") * num(1, "factor"));
         case Op::Length: return scalar(glm::length(vec(0, "length operand")));
+        case Op::Divide: {
+            const double d = num(1, "divisor");
+            if (d == 0 || !std::isfinite(d)) fail(e.args[1].loc, "division by zero");
+            if (a[0].type == ValueType::Scalar) return scalar(num(0, "dividend") / d);
+            return vector(vec(0, "dividend") / d);
+        }
+        case Op::Cos: return scalar(std::cos(num(0, "angle")));
+        case Op::Sin: return scalar(std::sin(num(0, "angle")));
         case Op::AngleBetween: {
             const glm::dvec3 u = vec(0, "angle operand"), v = vec(1, "angle operand");
             if (glm::length(u) < 1e-12 || glm::length(v) < 1e-12) fail(e.loc, "angle with a zero vector is undefined");

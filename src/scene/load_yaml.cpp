@@ -29,6 +29,7 @@ const std::map<std::string, Color>& palette() {
         {"orange", {0.95f, 0.55f, 0.10f}}, {"purple", {0.52f, 0.28f, 0.76f}}, {"teal", {0.05f, 0.60f, 0.62f}},
         {"gold", {0.85f, 0.68f, 0.10f}},   {"gray", {0.55f, 0.55f, 0.57f}},   {"black", {0.08f, 0.08f, 0.09f}},
         {"white", {1.0f, 1.0f, 1.0f}},     {"magenta", {0.80f, 0.18f, 0.60f}}, {"brown", {0.55f, 0.35f, 0.18f}},
+        {"olive", {0.48f, 0.55f, 0.12f}},  {"navy", {0.12f, 0.23f, 0.48f}},
     };
     return p;
 }
@@ -391,6 +392,9 @@ private:
             {"scale", Op::Scale, {"by"}, false, 1, 1},
             {"length", Op::Length, {}, false, 1, 1},
             {"angle_between", Op::AngleBetween, {}, true, 2, 2},
+            {"divide", Op::Divide, {"by"}, false, 1, 1},
+            {"cos", Op::Cos, {}, false, 1, 1},
+            {"sin", Op::Sin, {}, false, 1, 1},
         };
         if (n["track"]) return readTrack(n);
         const OpSpec* spec = nullptr;
@@ -608,6 +612,9 @@ private:
             case Op::Length: return need(0, V, "length's operand") ? std::optional(S) : std::nullopt;
             case Op::AngleBetween:
                 return need(0, V, "angle operand") && need(1, V, "angle operand") ? std::optional(S) : std::nullopt;
+            case Op::Divide: return need(1, S, "the divisor 'by'") ? t[0] : std::nullopt;
+            case Op::Cos:
+            case Op::Sin: return need(0, S, "the angle") ? std::optional(S) : std::nullopt;
         }
         return std::nullopt;
     }

@@ -42,6 +42,9 @@ enum class Op {
     Scale,          // s v                 args: v, s
     Length,         // |v|
     AngleBetween,   // angle between u and v, radians
+    Divide,         // v / s (or s / t)       args: value, divisor
+    Cos,            // cos(angle)
+    Sin,            // sin(angle)
 };
 
 enum class ValueType { Scalar, Vector };

@@ -1,0 +1,44 @@
+# Animation 3 of the handout: the "top-down" view.
+# From the oblique view the camera turns until it looks straight down a (a seen
+# end-on, pointing at the viewer) with v pointing to the right. Then v turns by
+# theta, and the rotation looks like a rotation in 2D.
+cgem: 1
+
+settings:
+  size: [1280, 720]
+  fps: 30
+  duration: 10         # 1 s hold, 3 s camera turn, 1 s hold, 4 s rotation, 1 s hold
+
+values:
+  a: {normalize: [1, 2, 2]}
+  v: [1.6, 0, 0]
+  theta:
+    track:
+      - [0, 0]
+      - [5, 0]
+      - [9, 2pi/3, ease-in-out]
+  Rv: {rotate: v, axis: a, angle: theta}
+  center: {parallel: v, axis: a}          # the circle's centre, on a
+  radial: {perpendicular: v, axis: a}
+  axis_tip: {scale: a, by: 2.0}
+  axis_tail: {scale: a, by: -0.9}
+  trace_in: {track: [[4.4, 0], [5, 1]]}  # the circle appears once the view is top-down
+
+camera:
+  keys:
+    - {time: 0, orbit: {azimuth: 5deg, elevation: 22deg, distance: 6.2, target: center}}
+    - {time: 1, orbit: {azimuth: 5deg, elevation: 22deg, distance: 6.2, target: center}}
+    - {time: 4, look_along: {axis: a, right: v, distance: 7.4, target: center}, easing: ease-in-out}
+
+objects:
+  - axes: {length: 1.6, color: gray, radius: 0.009, opacity: 0.55}
+  - line: {from: axis_tail, to: axis_tip, color: red, dashed: true, radius: 0.006, opacity: 0.6}
+  - arrow: {to: axis_tip, color: red, radius: 0.03, label: "**a**"}
+  # the circle the tip of v moves on, and the turn so far
+  - arc: {center: center, axis: a, start: radial, angle: 2pi, color: gold, radius: 0.008, opacity: {scale: trace_in, by: 0.45}}
+  - arc: {center: center, axis: a, start: radial, angle: theta, color: gold, radius: 0.016, opacity: trace_in}
+  - angle: {center: center, axis: a, start: v, angle: theta, radius: 0.45, tube: 0.012, color: black, label: "*θ*", opacity: trace_in}
+  - ghost: {of: v, time: 0, opacity: 0.3}
+  - arrow: {id: Rv, to: Rv, color: purple, radius: 0.03, label: "R(**v**)", opacity: trace_in}
+  - arrow: {id: v, to: v, color: blue, radius: 0.03, label: "**v**", opacity: {subtract: [1, {scale: trace_in, by: 0.7}]}}
+  - text: {text: "looking straight down **a**", position: [48, 44], size: 30, color: gray, opacity: trace_in}

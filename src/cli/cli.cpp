@@ -265,7 +265,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     render->add_option("--codec", fo.codec, "Codec (default: the container's; .mp4: h264, .y4m: rawvideo)");
     render->add_option("--crf", fo.crf, "Constant-quality factor where the codec has one (H.264: 0..51, default 18)");
 
-    auto* still = app.add_subcommand("still", "Render one frame of a scene to an image (.png)");
+    auto* still = app.add_subcommand("still", "Render one frame of a scene to an image (.png; .tif, .jpg and .exr work too)");
     still->add_option("scene", scenePath, "Scene file (YAML)")->required();
     still->add_option("-t,--time", timeSec, "Time in seconds")->required();
     still->add_option("-o,--output", stillOut, "Output image")->required();

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace cgem::scene {
 
@@ -123,6 +124,21 @@ Value evaluateExpr(const Expr& e, const Environment& env, double t, const Warnin
             return vector(math::perpendicularPart(vec(0, "vector"), unitAxisOf(a[1], e.args[1], warn)));
         case Op::Rotate:
             return vector(math::rotateAbout(vec(0, "vector"), unitAxisOf(a[1], e.args[1], warn), num(2, "angle")));
+        case Op::FormulaUnnormalized: {
+            // Deliberately not normalized, and never silently: say what it means.
+            const glm::dvec3 axis = vec(1, "axis");
+            const double len = glm::length(axis);
+            if (!std::isfinite(len) || len < math::kMinAxisLength) fail(e.args[1].loc, "the axis is zero or not finite");
+            if (std::abs(len - 1) > math::kUnitTolerance && warn) {
+                char buf[160];
+                std::snprintf(buf, sizeof buf,
+                              ": warning: formula_unnormalized: axis has length %.6g, not 1; the rotation formula "
+                              "applied to it gives a matrix that is not a rotation (as asked)",
+                              len);
+                warn(e.args[1].loc.str() + buf);
+            }
+            return vector(math::closedFormMatrixUnchecked(axis, num(2, "angle")) * vec(0, "vector"));
+        }
         case Op::Cross: return vector(glm::cross(vec(0, "cross operand"), vec(1, "cross operand")));
         case Op::Dot: return scalar(glm::dot(vec(0, "dot operand"), vec(1, "dot operand")));
         case Op::Add: {
@@ -202,7 +218,9 @@ struct ObjectEvaluator {
         std::string out = obj.text;
         const auto fields = parseTemplate(obj.text);
         for (size_t i = fields.size(); i-- > 0;) {
-            const Expr& e = obj.props.at("$" + std::to_string(i));
+            const auto field = obj.props.find("$" + std::to_string(i));
+            if (field == obj.props.end()) fail(obj.loc, "this object's text cannot show live values");
+            const Expr& e = field->second;
             const Value v = evaluateExpr(e, env, t, warn);
             std::string s;
             if (v.type == ValueType::Scalar) {
@@ -396,6 +414,8 @@ EvaluatedView evaluateView(const ViewDef& v, const Environment& env, double t, c
 
 }  // namespace
 
+DrawList evaluateFrame(const Scene& scene, double t, const WarningSink& warn);
+
 CameraView evaluateCamera(const CameraDef& cam, const Environment& env, double t, const WarningSink& warn) {
     // The keys around t; before the first and after the last the view holds.
     const auto& keys = cam.keys;
@@ -423,6 +443,17 @@ CameraView evaluateCamera(const CameraDef& cam, const Environment& env, double t
 }
 
 DrawList evaluate(const Scene& scene, double t, const WarningSink& warn) {
+    try {
+        return evaluateFrame(scene, t, warn);
+    } catch (const InputError& e) {
+        // A value that goes wrong mid-animation: say when.
+        char when[48];
+        std::snprintf(when, sizeof when, " (at t = %g s)", t);
+        throw InputError(e.what() + std::string(when));
+    }
+}
+
+DrawList evaluateFrame(const Scene& scene, double t, const WarningSink& warn) {
     const Environment env = evaluateValues(scene, t, warn);
     DrawList out;
     out.background = scene.settings.background;

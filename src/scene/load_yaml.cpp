@@ -39,20 +39,18 @@ std::string trim(const std::string& s) {
     return b == std::string::npos ? "" : s.substr(b, e - b + 1);
 }
 
-// Edit distance, for "did you mean" hints on typos.
+// Edit distance counting a swap of neighbours as one edit (fsp -> fps), for
+// "did you mean" hints on typos.
 size_t editDistance(const std::string& a, const std::string& b) {
-    std::vector<size_t> row(b.size() + 1);
-    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (size_t i = 1; i <= a.size(); ++i) {
-        size_t diag = row[0];
-        row[0] = i;
+    std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
+    for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+    for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+    for (size_t i = 1; i <= a.size(); ++i)
         for (size_t j = 1; j <= b.size(); ++j) {
-            const size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diag = up;
+            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
         }
-    }
-    return row[b.size()];
+    return d[a.size()][b.size()];
 }
 
 // The allowed name nearest to a typo, if it is near enough to be meant.
@@ -72,6 +70,19 @@ bool parseDecimal(const std::string& s, double& out) {
     char* end = nullptr;
     out = std::strtod(s.c_str(), &end);
     return end == s.c_str() + s.size() && std::isfinite(out);
+}
+
+// The colour of text and uncoloured objects: dark ink on light, light on dark.
+Color foreground(const Settings& s) {
+    const float luminance = 0.2126f * s.background.r + 0.7152f * s.background.g + 0.0722f * s.background.b;
+    return luminance > 0.5f ? Color{0.08f, 0.08f, 0.09f} : Color{0.93f, 0.93f, 0.94f};
+}
+
+// Seconds, as short as exact: 0.5, not 0.500000.
+std::string seconds(double t) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g s", t);
+    return buf;
 }
 
 class Loader {
@@ -121,6 +132,7 @@ private:
     std::map<std::string, ValueType> types_;
     std::set<std::pair<int, int>> emptyValuesReported_;
     std::map<std::string, Color> sceneColors_;
+    std::map<std::string, SourceLoc> definedAt_;
 
     SourceLoc locOf(const YAML::Mark& m) const {
         if (m.is_null()) return SourceLoc{file_, 0, 0};
@@ -146,7 +158,9 @@ private:
     void finish() {
         if (errors_.empty()) return;
         std::string all;
-        for (const auto& e : errors_) all += (all.empty() ? "" : "\n") + e;
+        std::set<std::string> seen;  // one use reported twice (e.g. at t = 0 and at the end) is one error
+        for (const auto& e : errors_)
+            if (seen.insert(e).second) all += (all.empty() ? "" : "\n") + e;
         throw InputError(all);
     }
 
@@ -183,6 +197,10 @@ private:
         for (auto it = n.begin(); it != n.end(); ++it) {
             const std::string name = it->first.Scalar();
             if (reportIfEmpty(it->first, it->second, "colour")) continue;
+            if (palette().count(name)) {
+                error(it->first, "'" + name + "' is a palette colour; give your colour a new name");
+                continue;
+            }
             if (sceneColors_.count(name)) error(it->first, "colour '" + name + "' is defined twice");
             sceneColors_[name] = readColor(it->second);
         }
@@ -253,7 +271,8 @@ private:
             if (it == byId.end()) error(o.loc, "ghost of '" + o.ghostOf + "': no object has that id");
             else if (it->second->kind == ObjectKind::Ghost) error(o.loc, "a ghost cannot copy another ghost");
             else if (o.ghostTimeSec > scene.settings.durationSec)
-                error(o.loc, "ghost time is after the end of the scene");
+                error(o.ghostTimeLoc, "ghost time " + seconds(o.ghostTimeSec) + " is after the end of the scene (" +
+                                          seconds(scene.settings.durationSec) + ")");
         }
     }
 
@@ -393,6 +412,7 @@ private:
             {"length", Op::Length, {}, false, 1, 1},
             {"angle_between", Op::AngleBetween, {}, true, 2, 2},
             {"divide", Op::Divide, {"by"}, false, 1, 1},
+            {"formula_unnormalized", Op::FormulaUnnormalized, {"axis", "angle"}, false, 1, 1},
             {"cos", Op::Cos, {}, false, 1, 1},
             {"sin", Op::Sin, {}, false, 1, 1},
         };
@@ -448,7 +468,12 @@ private:
             {"hold", Easing::Hold}};
         auto it = n.IsScalar() ? easings.find(n.Scalar()) : easings.end();
         if (it != easings.end()) return it->second;
-        error(n, "unknown easing (expected linear, ease-in, ease-out, ease-in-out, smooth, cubic or hold)");
+        std::vector<std::string> names;
+        for (const auto& [k, v] : easings) names.push_back(k);
+        const std::string near = n.IsScalar() ? closestName(n.Scalar(), names) : "";
+        error(n, "unknown easing '" + (n.IsScalar() ? n.Scalar() : std::string("?")) + "'" +
+                     (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                     " (expected linear, ease-in, ease-out, ease-in-out, smooth, cubic or hold)");
         return Easing::EaseInOut;
     }
 
@@ -485,8 +510,8 @@ private:
             }
             if (k.size() == 3) key.easing = readEasing(k[2]);
             if (!e.keys.empty() && key.timeSec <= e.keys.back().timeSec)
-                error(k, "keyframes must be in increasing time order (" + std::to_string(key.timeSec) +
-                             " s comes after " + std::to_string(e.keys.back().timeSec) + " s)");
+                error(k, "keyframes must be in increasing time order (" + seconds(key.timeSec) + " comes after " +
+                             seconds(e.keys.back().timeSec) + ")");
             e.keys.push_back(key);
         }
         return e;
@@ -587,7 +612,12 @@ private:
             if (!x) return std::nullopt;
         auto need = [&](size_t i, ValueType want, const char* role) {
             if (*t[i] != want) {
-                error(e.args[i].loc, std::string(role) + " must be a " + (want == ValueType::Vector ? "vector" : "number"));
+                std::string msg = std::string(role) + " must be a " + (want == ValueType::Vector ? "vector" : "number");
+                if (e.args[i].kind == Expr::Kind::Ref)
+                    if (auto d = definedAt_.find(e.args[i].ref); d != definedAt_.end())
+                        msg += ", but '" + e.args[i].ref + "' is a " +
+                               (*t[i] == ValueType::Vector ? "vector" : "number") + " (defined at " + d->second.str() + ")";
+                error(e.args[i].loc, msg);
                 return false;
             }
             return true;
@@ -597,10 +627,12 @@ private:
             case Op::Normalize: return need(0, V, "normalize's operand") ? std::optional(V) : std::nullopt;
             case Op::Parallel:
             case Op::Perpendicular:
-                return need(0, V, "the vector") && need(1, V, "the axis") ? std::optional(V) : std::nullopt;
+                return need(0, V, "the vector to split") && need(1, V, "the axis") ? std::optional(V) : std::nullopt;
             case Op::Rotate:
-                return need(0, V, "the vector") && need(1, V, "the axis") && need(2, S, "the angle") ? std::optional(V)
-                                                                                                      : std::nullopt;
+            case Op::FormulaUnnormalized:
+                return need(0, V, "the vector to rotate") && need(1, V, "the axis") && need(2, S, "the angle")
+                           ? std::optional(V)
+                           : std::nullopt;
             case Op::Cross: return need(0, V, "cross operand") && need(1, V, "cross operand") ? std::optional(V) : std::nullopt;
             case Op::Dot: return need(0, V, "dot operand") && need(1, V, "dot operand") ? std::optional(S) : std::nullopt;
             case Op::Add:
@@ -625,6 +657,7 @@ private:
     }
 
     void checkTypes(Scene& scene) {
+        for (const auto& v : scene.values) definedAt_[v.name] = v.loc;
         for (auto& v : scene.values) {
             auto t = typeOf(v.expr);
             if (t) v.type = *t;
@@ -797,7 +830,8 @@ private:
             ObjectDef obj;
             obj.kind = spec->kind;
             obj.loc = locOf(item.begin()->first);
-            obj.color = palette().at(spec->kind == ObjectKind::Axes ? "gray" : "black");
+            // Uncoloured objects take the theme's ink, so they show on either background.
+            obj.color = spec->kind == ObjectKind::Axes ? palette().at("gray") : foreground(scene.settings);
             if (!body.IsMap() && !body.IsNull()) {
                 error(body, std::string(spec->name) + " takes a mapping of properties");
                 continue;
@@ -805,7 +839,9 @@ private:
             std::vector<std::string> allowed = spec->props;
             allowed.insert(allowed.end(), {"id", "color"});
             if (spec->kind == ObjectKind::Line) allowed.push_back("dashed");
-            if (spec->kind == ObjectKind::Arrow || spec->kind == ObjectKind::Angle) allowed.push_back("label");
+            if (spec->kind == ObjectKind::Arrow || spec->kind == ObjectKind::Angle)
+                allowed.insert(allowed.end(), {"label", "offset", "decimals"});
+            if (spec->kind == ObjectKind::Label) allowed.push_back("decimals");
             if (spec->kind == ObjectKind::Angle) allowed.push_back("head");
             if (spec->kind == ObjectKind::Ghost) allowed.insert(allowed.end(), {"of", "time"});
             if (spec->kind == ObjectKind::Label) allowed.insert(allowed.end(), {"text", "offset"});
@@ -850,6 +886,7 @@ private:
                         obj.ghostOf = it->second.IsScalar() ? it->second.Scalar() : "";
                         if (obj.ghostOf.empty()) error(it->second, "of must name an object by its id");
                     } else if (key == "time") {
+                        obj.ghostTimeLoc = locOf(it->second);
                         if (!readNumber(it->second, obj.ghostTimeSec) || obj.ghostTimeSec < 0)
                             error(it->second, "time must be a number of seconds >= 0");
                     } else if (key == "position") {
@@ -889,17 +926,24 @@ private:
             if ((spec->kind == ObjectKind::Label || spec->kind == ObjectKind::Text) && obj.text.empty())
                 error(obj.loc, std::string(spec->name) + " needs 'text'");
             if (spec->kind == ObjectKind::Angle) {
-                const bool rotation = obj.props.count("axis") && obj.props.count("start");
-                const bool between = obj.props.count("from") && obj.props.count("to");
+                // Exactly one complete form, and nothing of the other.
+                const bool anyTurn = obj.props.count("axis") || obj.props.count("start") || obj.props.count("angle");
+                const bool anyBetween = obj.props.count("from") || obj.props.count("to");
+                const bool rotation = obj.props.count("axis") && obj.props.count("start") && !anyBetween;
+                const bool between = obj.props.count("from") && obj.props.count("to") && !anyTurn;
                 if (rotation == between)
                     error(obj.loc, "angle takes either axis, start and angle (a turn about an axis) or from and to "
                                    "(the angle between two vectors)");
             }
             if (spec->kind == ObjectKind::Ghost && obj.ghostOf.empty()) error(obj.loc, "ghost needs 'of': an object's id");
+            if (auto op = obj.props.find("opacity");
+                op != obj.props.end() && op->second.kind == Expr::Kind::Number && (op->second.number < 0 || op->second.number > 1))
+                error(op->second.loc, "opacity must be in 0..1");
             if (spec->kind == ObjectKind::Matrix && !obj.props.count("column0"))
                 error(obj.loc, "matrix needs 'columns': three vectors, e.g. [Rx, Ry, Rz]");
-            if (spec->kind == ObjectKind::Label || spec->kind == ObjectKind::Text || spec->kind == ObjectKind::Arrow)
-                addTemplateFields(obj, body.IsMap() ? body[spec->kind == ObjectKind::Arrow ? "label" : "text"] : body);
+            const bool labelKey = spec->kind == ObjectKind::Arrow || spec->kind == ObjectKind::Angle;
+            if (spec->kind == ObjectKind::Label || spec->kind == ObjectKind::Text || labelKey)
+                addTemplateFields(obj, body.IsMap() ? body[labelKey ? "label" : "text"] : body);
             scene.objects.push_back(std::move(obj));
         }
     }

@@ -43,6 +43,8 @@ enum class Op {
     Length,         // |v|
     AngleBetween,   // angle between u and v, radians
     Divide,         // v / s (or s / t)       args: value, divisor
+    FormulaUnnormalized,  // (c I + (1-c) b b^T + s [b]x) v with b as given: the handout's
+                          // warning made visible; args: v, axis, angle
     Cos,            // cos(angle)
     Sin,            // sin(angle)
 };
@@ -93,6 +95,7 @@ struct ObjectDef {
     int head = -1;                    // angle: arrowhead at the end (-1: the kind's default)
     std::string ghostOf;              // ghost: the id of the object it copies...
     double ghostTimeSec = 0;          // ...as that object was at this time
+    SourceLoc ghostTimeLoc;
     SourceLoc loc;
 };
 

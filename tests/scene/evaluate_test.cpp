@@ -251,12 +251,15 @@ TEST(Evaluate, OpacityIsClampedToZeroOne) {
     const Scene s = test::load(
         "settings: {duration: 2}\n"
         "objects:\n"
-        "  - point: {at: [0, 0, 0], opacity: 2}\n"
-        "  - point: {at: [0, 0, 0], opacity: -0.5}\n"
+        "  - point: {at: [0, 0, 0], opacity: {scale: 1, by: 2}}\n"
+        "  - point: {at: [0, 0, 0], opacity: {scale: 1, by: -0.5}}\n"
         "  - point: {at: [0, 0, 0], opacity: 0.4}\n"
         "  - point: {at: [0, 0, 0], opacity: {track: [[0, -1], [2, 3, linear]]}}\n"
-        "  - axes: {opacity: 7}\n",
+        "  - axes: {opacity: {add: [3, 4]}}\n",
         log);
+    // A literal out of range is a mistake, caught at load; computed values are clamped.
+    EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - point: {at: [0, 0, 0], opacity: 2}\n"), "2:37",
+                               {"opacity must be in 0..1"}));
     for (double t : {0.0, 0.25, 0.5, 1.0, 1.5, 2.0}) {
         const DrawList d = evaluate(s, t, log.sink());
         ASSERT_EQ(d.primitives.size(), 7u);

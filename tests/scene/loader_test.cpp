@@ -603,7 +603,7 @@ TEST(LoadBad, NumberWhereAVectorIsExpected) {
         "  q: {parallel: [1,0,0], axis: s}\n");
     EXPECT_TRUE(hasError(what, "3:18", {"normalize's operand must be a vector"}));
     EXPECT_TRUE(hasError(what, "4:24", {"cross operand must be a vector"}));
-    EXPECT_TRUE(hasError(what, "5:15", {"the vector must be a vector"}));
+    EXPECT_TRUE(hasError(what, "5:15", {"the vector to rotate must be a vector"}));
     EXPECT_TRUE(hasError(what, "6:32", {"the axis must be a vector"}));
 }
 
@@ -682,7 +682,7 @@ TEST(LoadBad, SelfReferenceIsACycle) {
 
 TEST(LoadBad, KeyframesOutOfOrder) {
     const std::string what = loadError("values:\n  t: {track: [[0, 0], [2, 1], [1, 2]]}\n");
-    EXPECT_TRUE(hasError(what, "2:31", {"keyframes must be in increasing time order", "1.000000 s comes after 2.000000 s"}));
+    EXPECT_TRUE(hasError(what, "2:31", {"keyframes must be in increasing time order", "(1 s comes after 2 s)"}));
     EXPECT_EQ(splitLines(what).size(), 1u);
 }
 

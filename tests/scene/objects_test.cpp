@@ -42,7 +42,7 @@ TEST(Ghost, BadReferencesAreErrors) {
         {"id 'p' is used twice"}));
     EXPECT_TRUE(test::hasError(test::loadError("settings: {duration: 1}\nobjects:\n  - ghost: {of: p, time: 3}\n"
                                                "  - point: {id: p, at: [0,0,0]}\n"),
-                               "3:5", {"after the end"}));
+                               "3:26", {"ghost time 3 s is after the end of the scene (1 s)"}));
 }
 
 TEST(AngleMarker, TurnAboutAnAxisEndsWithAHeadAtTheAngle) {
@@ -81,6 +81,57 @@ TEST(AngleMarker, BetweenTwoVectorsSpansTheirAngle) {
     // The arc ends along v.
     const glm::dvec3 end = math::rotateAbout(arc.startRadial, arc.unitNormal, arc.sweepRad);
     EXPECT_TRUE(test::near(glm::normalize(end), glm::dvec3(1, 0, 0), 1e-12));
+}
+
+TEST(AngleMarker, LabelShowsLiveValues) {
+    WarningLog log;
+    const Scene s = test::load("values:\n  th: 1.26\nobjects:\n  - angle: {axis: [0,0,1], start: [1,0,0], angle: th, "
+                               "label: \"${th:.1}\"}\n",
+                               log);
+    EXPECT_EQ(evaluate(s, 0.0, log.sink()).labels.at(0).markup, "1.3");
+}
+
+TEST(AngleMarker, MixedFormsAreErrors) {
+    for (const char* body : {"{from: [0,0,1], to: [1,0,0], axis: [0,0,1]}", "{from: [0,0,1], to: [1,0,0], start: [1,0,0]}",
+                             "{axis: [0,0,1], start: [1,0,0], angle: 1, to: [1,0,0]}"})
+        EXPECT_TRUE(test::hasError(test::loadError(std::string("objects:\n  - angle: ") + body + "\n"), "2:5", {"either"}))
+            << body;
+}
+
+TEST(Evaluate, ErrorsMidAnimationSayWhen) {
+    const Scene s = [] {
+        WarningLog log;
+        return test::load("settings: {duration: 2}\nvalues:\n  k: {track: [[0, 1], [2, -1, linear]]}\n"
+                          "  b: {scale: [0, 0, 1], by: k}\n  r: {rotate: [1, 0, 0], axis: b, angle: 1}\n",
+                          log);
+    }();
+    WarningLog log;
+    try {
+        evaluate(s, 1.0, log.sink());
+        ADD_FAILURE();
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("(at t = 1 s)"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("test.yaml:5:"), std::string::npos) << e.what();
+    }
+}
+
+TEST(Loader, TypeErrorNamesWhereTheValueIsDefined) {
+    const std::string what = test::loadError("values:\n  v: 1.5\n  r: {rotate: v, axis: [0,0,1], angle: 1}\n");
+    EXPECT_TRUE(test::hasError(what, "3:15", {"must be a vector", "'v' is a number (defined at test.yaml:2:3)"})) << what;
+}
+
+TEST(Loader, EasingTypoSuggestsTheName) {
+    EXPECT_TRUE(test::hasError(test::loadError("values:\n  t: {track: [[0, 0], [1, 1, ease-inout]]}\n"), "2:30",
+                               {"unknown easing 'ease-inout'", "did you mean 'ease-in-out'?"}));
+    EXPECT_TRUE(test::hasError(test::loadError("settings: {fsp: 30}\n"), "1:12", {"did you mean 'fps'?"}));
+}
+
+TEST(Loader, DarkThemeInkIsLight) {
+    WarningLog log;
+    const Scene s = test::load("settings: {theme: dark}\nobjects:\n  - point: {at: [0,0,0]}\n", log);
+    const Color c = std::get<PointPrim>(evaluate(s, 0.0, log.sink()).primitives.at(0)).material.color;
+    EXPECT_GT(c.r + c.g + c.b, 2.4f);
+    EXPECT_TRUE(test::hasError(test::loadError("colors:\n  red: blue\n"), "2:3", {"palette colour"}));
 }
 
 TEST(AngleMarker, NeedsOneOfItsTwoForms) {

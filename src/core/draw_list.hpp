@@ -80,7 +80,16 @@ struct PointPrim {
     Material material;
 };
 
-using Primitive = std::variant<ArrowPrim, SegmentPrim, ConeSurfacePrim, ArcPrim, DiskPrim, PointPrim>;
+// A parallelepiped: the corner `origin` plus every combination of the three
+// edge vectors (the image of a unit cube under a matrix whose columns are the
+// edges). Faces are flat and drawn two-sided, so even a flattened box shows.
+struct BoxPrim {
+    glm::dvec3 origin{0};
+    glm::dvec3 edges[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    Material material;
+};
+
+using Primitive = std::variant<ArrowPrim, SegmentPrim, ConeSurfacePrim, ArcPrim, DiskPrim, PointPrim, BoxPrim>;
 
 // Text drawn over the 3D picture, so it never hides under geometry. Placed
 // beside a world-space anchor: when `awayFrom` differs from the anchor (e.g. an

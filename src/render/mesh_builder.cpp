@@ -171,6 +171,24 @@ void MeshBuilder::addDisk(const DiskPrim& disk) {
     }
 }
 
+void MeshBuilder::addBox(const BoxPrim& box) {
+    const glm::dvec3 center = box.origin + 0.5 * (box.edges[0] + box.edges[1] + box.edges[2]);
+    for (int axis = 0; axis < 3; ++axis) {
+        const glm::dvec3& u = box.edges[(axis + 1) % 3];
+        const glm::dvec3& w = box.edges[(axis + 2) % 3];
+        for (double side : {0.0, 1.0}) {
+            const glm::dvec3 p0 = box.origin + side * box.edges[axis];
+            glm::dvec3 n = glm::cross(u, w);
+            if (glm::length(n) < 1e-12) continue;  // a face flattened to a line
+            n = glm::normalize(n);
+            // Outward: away from the box's centre.
+            if (glm::dot(n, p0 + 0.5 * (u + w) - center) < 0) n = -n;
+            addTriangle(p0, p0 + u, p0 + u + w, n, n, n);
+            addTriangle(p0, p0 + u + w, p0 + w, n, n, n);
+        }
+    }
+}
+
 void MeshBuilder::addPoint(const PointPrim& point) {
     const int stacks = 12, slices = 20;
     auto at = [&](int i, int j) {

@@ -24,6 +24,7 @@ public:
     void addArc(const ArcPrim& arc);
     void addDisk(const DiskPrim& disk);
     void addPoint(const PointPrim& point);
+    void addBox(const BoxPrim& box);
 
     const std::vector<Vertex>& vertices() const { return vertices_; }
     void clear() { vertices_.clear(); }

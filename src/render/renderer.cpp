@@ -105,7 +105,8 @@ struct DrawItem {
 };
 
 bool isOpenSurface(const Primitive& p) {
-    return std::holds_alternative<ConeSurfacePrim>(p) || std::holds_alternative<DiskPrim>(p);
+    return std::holds_alternative<ConeSurfacePrim>(p) || std::holds_alternative<DiskPrim>(p) ||
+           std::holds_alternative<BoxPrim>(p);
 }
 
 const Material& materialOf(const Primitive& p) {
@@ -122,6 +123,7 @@ void addToMesh(MeshBuilder& mesh, const Primitive& p) {
             else if constexpr (std::is_same_v<T, ArcPrim>) mesh.addArc(prim);
             else if constexpr (std::is_same_v<T, DiskPrim>) mesh.addDisk(prim);
             else if constexpr (std::is_same_v<T, PointPrim>) mesh.addPoint(prim);
+            else if constexpr (std::is_same_v<T, BoxPrim>) mesh.addBox(prim);
         },
         p);
 }

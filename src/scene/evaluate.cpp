@@ -372,6 +372,23 @@ void addObject(DrawList& out, const ObjectEvaluator& o) {
             return;
         case ObjectKind::Matrix: addMatrix(out, o); return;
         case ObjectKind::Angle: addAngleMarker(out, o); return;
+        case ObjectKind::Box: {
+            // Faces, translucent by default, and the twelve edges, opaque.
+            BoxPrim box;
+            box.origin = o.vec("origin", glm::dvec3(0));
+            for (int i = 0; i < 3; ++i)
+                box.edges[i] = o.vec(("column" + std::to_string(i)).c_str(), glm::dvec3(i == 0, i == 1, i == 2));
+            box.material = o.material(0.35);
+            out.primitives.push_back(box);
+            const double r = o.num("edge_radius", 0.008);
+            const Material edge{box.material.color, std::min(1.0, 2.5 * box.material.opacity)};
+            for (int i = 0; i < 3; ++i) {
+                const glm::dvec3 &u = box.edges[(i + 1) % 3], &w = box.edges[(i + 2) % 3];
+                for (const glm::dvec3& corner : {glm::dvec3(0), u, w, u + w})
+                    out.primitives.push_back(SegmentPrim{box.origin + corner, box.origin + corner + box.edges[i], r, 0.0, edge});
+            }
+            return;
+        }
         case ObjectKind::Ghost: return;  // evaluate() draws ghosts: they need the scene at another time
         case ObjectKind::Axes: {
             const double len = o.num("length", 1.5);

@@ -684,8 +684,8 @@ private:
     // ---- camera and objects ---------------------------------------------
 
     static const std::set<std::string>& vectorKeys() {
-        static const std::set<std::string> k = {"from",   "to", "apex",    "axis",    "edge",   "center",
-                                                "start",  "normal", "at", "column0", "column1", "column2"};
+        static const std::set<std::string> k = {"from",  "to",     "apex", "axis",    "edge",    "center",  "start",
+                                                "normal", "at",   "origin", "column0", "column1", "column2"};
         return k;
     }
 
@@ -811,6 +811,7 @@ private:
             {"angle", ObjectKind::Angle,
              {"center", "axis", "start", "angle", "from", "to", "radius", "tube", "opacity", "label_size"}, {}},
             {"ghost", ObjectKind::Ghost, {"opacity"}, {}},
+            {"box", ObjectKind::Box, {"origin", "edge_radius", "opacity"}, {}},
             {"matrix", ObjectKind::Matrix, {"size", "opacity"}, {}},
         };
         for (const auto& item : n) {
@@ -848,6 +849,7 @@ private:
             if (spec->kind == ObjectKind::Text) allowed.insert(allowed.end(), {"text", "position", "anchor", "decimals"});
             if (spec->kind == ObjectKind::Matrix)
                 allowed.insert(allowed.end(), {"columns", "colors", "label", "position", "anchor", "decimals"});
+            if (spec->kind == ObjectKind::Box) allowed.push_back("edges");
             if (spec->kind == ObjectKind::Matrix || spec->kind == ObjectKind::Text) obj.decimals = spec->kind == ObjectKind::Matrix ? 3 : 2;
             if (spec->kind == ObjectKind::Axes) {
                 allowed.push_back("labels");
@@ -906,6 +908,12 @@ private:
                         } else {
                             for (int c = 0; c < 3; ++c) obj.props["column" + std::to_string(c)] = readExpr(cols[c]);
                         }
+                    } else if (key == "edges") {
+                        const YAML::Node edges = it->second;
+                        if (!edges.IsSequence() || edges.size() != 3)
+                            error(edges, "edges must be a list of three vectors from the corner, e.g. [Rx, Ry, Rz]");
+                        else
+                            for (int c = 0; c < 3; ++c) obj.props["column" + std::to_string(c)] = readExpr(edges[c]);
                     } else if (key == "colors") {
                         const YAML::Node cols = it->second;
                         if (!cols.IsSequence() || cols.size() != 3)

@@ -71,7 +71,7 @@ struct NamedValue {
     SourceLoc loc;
 };
 
-enum class ObjectKind { Arrow, Line, Cone, Arc, Disk, Point, Axes, Label, Text, Matrix, Angle, Ghost };
+enum class ObjectKind { Arrow, Line, Cone, Arc, Disk, Point, Axes, Label, Text, Matrix, Angle, Ghost, Box };
 
 // One drawable. `props` holds every numeric or vector property by its key in
 // the scene file; which keys a kind takes is fixed by the loader.

@@ -78,3 +78,22 @@ TEST(MeshBuilder, NormalsAreUnit) {
     mesh.addSegment(SegmentPrim{{0, 0, 0}, {0, 1, 0}, 0.01, 0.1, {}});
     for (const auto& v : mesh.vertices()) EXPECT_NEAR(glm::length(glm::dvec3(v.normal)), 1.0, 1e-5);
 }
+
+TEST(MeshBuilder, BoxCornersAreTheImagesOfTheUnitCube) {
+    MeshBuilder mesh;
+    const glm::dvec3 o(1, -1, 0.5), e0(0.5, 0.2, 0), e1(-0.1, 0.7, 0.3), e2(0, 0.1, 0.9);
+    mesh.addBox(BoxPrim{o, {e0, e1, e2}, {}});
+    ASSERT_EQ(mesh.vertices().size(), 36u);  // 6 faces, 2 triangles each
+    for (const auto& v : mesh.vertices()) {
+        // Every vertex is o + i e0 + j e1 + k e2 with i, j, k in {0, 1}.
+        const glm::dmat3 m(e0, e1, e2);
+        const glm::dvec3 ijk = glm::inverse(m) * (glm::dvec3(v.position) - o);
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(std::min(std::abs(ijk[c]), std::abs(ijk[c] - 1)), 0.0, 1e-5);
+    }
+    // Outward normals: each points away from the centre.
+    const glm::dvec3 centre = o + 0.5 * (e0 + e1 + e2);
+    for (size_t i = 0; i < mesh.vertices().size(); i += 3) {
+        const glm::dvec3 faceMid = (glm::dvec3(mesh.vertices()[i].position) + glm::dvec3(mesh.vertices()[i + 2].position)) / 2.0;
+        EXPECT_GT(glm::dot(glm::dvec3(mesh.vertices()[i].normal), faceMid - centre), 0.0);
+    }
+}

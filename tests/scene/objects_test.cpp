@@ -134,6 +134,32 @@ TEST(Loader, DarkThemeInkIsLight) {
     EXPECT_TRUE(test::hasError(test::loadError("colors:\n  red: blue\n"), "2:3", {"palette colour"}));
 }
 
+TEST(Box, FacesAndTwelveEdgesFromItsEdgeVectors) {
+    WarningLog log;
+    const Scene s = test::load("objects:\n  - box: {origin: [1, 0, 0], edges: [[1,0,0], [0,2,0], [0,0,3]], opacity: 0.2}\n", log);
+    const DrawList d = evaluate(s, 0.0, log.sink());
+    ASSERT_EQ(d.primitives.size(), 13u);
+    const auto& box = std::get<BoxPrim>(d.primitives[0]);
+    EXPECT_EQ(box.origin, glm::dvec3(1, 0, 0));
+    EXPECT_EQ(box.edges[1], glm::dvec3(0, 2, 0));
+    double total = 0;
+    for (size_t i = 1; i < 13; ++i) {
+        const auto& e = std::get<SegmentPrim>(d.primitives[i]);
+        total += glm::distance(e.from, e.to);
+    }
+    EXPECT_NEAR(total, 4 * (1 + 2 + 3), 1e-12);
+}
+
+TEST(FormulaUnnormalized, IsTheClosedFormAndWarns) {
+    WarningLog log;
+    const Scene s = test::load("values:\n  f: {formula_unnormalized: [1, 0, 0], axis: [1, 2, 2], angle: 90deg}\n", log);
+    const glm::dvec3 f = evaluateValues(s, 0.0, log.sink()).at("f").vector;
+    const glm::dvec3 expected = math::closedFormMatrixUnchecked({1, 2, 2}, kPi / 2) * glm::dvec3(1, 0, 0);
+    EXPECT_TRUE(test::near(f, expected, 1e-15));
+    EXPECT_GT(glm::length(f), 1.5);  // not a rotation: x got longer
+    EXPECT_TRUE(test::hasWarning(log, "2:46", {"length 3", "not a rotation"}));
+}
+
 TEST(AngleMarker, NeedsOneOfItsTwoForms) {
     EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - angle: {radius: 1}\n"), "2:5", {"either axis, start and angle"}));
     EXPECT_TRUE(test::hasError(

@@ -143,6 +143,8 @@ inline std::vector<double> flatten(const DrawList& d) {
                     out.push_back(q.tubeRadius);
                 } else if constexpr (std::is_same_v<T, DiskPrim>) {
                     put(q.center), put(q.unitNormal), out.push_back(q.radius);
+                } else if constexpr (std::is_same_v<T, BoxPrim>) {
+                    put(q.origin), put(q.edges[0]), put(q.edges[1]), put(q.edges[2]);
                 } else {
                     static_assert(std::is_same_v<T, PointPrim>);
                     put(q.position), out.push_back(q.radius);

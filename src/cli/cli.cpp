@@ -168,6 +168,7 @@ int cmdStill(const std::string& scenePath, double timeSec, const std::string& ou
     WarningPrinter warnings(err);
     scene::Scene sc = scene::loadSceneFile(scenePath, warnings.sink());
     applyFrameOptions(fo, sc.settings);
+    if (timeSec == -1) timeSec = sc.settings.durationSec;
     if (!(timeSec >= 0) || timeSec > sc.settings.durationSec)
         throw InputError("--time " + exact(timeSec) + ": must be within the scene's duration, 0.." +
                          exact(sc.settings.durationSec) + " s");
@@ -254,7 +255,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
 
     std::string scenePath, axisText, angleText, stillOut;
     std::vector<std::string> outputs;
-    double timeSec = 0;
+    double timeSec = -1;  // -1: the end of the scene
     bool json = false;
     FrameOptions fo;
 
@@ -267,7 +268,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
 
     auto* still = app.add_subcommand("still", "Render one frame of a scene to an image (.png; .tif, .jpg and .exr work too)");
     still->add_option("scene", scenePath, "Scene file (YAML)")->required();
-    still->add_option("-t,--time", timeSec, "Time in seconds")->required();
+    still->add_option("-t,--time", timeSec, "Time in seconds (default: the end of the scene, where figures settle)");
     still->add_option("-o,--output", stillOut, "Output image")->required();
     addFrameOptions(still, fo, false);
 

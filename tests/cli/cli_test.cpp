@@ -233,6 +233,16 @@ TEST_F(CliTest, StillWritesPngOfTheSceneAtThatTime) {
     EXPECT_EQ(img.at(0, 0), (cgem::Rgba8{255, 255, 255, 255}));  // light theme background
 }
 
+TEST_F(CliTest, StillDefaultsToTheEndOfTheScene) {
+    const std::string scene = write("tiny.yaml", kTinyScene);
+    ASSERT_EQ(run({"still", scene, "-o", path("end.png")}).code, 0);
+    ASSERT_EQ(run({"still", scene, "--time", "0.5", "-o", path("explicit.png")}).code, 0);
+    ASSERT_EQ(run({"still", scene, "--time", "0", "-o", path("start.png")}).code, 0);
+    const auto end = cgem::imageio::readImage(path("end.png"));
+    EXPECT_TRUE(end == cgem::imageio::readImage(path("explicit.png")));
+    EXPECT_FALSE(end == cgem::imageio::readImage(path("start.png")));  // the blue arrow has turned
+}
+
 TEST_F(CliTest, StillRejectsTimeOutsideTheScene) {
     Result r = run({"still", write("tiny.yaml", kTinyScene), "--time", "3", "-o", path("f.png")});
     EXPECT_EQ(r.code, 2);

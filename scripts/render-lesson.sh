@@ -1,18 +1,27 @@
 #!/usr/bin/env bash
-# Sets up a fresh machine, builds, and renders every animation scene in
-# scenes/ into out/<name>.mp4 at the scene's own size and frame rate.
-# Extra arguments go to every `cgem render` (e.g. -q l for a quick pass).
+# Sets up a fresh machine, builds, and renders the lesson into out/:
+#   every animation scene  scenes/NAME.yaml        -> out/NAME.mp4
+#   every figure scene     scenes/figure-NAME.yaml -> out/figures/figure-NAME.png
+# at each scene's own size and frame rate. Extra arguments go to every
+# `cgem render` (e.g. -q l for a quick pass).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh"
 cgem="${CGEM_BUILD_DIR:-$root/build}/cgem"
-mkdir -p "$root/out"
+mkdir -p "$root/out/figures"
 shopt -s nullglob
-scenes=("$root"/scenes/*.yaml)
-[ ${#scenes[@]} -gt 0 ] || { echo "render-lesson: no scenes in $root/scenes" >&2; exit 1; }
-for scene in "${scenes[@]}"; do
+animations=0 figures=0
+for scene in "$root"/scenes/*.yaml; do
   name="$(basename "$scene" .yaml)"
-  "$cgem" render "$scene" -o "$root/out/$name.mp4" "$@"
+  case "$name" in
+    figure-*)
+      "$cgem" still "$scene" -o "$root/out/figures/$name.png"
+      figures=$((figures + 1)) ;;
+    *)
+      "$cgem" render "$scene" -o "$root/out/$name.mp4" "$@"
+      animations=$((animations + 1)) ;;
+  esac
 done
-echo "render-lesson: ${#scenes[@]} scene(s) rendered into $root/out/"
+[ $((animations + figures)) -gt 0 ] || { echo "render-lesson: no scenes in $root/scenes" >&2; exit 1; }
+echo "render-lesson: $animations animation(s) in $root/out/, $figures figure(s) in $root/out/figures/"

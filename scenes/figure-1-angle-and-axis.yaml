@@ -1,0 +1,43 @@
+# Figure 1 of the handout: the angle and axis of rotation for R.
+# The unit axis a, and a curved arrow turning about it by theta: R is the
+# rotation about a by theta. Faintly, a vector v and its image R(v): the tip of
+# v moves by theta along a circle about a, centred on a.
+cgem: 1
+
+settings:
+  size: [1280, 960]
+  duration: 1
+  theme: light
+
+values:
+  a: {normalize: [1, 2, 2]}            # the unit axis (1, 2, 2)/3
+  v: [1.6, 0, 0]
+  theta: 2pi/3
+  Rv: {rotate: v, axis: a, angle: theta}
+  center: {parallel: v, axis: a}       # the centre of the circle the tip of v moves on
+  radial: {perpendicular: v, axis: a}
+  axis_tip: {scale: a, by: 2.3}
+  turn_center: {scale: a, by: 1.6}
+  # The view: a points up the page, leaning a little right; the camera leans
+  # 50deg off a towards the middle of the turn, so the turn is seen in front.
+  middle: {normalize: {rotate: radial, axis: a, angle: {scale: theta, by: 0.5}}}
+  view: {normalize: {add: [{scale: a, by: {cos: 50deg}}, {scale: middle, by: {sin: 50deg}}]}}
+  right: {rotate: {cross: [a, view]}, axis: view, angle: 12deg}   # a leans a little to the right
+  look_at: {add: [center, {scale: a, by: 0.35}]}
+
+camera:
+  look_along: {axis: view, right: right, distance: 7.4, target: look_at}
+  fov: 30deg
+
+objects:
+  - arrow: {to: axis_tip, color: red, radius: 0.034, label: "**a**", label_size: 36}
+  # faintly: v, the circle its tip moves on, and R(v)
+  - arc: {center: center, axis: a, start: radial, angle: 2pi, color: gold, radius: 0.006, opacity: 0.45}
+  - line: {from: center, to: v, color: gray, dashed: true, radius: 0.005, opacity: 0.5}
+  - line: {from: center, to: Rv, color: gray, dashed: true, radius: 0.005, opacity: 0.5}
+  - arrow: {to: v, color: blue, radius: 0.024, opacity: 0.5}
+  - arrow: {to: Rv, color: purple, radius: 0.024, opacity: 0.5}
+  - label: {at: v, text: "**v**", color: blue, offset: [-30, -6], size: 32}
+  - label: {at: Rv, text: "R(**v**)", color: purple, offset: [-40, 18], size: 32}
+  # the curved arrow for theta, around the axis
+  - angle: {center: turn_center, axis: a, start: v, angle: theta, radius: 0.4, tube: 0.016, color: black, label: "*θ*", label_size: 36, offset: [92, -22]}

@@ -1,0 +1,47 @@
+# Figure 4 of the handout: decomposing v.
+# v splits into v_par = (a.v) a along the unit axis a and v_perp = v - (a.v) a
+# perpendicular to it; v_perp is drawn from the tip of v_par to the tip of v,
+# and dashed guides complete the parallelogram v = v_par + v_perp.
+cgem: 1
+
+settings:
+  size: [1280, 960]
+  duration: 1
+  theme: light
+
+values:
+  a: {normalize: [1, 2, 2]}
+  v: [1.6, 0, 0]
+  vpar: {parallel: v, axis: a}              # (a.v) a
+  vperp: {perpendicular: v, axis: a}        # v - (a.v) a
+  axis_tip: {scale: a, by: 1.7}
+  # the right-angle mark at the tip of v_par
+  k: 0.24
+  mark_par: {subtract: [vpar, {scale: a, by: k}]}
+  mark_perp: {add: [vpar, {scale: {normalize: vperp}, by: k}]}
+  mark_corner: {add: [mark_par, {scale: {normalize: vperp}, by: k}]}
+  # label anchors at the middles of v_par and v_perp
+  vpar_mid: {scale: vpar, by: 0.5}
+  vperp_mid: {add: [vpar, {scale: vperp, by: 0.5}]}
+
+camera:
+  # square on to the plane of a and v, a little from above
+  orbit: {azimuth: -78deg, elevation: 34deg, distance: 5.6, target: [0.72, 0.22, 0.28]}
+  fov: 30deg
+
+objects:
+  - arrow: {to: axis_tip, color: red, radius: 0.026, label: "**a**", label_size: 34}
+  # dashed guides completing the parallelogram
+  - line: {from: [0, 0, 0], to: vperp, color: orange, dashed: true, radius: 0.008, opacity: 0.8}
+  - line: {from: vperp, to: v, color: green, dashed: true, radius: 0.008, opacity: 0.8}
+  # the right angle between v_par and v_perp
+  - line: {from: mark_par, to: mark_corner, radius: 0.006}
+  - line: {from: mark_corner, to: mark_perp, radius: 0.006}
+  # v and its two parts
+  - arrow: {to: vpar, color: green, radius: 0.034}
+  - arrow: {from: vpar, to: v, color: orange, radius: 0.032}
+  - arrow: {to: v, color: blue, radius: 0.032, label: "**v**", label_size: 34}
+  - label: {at: vpar_mid, text: "**v**_∥", color: green, offset: [-40, 0], size: 34}
+  - label: {at: vperp_mid, text: "**v**_⊥", color: orange, offset: [30, -24], size: 34}
+  - text: {text: "**v** = **v**_∥ + **v**_⊥", position: [48, 40], size: 34}
+  - text: {text: "**v**_∥ = (**a**·**v**) **a**,   **v**_⊥ = **v** − (**a**·**v**) **a**", position: [48, 92], size: 26, color: gray}

@@ -319,8 +319,10 @@ void addAngleMarker(DrawList& out, const ObjectEvaluator& o) {
     }
     out.primitives.push_back(ArcPrim{center, axis, radial, arcSweep, tube, m});
     if (!o.obj.text.empty()) {
-        const glm::dvec3 mid = center + math::rotateAbout(radial, axis, sweep / 2);
-        out.labels.push_back(LabelPrim{o.text(), mid, center, o.obj.offsetPx, o.num("label_size", 28), m});
+        // Centred on a point outside the arc's middle, in 3D: pushing outward on
+        // the screen would slide along the arc when the circle is seen at a slant.
+        const glm::dvec3 outside = center + 1.45 * math::rotateAbout(radial, axis, sweep / 2);
+        out.labels.push_back(LabelPrim{o.text(), outside, outside, o.obj.offsetPx, o.num("label_size", 28), m});
     }
 }
 
@@ -396,6 +398,7 @@ void addObject(DrawList& out, const ObjectEvaluator& o) {
             const Material m = o.material(1);
             const glm::dvec3 unit[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
             for (int i = 0; i < 3; ++i) {
+                if (!o.obj.axesShown[static_cast<size_t>(i)]) continue;
                 out.primitives.push_back(ArrowPrim{glm::dvec3(0), len * unit[i], r, m});
                 if (!o.obj.axisLabels.empty())
                     out.labels.push_back(LabelPrim{o.obj.axisLabels[i], len * unit[i], glm::dvec3(0), glm::dvec2(0),

@@ -852,7 +852,7 @@ private:
             if (spec->kind == ObjectKind::Box) allowed.push_back("edges");
             if (spec->kind == ObjectKind::Matrix || spec->kind == ObjectKind::Text) obj.decimals = spec->kind == ObjectKind::Matrix ? 3 : 2;
             if (spec->kind == ObjectKind::Axes) {
-                allowed.push_back("labels");
+                allowed.insert(allowed.end(), {"labels", "show"});
                 obj.axisLabels = {"*x*", "*y*", "*z*"};
             }
             if (body.IsMap()) {
@@ -870,6 +870,12 @@ private:
                             error(it->second, key + " must be non-empty text, e.g. \"**v**_⊥\"");
                         else
                             obj.text = readLabelText(it->second);
+                    } else if (key == "show") {
+                        const std::string which = it->second.IsScalar() ? it->second.Scalar() : "";
+                        if (which.empty() || which.find_first_not_of("xyz") != std::string::npos)
+                            error(it->second, "show takes the axes to draw, e.g. xy or xyz");
+                        else
+                            for (int i = 0; i < 3; ++i) obj.axesShown[static_cast<size_t>(i)] = which.find("xyz"[i]) != std::string::npos;
                     } else if (key == "labels") {
                         const YAML::Node l = it->second;
                         if (l.IsScalar() && l.Scalar() == "none") {

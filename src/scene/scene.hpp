@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <map>
 #include <memory>
 #include <optional>
@@ -85,6 +86,7 @@ struct ObjectDef {
     std::string text;             // label markup: a label's text, or an arrow's tip label
     glm::dvec2 offsetPx{0, 0};    // label: shift on screen, pixels at 720 rows (x right, y down)
     std::vector<std::string> axisLabels;  // axes: markup for the x, y, z tips (empty: none)
+    std::array<bool, 3> axesShown{true, true, true};  // axes: which of x, y, z to draw
     // Screen-space text and matrices: position in pixels at 720 rows from the
     // top-left (negative: from the right/bottom), and which point of the box sits there.
     glm::dvec2 positionPx{40, 40};

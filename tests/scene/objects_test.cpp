@@ -65,6 +65,9 @@ TEST(AngleMarker, TurnAboutAnAxisEndsWithAHeadAtTheAngle) {
     EXPECT_GT(arc.sweepRad, kPi / 3);
     ASSERT_EQ(d.labels.size(), 1u);
     EXPECT_EQ(d.labels[0].markup, "*θ*");
+    // The label sits outside the middle of the arc, in 3D, centred there.
+    EXPECT_TRUE(test::near(d.labels[0].anchor, 1.45 * math::rotateAbout(radial, a, kPi / 4), 1e-12));
+    EXPECT_EQ(d.labels[0].awayFrom, d.labels[0].anchor);
 }
 
 TEST(AngleMarker, BetweenTwoVectorsSpansTheirAngle) {
@@ -158,6 +161,15 @@ TEST(FormulaUnnormalized, IsTheClosedFormAndWarns) {
     EXPECT_TRUE(test::near(f, expected, 1e-15));
     EXPECT_GT(glm::length(f), 1.5);  // not a rotation: x got longer
     EXPECT_TRUE(test::hasWarning(log, "2:46", {"length 3", "not a rotation"}));
+}
+
+TEST(Axes, ShowDrawsOnlyTheNamedAxes) {
+    WarningLog log;
+    const DrawList d = evaluate(test::load("objects:\n  - axes: {show: xy}\n", log), 0.0, log.sink());
+    ASSERT_EQ(d.primitives.size(), 2u);
+    EXPECT_EQ(std::get<ArrowPrim>(d.primitives[1]).to.y, 1.5);
+    EXPECT_EQ(d.labels.size(), 2u);
+    EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - axes: {show: xw}\n"), "2:18", {"show takes"}));
 }
 
 TEST(AngleMarker, NeedsOneOfItsTwoForms) {

@@ -14,6 +14,7 @@ packages=(
   libcli11-dev                   # command-line parsing (header-only)
   libgtest-dev                   # unit tests
   ffmpeg                         # ffprobe, used by tests/scripts to check what we wrote
+  zip                            # render-avi-sets.sh packs the MPEG-4 sets
 )
 
 missing=()

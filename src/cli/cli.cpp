@@ -82,6 +82,7 @@ struct FrameOptions {
     int fps = 0;
     std::string codec;
     std::optional<int> crf;
+    std::string bitrate;
     std::string quality;
     int samples = 4;
 };
@@ -126,23 +127,32 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     applyFrameOptions(fo, sc.settings);
     const scene::Settings& s = sc.settings;
 
-    if (std::count(outputs.begin(), outputs.end(), "-") > 1)
+    // "-o CODEC:PATH" picks the codec of one output; --codec is for the rest.
+    std::vector<encode::OutputRequest> requests;
+    for (const auto& o : outputs) requests.push_back(encode::parseOutputArgument(o));
+    if (std::count_if(requests.begin(), requests.end(), [](const auto& r) { return r.path == "-"; }) > 1)
         throw InputError("-o -: standard output can be given only once");
 
+    const long long frames = scene::frameCount(s);
     encode::VideoSettings vs;
     vs.width = s.width;
     vs.height = s.height;
     vs.fps = s.fps;
     vs.codec = fo.codec;
     vs.crf = fo.crf;
+    if (!fo.bitrate.empty()) vs.bitRate = encode::parseBitRate(fo.bitrate);
+    vs.frameCount = frames;  // lets GIF refuse a clip too long to buffer before rendering it
     // Open every output before rendering, so a bad path fails in milliseconds.
     std::vector<std::unique_ptr<encode::FrameSink>> sinks;
-    for (const auto& o : outputs) sinks.push_back(encode::openVideoOutput(o, vs));
+    for (const auto& r : requests) {
+        encode::VideoSettings each = vs;
+        if (!r.codec.empty()) each.codec = r.codec;
+        sinks.push_back(encode::openVideoOutput(r.path, each));
+    }
 
     auto context = render::createOffscreenContext();
     const auto typesetter = typesetterFor(sc);
     render::Renderer renderer(*context, {s.width, s.height, fo.samples}, typesetter.get());
-    const long long frames = scene::frameCount(s);
     SignalGuard signals;  // also ignores SIGPIPE: a closed pipe becomes a write error, not a silent death
     Progress progress(scenePath, frames);
     for (long long i = 0; i < frames; ++i) {
@@ -155,9 +165,10 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     }
     for (auto& sink : sinks) sink->finish();
     progress.finish();
-    for (const auto& o : outputs)
-        if (o != "-") err << "wrote " << o << " (" << s.width << "x" << s.height << ", " << s.fps << " fps, " << frames
-                          << " frames)\n";
+    for (const auto& r : requests)
+        if (r.path != "-")
+            err << "wrote " << r.path << " (" << s.width << "x" << s.height << ", " << s.fps << " fps, " << frames
+                << " frames)\n";
     return 0;
 }
 
@@ -259,12 +270,24 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     bool json = false;
     FrameOptions fo;
 
-    auto* render = app.add_subcommand("render", "Render a scene to video (.mp4, .y4m, or - for y4m on stdout)");
+    auto* render = app.add_subcommand(
+        "render", "Render a scene to video (.mp4, .webm, .avi, .gif, DIR/ for PNGs, .y4m, or - for y4m on stdout)");
     render->add_option("scene", scenePath, "Scene file (YAML)")->required();
-    render->add_option("-o,--output", outputs, "Output file; repeat for several outputs from one render")->required();
+    render->add_option("-o,--output", outputs,
+                       "Output: FILE.mp4|.webm|.avi|.gif|.y4m, DIR/ (PNG sequence) or - (y4m on stdout); "
+                       "CODEC:OUTPUT picks that output's codec (e.g. divx:out.avi); repeat for several outputs "
+                       "from one render")
+        ->required();
     addFrameOptions(render, fo, true);
-    render->add_option("--codec", fo.codec, "Codec (default: the container's; .mp4: h264, .y4m: rawvideo)");
-    render->add_option("--crf", fo.crf, "Constant-quality factor where the codec has one (H.264: 0..51, default 18)");
+    render->add_option("--codec", fo.codec,
+                       "Codec for outputs without a CODEC: prefix (default: the container's first): .mp4 h264|hevc, "
+                       ".webm vp9|av1, .avi cinepak|msmpeg4v3|divx, .gif gif, DIR/ png, .y4m rawvideo");
+    render->add_option("--crf", fo.crf,
+                       "Constant quality where the codec has one: h264 0..51 (default 18), hevc 0..51 (22), "
+                       "vp9 0..63 (31), av1 1..63 (32), msmpeg4v3 and divx quantizer 1..31 (3)");
+    render->add_option("--bitrate", fo.bitrate,
+                       "Average bit rate instead of constant quality, e.g. 2500k or 2.5M (h264, hevc, vp9, av1, "
+                       "msmpeg4v3, divx)");
 
     auto* still = app.add_subcommand("still", "Render one frame of a scene to an image (.png; .tif, .jpg and .exr work too)");
     still->add_option("scene", scenePath, "Scene file (YAML)")->required();

@@ -11,6 +11,8 @@ extern "C" {
 
 #include <cerrno>
 #include <cstring>
+#include <pthread.h>
+#include <sched.h>
 
 namespace cgem::encode {
 
@@ -153,11 +155,20 @@ void FfmpegVideoSink::openEncoder(const CodecSpec& codec) {
         if (chromaSubsampledHorizontally(codec.pixFmt)) c.chroma_sample_location = codec.chromaLocation;
     }
     if (format_->oformat->flags & AVFMT_GLOBALHEADER) c.flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-    if (codec.takesBitRate && settings_.bitRate) c.bit_rate = *settings_.bitRate;
+    // A bit rate where one was asked for; otherwise 0, which is what selects
+    // the codecs' constant-quality modes (libavcodec's default is 200 kbit/s).
+    if (codec.takesBitRate) c.bit_rate = settings_.bitRate.value_or(0);
 
     Dictionary opts;
     if (codec.configure) codec.configure(c, opts.d, settings_);
-    check(avcodec_open2(codec_.get(), encoder, &opts.d), "avcodec_open2");
+    // SVT-AV1 1.4, run as root, switches the thread that opens it to SCHED_FIFO
+    // priority 99 and leaves it so; the caller (the renderer) keeps its own.
+    int policy = 0;
+    sched_param priority{};
+    const bool savedScheduling = ::pthread_getschedparam(::pthread_self(), &policy, &priority) == 0;
+    const int opened = avcodec_open2(codec_.get(), encoder, &opts.d);
+    if (savedScheduling) ::pthread_setschedparam(::pthread_self(), policy, &priority);
+    check(opened, "avcodec_open2");
     rejectUnused(opts.d, "avcodec_open2", displayName_);
 }
 
@@ -228,6 +239,8 @@ void FfmpegVideoSink::write(const ImageRGBA8& image) {
     check(sws_scale(sws_.get(), srcPlanes, srcStrides, 0, image.height(), frame_->data, frame_->linesize),
           "sws_scale");
     frame_->pts = framesWritten_;
+    // Fixed-quantizer encoders (AV_CODEC_FLAG_QSCALE) take each frame's quantizer from here.
+    frame_->quality = codec_->global_quality;
     encode(frame_.get());
     ++framesWritten_;
     state_ = State::Open;

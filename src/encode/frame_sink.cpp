@@ -16,6 +16,8 @@ extern "C" {
 
 namespace cgem::encode {
 
+namespace fs = std::filesystem;
+
 namespace {
 
 std::string sizeText(int w, int h) {
@@ -70,9 +72,11 @@ void validate(const ContainerSpec& container, const CodecSpec& codec, const Vide
             throw InputError(what + " output has no quality (--crf) setting" +
                              (codec.takesBitRate ? std::string("; it takes a bit rate") : std::string()));
         if (*s.crf < codec.crf->min || *s.crf > codec.crf->max)
-            throw InputError("crf for " + what + " (its " + codec.crf->meaning + ") must be in " +
-                             std::to_string(codec.crf->min) + ".." + std::to_string(codec.crf->max) + ", got " +
-                             std::to_string(*s.crf));
+            throw InputError("crf for " + what +
+                             (codec.crf->meaning ? std::string(", which sets its ") + codec.crf->meaning + ","
+                                                 : std::string()) +
+                             " must be in " + std::to_string(codec.crf->min) + ".." + std::to_string(codec.crf->max) +
+                             ", got " + std::to_string(*s.crf));
     }
     if (s.bitRate) {
         if (!codec.takesBitRate) throw InputError(what + " output takes no bit rate");
@@ -85,6 +89,25 @@ void validate(const ContainerSpec& container, const CodecSpec& codec, const Vide
 std::string lower(std::string s) {
     for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return s;
+}
+
+// "theora:out/x.webm" is a path (theora is no codec here) whose directory
+// "theora:out" will not exist; say what the prefix may have been meant as.
+void checkCodecLikePrefix(const std::string& path, const ContainerSpec& container) {
+    const auto colon = path.find(':');
+    if (colon == std::string::npos || colon == 0 || path.find('/') < colon) return;
+    const std::string prefix = path.substr(0, colon);
+    for (const char c : prefix)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') return;
+    std::string text = path;
+    while (text.size() > 1 && text.back() == '/') text.pop_back();
+    fs::path dir = fs::path(text).parent_path();
+    if (dir.empty()) dir = ".";
+    std::error_code ec;
+    if (fs::is_directory(dir, ec)) return;
+    throw InputError("output directory does not exist: " + dir.string() + " (for " + path + "); if \"" + prefix +
+                     "\" is meant as a codec (CODEC:PATH), " + std::string(container.label) +
+                     " takes: " + supportedCodecsText(container));
 }
 
 }  // namespace
@@ -106,6 +129,7 @@ std::unique_ptr<FrameSink> openVideoOutput(const std::string& path, const VideoS
                          (elsewhere.empty() ? "; " + supportedOutputsText()
                                             : "; \"" + settings.codec + "\" is for " + elsewhere));
     }
+    checkCodecLikePrefix(path, *container);
     validate(*container, *codec, settings);
     if (!avcodec_find_encoder_by_name(codec->encoder))
         throw RuntimeError("cannot write " + path + ": " + missingEncoderText(*codec));

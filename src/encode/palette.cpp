@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdlib>
+#include <new>
 #include <stdexcept>
 
 namespace cgem::encode {
@@ -9,6 +11,8 @@ namespace cgem::encode {
 namespace {
 
 constexpr std::size_t kColours = std::size_t{1} << 24;
+constexpr int kPlanCacheBits = 18;
+constexpr std::size_t kPlanCacheSize = std::size_t{1} << kPlanCacheBits;
 
 int channel(PackedRgb c, int i) {
     return static_cast<int>((c >> (16 - 8 * i)) & 0xFF);
@@ -73,22 +77,33 @@ constexpr std::uint8_t kBayer[8][8] = {
     {15, 47, 7, 39, 13, 45, 5, 37},  {63, 31, 55, 23, 61, 29, 53, 21},
 };
 
+template <class T>
+detail::ColourTable<T> zeroedColourTable() {
+    detail::ColourTable<T> table(static_cast<T*>(std::calloc(kColours, sizeof(T))));
+    if (!table) throw std::bad_alloc();
+    return table;
+}
+
 }  // namespace
 
-PaletteBuilder::PaletteBuilder() : counts_(kColours, 0) {}
+PaletteBuilder::PaletteBuilder() : counts_(zeroedColourTable<std::uint32_t>()) {}
 
 void PaletteBuilder::add(const std::uint8_t* rgb24, std::size_t pixels) {
     for (std::size_t i = 0; i < pixels; ++i, rgb24 += 3) {
-        std::uint32_t& n = counts_[pack(rgb24[0], rgb24[1], rgb24[2])];
+        const PackedRgb c = pack(rgb24[0], rgb24[1], rgb24[2]);
+        std::uint32_t& n = counts_[c];
+        if (n == 0) seen_.push_back(c);
         if (n != UINT32_MAX) ++n;  // saturates; the weights only need to be roughly right there
     }
 }
 
 std::vector<PackedRgb> PaletteBuilder::build(std::size_t maxColours) const {
     if (maxColours == 0) throw std::invalid_argument("PaletteBuilder::build: maxColours must be positive");
+    std::vector<PackedRgb> colours = seen_;
+    std::sort(colours.begin(), colours.end());  // independent of the order of appearance
     std::vector<Entry> entries;
-    for (std::size_t c = 0; c < kColours; ++c)
-        if (counts_[c]) entries.push_back({static_cast<PackedRgb>(c), counts_[c]});
+    entries.reserve(colours.size());
+    for (const PackedRgb c : colours) entries.push_back({c, counts_[c]});
     std::vector<PackedRgb> palette;
     if (entries.size() <= maxColours) {
         for (const Entry& e : entries) palette.push_back(e.colour);
@@ -127,63 +142,134 @@ std::vector<PackedRgb> PaletteBuilder::build(std::size_t maxColours) const {
 }
 
 PaletteMapper::PaletteMapper(std::vector<PackedRgb> palette)
-    : palette_(std::move(palette)), cache_(kColours, 0), known_(kColours / 8, 0) {
+    : palette_(std::move(palette)), cache_(kPlanCacheSize, 0) {
     if (palette_.empty() || palette_.size() > 256)
         throw std::invalid_argument("PaletteMapper: a palette has 1..256 colours");
+    for (std::size_t i = 0; i < palette_.size(); ++i)
+        byGreen_.push_back({{channel(palette_[i], 0), channel(palette_[i], 1), channel(palette_[i], 2)},
+                            static_cast<int>(i)});
+    std::sort(byGreen_.begin(), byGreen_.end(), [](const detail::PaletteEntry& a, const detail::PaletteEntry& b) {
+        return a.c[1] != b.c[1] ? a.c[1] < b.c[1] : a.index < b.index;
+    });
 }
 
-std::uint8_t PaletteMapper::nearest(PackedRgb colour) {
-    std::uint8_t& bits = known_[colour >> 3];
-    const std::uint8_t bit = static_cast<std::uint8_t>(1u << (colour & 7));
-    if (bits & bit) return cache_[colour];
-    const int r = channel(colour, 0), g = channel(colour, 1), b = channel(colour, 2);
-    int best = 0;
-    int bestDistance = INT32_MAX;
-    for (std::size_t i = 0; i < palette_.size(); ++i) {
-        const int dr = channel(palette_[i], 0) - r, dg = channel(palette_[i], 1) - g, db = channel(palette_[i], 2) - b;
-        const int d = dr * dr + dg * dg + db * db;
-        if (d < bestDistance) {
-            bestDistance = d;
-            best = static_cast<int>(i);
+PaletteMapper::Plan PaletteMapper::plan(PackedRgb colour) {
+    // The plan packs as 1 << 24 | level << 16 | second << 8 | first (never 0).
+    std::uint64_t& slot = cache_[(colour * 2654435761u) >> (32 - kPlanCacheBits)];
+    if (slot == 0 || static_cast<PackedRgb>(slot >> 32) != colour) {
+        const Plan p = computePlan(colour);
+        slot = std::uint64_t{colour} << 32 | std::uint64_t{1} << 24 | std::uint64_t{p.level} << 16 |
+               std::uint64_t{p.second} << 8 | p.first;
+    }
+    return {static_cast<std::uint8_t>(slot), static_cast<std::uint8_t>(slot >> 8),
+            static_cast<std::uint8_t>(slot >> 16)};
+}
+
+namespace {
+
+// Visits byGreen_ outwards from green value g, nearest green first, while
+// keepGoing(green distance) holds on a side; visit(entry) for each.
+template <class KeepGoing, class Visit>
+void searchByGreen(const std::vector<detail::PaletteEntry>& byGreen, int g, KeepGoing keepGoing, Visit visit) {
+    auto hi = std::lower_bound(byGreen.begin(), byGreen.end(), g,
+                               [](const detail::PaletteEntry& e, int value) { return e.c[1] < value; });
+    auto lo = hi;
+    bool up = hi != byGreen.end(), down = lo != byGreen.begin();
+    while (up || down) {
+        if (up) {
+            if (keepGoing(hi->c[1] - g)) {
+                visit(*hi);
+                up = ++hi != byGreen.end();
+            } else {
+                up = false;
+            }
+        }
+        if (down) {
+            if (keepGoing(g - (lo - 1)->c[1])) {
+                --lo;
+                visit(*lo);
+                down = lo != byGreen.begin();
+            } else {
+                down = false;
+            }
         }
     }
-    cache_[colour] = static_cast<std::uint8_t>(best);
-    bits = static_cast<std::uint8_t>(bits | bit);
-    return static_cast<std::uint8_t>(best);
+}
+
+}  // namespace
+
+PaletteMapper::Plan PaletteMapper::computePlan(PackedRgb colour) const {
+    const int c[3] = {channel(colour, 0), channel(colour, 1), channel(colour, 2)};
+
+    // Nearest entry, lowest index on ties (so the search order does not matter).
+    const detail::PaletteEntry* first = nullptr;
+    int bestDistance = INT32_MAX;
+    searchByGreen(
+        byGreen_, c[1], [&](int dg) { return dg * dg <= bestDistance; },
+        [&](const detail::PaletteEntry& p) {
+            int d = 0;
+            for (int k = 0; k < 3; ++k) d += (p.c[k] - c[k]) * (p.c[k] - c[k]);
+            if (d < bestDistance || (d == bestDistance && p.index < first->index)) {
+                bestDistance = d;
+                first = &p;
+            }
+        });
+    Plan plan{static_cast<std::uint8_t>(first->index), static_cast<std::uint8_t>(first->index), 0};
+    if (bestDistance == 0) return plan;
+
+    // The partner whose mix with `first` comes closest: for each candidate,
+    // the best t along the segment (in 64ths, as the dither can show it) and
+    // the squared distance left, in units of 1/64^2; plus a penalty for
+    // mixing colours far apart, where the pattern shows: Yliluoma's
+    // f |p1 - p0|^2 (|t - 1/2| + 1/2), with f = 0.03 rather than his 0.1 so
+    // that gradients between neighbouring palette colours are dithered
+    // across most of each step. All times 100, to stay in integers. The
+    // penalty alone is at least 6144 |p1 - p0|^2, which bounds the search.
+    int e[3];
+    for (int k = 0; k < 3; ++k) e[k] = c[k] - first->c[k];
+    std::int64_t bestCost = std::int64_t{bestDistance} * 64 * 64 * 100;  // t = 0: first alone
+    int bestIndex = -1;
+    searchByGreen(
+        byGreen_, first->c[1], [&](int dg) { return std::int64_t{6144} * dg * dg <= bestCost; },
+        [&](const detail::PaletteEntry& p) {
+            if (&p == first) return;
+            int dd = 0, dot = 0, d[3];
+            for (int k = 0; k < 3; ++k) {
+                d[k] = p.c[k] - first->c[k];
+                dd += d[k] * d[k];
+                dot += e[k] * d[k];
+            }
+            if (dot <= 0) return;
+            const int level = std::min(64, (128 * dot / dd + 1) / 2);  // round(64 t), t in (0, 1]
+            if (level == 0) return;
+            std::int64_t residual = 0;
+            for (int k = 0; k < 3; ++k) {
+                const std::int64_t r = std::int64_t{64} * e[k] - std::int64_t{level} * d[k];
+                residual += r * r;
+            }
+            const std::int64_t cost = 100 * residual + std::int64_t{3} * dd * 64 * (std::abs(level - 32) + 32);
+            if (cost < bestCost || (cost == bestCost && bestIndex >= 0 && p.index < bestIndex)) {
+                bestCost = cost;
+                bestIndex = p.index;
+                plan.second = static_cast<std::uint8_t>(p.index);
+                plan.level = static_cast<std::uint8_t>(level);
+            }
+        });
+    return plan;
 }
 
 void PaletteMapper::map(const std::uint8_t* rgb24, int width, int height, std::uint8_t* out, std::ptrdiff_t outStride) {
+    PackedRgb last = 0xFFFFFFFF;  // no colour: the first pixel looks up
+    Plan p;
     for (int y = 0; y < height; ++y) {
         std::uint8_t* row = out + y * outStride;
         for (int x = 0; x < width; ++x, rgb24 += 3) {
             const PackedRgb c = pack(rgb24[0], rgb24[1], rgb24[2]);
-            const std::uint8_t i0 = nearest(c);
-            const PackedRgb p0 = palette_[i0];
-            std::array<int, 3> e{};
-            for (int k = 0; k < 3; ++k) e[k] = channel(c, k) - channel(p0, k);
-            std::uint8_t pickIndex = i0;
-            if (e[0] != 0 || e[1] != 0 || e[2] != 0) {
-                // The colour on the far side of c from p0...
-                std::array<int, 3> far{};
-                for (int k = 0; k < 3; ++k) far[k] = std::clamp(channel(c, k) + e[k], 0, 255);
-                const std::uint8_t i1 = nearest(pack(far[0], far[1], far[2]));
-                if (i1 != i0) {
-                    // ...is used where the threshold falls below t, c's
-                    // position from p0 (0) to p1 (1); t <= 1/2 since p0 is nearest.
-                    const PackedRgb p1 = palette_[i1];
-                    int dd = 0, dot = 0;
-                    for (int k = 0; k < 3; ++k) {
-                        const int d = channel(p1, k) - channel(p0, k);
-                        dd += d * d;
-                        dot += e[k] * d;
-                    }
-                    // (threshold + 0.5) / 64 < dot / dd, in integers.
-                    const int threshold = kBayer[y & 7][x & 7];
-                    if (dot > 0 && static_cast<std::int64_t>(2 * threshold + 1) * dd < std::int64_t{128} * dot)
-                        pickIndex = i1;
-                }
+            if (c != last) {  // runs of one colour (flat areas) look up once
+                p = plan(c);
+                last = c;
             }
-            row[x] = pickIndex;
+            row[x] = kBayer[y & 7][x & 7] < p.level ? p.second : p.first;
         }
     }
 }

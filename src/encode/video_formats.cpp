@@ -36,7 +36,7 @@ void configureX264(AVCodecContext& ctx, AVDictionary*& opts, const VideoSettings
     setOption(opts, "profile", "high", "libx264 options");
     // Constant quality unless a bit rate was asked for (then ctx.bit_rate is set
     // and libx264 runs in average-bitrate mode).
-    if (ctx.bit_rate == 0) setOption(opts, "crf", s.crf.value_or(kX264Crf.defaultValue), "libx264 options");
+    if (!s.bitRate) setOption(opts, "crf", s.crf.value_or(kX264Crf.defaultValue), "libx264 options");
     ctx.thread_count = kX264Threads;
 }
 
@@ -53,10 +53,10 @@ constexpr CrfRange kX265Crf{0, 51, 22};
 // own banner and statistics (not routed through av_log) off stderr.
 constexpr const char* kX265Params = "pools=4:frame-threads=2:info=0:log-level=error";
 
-void configureX265(AVCodecContext& ctx, AVDictionary*& opts, const VideoSettings& s) {
+void configureX265(AVCodecContext&, AVDictionary*& opts, const VideoSettings& s) {
     setOption(opts, "preset", "medium", "libx265 options");
     setOption(opts, "profile", "main", "libx265 options");
-    if (ctx.bit_rate == 0) setOption(opts, "crf", s.crf.value_or(kX265Crf.defaultValue), "libx265 options");
+    if (!s.bitRate) setOption(opts, "crf", s.crf.value_or(kX265Crf.defaultValue), "libx265 options");
     setOption(opts, "x265-params", kX265Params, "libx265 options");
 }
 
@@ -69,11 +69,11 @@ void configureVp9(AVCodecContext& ctx, AVDictionary*& opts, const VideoSettings&
     setOption(opts, "deadline", "good", "libvpx-vp9 options");
     setOption(opts, "cpu-used", 2, "libvpx-vp9 options");
     // Row multithreading makes the output independent of the thread count
-    // (checked: 1, 2 and 4 threads give the same bytes); the count is fixed anyway.
+    // (checked: 2 and 4 threads give the same bytes); the count is fixed anyway.
     setOption(opts, "row-mt", 1, "libvpx-vp9 options");
     ctx.thread_count = 4;
     // crf with no bit rate is libvpx's constant-quality mode ("-b:v 0").
-    if (ctx.bit_rate == 0) setOption(opts, "crf", s.crf.value_or(kVp9Crf.defaultValue), "libvpx-vp9 options");
+    if (!s.bitRate) setOption(opts, "crf", s.crf.value_or(kVp9Crf.defaultValue), "libvpx-vp9 options");
 }
 
 // ---- AV1 (libsvtav1) -------------------------------------------------------
@@ -81,11 +81,11 @@ void configureVp9(AVCodecContext& ctx, AVDictionary*& opts, const VideoSettings&
 // SVT-AV1's crf is 1..63 (0 means "unset" in FFmpeg 5.1's wrapper).
 constexpr CrfRange kAv1Crf{1, 63, 32};
 
-void configureSvtAv1(AVCodecContext& ctx, AVDictionary*& opts, const VideoSettings& s) {
-    // Preset 8 of 0..13: several times faster than the default (10 is faster
-    // still, 4-6 look better per byte).
+void configureSvtAv1(AVCodecContext&, AVDictionary*& opts, const VideoSettings& s) {
+    // Preset 8 of 0..13 (13 fastest): quick, where 4-6 are several times
+    // slower for a little better quality per byte.
     setOption(opts, "preset", 8, "libsvtav1 options");
-    if (ctx.bit_rate == 0) setOption(opts, "crf", s.crf.value_or(kAv1Crf.defaultValue), "libsvtav1 options");
+    if (!s.bitRate) setOption(opts, "crf", s.crf.value_or(kAv1Crf.defaultValue), "libsvtav1 options");
     // SVT-AV1 prints its banner straight to stderr unless SVT_LOG says
     // otherwise; 1 = errors only. A value the user set is kept.
     ::setenv("SVT_LOG", "1", 0);
@@ -96,11 +96,12 @@ void configureSvtAv1(AVCodecContext& ctx, AVDictionary*& opts, const VideoSettin
 // ---- MPEG-4 Part 2 family (msmpeg4v3, DivX) --------------------------------
 
 // A fixed quantizer is these codecs' constant-quality mode (ffmpeg's -q:v).
-// 3 keeps thin lines and labels clean at a few Mbit/s for 640x480.
+// 3 keeps thin lines and labels clean: about 1 Mbit/s for the cone sweep at
+// 640x480 (48-49 dB PSNR).
 constexpr CrfRange kMpeg4Quantizer{1, 31, 3, "quantizer (qscale, like ffmpeg -q:v)"};
 
 void configureMpegVideo(AVCodecContext& ctx, AVDictionary*& opts, const VideoSettings& s, const char* who) {
-    if (ctx.bit_rate == 0) {
+    if (!s.bitRate) {
         ctx.flags |= AV_CODEC_FLAG_QSCALE;
         ctx.global_quality = FF_QP2LAMBDA * s.crf.value_or(kMpeg4Quantizer.defaultValue);
     }
@@ -116,8 +117,8 @@ void configureMsmpeg4(AVCodecContext& ctx, AVDictionary*& opts, const VideoSetti
 
 void configureDivx(AVCodecContext& ctx, AVDictionary*& opts, const VideoSettings& s) {
     configureMpegVideo(ctx, opts, s, "mpeg4 options");
-    // Four motion vectors per macroblock and AC prediction: DivX 5 (Advanced
-    // Simple Profile) features every DivX-compatible decoder has.
+    // Four motion vectors per macroblock and AC prediction: MPEG-4 Simple
+    // Profile tools every DivX decoder has.
     ctx.flags |= AV_CODEC_FLAG_4MV | AV_CODEC_FLAG_AC_PRED;
 }
 

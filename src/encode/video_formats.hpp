@@ -23,8 +23,9 @@ struct CrfRange {
     int min = 0;
     int max = 0;
     int defaultValue = 0;
-    // What the number is, for messages: "crf" or "quantizer (qscale)".
-    const char* meaning = "crf";
+    // What the number sets when it is not a crf as such, for messages
+    // ("quantizer (qscale, like ffmpeg -q:v)"); null for a crf.
+    const char* meaning = nullptr;
 };
 
 struct CodecSpec {

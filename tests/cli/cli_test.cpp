@@ -268,3 +268,35 @@ TEST_F(CliTest, NonUnitAxisInSceneWarnsOnceWithPosition) {
     EXPECT_NE(r.err.find("length 3", first), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find(needle, first + 1), std::string::npos) << "warned more than once:\n" << r.err;
 }
+
+TEST_F(CliTest, CodecPrefixPicksEachOutputsCodecFromOneRender) {
+    const std::string scene = write("tiny.yaml", kTinyScene);
+    Result r = run({"render", scene, "-o", "cinepak:" + path("a.avi"), "-o", "divx:" + path("b.avi"), "--size", "64x48"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("wrote " + path("a.avi")), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("cinepak:"), std::string::npos) << "the prefix is not part of the name:\n" << r.err;
+    // The AVI stream header carries the FourCC: cvid for Cinepak, DX50 for DivX.
+    auto fourccIn = [&](const std::string& file) {
+        std::ifstream in(file, std::ios::binary);
+        std::string bytes((std::istreambuf_iterator<char>(in)), {});
+        return bytes.substr(0, 4096);
+    };
+    EXPECT_NE(fourccIn(path("a.avi")).find("cvid"), std::string::npos);
+    EXPECT_NE(fourccIn(path("b.avi")).find("DX50"), std::string::npos);
+}
+
+TEST_F(CliTest, StandardOutputOnlyOnceEvenWithACodecPrefix) {
+    Result r = run({"render", write("tiny.yaml", kTinyScene), "-o", "-", "-o", "rawvideo:-"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("only once"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, BitrateAndCrfTogetherIsAnError) {
+    const std::string scene = write("tiny.yaml", kTinyScene);
+    EXPECT_EQ(run({"render", scene, "-o", path("x.webm"), "--bitrate", "300k"}).code, 0);
+    Result both = run({"render", scene, "-o", path("y.webm"), "--bitrate", "300k", "--crf", "20"});
+    EXPECT_EQ(both.code, 2);
+    Result bad = run({"render", scene, "-o", path("z.webm"), "--bitrate", "fast"});
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("fast"), std::string::npos) << bad.err;
+}

@@ -199,11 +199,14 @@ TEST(VideoOutput, FailedWriteToStandardOutputIsARuntimeErrorNamingTheCall) {
 
 // ---------------------------------------------------------------- determinism
 
+// 128x96 rather than kW x kH: below about that size x264 reads uninitialised
+// memory, and re-encodes in one process differ now and then (see
+// formats_test.cpp, ByteIdenticalWhenReencoded).
 TEST(VideoOutput, Mp4IsByteIdenticalWhenReencoded) {
     TempDir dir;
-    const auto frames = makeFrames(kW, kH, kFrames);
-    encodeTo((dir / "a.mp4").string(), settings(), frames);
-    encodeTo((dir / "b.mp4").string(), settings(), frames);
+    const auto frames = makeFrames(128, 96, kFrames);
+    encodeTo((dir / "a.mp4").string(), settings(128, 96), frames);
+    encodeTo((dir / "b.mp4").string(), settings(128, 96), frames);
     EXPECT_EQ(test::readBytes(dir / "a.mp4"), test::readBytes(dir / "b.mp4"));
 }
 

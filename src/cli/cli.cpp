@@ -128,8 +128,12 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     const scene::Settings& s = sc.settings;
 
     // "-o CODEC:PATH" picks the codec of one output; --codec is for the rest.
+    // Without -o, the scene's own settings.output say where.
+    const std::vector<std::string>& chosen = outputs.empty() ? s.outputs : outputs;
+    if (chosen.empty())
+        throw InputError("no output: give -o FILE (e.g. -o out/clip.mp4), or settings: {output: ...} in " + scenePath);
     std::vector<encode::OutputRequest> requests;
-    for (const auto& o : outputs) requests.push_back(encode::parseOutputArgument(o));
+    for (const auto& o : chosen) requests.push_back(encode::parseOutputArgument(o));
     if (std::count_if(requests.begin(), requests.end(), [](const auto& r) { return r.path == "-"; }) > 1)
         throw InputError("-o -: standard output can be given only once");
 
@@ -276,8 +280,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     render->add_option("-o,--output", outputs,
                        "Output: FILE.mp4|.webm|.avi|.gif|.y4m, DIR/ (PNG sequence) or - (y4m on stdout); "
                        "CODEC:OUTPUT picks that output's codec (e.g. divx:out.avi); repeat for several outputs "
-                       "from one render")
-        ->required();
+                       "from one render (default: the scene's settings.output)");
     addFrameOptions(render, fo, true);
     render->add_option("--codec", fo.codec,
                        "Codec for outputs without a CODEC: prefix (default: the container's first): .mp4 h264|hevc, "

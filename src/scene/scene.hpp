@@ -136,6 +136,9 @@ struct Settings {
     double durationSec = 1.0;
     Color background{1, 1, 1};
     std::string theme = "light";
+    // Where `cgem render` writes when no -o is given (CODEC:PATH allowed),
+    // relative to the current directory like -o.
+    std::vector<std::string> outputs;
 };
 
 struct Scene {

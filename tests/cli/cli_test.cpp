@@ -300,3 +300,19 @@ TEST_F(CliTest, BitrateAndCrfTogetherIsAnError) {
     EXPECT_EQ(bad.code, 2);
     EXPECT_NE(bad.err.find("fast"), std::string::npos) << bad.err;
 }
+
+TEST_F(CliTest, SceneOutputIsTheDefaultAndDashOOverridesIt) {
+    std::string text = kTinyScene;
+    text.replace(text.find("duration: 0.5}"), std::string("duration: 0.5}").size(),
+                 "duration: 0.5, output: [" + path("default.y4m") + ", " + path("default.mp4") + "]}");
+    const std::string scene = write("withoutput.yaml", text);
+    Result r = run({"render", scene});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(path("default.y4m")));
+    EXPECT_TRUE(fs::exists(path("default.mp4")));
+    ASSERT_EQ(run({"render", scene, "-o", path("override.y4m")}).code, 0);
+    EXPECT_TRUE(fs::exists(path("override.y4m")));
+    Result none = run({"render", write("tiny.yaml", kTinyScene)});
+    EXPECT_EQ(none.code, 2);
+    EXPECT_NE(none.err.find("no output"), std::string::npos) << none.err;
+}

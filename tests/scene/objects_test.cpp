@@ -172,6 +172,14 @@ TEST(Axes, ShowDrawsOnlyTheNamedAxes) {
     EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - axes: {show: xw}\n"), "2:18", {"show takes"}));
 }
 
+TEST(Settings, OutputIsAPathOrAList) {
+    WarningLog log;
+    EXPECT_EQ(test::load("settings: {output: out/a.mp4}\n", log).settings.outputs, (std::vector<std::string>{"out/a.mp4"}));
+    EXPECT_EQ(test::load("settings: {output: [a.mp4, \"divx:b.avi\"]}\n", log).settings.outputs,
+              (std::vector<std::string>{"a.mp4", "divx:b.avi"}));
+    EXPECT_TRUE(test::hasError(test::loadError("settings: {output: {a: 1}}\n"), "1:20", {"output is a path"}));
+}
+
 TEST(AngleMarker, NeedsOneOfItsTwoForms) {
     EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - angle: {radius: 1}\n"), "2:5", {"either axis, start and angle"}));
     EXPECT_TRUE(test::hasError(

@@ -2,7 +2,11 @@
 // One evaluated frame, as plain data: what to draw and from where, every
 // position in world space (right-handed, z up). The scene evaluator produces
 // it; the renderer consumes it. No GL, no scene-file concepts.
+#include "core/image.hpp"
+
 #include <glm/glm.hpp>
+
+#include <cmath>
 
 #include <string>
 #include <variant>
@@ -15,6 +19,15 @@ struct Color {
     float r = 0, g = 0, b = 0;
     friend bool operator==(const Color&, const Color&) = default;
 };
+
+// `over` laid on `dst` with coverage `alpha` in [0, 1]; dst's alpha is kept
+// (pictures are opaque). Shared by every 2D overlay so they blend alike.
+inline Rgba8 blendOver(Rgba8 dst, Color over, double alpha) {
+    auto mix = [alpha](std::uint8_t d, float c) {
+        return static_cast<std::uint8_t>(std::lround(d + (c * 255.0 - d) * alpha));
+    };
+    return {mix(dst.r, over.r), mix(dst.g, over.g), mix(dst.b, over.b), dst.a};
+}
 
 struct CameraView {
     glm::dvec3 eye{6, 4, 3};

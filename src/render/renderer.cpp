@@ -190,11 +190,8 @@ void drawOverlays(ImageRGBA8& image, const DrawList& frame, const text::Typesett
         const int y1 = y0 + std::max(1, static_cast<int>(std::lround(r.sizePx.y * scale)));
         const double a = std::min(1.0, r.material.opacity);
         for (int y = std::max(0, y0); y < std::min(image.height(), y1); ++y)
-            for (int x = std::max(0, x0); x < std::min(image.width(), x1); ++x) {
-                Rgba8 p = image.at(x, y);
-                auto mix = [&](std::uint8_t d, float c) { return static_cast<std::uint8_t>(std::lround(d + (c * 255.0 - d) * a)); };
-                image.set(x, y, {mix(p.r, r.material.color.r), mix(p.g, r.material.color.g), mix(p.b, r.material.color.b), p.a});
-            }
+            for (int x = std::max(0, x0); x < std::min(image.width(), x1); ++x)
+                image.set(x, y, blendOver(image.at(x, y), r.material.color, a));
     }
     if (frame.texts.empty()) return;
     if (!typesetter) throw RuntimeError("the frame has text but the renderer was given no typesetter");

@@ -147,9 +147,6 @@ void blendText(ImageRGBA8& image, const TextBitmap& text, int x0, int y0, Color 
                 haloCov[static_cast<size_t>(y) * text.width + x] = m;
             }
     }
-    auto blend = [](std::uint8_t dst, float src, double a) {
-        return static_cast<std::uint8_t>(std::lround(dst + (src * 255.0 - dst) * a));
-    };
     for (int y = 0; y < text.height; ++y) {
         const int iy = y0 + y;
         if (iy < 0 || iy >= image.height()) continue;
@@ -158,9 +155,9 @@ void blendText(ImageRGBA8& image, const TextBitmap& text, int x0, int y0, Color 
             if (ix < 0 || ix >= image.width()) continue;
             Rgba8 p = image.at(ix, iy);
             const double ha = haloCov[static_cast<size_t>(y) * text.width + x] / 255.0 * opacity * 0.85;
-            if (ha > 0) p = {blend(p.r, halo.r, ha), blend(p.g, halo.g, ha), blend(p.b, halo.b, ha), p.a};
+            if (ha > 0) p = blendOver(p, halo, ha);
             const double ta = text.at(x, y) / 255.0 * opacity;
-            if (ta > 0) p = {blend(p.r, color.r, ta), blend(p.g, color.g, ta), blend(p.b, color.b, ta), p.a};
+            if (ta > 0) p = blendOver(p, color, ta);
             image.set(ix, iy, p);
         }
     }

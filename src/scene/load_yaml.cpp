@@ -366,24 +366,18 @@ private:
 
     // ---- expressions -----------------------------------------------------
 
-    Expr numberExpr(double v, const YAML::Node& n) {
-        Expr e;
-        e.kind = Expr::Kind::Number;
-        e.number = v;
-        e.loc = locOf(n);
-        return e;
-    }
-
     Expr readExpr(const YAML::Node& n) {
         Expr e;
         e.loc = locOf(n);
         if (n.IsScalar()) {
             double v;
-            if (parseNumber(n.Scalar(), v)) return numberExpr(v, n);
+            if (parseNumber(n.Scalar(), v)) {
+                Expr number = constant(v);
+                number.loc = e.loc;
+                return number;
+            }
             const std::string& s = n.Scalar();
-            if (!s.empty() && (std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_') &&
-                s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") ==
-                    std::string::npos) {
+            if (isIdentifier(s)) {
                 e.kind = Expr::Kind::Ref;
                 e.ref = s;
                 return e;
@@ -542,12 +536,8 @@ private:
                 continue;
             }
             if (reportIfEmpty(it->first, it->second, "value")) continue;
-            Expr probe;
-            double dummy;
-            if (name.empty() || parseNumber(name, dummy) || palette().count(name) ||
-                name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
-                    std::string::npos ||
-                std::isdigit(static_cast<unsigned char>(name[0])))
+            double number;
+            if (!isIdentifier(name) || parseNumber(name, number) || palette().count(name))
                 error(it->first, "'" + name + "' is not a valid value name (letters, digits and _, not starting with a digit; pi is reserved)");
             scene.values.push_back(NamedValue{name, readExpr(it->second), ValueType::Scalar, locOf(it->first)});
         }

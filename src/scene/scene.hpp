@@ -159,6 +159,12 @@ inline std::vector<const Expr*> cameraExprs(const CameraDef& c) {
     return out;
 }
 
+// A value name: letters, digits and _, not starting with a digit.
+inline bool isIdentifier(const std::string& s) {
+    if (s.empty() || (s[0] >= '0' && s[0] <= '9')) return false;
+    return s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") == std::string::npos;
+}
+
 inline bool usesLabels(const Scene& scene) {
     for (const ObjectDef& o : scene.objects)
         if (!o.text.empty() || !o.axisLabels.empty() || o.kind == ObjectKind::Matrix) return true;

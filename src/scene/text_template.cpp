@@ -1,6 +1,7 @@
 #include "scene/text_template.hpp"
 
 #include "core/error.hpp"
+#include "scene/scene.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -18,8 +19,7 @@ std::vector<TemplateField> parseTemplate(const std::string& text) {
         std::string body = text.substr(pos + 2, close - pos - 2);
         const size_t colon = body.find(':');
         f.name = body.substr(0, colon);
-        if (f.name.empty() || f.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
-                                  std::string::npos)
+        if (!isIdentifier(f.name))
             throw InputError("'${" + body + "}' does not name a value (write ${name} or ${name:.2} or ${name:deg})");
         if (colon != std::string::npos) {
             std::string spec = body.substr(colon + 1);

@@ -480,6 +480,7 @@ DrawList evaluateFrame(const Scene& scene, double t, const WarningSink& warn) {
 
     out.camera = evaluateCamera(scene.camera, env, t, warn);
 
+    std::map<double, Environment> ghostTimes;
     for (const ObjectDef& obj : scene.objects) {
         if (obj.kind != ObjectKind::Ghost) {
             addObject(out, ObjectEvaluator{obj, env, t, warn});
@@ -490,8 +491,11 @@ DrawList evaluateFrame(const Scene& scene, double t, const WarningSink& warn) {
                                            [&](const ObjectDef& o) { return o.id == obj.ghostOf; });
         if (original == scene.objects.end()) fail(obj.loc, "ghost of '" + obj.ghostOf + "': no object has that id");
         DrawList copy;
-        const Environment then = evaluateValues(scene, obj.ghostTimeSec, warn);
-        addObject(copy, ObjectEvaluator{*original, then, obj.ghostTimeSec, warn});
+        // Ghosts of one moment share one evaluation of the values.
+        auto then = ghostTimes.find(obj.ghostTimeSec);
+        if (then == ghostTimes.end())
+            then = ghostTimes.emplace(obj.ghostTimeSec, evaluateValues(scene, obj.ghostTimeSec, warn)).first;
+        addObject(copy, ObjectEvaluator{*original, then->second, obj.ghostTimeSec, warn});
         const double opacity = std::clamp(ObjectEvaluator{obj, env, t, warn}.num("opacity", 0.3), 0.0, 1.0);
         for (Primitive& p : copy.primitives) {
             std::visit([&](auto& prim) { prim.material.opacity *= opacity; }, p);

@@ -1,0 +1,17 @@
+#pragma once
+// Every limit and constant the layers share, defined once: the loader checks
+// scene files against them, the CLI its options, the renderer its buffers.
+#include <cstddef>
+#include <numbers>
+
+namespace cgem {
+
+inline constexpr double kPi = std::numbers::pi;
+inline constexpr double kRadPerDeg = kPi / 180.0;
+
+inline constexpr int kMaxFrameSide = 16384;           // pixels per side of a frame
+inline constexpr int kMaxFps = 240;                   // frames per second
+inline constexpr double kMaxDurationSec = 3600.0;     // one scene's length
+inline constexpr std::size_t kMaxSceneFileBytes = 4u << 20;  // refused before parsing
+
+}  // namespace cgem

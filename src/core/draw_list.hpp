@@ -6,8 +6,8 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cmath>
-
 #include <string>
 #include <variant>
 #include <vector>
@@ -34,6 +34,19 @@ struct CameraView {
     glm::dvec3 target{0, 0, 0};
     glm::dvec3 upHint{0, 0, 1};  // need not be perpendicular to the view direction
     double fovYDeg = 30.0;
+};
+
+// An affine map x -> linear x + shift: how a transformed copy of a group
+// places its primitives. Surfaces that a general linear map does not keep in
+// their own form (an arc may become an ellipse) carry it to the tessellator.
+struct Placement {
+    glm::dmat3 linear{1.0};
+    glm::dvec3 shift{0.0};
+    bool isIdentity() const { return linear == glm::dmat3(1.0) && shift == glm::dvec3(0.0); }
+    glm::dvec3 point(const glm::dvec3& p) const { return linear * p + shift; }
+    glm::dvec3 direction(const glm::dvec3& d) const { return linear * d; }
+    // This map after `first`: x -> this(first(x)).
+    Placement after(const Placement& first) const { return {linear * first.linear, linear * first.shift + shift}; }
 };
 
 // Common look of every primitive.
@@ -65,6 +78,7 @@ struct ConeSurfacePrim {
     glm::dvec3 startEdge{1, 0, 0};
     double sweepRad = 0.0;
     Material material;
+    Placement placement;  // applied to the tessellated surface (identity unless a copy)
 };
 
 // A circular arc drawn as a tube: from center+startRadial, turning about
@@ -76,6 +90,7 @@ struct ArcPrim {
     double sweepRad = 0.0;
     double tubeRadius = 0.01;
     Material material;
+    Placement placement;  // applied to the tessellated surface (identity unless a copy)
 };
 
 // A flat disk (two-sided), e.g. the plane perpendicular to the axis.
@@ -84,6 +99,7 @@ struct DiskPrim {
     glm::dvec3 unitNormal{0, 0, 1};
     double radius = 1.0;
     Material material;
+    Placement placement;  // applied to the tessellated surface (identity unless a copy)
 };
 
 // A small sphere marking a point.
@@ -102,7 +118,16 @@ struct BoxPrim {
     Material material;
 };
 
-using Primitive = std::variant<ArrowPrim, SegmentPrim, ConeSurfacePrim, ArcPrim, DiskPrim, PointPrim, BoxPrim>;
+// A flat parallelogram patch center +- halfU +- halfV (a plane seen in part),
+// drawn two-sided like the disk.
+struct PlanePrim {
+    glm::dvec3 center{0};
+    glm::dvec3 halfU{1, 0, 0}, halfV{0, 1, 0};
+    Material material;
+};
+
+using Primitive =
+    std::variant<ArrowPrim, SegmentPrim, ConeSurfacePrim, ArcPrim, DiskPrim, PointPrim, BoxPrim, PlanePrim>;
 
 // Text drawn over the 3D picture, so it never hides under geometry. Placed
 // beside a world-space anchor: when `awayFrom` differs from the anchor (e.g. an
@@ -139,6 +164,22 @@ struct ScreenRect {
     Material material;
 };
 
+// A bracketed 3x3 matrix on the screen: entries already formatted, one colour
+// per column, an optional label to the left of the brackets. Position and
+// anchor as for ScreenText; the overlay lays it out (cells sized for
+// `decimals`).
+struct ScreenMatrix {
+    std::array<std::array<std::string, 3>, 3> entries;  // [row][column]
+    std::array<Color, 3> columnColors;
+    std::string label;  // markup; empty: none
+    glm::dvec2 positionPx{40, 40};
+    HAlign halign = HAlign::Left;
+    VAlign valign = VAlign::Top;
+    double sizePx = 28;
+    int decimals = 3;
+    Material material;
+};
+
 struct DrawList {
     Color background{1, 1, 1};
     CameraView camera;
@@ -146,6 +187,7 @@ struct DrawList {
     std::vector<LabelPrim> labels;
     std::vector<ScreenText> texts;
     std::vector<ScreenRect> rects;
+    std::vector<ScreenMatrix> matrices;
 };
 
 }  // namespace cgem

@@ -317,7 +317,7 @@ void addAngleMarker(DrawList& out, const ObjectEvaluator& o) {
         const glm::dvec3 headBase = center + math::rotateAbout(radial, axis, arcSweep);
         out.primitives.push_back(ArrowPrim{headBase - (center + end - headBase) * 1e-3, center + end, tube * 1.1, m});
     }
-    out.primitives.push_back(ArcPrim{center, axis, radial, arcSweep, tube, m});
+    out.primitives.push_back(ArcPrim{center, axis, radial, arcSweep, tube, m, {}});
     if (!o.obj.text.empty()) {
         // Centred on a point outside the arc's middle, in 3D: pushing outward on
         // the screen would slide along the arc when the circle is seen at a slant.
@@ -349,16 +349,16 @@ void addObject(DrawList& out, const ObjectEvaluator& o) {
         case ObjectKind::Cone:
             out.primitives.push_back(ConeSurfacePrim{o.vec("apex", glm::dvec3(0)), o.axis("axis"),
                                                      o.vec("edge", glm::dvec3(0)), o.num("angle", 2 * kPi),
-                                                     o.material(0.3)});
+                                                     o.material(0.3), {}});
             return;
         case ObjectKind::Arc:
             out.primitives.push_back(ArcPrim{o.vec("center", glm::dvec3(0)), o.axis("axis"),
                                              o.vec("start", glm::dvec3(0)), o.num("angle", 2 * kPi),
-                                             o.num("radius", 0.012), o.material(1)});
+                                             o.num("radius", 0.012), o.material(1), {}});
             return;
         case ObjectKind::Disk:
             out.primitives.push_back(DiskPrim{o.vec("center", glm::dvec3(0)), o.axis("normal"), o.num("radius", 1.0),
-                                              o.material(0.2)});
+                                              o.material(0.2), {}});
             return;
         case ObjectKind::Point:
             out.primitives.push_back(PointPrim{o.vec("at", glm::dvec3(0)), o.num("radius", 0.035), o.material(1)});

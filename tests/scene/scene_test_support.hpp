@@ -121,6 +121,10 @@ inline std::vector<double> flatten(const DrawList& d) {
         for (double x : values) out.push_back(x);
     };
     auto put = [&](const glm::dvec3& v) { push({v.x, v.y, v.z}); };
+    auto placed = [&](const Placement& p) {
+        for (int c = 0; c < 3; ++c) put(p.linear[c]);
+        put(p.shift);
+    };
     auto mat = [&](const Material& m) { push({m.color.r, m.color.g, m.color.b, m.opacity}); };
     push({d.background.r, d.background.g, d.background.b});
     put(d.camera.eye);
@@ -138,13 +142,18 @@ inline std::vector<double> flatten(const DrawList& d) {
                     put(q.from), put(q.to), out.push_back(q.radius), out.push_back(q.dashLength);
                 } else if constexpr (std::is_same_v<T, ConeSurfacePrim>) {
                     put(q.apex), put(q.unitAxis), put(q.startEdge), out.push_back(q.sweepRad);
+                    placed(q.placement);
                 } else if constexpr (std::is_same_v<T, ArcPrim>) {
                     put(q.center), put(q.unitNormal), put(q.startRadial), out.push_back(q.sweepRad);
                     out.push_back(q.tubeRadius);
+                    placed(q.placement);
                 } else if constexpr (std::is_same_v<T, DiskPrim>) {
                     put(q.center), put(q.unitNormal), out.push_back(q.radius);
+                    placed(q.placement);
                 } else if constexpr (std::is_same_v<T, BoxPrim>) {
                     put(q.origin), put(q.edges[0]), put(q.edges[1]), put(q.edges[2]);
+                } else if constexpr (std::is_same_v<T, PlanePrim>) {
+                    put(q.center), put(q.halfU), put(q.halfV);
                 } else {
                     static_assert(std::is_same_v<T, PointPrim>);
                     put(q.position), out.push_back(q.radius);

@@ -39,7 +39,7 @@ TEST(MeshBuilder, ArcVerticesLieOnTubeAroundCircle) {
     glm::dvec3 u, w;
     render::orthonormalBasis(n, u, w);
     const double radius = 0.75, tube = 0.02;
-    mesh.addArc(ArcPrim{center, n, radius * u, 2.0, tube, {}});
+    mesh.addArc(ArcPrim{center, n, radius * u, 2.0, tube, {}, {}});
     ASSERT_FALSE(mesh.vertices().empty());
     size_t onTube = 0;
     for (const auto& v : mesh.vertices()) {
@@ -59,7 +59,7 @@ TEST(MeshBuilder, ConeRimFollowsRotation) {
     MeshBuilder mesh;
     const glm::dvec3 a = glm::dvec3(1, 2, 2) / 3.0;
     const glm::dvec3 v(1.5, 0, 0);
-    mesh.addConeSurface(ConeSurfacePrim{{0, 0, 0}, a, v, 3.0, {}});
+    mesh.addConeSurface(ConeSurfacePrim{{0, 0, 0}, a, v, 3.0, {}, {}});
     ASSERT_FALSE(mesh.vertices().empty());
     for (const auto& vert : mesh.vertices()) {
         glm::dvec3 p(vert.position);
@@ -74,7 +74,7 @@ TEST(MeshBuilder, NormalsAreUnit) {
     MeshBuilder mesh;
     mesh.addArrow(ArrowPrim{{0, 0, 0}, {1, 1, 0}, 0.05, {}});
     mesh.addPoint(PointPrim{{0, 0, 0}, 0.1, {}});
-    mesh.addDisk(DiskPrim{{0, 0, 0}, {0, 0, 1}, 1.0, {}});
+    mesh.addDisk(DiskPrim{{0, 0, 0}, {0, 0, 1}, 1.0, {}, {}});
     mesh.addSegment(SegmentPrim{{0, 0, 0}, {0, 1, 0}, 0.01, 0.1, {}});
     for (const auto& v : mesh.vertices()) EXPECT_NEAR(glm::length(glm::dvec3(v.normal)), 1.0, 1e-5);
 }

@@ -129,7 +129,7 @@ TEST(Renderer, MsaaGivesIntermediateValuesOnEdges) {
     frame.camera = frontCamera();
     // A flat dark disk facing the camera: its inside shades evenly, so with
     // MSAA only its rim holds values between the inside and the background.
-    frame.primitives.push_back(DiskPrim{{0, 0, 0}, {0, -1, 0}, 0.8, {{0, 0, 0}, 1.0}});
+    frame.primitives.push_back(DiskPrim{{0, 0, 0}, {0, -1, 0}, 0.8, {{0, 0, 0}, 1.0}, {}});
     auto countIntermediate = [&](int samples) {
         render::Renderer r(context(), {kW, kH, samples});
         ImageRGBA8 img = r.render(frame);
@@ -171,7 +171,7 @@ TEST(Renderer, TranslucentSurfaceBlendsOverOpaque) {
     frame.background = kWhite;
     frame.camera = frontCamera();
     // An opaque red sphere behind a half-transparent blue disk, listed first.
-    frame.primitives.push_back(DiskPrim{{0, -1, 0}, {0, -1, 0}, 1.0, {{0.1f, 0.2f, 0.9f}, 0.5}});
+    frame.primitives.push_back(DiskPrim{{0, -1, 0}, {0, -1, 0}, 1.0, {{0.1f, 0.2f, 0.9f}, 0.5}, {}});
     frame.primitives.push_back(PointPrim{{0, 1, 0}, 0.6, {kRed, 1.0}});
     ImageRGBA8 img = r.render(frame);
     Rgba8 center = img.at(kW / 2, kH / 2);
@@ -190,8 +190,8 @@ TEST(Renderer, SameFrameRendersIdentically) {
     render::Renderer r(context(), {kW, kH, 4});
     DrawList frame;
     frame.camera.eye = {5, 4, 3};
-    frame.primitives.push_back(ConeSurfacePrim{{0, 0, 0}, glm::dvec3(1, 2, 2) / 3.0, {1, 0, 0}, 4.0, {kRed, 0.4}});
-    frame.primitives.push_back(ArcPrim{{0.1, 0.2, 0.2}, glm::dvec3(1, 2, 2) / 3.0, {0.9, -0.2, -0.2}, 4.0, 0.02, {kRed, 1}});
+    frame.primitives.push_back(ConeSurfacePrim{{0, 0, 0}, glm::dvec3(1, 2, 2) / 3.0, {1, 0, 0}, 4.0, {kRed, 0.4}, {}});
+    frame.primitives.push_back(ArcPrim{{0.1, 0.2, 0.2}, glm::dvec3(1, 2, 2) / 3.0, {0.9, -0.2, -0.2}, 4.0, 0.02, {kRed, 1}, {}});
     EXPECT_TRUE(r.render(frame) == r.render(frame));
 }
 
@@ -208,7 +208,7 @@ TEST(Renderer, LabelIsDrawnBeyondTheArrowTipOverGeometry) {
     frame.background = kWhite;
     frame.camera = frontCamera();
     // An arrow pointing right, its red label beyond the tip, over a large blue disk behind.
-    frame.primitives.push_back(DiskPrim{{0, 1, 0}, {0, -1, 0}, 3.0, {{0.1f, 0.2f, 0.9f}, 1.0}});
+    frame.primitives.push_back(DiskPrim{{0, 1, 0}, {0, -1, 0}, 3.0, {{0.1f, 0.2f, 0.9f}, 1.0}, {}});
     frame.primitives.push_back(ArrowPrim{{-1, 0, 0}, {0.6, 0, 0}, 0.03, {{0.1f, 0.6f, 0.1f}, 1.0}});
     // 150 px at 720 rows is about 33 px in this 160-row frame.
     frame.labels.push_back(LabelPrim{"**a**", {0.6, 0, 0}, {-1, 0, 0}, {0, 0}, 150, {kRed, 1.0}});

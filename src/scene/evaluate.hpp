@@ -15,6 +15,7 @@ struct Value {
     ValueType type = ValueType::Scalar;
     double scalar = 0;
     glm::dvec3 vector{0};
+    glm::dmat3 matrix{1.0};  // ValueType::Matrix; GLM's column-major: matrix[c] is column c
 };
 
 using Environment = std::map<std::string, Value>;

@@ -50,7 +50,7 @@ enum class Op {
     Sin,            // sin(angle)
 };
 
-enum class ValueType { Scalar, Vector };
+enum class ValueType { Scalar, Vector, Matrix };
 
 struct Expr {
     enum class Kind { Number, Vector, Ref, Op, Track };

@@ -60,10 +60,27 @@ ViewFrame frameOf(const glm::dquat& q) {
     return ViewFrame{m[0], m[1], m[2]};
 }
 
+namespace {
+
+// Whether the turn from `from` to `to` must use -to: the half-turn tie rule of slerpShortest.
+bool halfTurnUsesNegated(const glm::dquat& from, const glm::dquat& to) {
+    const glm::dquat r = glm::normalize(to) * glm::conjugate(glm::normalize(from));  // to = r from
+    // r = (cos(angle/2), sin(angle/2) n): with angle ~ 180 deg, r's vector part is ~n.
+    const glm::dvec3 n = glm::normalize(glm::dvec3(r.x, r.y, r.z));
+    const double decisive = std::abs(n.z) > 1e-9 ? n.z : std::abs(n.y) > 1e-9 ? n.y : n.x;
+    return decisive < 0;  // -r turns the other way round about -n
+}
+
+}  // namespace
+
 glm::dquat slerpShortest(const glm::dquat& from, const glm::dquat& to, double u) {
     // q and -q are the same orientation; take the nearer one so moves never go the long way round.
-    const glm::dquat target = glm::dot(from, to) < 0 ? -to : to;
-    return glm::normalize(glm::slerp(from, target, u));
+    const double d = glm::dot(from, to);
+    const bool tie = std::abs(d) < kHalfTurnTieTolerance * glm::length(from) * glm::length(to);
+    const bool negate = tie ? halfTurnUsesNegated(from, to) : d < 0;
+    // glm::mix, not glm::slerp: glm::slerp negates `to` itself whenever dot < 0,
+    // which would undo the tie rule. With dot >= 0 the two compute the same.
+    return glm::normalize(glm::mix(from, negate ? -to : to, u));
 }
 
 }  // namespace cgem::math

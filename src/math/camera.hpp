@@ -42,7 +42,22 @@ ViewFrame lookAlongFrame(const glm::dvec3& unitAxis, const glm::dvec3& rightHint
 glm::dquat orientationOf(const ViewFrame& frame);
 ViewFrame frameOf(const glm::dquat& orientation);
 
-// Shortest-arc spherical interpolation between two orientations, u in [0, 1].
+// Below this |dot(from, to)| (of the normalized quaternions), two orientations
+// count as a half turn apart and slerpShortest's tie rule decides the way round.
+inline constexpr double kHalfTurnTieTolerance = 1e-9;
+
+// Spherical interpolation between two orientations, u in [0, 1] (u = 0 gives
+// from, u = 1 gives to or -to, the same orientation), at constant angular speed
+// about one world axis. Of the two ways round it takes the shorter, i.e. the
+// nearer of to and -to by the sign of dot(from, to).
+// Tie rule, when the two are a half turn apart (|dot| < kHalfTurnTieTolerance,
+// so rounding noise would pick the way): let n be the unit axis of the turn,
+// expressed in the world frame (to = r from, r = rotation by ~180 deg about n).
+// The turn goes right-handedly about the n that has n.z > 0; if |n.z| <= 1e-9,
+// the one with n.y > 0; if |n.y| <= 1e-9 too, the one with n.x > 0. E.g. an
+// orbit from azimuth 0 to azimuth 180 deg about +z passes azimuth +90 deg, and
+// so does one from 180 deg back to 0 via 270 deg: half turns about a vertical
+// axis always go counterclockwise seen from above.
 glm::dquat slerpShortest(const glm::dquat& from, const glm::dquat& to, double u);
 
 }  // namespace cgem::math

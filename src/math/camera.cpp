@@ -50,6 +50,22 @@ ViewFrame lookAlongFrame(const glm::dvec3& unitAxis, const glm::dvec3& rightHint
     return f;
 }
 
+std::optional<LookAt> lookAtFrame(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& upHint) {
+    const glm::dvec3 d = eye - target;
+    // Scale by the largest component first so that |d| neither underflows nor overflows.
+    const double scale = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+    if (!(scale > 0) || !std::isfinite(scale) || !std::isfinite(d.x + d.y + d.z)) return std::nullopt;
+    const glm::dvec3 scaled = d / scale;
+    const double length = glm::length(scaled);  // in [1, sqrt 3]
+    LookAt out;
+    out.distance = scale * length;
+    out.frame.back = scaled / length;
+    const glm::dvec3 up = guardedUp(-out.frame.back, upHint);
+    out.frame.right = glm::normalize(glm::cross(up, out.frame.back));
+    out.frame.up = glm::cross(out.frame.back, out.frame.right);
+    return out;
+}
+
 glm::dquat orientationOf(const ViewFrame& f) {
     // Columns: where the camera's x (right), y (up), z (back) axes point.
     return glm::normalize(glm::quat_cast(glm::dmat3(f.right, f.up, f.back)));

@@ -18,6 +18,8 @@ glm::dvec3 guardedUp(const glm::dvec3& forward, const glm::dvec3& upHint);
 
 #include <glm/gtc/quaternion.hpp>
 
+#include <optional>
+
 namespace cgem::math {
 
 // A camera orientation as an orthonormal right-handed frame in world space:
@@ -38,6 +40,20 @@ ViewFrame orbitFrame(double azimuthRad, double elevationRad);
 // right. When rightHint is (nearly) parallel to the axis, a right vector is
 // chosen deterministically.
 ViewFrame lookAlongFrame(const glm::dvec3& unitAxis, const glm::dvec3& rightHint);
+
+// A camera placed by eye and target: its frame and its distance |eye - target|.
+struct LookAt {
+    ViewFrame frame;
+    double distance = 0;
+};
+
+// The frame every renderer's lookAt uses: back = (eye - target) / |eye - target|,
+// up = upHint's part perpendicular to the view direction (normalized), right =
+// up x back. When upHint is zero or (nearly) parallel to the view direction, up
+// falls back exactly as in lookAtGuarded (guardedUp), so the frame's rows are
+// lookAtGuarded's rotation. std::nullopt when eye == target or eye - target is
+// not finite: the caller reports that. Accurate for tiny and huge separations.
+std::optional<LookAt> lookAtFrame(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& upHint);
 
 glm::dquat orientationOf(const ViewFrame& frame);
 ViewFrame frameOf(const glm::dquat& orientation);

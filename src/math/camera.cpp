@@ -37,6 +37,39 @@ ViewFrame orbitFrame(double az, double el) {
     return f;
 }
 
+namespace {
+
+// The unit direction of azimuth 0 for orbitFrameAbout.
+glm::dvec3 azimuthZero(const glm::dvec3& pole, const glm::dvec3& reference) {
+    // Scaled to its largest component so that huge or tiny references work alike.
+    const double scale = std::max({std::abs(reference.x), std::abs(reference.y), std::abs(reference.z)});
+    if (scale > 0 && std::isfinite(scale)) {
+        const glm::dvec3 ref = reference / scale;
+        const glm::dvec3 perp = ref - glm::dot(ref, pole) * pole;
+        // A second pass removes what cancellation left along the pole ("twice is enough").
+        if (glm::length(perp) > 1e-9 * glm::length(ref)) return glm::normalize(perp - glm::dot(perp, pole) * pole);
+    }
+    // No usable reference: x, or y when x is too close to the pole's line to be well conditioned.
+    const glm::dvec3 axis = std::abs(pole.x) > 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
+    const glm::dvec3 perp = axis - glm::dot(axis, pole) * pole;
+    return glm::normalize(perp - glm::dot(perp, pole) * pole);
+}
+
+}  // namespace
+
+ViewFrame orbitFrameAbout(const glm::dvec3& pole, const glm::dvec3& reference, double az, double el) {
+    // The orbit's own x, y, z: azimuth zero, a quarter turn on about the pole, and the pole.
+    const glm::dvec3 e1 = azimuthZero(pole, reference);
+    const glm::dvec3 e2 = glm::cross(pole, e1);
+    const double ce = std::cos(el), se = std::sin(el), ca = std::cos(az), sa = std::sin(az);
+    // Written like orbitFrame's components so that pole z, reference x gives its exact bits.
+    ViewFrame f;
+    f.back = ce * ca * e1 + ce * sa * e2 + se * pole;
+    f.right = -sa * e1 + ca * e2;
+    f.up = glm::cross(f.back, f.right);
+    return f;
+}
+
 ViewFrame lookAlongFrame(const glm::dvec3& unitAxis, const glm::dvec3& rightHint) {
     ViewFrame f;
     f.back = unitAxis;

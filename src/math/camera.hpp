@@ -35,6 +35,18 @@ struct ViewFrame {
 // heading instead of becoming undefined.
 ViewFrame orbitFrame(double azimuthRad, double elevationRad);
 
+// Orbiting about a target with any unit axis as "up" (e.g. a rotation axis).
+// Azimuth 0 is the direction of reference's part perpendicular to unitPole;
+// azimuth turns right-handedly about unitPole; elevation is the angle above
+// the plane perpendicular to unitPole (positive towards +unitPole). Right is
+// perpendicular to the pole (no roll), also at elevation +-90 deg, and
+// with unitPole = z, reference = x this is exactly orbitFrame. If reference
+// is zero or within ~1e-9 rad of the pole's line, azimuth 0 is the world x
+// axis's perpendicular part instead, or the y axis's when |unitPole.x| > 0.9.
+// Lengths of reference do not matter; unitPole must be unit (see checkAxis).
+ViewFrame orbitFrameAbout(const glm::dvec3& unitPole, const glm::dvec3& reference, double azimuthRad,
+                          double elevationRad);
+
 // Looking straight down unitAxis, with the axis pointing at the viewer
 // (back = unitAxis) and rightHint's part perpendicular to the axis pointing
 // right. When rightHint is (nearly) parallel to the axis, a right vector is

@@ -97,6 +97,7 @@ TEST(OrbitFrameAbout, OnlyTheReferencesPerpendicularDirectionMatters) {
     for (const Orbit& o : randomOrbits()) {
         const ViewFrame f = orbitFrameAbout(o.pole, o.reference, o.azimuthRad, o.elevationRad);
         for (const glm::dvec3& ref : {3.0 * o.reference + 5.0 * o.pole, 1e-150 * o.reference, 1e150 * o.reference,
+                                      1e-300 * o.reference, 1e300 * o.reference,
                                       glm::normalize(perpendicularPart(o.reference, o.pole))})
             ASSERT_TRUE(test::frameNear(orbitFrameAbout(o.pole, ref, o.azimuthRad, o.elevationRad), f, 1e-13));
     }

@@ -99,6 +99,21 @@ std::optional<LookAt> lookAtFrame(const glm::dvec3& eye, const glm::dvec3& targe
     return out;
 }
 
+ViewFrame levelFrame(const glm::dvec3& unitBack, const glm::dvec3& unitUp, const glm::dvec3& fallbackRight) {
+    const glm::dvec3 right = glm::cross(unitUp, unitBack);
+    const double horizontal = glm::length(right);  // sin of the angle between back and up
+    if (!(horizontal > kLevelParallelTolerance)) return lookAlongFrame(unitBack, fallbackRight);
+    ViewFrame f;
+    f.back = unitBack;
+    f.right = right / horizontal;
+    f.up = glm::cross(f.back, f.right);
+    return f;
+}
+
+ViewFrame levelFrame(const ViewFrame& frame, const glm::dvec3& unitUp) {
+    return levelFrame(frame.back, unitUp, frame.right);
+}
+
 glm::dquat orientationOf(const ViewFrame& f) {
     // Columns: where the camera's x (right), y (up), z (back) axes point.
     return glm::normalize(glm::quat_cast(glm::dmat3(f.right, f.up, f.back)));

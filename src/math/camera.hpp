@@ -67,6 +67,22 @@ struct LookAt {
 // not finite: the caller reports that. Accurate for tiny and huge separations.
 std::optional<LookAt> lookAtFrame(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& upHint);
 
+// Below this angle (radians, as sin) between back and up, levelFrame has no
+// horizon to level to and keeps the fallback right vector.
+inline constexpr double kLevelParallelTolerance = 1e-6;
+
+// The frame looking along -unitBack with no roll about unitUp: back = unitBack
+// (exactly), right = normalize(unitUp x unitBack), so right . unitUp = 0 and
+// up . unitUp > 0 (upright). Used after a slerp so camera moves keep the
+// horizon level. When unitBack is within kLevelParallelTolerance of +-unitUp,
+// right is fallbackRight's part perpendicular to unitBack (normalized), as in
+// lookAlongFrame(unitBack, fallbackRight), which also covers a fallbackRight
+// along unitBack. Both vectors must be unit.
+ViewFrame levelFrame(const glm::dvec3& unitBack, const glm::dvec3& unitUp, const glm::dvec3& fallbackRight);
+
+// levelFrame(frame.back, unitUp, frame.right): a frame with its roll removed.
+ViewFrame levelFrame(const ViewFrame& frame, const glm::dvec3& unitUp);
+
 glm::dquat orientationOf(const ViewFrame& frame);
 ViewFrame frameOf(const glm::dquat& orientation);
 

@@ -62,6 +62,20 @@ target_link_libraries(cgem_text PUBLIC cgem_core PRIVATE PkgConfig::FREETYPE)
 
 cgem_module(scene)
 target_link_libraries(cgem_scene PUBLIC cgem_core cgem_math PRIVATE cgem_text PkgConfig::YAMLCPP)
+# Object kinds register by file: src/scene/objects/kinds/NAME.cpp defines
+# kind_NAME(), and the list of them is generated here, so a new kind is one file.
+file(GLOB cgem_kind_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/scene/objects/kinds/*.cpp)
+list(SORT cgem_kind_files)
+set(cgem_kind_decl "")
+set(cgem_kind_list "")
+foreach(kind_file ${cgem_kind_files})
+  get_filename_component(kind_name ${kind_file} NAME_WE)
+  string(APPEND cgem_kind_decl "const KindSpec& kind_${kind_name}();\n")
+  string(APPEND cgem_kind_list "&kind_${kind_name}(),\n")
+endforeach()
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/scene/registered_kinds_decl.inc CONTENT "${cgem_kind_decl}")
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/scene/registered_kinds_list.inc CONTENT "${cgem_kind_list}")
+target_include_directories(cgem_scene PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 cgem_module(render)
 target_link_libraries(cgem_render PUBLIC cgem_core cgem_math cgem_text PRIVATE PkgConfig::OSMESA)

@@ -5,20 +5,14 @@
 #include "core/diagnostics.hpp"
 #include "core/draw_list.hpp"
 #include "scene/scene.hpp"
+#include "scene/value.hpp"
 
 #include <map>
 #include <string>
 
 namespace cgem::scene {
 
-struct Value {
-    ValueType type = ValueType::Scalar;
-    double scalar = 0;
-    glm::dvec3 vector{0};
-    glm::dmat3 matrix{1.0};  // ValueType::Matrix; GLM's column-major: matrix[c] is column c
-};
 
-using Environment = std::map<std::string, Value>;
 
 // Easing curve on u in [0, 1], mapping 0 to 0 and 1 to 1.
 double ease(Easing easing, double u);
@@ -28,9 +22,10 @@ double sampleTrack(const std::vector<Keyframe>& keys, double timeSec);
 // The same for a vector track, component by component.
 glm::dvec3 sampleVectorTrack(const std::vector<Keyframe>& keys, double timeSec);
 
-// Evaluates one expression against already-evaluated named values. Non-unit
-// axes given to parallel/perpendicular/rotate are normalized and reported to
-// `warn` with the expression's position; zero axes throw InputError.
+// Evaluates one expression against already-evaluated named values (and the
+// built-in x, y, z, identity). Operands the operation table marks as axes are
+// normalized and, when not unit, reported to `warn` with their position; zero
+// axes throw InputError.
 Value evaluateExpr(const Expr& expr, const Environment& env, double timeSec, const WarningSink& warn);
 
 // All named values at time t, in dependency order.
@@ -38,6 +33,10 @@ Environment evaluateValues(const Scene& scene, double timeSec, const WarningSink
 
 // The camera at time t: between keys, orientation by shortest-arc slerp.
 CameraView evaluateCamera(const CameraDef& camera, const Environment& env, double timeSec, const WarningSink& warn);
+
+// How visible an object's timeline makes it at t: 0 outside show: [t0, t1],
+// 1 inside, easing in and out over `fade` seconds.
+double timelineFactor(const Timeline& show, double timeSec);
 
 // The frame at time t, ready for the renderer.
 DrawList evaluate(const Scene& scene, double timeSec, const WarningSink& warn);

@@ -1,24 +1,23 @@
 #pragma once
-// Reads a scene file (YAML) into the plain Scene model, strictly: unknown keys,
-// wrong types, undefined names and cycles are errors naming file:line:column.
-// All errors found are reported together in one InputError, one per line.
+// Opening a scene file: read strictly (unknown keys, wrong types, undefined
+// names and cycles are errors naming file:line:column, all reported together in
+// one InputError, one per line), then evaluate its first and last frames once so
+// a zero axis fails and a non-unit one is reported before any rendering.
 #include "core/diagnostics.hpp"
+#include "core/limits.hpp"
+#include "scene/numbers.hpp"
 #include "scene/scene.hpp"
 
 #include <string>
 
 namespace cgem::scene {
 
-// Scene files larger than this are refused before parsing.
-inline constexpr std::size_t kMaxSceneFileBytes = 4u << 20;
-
 Scene loadSceneFile(const std::string& path, const WarningSink& warn);
 
 // `fileName` is used in messages only.
 Scene loadSceneString(const std::string& text, const std::string& fileName, const WarningSink& warn);
 
-// Parses an angle or number as the scene language writes them: 1.5, 90deg,
-// 1.2rad, pi, 2pi/3, -pi/4, 3/4. Returns false if the text is not one.
-bool parseNumber(const std::string& text, double& out);
+// Only reading: the YAML into the model, with its checks; evaluates nothing.
+Scene readSceneString(const std::string& text, const std::string& fileName, const WarningSink& warn);
 
 }  // namespace cgem::scene

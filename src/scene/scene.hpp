@@ -5,6 +5,8 @@
 // time by evaluate.hpp.
 #include "core/draw_list.hpp"
 #include "core/error.hpp"
+#include "scene/objects/schema.hpp"
+#include "scene/value.hpp"
 
 #include <glm/glm.hpp>
 
@@ -29,88 +31,91 @@ struct Keyframe {
     SourceLoc loc;
 };
 
-// Operations that build a value from other values, computed every frame by the
-// math core (never baked at load time).
-enum class Op {
-    Normalize,      // normalize(v)
-    Parallel,       // (a.v) a             args: v, unit axis
-    Perpendicular,  // v - (a.v) a         args: v, unit axis
-    Rotate,         // R(a, angle) v       args: v, unit axis, angle
-    Cross,          // u x v
-    Dot,            // u . v
-    Add,            // u + v (+ ...)
-    Subtract,       // u - v
-    Scale,          // s v                 args: v, s
-    Length,         // |v|
-    AngleBetween,   // angle between u and v, radians
-    Divide,         // v / s (or s / t)       args: value, divisor
-    FormulaUnnormalized,  // (c I + (1-c) b b^T + s [b]x) v with b as given: the handout's
-                          // warning made visible; args: v, axis, angle
-    Cos,            // cos(angle)
-    Sin,            // sin(angle)
-};
-
-enum class ValueType { Scalar, Vector, Matrix };
+struct Operation;
 
 struct Expr {
-    enum class Kind { Number, Vector, Ref, Op, Track };
+    enum class Kind { Number, Vector, Matrix, Ref, Op, Track };
     Kind kind = Kind::Number;
     double number = 0;
     glm::dvec3 vector{0};
-    std::string ref;            // Kind::Ref: the named value
-    Op op = Op::Add;            // Kind::Op
-    std::vector<Expr> args;     // Kind::Op operands, in the order listed in Op
-    std::vector<Keyframe> keys; // Kind::Track, sorted by time
-    bool vectorTrack = false;   // Kind::Track: keys hold vectors (positions; rotations animate an angle)
+    glm::dmat3 matrix{1.0};       // Kind::Matrix: a literal, rows as written
+    std::string ref;              // Kind::Ref: the named value
+    const Operation* op = nullptr;  // Kind::Op: its row in the operation table (scene/operations.hpp)
+    std::vector<Expr> args;       // Kind::Op operands, in the order of the row's operands
+    std::vector<Keyframe> keys;   // Kind::Track, sorted by time
+    bool vectorTrack = false;     // Kind::Track: keys hold vectors (positions; rotations animate an angle)
     SourceLoc loc;
 };
 
 struct NamedValue {
     std::string name;
     Expr expr;
-    ValueType type = ValueType::Scalar;  // inferred by the loader
+    ValueType type = ValueType::Scalar;  // inferred by the type check
     SourceLoc loc;
 };
 
-enum class ObjectKind { Arrow, Line, Cone, Arc, Disk, Point, Axes, Label, Text, Matrix, Angle, Ghost, Box };
+// Text with live ${...} fields: fields[i] is the expression of the i-th field.
+struct TextDef {
+    std::string markup;
+    std::vector<Expr> fields;
+    SourceLoc loc;
+};
 
-// One drawable. `props` holds every numeric or vector property by its key in
-// the scene file; which keys a kind takes is fixed by the loader.
+// One property as the scene file gives it; which member holds it follows the
+// property's type in its kind's schema (scene/objects/schema.hpp).
+struct PropertyDef {
+    bool given = false;
+    Expr expr;                   // Number, Vector, Axis, Matrix
+    std::vector<Expr> exprs;     // Vectors3
+    std::vector<TextDef> texts;  // Text (one), Texts3 (three, or none)
+    Fixed fixed;                 // every other type
+    SourceLoc loc;
+};
+
+// When an object is on screen: from `fromSec` to `untilSec`, faded in and out
+// over `fadeSec`.
+struct Timeline {
+    bool given = false;
+    double fromSec = 0;
+    double untilSec = 0;
+    bool untilEnd = true;
+    double fadeSec = 0;
+    SourceLoc loc;
+};
+
+// One drawable: its kind, the properties the kind's schema declares (by index),
+// and what every kind has.
 struct ObjectDef {
-    ObjectKind kind = ObjectKind::Arrow;
-    std::string id;  // optional, for error messages and later references
-    std::map<std::string, Expr> props;
+    const KindSpec* kind = nullptr;
+    std::string id;  // optional, for ghosts, copies and messages
+    std::vector<PropertyDef> props;  // one per kind->props entry
     Color color;
     std::vector<Keyframe> colorKeys;  // a colour track (rgb in `vector`); empty: `color` throughout
-    bool dashed = false;
-    std::string text;             // label markup: a label's text, or an arrow's tip label
-    glm::dvec2 offsetPx{0, 0};    // label: shift on screen, pixels at 720 rows (x right, y down)
-    std::vector<std::string> axisLabels;  // axes: markup for the x, y, z tips (empty: none)
-    std::array<bool, 3> axesShown{true, true, true};  // axes: which of x, y, z to draw
-    // Screen-space text and matrices: position in pixels at 720 rows from the
-    // top-left (negative: from the right/bottom), and which point of the box sits there.
-    glm::dvec2 positionPx{40, 40};
-    HAlign halign = HAlign::Left;
-    VAlign valign = VAlign::Top;
-    std::vector<Color> columnColors;  // matrix: one colour per column (empty: the object's colour)
-    int decimals = 3;                 // matrix entries and ${value} fields
-    int head = -1;                    // angle: arrowhead at the end (-1: the kind's default)
-    std::string ghostOf;              // ghost: the id of the object it copies...
-    double ghostTimeSec = 0;          // ...as that object was at this time
-    SourceLoc ghostTimeLoc;
+    Expr opacity;                     // Kind::Number with the kind's default unless given
+    Timeline show;
+    std::vector<ObjectDef> children;  // a group's objects
     SourceLoc loc;
+
+    template <class T>
+    const PropertyDef& operator[](Prop<T> p) const { return props[p.index]; }
+    template <class T>
+    bool given(Prop<T> p) const { return props[p.index].given; }
 };
 
 // One camera view, as the scene describes it; its expressions are evaluated at
 // the frame's time, so a view can itself move.
 struct ViewDef {
-    enum class Kind { Orbit, LookAlong };
+    enum class Kind { Orbit, LookAlong, LookAt };
     Kind kind = Kind::Orbit;
-    Expr azimuthRad;    // orbit: about +z, from +x
-    Expr elevationRad;  // orbit: above the xy plane
+    Expr azimuthRad;    // orbit: about the pole, from the reference direction
+    Expr elevationRad;  // orbit: above the plane perpendicular to the pole
+    Expr about;         // orbit: the pole (z unless given)
+    bool aboutGiven = false;
     Expr along;         // look along: the axis seen end-on, pointing at the viewer
     Expr right;         // look along: this vector's perpendicular part points right
-    Expr distance;      // from the target
+    Expr eye;           // look at: where the camera is...
+    Expr up;            // ...and which way is up (z unless given)
+    Expr distance;      // orbit, look along: from the target
     Expr target;        // vector
     SourceLoc loc;
 };
@@ -121,6 +126,7 @@ struct CameraKey {
     double timeSec = 0;
     ViewDef view;
     Easing easing = Easing::EaseInOut;  // shapes the move arriving at this key
+    bool level = false;                 // the move arriving here keeps the horizon level (no roll)
     SourceLoc loc;
 };
 
@@ -153,8 +159,8 @@ struct Scene {
 inline std::vector<const Expr*> cameraExprs(const CameraDef& c) {
     std::vector<const Expr*> out{&c.fovYRad};
     for (const CameraKey& k : c.keys)
-        for (const Expr* e : {&k.view.azimuthRad, &k.view.elevationRad, &k.view.along, &k.view.right, &k.view.distance,
-                              &k.view.target})
+        for (const Expr* e : {&k.view.azimuthRad, &k.view.elevationRad, &k.view.about, &k.view.along, &k.view.right,
+                              &k.view.eye, &k.view.up, &k.view.distance, &k.view.target})
             out.push_back(e);
     return out;
 }
@@ -165,11 +171,8 @@ inline bool isIdentifier(const std::string& s) {
     return s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") == std::string::npos;
 }
 
-inline bool usesLabels(const Scene& scene) {
-    for (const ObjectDef& o : scene.objects)
-        if (!o.text.empty() || !o.axisLabels.empty() || o.kind == ObjectKind::Matrix) return true;
-    return false;
-}
+// Whether any object draws text (fonts are loaded only then).
+bool usesLabels(const Scene& scene);
 
 // Number of frames in the scene: frames sit at t = i / fps for i in [0, count).
 // At least one, so even a very short scene makes a valid video.

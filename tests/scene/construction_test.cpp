@@ -4,6 +4,7 @@
 #include "scene_test_support.hpp"
 
 #include "math/rotation.hpp"
+#include "scene/operations.hpp"
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -227,10 +228,10 @@ Expr ref(const std::string& name, int line, int column) {
     e.loc = SourceLoc{"hand.yaml", line, column};
     return e;
 }
-Expr op(Op o, std::vector<Expr> args, int line = 0, int column = 0) {
+Expr op(const char* key, std::vector<Expr> args, int line = 0, int column = 0) {
     Expr e;
     e.kind = Expr::Kind::Op;
-    e.op = o;
+    e.op = findOperation(key);
     e.args = std::move(args);
     e.loc = SourceLoc{"hand.yaml", line, column};
     return e;
@@ -241,7 +242,7 @@ TEST(EvaluateExpr, HandBuiltRotateMatchesTheMathCore) {
     env["v"] = Value{ValueType::Vector, 0, glm::dvec3(0.3, -1.2, 2.0)};
     env["theta"] = Value{ValueType::Scalar, 0.9, glm::dvec3(0)};
     const glm::dvec3 a = glm::normalize(glm::dvec3(-1, 4, 2));
-    const Expr e = op(Op::Rotate, {ref("v", 1, 1), vector(a), ref("theta", 1, 9)});
+    const Expr e = op("rotate", {ref("v", 1, 1), vector(a), ref("theta", 1, 9)});
     WarningLog log;
     const Value r = evaluateExpr(e, env, 0.0, log.sink());
     EXPECT_EQ(r.type, ValueType::Vector);
@@ -251,13 +252,13 @@ TEST(EvaluateExpr, HandBuiltRotateMatchesTheMathCore) {
 
 TEST(EvaluateExpr, NonUnitAxisWarnsAtTheAxisPositionAndZeroAxisThrows) {
     WarningLog log;
-    const Expr e = op(Op::Parallel, {vector({1, 1, 1}), vector({0, 3, 4}, 7, 12)});
+    const Expr e = op("parallel", {vector({1, 1, 1}), vector({0, 3, 4}, 7, 12)});
     const Value r = evaluateExpr(e, {}, 0.0, log.sink());
     EXPECT_TRUE(near(r.vector, glm::dvec3(0, 0.84, 1.12), 1e-15));
     ASSERT_EQ(log.messages.size(), 1u);
     EXPECT_EQ(log.messages[0], "hand.yaml:7:12: warning: axis has length 5, not 1; normalized to (0, 0.6, 0.8)");
 
-    const Expr zero = op(Op::Perpendicular, {vector({1, 1, 1}), vector({0, 0, 0}, 3, 4)});
+    const Expr zero = op("perpendicular", {vector({1, 1, 1}), vector({0, 0, 0}, 3, 4)});
     try {
         evaluateExpr(zero, {}, 0.0, log.sink());
         FAIL() << "expected InputError";
@@ -268,7 +269,7 @@ TEST(EvaluateExpr, NonUnitAxisWarnsAtTheAxisPositionAndZeroAxisThrows) {
 }
 
 TEST(EvaluateExpr, NoSinkMeansNoWarningButTheSameResult) {
-    const Expr e = op(Op::Rotate, {vector({1, 0, 0}), vector({0, 0, 2}), number(kPi / 2)});
+    const Expr e = op("rotate", {vector({1, 0, 0}), vector({0, 0, 2}), number(kPi / 2)});
     const Value r = evaluateExpr(e, {}, 0.0, WarningSink{});
     EXPECT_TRUE(near(r.vector, glm::dvec3(0, 1, 0), 1e-15));
 }
@@ -284,7 +285,7 @@ TEST(EvaluateExpr, UndefinedReferenceAndRuntimeTypeErrorsThrowWithPosition) {
     Environment env;
     env["s"] = Value{ValueType::Scalar, 2, glm::dvec3(0)};
     try {
-        evaluateExpr(op(Op::Cross, {ref("s", 5, 8), vector({1, 0, 0})}), env, 0.0, log.sink());
+        evaluateExpr(op("cross", {ref("s", 5, 8), vector({1, 0, 0})}), env, 0.0, log.sink());
         FAIL() << "expected InputError";
     } catch (const InputError& err) {
         EXPECT_EQ(std::string(err.what()).rfind("hand.yaml:5:8: error: ", 0), 0u) << err.what();
@@ -294,18 +295,18 @@ TEST(EvaluateExpr, UndefinedReferenceAndRuntimeTypeErrorsThrowWithPosition) {
 
 TEST(EvaluateExpr, ZeroVectorsInNormalizeAndAngleBetweenThrow) {
     WarningLog log;
-    EXPECT_THROW(evaluateExpr(op(Op::Normalize, {vector({0, 0, 0})}, 2, 3), {}, 0.0, log.sink()), InputError);
-    EXPECT_THROW(evaluateExpr(op(Op::AngleBetween, {vector({0, 0, 0}), vector({1, 0, 0})}, 2, 3), {}, 0.0, log.sink()),
+    EXPECT_THROW(evaluateExpr(op("normalize", {vector({0, 0, 0})}, 2, 3), {}, 0.0, log.sink()), InputError);
+    EXPECT_THROW(evaluateExpr(op("angle_between", {vector({0, 0, 0}), vector({1, 0, 0})}, 2, 3), {}, 0.0, log.sink()),
                  InputError);
 }
 
 TEST(EvaluateExpr, AngleBetweenIsAccurateNearZeroAndPi) {
     WarningLog log;
     const double tiny = 1e-9;
-    const Value small = evaluateExpr(op(Op::AngleBetween, {vector({1, 0, 0}), vector({1, tiny, 0})}), {}, 0, log.sink());
+    const Value small = evaluateExpr(op("angle_between", {vector({1, 0, 0}), vector({1, tiny, 0})}), {}, 0, log.sink());
     EXPECT_NEAR(small.scalar, tiny, 1e-20);
     const Value opposite =
-        evaluateExpr(op(Op::AngleBetween, {vector({1, 0, 0}), vector({-1, tiny, 0})}), {}, 0, log.sink());
+        evaluateExpr(op("angle_between", {vector({1, 0, 0}), vector({-1, tiny, 0})}), {}, 0, log.sink());
     EXPECT_NEAR(opposite.scalar, kPi - tiny, 1e-15);
 }
 

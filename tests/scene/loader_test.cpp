@@ -21,6 +21,8 @@ using test::hasWarning;
 using test::load;
 using test::loadError;
 using test::splitLines;
+using test::flag;
+using test::prop;
 
 constexpr double kPi = std::numbers::pi;
 
@@ -72,11 +74,9 @@ TEST(LoadGood, ConeSweepSceneFileLoads) {
     EXPECT_GE(s.values.size(), 9u);
     EXPECT_GE(s.objects.size(), 9u);
     // The objects of the shot: the axes, a's line and arrow, the cone, the circle, its centre, v.
-    std::set<ObjectKind> kinds;
-    for (const auto& o : s.objects) kinds.insert(o.kind);
-    for (ObjectKind k : {ObjectKind::Axes, ObjectKind::Line, ObjectKind::Arrow, ObjectKind::Cone, ObjectKind::Arc,
-                         ObjectKind::Point})
-        EXPECT_EQ(kinds.count(k), 1u) << static_cast<int>(k);
+    std::set<std::string> kinds;
+    for (const auto& o : s.objects) kinds.insert(o.kind->name);
+    for (const char* k : {"axes", "line", "arrow", "cone", "arc", "point"}) EXPECT_EQ(kinds.count(k), 1u) << k;
     EXPECT_TRUE(inDependencyOrder(s));
     for (const char* name : {"a", "v", "Rv", "center", "radial", "axis_tip", "axis_tail"}) {
         const NamedValue* v = findValue(s, name);
@@ -96,9 +96,9 @@ TEST(LoadGood, ConeSweepSceneFileLoads) {
     EXPECT_EQ(theta->expr.keys[2].easing, Easing::EaseInOut);
     EXPECT_EQ(theta->loc.line, 14);
     EXPECT_EQ(theta->loc.column, 3);
-    EXPECT_EQ(s.objects.front().kind, ObjectKind::Axes);
-    EXPECT_EQ(s.objects.back().kind, ObjectKind::Arrow);
-    EXPECT_TRUE(s.objects[1].dashed);
+    EXPECT_EQ(s.objects.front().kind->name, "axes");
+    EXPECT_EQ(s.objects.back().kind->name, "arrow");
+    EXPECT_TRUE(flag(s.objects[1], "dashed"));
 }
 
 TEST(LoadGood, MissingFileIsAnInputErrorNamingThePath) {
@@ -128,15 +128,14 @@ TEST(LoadGood, MinimalSceneTakesAllDefaults) {
     EXPECT_TRUE(s.values.empty());
     ASSERT_EQ(s.objects.size(), 1u);
     const ObjectDef& arrow = s.objects[0];
-    EXPECT_EQ(arrow.kind, ObjectKind::Arrow);
+    EXPECT_EQ(arrow.kind->name, "arrow");
     EXPECT_EQ(arrow.loc.line, 2);
     EXPECT_EQ(arrow.loc.column, 5);
-    EXPECT_FALSE(arrow.dashed);
     EXPECT_TRUE(arrow.id.empty());
-    ASSERT_EQ(arrow.props.count("to"), 1u);
-    EXPECT_EQ(arrow.props.at("to").kind, Expr::Kind::Vector);
-    EXPECT_EQ(arrow.props.at("to").vector, glm::dvec3(1, 0, 0));
-    EXPECT_EQ(arrow.props.count("from"), 0u);
+    ASSERT_TRUE(prop(arrow, "to").given);
+    EXPECT_EQ(prop(arrow, "to").expr.kind, Expr::Kind::Vector);
+    EXPECT_EQ(prop(arrow, "to").expr.vector, glm::dvec3(1, 0, 0));
+    EXPECT_FALSE(prop(arrow, "from").given);
 }
 
 TEST(LoadGood, EmptyMappingAndVersionOnlyLoad) {
@@ -211,7 +210,7 @@ TEST(LoadGood, ColoursByNameHexAndComponents) {
     // Defaults: black for drawables, gray for the coordinate axes.
     EXPECT_EQ(s.objects[3].color, s.objects[4].color);
     EXPECT_EQ(s.objects[5].color, s.objects[6].color);
-    EXPECT_EQ(s.objects[5].kind, ObjectKind::Axes);
+    EXPECT_EQ(s.objects[5].kind->name, "axes");
 }
 
 TEST(LoadGood, ObjectKindsPropertiesIdAndDashed) {
@@ -229,21 +228,22 @@ TEST(LoadGood, ObjectKindsPropertiesIdAndDashed) {
         log);
     EXPECT_TRUE(log.messages.empty());
     ASSERT_EQ(s.objects.size(), 8u);
-    const ObjectKind kinds[] = {ObjectKind::Arrow, ObjectKind::Line, ObjectKind::Line, ObjectKind::Cone,
-                                ObjectKind::Arc,   ObjectKind::Disk, ObjectKind::Point, ObjectKind::Axes};
+    const char* kinds[] = {"arrow", "line", "line", "cone", "arc", "disk", "point", "axes"};
     for (size_t i = 0; i < 8; ++i) {
-        EXPECT_EQ(s.objects[i].kind, kinds[i]) << i;
+        EXPECT_EQ(s.objects[i].kind->name, kinds[i]) << i;
         EXPECT_EQ(s.objects[i].loc.line, static_cast<int>(i) + 2) << i;
         EXPECT_EQ(s.objects[i].loc.column, 5) << i;
     }
     EXPECT_EQ(s.objects[0].id, "v_arrow");
-    EXPECT_EQ(s.objects[0].props.size(), 5u);
-    EXPECT_EQ(s.objects[0].props.count("id"), 0u);
-    EXPECT_DOUBLE_EQ(s.objects[0].props.at("grow").number, 0.25);
-    EXPECT_TRUE(s.objects[1].dashed);
-    EXPECT_FALSE(s.objects[2].dashed);
-    EXPECT_DOUBLE_EQ(s.objects[3].props.at("angle").number, kPi / 2);
-    EXPECT_DOUBLE_EQ(s.objects[4].props.at("angle").number, kPi);
+    size_t given = 0;
+    for (const PropertyDef& d : s.objects[0].props) given += d.given;
+    EXPECT_EQ(given, 4u);  // from, to, radius, grow; id and opacity are every kind's own fields
+    EXPECT_DOUBLE_EQ(s.objects[0].opacity.number, 0.5);
+    EXPECT_DOUBLE_EQ(prop(s.objects[0], "grow").expr.number, 0.25);
+    EXPECT_TRUE(flag(s.objects[1], "dashed"));
+    EXPECT_FALSE(flag(s.objects[2], "dashed"));
+    EXPECT_DOUBLE_EQ(prop(s.objects[3], "angle").expr.number, kPi / 2);
+    EXPECT_DOUBLE_EQ(prop(s.objects[4], "angle").expr.number, kPi);
 }
 
 TEST(LoadGood, ValuesOutOfOrderAreSortedIntoDependencyOrder) {

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
+#include <stdexcept>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -110,6 +111,18 @@ inline ::testing::AssertionResult near(const glm::dvec3& actual, const glm::dvec
             return ::testing::AssertionFailure()
                    << "got " << str(actual) << ", expected " << str(expected) << " (tolerance " << tol << ")";
     return ::testing::AssertionSuccess();
+}
+
+// An object's property as read, by its name in the kind's schema (tests only:
+// kinds' C++ code uses typed handles).
+inline const PropertyDef& prop(const ObjectDef& o, const std::string& name) {
+    const PropSpec* spec = o.kind->find(name);
+    if (!spec) throw std::logic_error(o.kind->name + " has no property '" + name + "'");
+    return o.props[static_cast<size_t>(spec - o.kind->props.data())];
+}
+inline bool flag(const ObjectDef& o, const std::string& name) {
+    const PropertyDef& d = prop(o, name);
+    return d.given && std::get<bool>(d.fixed);
 }
 
 // Every number in a DrawList, in order, tagged with each primitive's kind.

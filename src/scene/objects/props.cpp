@@ -1,0 +1,178 @@
+#include "scene/objects/build.hpp"
+
+#include "math/rotation.hpp"
+#include "scene/evaluate.hpp"
+#include "scene/text_template.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace cgem::scene {
+
+Props::Props(const ObjectDef& def, const Environment& env, double t, const WarningSink& warn, double inherited)
+    : def_(def), env_(env), t_(t), warn_(warn), inherited_(inherited) {}
+
+void Props::fail(const std::string& message) const { fail(def_.loc, message); }
+void Props::fail(const SourceLoc& loc, const std::string& message) const {
+    throw InputError(loc.str() + ": error: " + message);
+}
+
+// A handle used with the wrong type is a bug in a kind's file, never a default.
+const PropertyDef& Props::given(std::size_t index, PropType expected) const {
+    const PropSpec& spec = def_.kind->props.at(index);
+    if (spec.type != expected && !(expected == PropType::Vector && spec.type == PropType::Axis) &&
+        !(expected == PropType::Number && spec.type == PropType::Seconds) &&
+        !(expected == PropType::Letters && spec.type == PropType::ObjectRef) &&
+        !(expected == PropType::Texts3 && spec.type == PropType::Text))
+        throw std::logic_error(def_.kind->name + "." + spec.name + " read with the wrong type");
+    return def_.props.at(index);
+}
+
+const Fixed& Props::fallback(std::size_t index) const {
+    const PropSpec& spec = def_.kind->props[index];
+    if (std::holds_alternative<std::monostate>(spec.fallback))
+        throw std::logic_error(def_.kind->name + "." + spec.name + " has no default and was not given; check has()");
+    return spec.fallback;
+}
+
+Value Props::evaluate(const Expr& e) const { return evaluateExpr(e, env_, t_, warn_); }
+
+double Props::operator[](Prop<double> p) const {
+    const PropertyDef& d = given(p.index, PropType::Number);
+    if (def_.kind->props[p.index].type == PropType::Seconds)
+        return d.given ? std::get<double>(d.fixed) : std::get<double>(fallback(p.index));
+    return d.given ? evaluate(d.expr).scalar : std::get<double>(fallback(p.index));
+}
+
+glm::dvec3 Props::operator[](Prop<glm::dvec3> p) const {
+    const PropertyDef& d = given(p.index, PropType::Vector);
+    const PropSpec& spec = def_.kind->props[p.index];
+    if (!d.given) return std::get<glm::dvec3>(fallback(p.index));
+    const glm::dvec3 v = evaluate(d.expr).vector;
+    if (spec.type != PropType::Axis) return v;
+    // The handout's warning, enforced: an axis is unit or we say so.
+    math::CheckedAxis checked;
+    try {
+        checked = math::checkAxis(v, spec.name);
+    } catch (const InputError& err) {
+        fail(d.expr.loc, err.what());
+    }
+    if (!checked.wasUnit && warn_) warn_(d.expr.loc.str() + ": warning: " + math::nonUnitAxisWarning(checked, spec.name));
+    return checked.unitAxis;
+}
+
+glm::dmat3 Props::operator[](Prop<glm::dmat3> p) const {
+    const PropertyDef& d = given(p.index, PropType::Matrix);
+    return d.given ? evaluate(d.expr).matrix : std::get<glm::dmat3>(fallback(p.index));
+}
+
+int Props::decimalsFor(std::size_t index) const {
+    const int d = def_.kind->props[index].decimalsProp;
+    return d < 0 ? 3 : (*this)[Prop<int>{static_cast<std::size_t>(d)}];
+}
+
+std::string Props::fill(const TextDef& text, int decimals) const {
+    std::string out = text.markup;
+    const auto fields = parseTemplate(text.markup);
+    for (size_t i = fields.size(); i-- > 0;) {
+        const Value v = evaluate(text.fields.at(i));
+        auto number = [&](double x) { return formatNumber(x, fields[i], decimals); };
+        auto triple = [&](const glm::dvec3& x) { return "(" + number(x.x) + ", " + number(x.y) + ", " + number(x.z) + ")"; };
+        std::string s;
+        switch (v.type) {
+            case ValueType::Scalar: s = number(v.scalar); break;
+            case ValueType::Vector: s = triple(v.vector); break;
+            case ValueType::Matrix: {  // rows, as a matrix is read
+                const glm::dmat3 t = glm::transpose(v.matrix);
+                s = "[" + triple(t[0]) + ", " + triple(t[1]) + ", " + triple(t[2]) + "]";
+                break;
+            }
+        }
+        out.replace(fields[i].begin, fields[i].end - fields[i].begin, s);
+    }
+    return out;
+}
+
+std::string Props::operator[](Prop<Markup> p) const {
+    const PropertyDef& d = given(p.index, PropType::Text);
+    if (!d.given || d.texts.empty()) return std::get<std::string>(fallback(p.index));
+    return fill(d.texts.front(), decimalsFor(p.index));
+}
+
+std::vector<std::string> Props::operator[](Prop<MarkupList> p) const {
+    const PropertyDef& d = given(p.index, PropType::Texts3);
+    if (!d.given) return std::get<std::vector<std::string>>(fallback(p.index));
+    std::vector<std::string> out;
+    for (const TextDef& t : d.texts) out.push_back(fill(t, decimalsFor(p.index)));
+    return out;
+}
+
+std::string Props::operator[](Prop<std::string> p) const {
+    const PropertyDef& d = given(p.index, PropType::Letters);
+    return d.given ? std::get<std::string>(d.fixed) : std::get<std::string>(fallback(p.index));
+}
+
+template <class T>
+static T fixedOr(const PropertyDef& d, const Fixed& fallback) {
+    return d.given ? std::get<T>(d.fixed) : std::get<T>(fallback);
+}
+
+bool Props::operator[](Prop<bool> p) const {
+    const PropertyDef& d = given(p.index, PropType::Bool);
+    return d.given ? std::get<bool>(d.fixed) : std::get<bool>(fallback(p.index));
+}
+int Props::operator[](Prop<int> p) const {
+    const PropertyDef& d = given(p.index, PropType::Count);
+    return d.given ? std::get<int>(d.fixed) : std::get<int>(fallback(p.index));
+}
+glm::dvec2 Props::operator[](Prop<glm::dvec2> p) const {
+    const PropertyDef& d = given(p.index, PropType::ScreenPoint);
+    return d.given ? std::get<glm::dvec2>(d.fixed) : std::get<glm::dvec2>(fallback(p.index));
+}
+Anchor Props::operator[](Prop<Anchor> p) const {
+    const PropertyDef& d = given(p.index, PropType::Anchor);
+    return d.given ? std::get<Anchor>(d.fixed) : std::get<Anchor>(fallback(p.index));
+}
+std::array<glm::dvec3, 3> Props::operator[](Prop<std::array<glm::dvec3, 3>> p) const {
+    const PropertyDef& d = given(p.index, PropType::Vectors3);
+    if (!d.given) return std::get<std::array<glm::dvec3, 3>>(fallback(p.index));
+    std::array<glm::dvec3, 3> out;
+    for (size_t i = 0; i < 3; ++i) out[i] = evaluate(d.exprs.at(i)).vector;
+    return out;
+}
+std::array<Color, 3> Props::operator[](Prop<std::array<Color, 3>> p) const {
+    const PropertyDef& d = given(p.index, PropType::Colors3);
+    if (d.given) return std::get<std::array<Color, 3>>(d.fixed);
+    const Color c = color();
+    return {c, c, c};
+}
+
+Color Props::color() const {
+    if (def_.colorKeys.empty()) return def_.color;
+    const glm::dvec3 c = sampleVectorTrack(def_.colorKeys, t_);
+    return {float(c.x), float(c.y), float(c.z)};
+}
+
+double Props::opacity() const {
+    const double own = std::clamp(evaluate(def_.opacity).scalar, 0.0, 1.0);
+    return own * timelineFactor(def_.show, t_) * inherited_;
+}
+
+Material Props::material() const { return Material{color(), opacity()}; }
+
+const ObjectDef* KindCheck::find(const std::string& id) const {
+    const ObjectDef* found = nullptr;
+    forEachObject(scene.objects, [&](const ObjectDef& o) {
+        if (!found && o.id == id) found = &o;
+    });
+    return found;
+}
+
+void forEachObject(const std::vector<ObjectDef>& objects, const std::function<void(const ObjectDef&)>& f) {
+    for (const ObjectDef& o : objects) {
+        f(o);
+        forEachObject(o.children, f);
+    }
+}
+
+}  // namespace cgem::scene

@@ -1,0 +1,73 @@
+#include "scene/numbers.hpp"
+#include "scene/operations.hpp"
+#include "scene/palette.hpp"
+#include "scene/value_graph.hpp"
+#include "scene/yaml/reader.hpp"
+
+namespace cgem::scene::yaml {
+
+Scene SceneReader::read(const std::string& text) {
+    checkIndentation(text);
+    YAML::Node root;
+    try {
+        root = YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+        throw InputError(locOf(e.mark).str() + ": error: YAML syntax: " + e.msg);
+    }
+    Scene scene;
+    scene.file = file_;
+    if (!root.IsMap()) {
+        error(root, "a scene file must be a mapping with keys settings, values, camera, objects");
+        finish();
+    }
+    checkKeys(root, {"cgem", "settings", "colors", "values", "camera", "objects"}, "top level");
+    if (root["colors"]) readColors(root["colors"]);
+    if (root["cgem"]) {
+        int version = 0;
+        if (!readInt(root["cgem"], version) || version != 1)
+            error(root["cgem"], "unsupported scene format version (expected cgem: 1)");
+    }
+    if (root["settings"]) readSettings(root["settings"], scene.settings);
+    if (root["values"]) readValues(root["values"], scene);
+    readCamera(root["camera"], scene.camera);
+    if (root["objects"]) readObjects(root["objects"], scene.objects, scene.settings);
+    checkObjects(scene);
+    finish();
+    for (const std::string& e : checkValueGraph(scene)) errors_.push_back(e);
+    finish();
+    warnPastEnd(scene);
+    return scene;
+}
+
+void SceneReader::readValues(const YAML::Node& n, Scene& scene) {
+    if (!n.IsMap()) return error(n, "values must be a mapping of name: value");
+    std::set<std::string> seen;
+    for (auto it = n.begin(); it != n.end(); ++it) {
+        const std::string name = it->first.Scalar();
+        if (!seen.insert(name).second) {
+            error(it->first, "value '" + name + "' is defined twice");
+            continue;
+        }
+        if (reportIfEmpty(it->first, it->second, "value")) continue;
+        double number;
+        if (builtinValues().count(name))
+            error(it->first, "'" + name + "' is a built-in value (x, y, z are the unit axes, identity the identity "
+                                          "matrix); give yours another name");
+        else if (!isIdentifier(name) || parseNumber(name, number) || palette().count(name))
+            error(it->first, "'" + name +
+                                 "' is not a valid value name (letters, digits and _, not starting with a digit; pi is "
+                                 "reserved)");
+        scene.values.push_back(NamedValue{name, readExpr(it->second), ValueType::Scalar, locOf(it->first)});
+    }
+}
+
+// A keyframe after the end never plays: almost always a typo in a time.
+void SceneReader::warnPastEnd(const Scene& scene) {
+    const double end = scene.settings.durationSec;
+    for (const KeyTime& k : keyTimes_)
+        if (k.t > end + 1e-9)
+            warning(k.loc, std::string(k.what) + " at " + seconds(k.t) + " is after the end of the scene (" +
+                               seconds(end) + "); it is never reached");
+}
+
+}  // namespace cgem::scene::yaml

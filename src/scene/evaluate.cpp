@@ -102,6 +102,11 @@ Value evaluateExpr(const Expr& e, const Environment& env, double t, const Warnin
     for (size_t i = 0; i < e.args.size(); ++i) {
         a.push_back(evaluateExpr(e.args[i], env, t, warn));
         const OperandSpec& spec = op.form == OperandForm::List ? op.operands[0] : op.operands.at(i);
+        // The type check has made this impossible for loaded scenes; hand-built
+        // expressions get the same message instead of a wrong number.
+        if (!(spec.accepts & typeBit(a.back().type)))
+            fail(e.args[i].loc, std::string(spec.role) + " must be " + describeTypes(spec.accepts) + ", got a " +
+                                    typeName(a.back().type));
         if (spec.unitAxis) a.back().vector = unitAxisOf(a.back().vector, e.args[i], warn, spec.key);
     }
     return op.evaluate(OperandValues(e, a, warn));

@@ -124,9 +124,10 @@ private:
             case Expr::Kind::Vector: return ValueType::Vector;
             case Expr::Kind::Matrix: return ValueType::Matrix;
             case Expr::Kind::Ref: {
+                // A scene's own value of a built-in name (x, y, z, identity) wins.
+                if (auto it = types_.find(e.ref); it != types_.end()) return it->second;
                 if (auto b = builtinValues().find(e.ref); b != builtinValues().end()) return b->second.type;
-                auto it = types_.find(e.ref);
-                return it == types_.end() ? std::nullopt : it->second;
+                return std::nullopt;
             }
             case Expr::Kind::Op: break;
         }

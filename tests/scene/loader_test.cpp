@@ -456,13 +456,13 @@ TEST(LoadBad, UnknownKeyInCameraOrbitAndTrack) {
     EXPECT_TRUE(allLinesAre(what, "error"));
     EXPECT_TRUE(hasError(what, "2:32", {"unknown key 'easing' in track"}));
     EXPECT_TRUE(hasError(what, "4:27", {"unknown key 'elev' in camera orbit"}));
-    EXPECT_TRUE(hasError(what, "5:3", {"unknown key 'zoom' in camera", "orbit, look_along, keys, fov"}));
+    EXPECT_TRUE(hasError(what, "5:3", {"unknown key 'zoom' in camera", "orbit, look_along, eye, target, up, keys, fov"}));
     EXPECT_EQ(splitLines(what).size(), 3u);
 }
 
 TEST(LoadBad, UnknownObjectKind) {
     const std::string what = loadError("objects:\n  - axes:\n  - cube: {size: 1}\n");
-    EXPECT_TRUE(hasError(what, "3:5", {"unknown object kind 'cube' (expected one of: arrow, line, cone, arc, disk, point, axes"}));
+    EXPECT_TRUE(hasError(what, "3:5", {"unknown object kind 'cube' (expected one of: angle, arc, arrow, axes, box, cone"}));
     EXPECT_EQ(splitLines(what).size(), 1u);
 }
 
@@ -590,7 +590,7 @@ TEST(LoadBad, RotateAngleGivenAVector) {
         "    rotate: v\n"
         "    axis: [1, 2, 2]\n"
         "    angle: [1, 0, 0]\n");
-    EXPECT_EQ(what, "test.yaml:6:12: error: the angle must be a number");
+    EXPECT_EQ(what, "test.yaml:6:12: error: the angle must be a number, got a vector");
 }
 
 TEST(LoadBad, NumberWhereAVectorIsExpected) {
@@ -651,14 +651,14 @@ TEST(LoadBad, MalformedVectorsAndScalars) {
 TEST(LoadBad, UndefinedNames) {
     const std::string what = loadError(
         "values:\n"
-        "  x: {add: [y, 1]}\n"
+        "  x: {add: [why, 1]}\n"
         "  z: {scale: q, by: 2}\n"
         "camera:\n"
         "  orbit: {azimuth: spin}\n"
         "objects:\n"
         "  - arrow: {to: tip}\n");
     EXPECT_TRUE(allLinesAre(what, "error"));
-    EXPECT_TRUE(hasError(what, "2:13", {"'y' is not defined", "define it under values:"}));
+    EXPECT_TRUE(hasError(what, "2:13", {"'why' is not defined", "define it under values:"}));
     EXPECT_TRUE(hasError(what, "3:14", {"'q' is not defined"}));
     EXPECT_TRUE(hasError(what, "5:20", {"'spin' is not defined"}));
     EXPECT_TRUE(hasError(what, "7:17", {"'tip' is not defined"}));

@@ -165,11 +165,11 @@ TEST(FormulaUnnormalized, IsTheClosedFormAndWarns) {
 
 TEST(Axes, ShowDrawsOnlyTheNamedAxes) {
     WarningLog log;
-    const DrawList d = evaluate(test::load("objects:\n  - axes: {show: xy}\n", log), 0.0, log.sink());
+    const DrawList d = evaluate(test::load("objects:\n  - axes: {which: xy}\n", log), 0.0, log.sink());
     ASSERT_EQ(d.primitives.size(), 2u);
     EXPECT_EQ(std::get<ArrowPrim>(d.primitives[1]).to.y, 1.5);
     EXPECT_EQ(d.labels.size(), 2u);
-    EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - axes: {show: xw}\n"), "2:18", {"show takes"}));
+    EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - axes: {which: xw}\n"), "2:19", {"which takes"}));
 }
 
 TEST(Settings, OutputIsAPathOrAList) {

@@ -2,6 +2,7 @@
 #include "math/rotation.hpp"
 #include "scene/text_template.hpp"
 #include "scene_test_support.hpp"
+#include "scene/palette.hpp"
 
 #include <cmath>
 
@@ -70,26 +71,27 @@ objects:
                                log);
     for (double t : {0.0, 0.7, 1.3, 2.0}) {
         const DrawList d = evaluate(s, t, log.sink());
-        ASSERT_EQ(d.texts.size(), 10u);  // 9 entries and the label
+        ASSERT_EQ(d.matrices.size(), 1u);
+        const ScreenMatrix& shown = d.matrices[0];
         const double theta = evaluateValues(s, t, log.sink()).at("theta").scalar;
         const math::Mat3 m = math::rotationMatrix(glm::normalize(glm::dvec3(1, 2, 2)), theta);
-        for (int c = 0; c < 3; ++c)
-            for (int r = 0; r < 3; ++r) {
-                const ScreenText& e = d.texts[static_cast<size_t>(c * 3 + r)];
-                EXPECT_NEAR(readBack(e.markup), m[c][r], 0.5e-4 + 1e-12) << "t=" << t << " col " << c << " row " << r;
-                EXPECT_EQ(e.halign, HAlign::Right);  // numbers line up on the right
-            }
-        // Entries of a column share its colour; columns differ.
-        EXPECT_EQ(d.texts[0].material.color, d.texts[2].material.color);
-        EXPECT_NE(d.texts[0].material.color, d.texts[3].material.color);
-        EXPECT_EQ(d.texts[9].markup, "**M**_R =");
-        EXPECT_EQ(d.rects.size(), 6u);  // two brackets, three pieces each
+        for (size_t c = 0; c < 3; ++c)
+            for (size_t r = 0; r < 3; ++r)
+                EXPECT_NEAR(readBack(shown.entries[r][c]), m[static_cast<int>(c)][static_cast<int>(r)], 0.5e-4 + 1e-12)
+                    << "t=" << t << " col " << c << " row " << r;
+        EXPECT_EQ(shown.decimals, 4);
+        // One colour per column, as given.
+        EXPECT_EQ(shown.columnColors[0], palette().at("purple"));
+        EXPECT_EQ(shown.columnColors[2], palette().at("orange"));
+        EXPECT_NE(shown.columnColors[0], shown.columnColors[1]);
+        EXPECT_NE(shown.columnColors[1], shown.columnColors[2]);
+        EXPECT_EQ(shown.label, "**M**_R =");
     }
 }
 
 TEST(Overlay, MatrixNeedsThreeColumns) {
     EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - matrix: {columns: [[1,0,0]]}\n"), "2:23", {"three vectors"}));
-    EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - matrix: {}\n"), "2:5", {"needs 'columns'"}));
+    EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - matrix: {}\n"), "2:5", {"either value (a matrix) or columns"}));
 }
 
 }  // namespace

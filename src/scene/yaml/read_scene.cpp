@@ -50,10 +50,7 @@ void SceneReader::readValues(const YAML::Node& n, Scene& scene) {
         }
         if (reportIfEmpty(it->first, it->second, "value")) continue;
         double number;
-        if (builtinValues().count(name))
-            error(it->first, "'" + name + "' is a built-in value (x, y, z are the unit axes, identity the identity "
-                                          "matrix); give yours another name");
-        else if (!isIdentifier(name) || parseNumber(name, number) || palette().count(name))
+        if (!isIdentifier(name) || parseNumber(name, number) || palette().count(name))
             error(it->first, "'" + name +
                                  "' is not a valid value name (letters, digits and _, not starting with a digit; pi is "
                                  "reserved)");

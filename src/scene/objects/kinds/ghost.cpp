@@ -31,6 +31,7 @@ std::string seconds(double t) {
 }
 
 void check(const KindCheck& c) {
+    if (!c.given(of)) return;  // reported as a missing required property
     const std::string& id = std::get<std::string>(c[of].fixed);
     const ObjectDef* original = c.find(id);
     if (!original) c.error("ghost of '" + id + "': no object has that id");

@@ -2,6 +2,7 @@
 
 #include "cli/progress.hpp"
 #include "core/error.hpp"
+#include "core/limits.hpp"
 #include "encode/frame_sink.hpp"
 #include "imageio/still_writer.hpp"
 #include "math/rotation.hpp"
@@ -91,7 +92,7 @@ void addFrameOptions(CLI::App* cmd, FrameOptions& o, bool withFps) {
     cmd->add_option("-q,--quality", o.quality, "Preset: l 854x480@15, m 1280x720@30, h 1920x1080@60, k 3840x2160@60")
         ->check(CLI::IsMember({"l", "m", "h", "k"}));
     cmd->add_option("--size", o.size, "Frame size WxH (overrides the scene and -q)");
-    if (withFps) cmd->add_option("--fps", o.fps, "Frames per second (overrides the scene and -q)")->check(CLI::Range(1, 240));
+    if (withFps) cmd->add_option("--fps", o.fps, "Frames per second (overrides the scene and -q)")->check(CLI::Range(1, kMaxFps));
     cmd->add_option("--samples", o.samples, "MSAA samples per pixel (1 = off)")->capture_default_str()->check(CLI::Range(1, 16));
 }
 
@@ -104,9 +105,10 @@ void applyFrameOptions(const FrameOptions& o, scene::Settings& s) {
         int w = 0, h = 0;
         char x = 0, extra = 0;
         std::istringstream in(o.size);
-        if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w <= 0 || h <= 0 || w > 16384 ||
-            h > 16384)
-            throw InputError("--size: expected WxH with each side in 1..16384, e.g. 1280x720; got '" + o.size + "'");
+        if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w <= 0 || h <= 0 || w > kMaxFrameSide ||
+            h > kMaxFrameSide)
+            throw InputError("--size: expected WxH with each side in 1.." + std::to_string(kMaxFrameSide) +
+                             ", e.g. 1280x720; got '" + o.size + "'");
         s.width = w, s.height = h;
     }
     if (o.fps > 0) s.fps = o.fps;

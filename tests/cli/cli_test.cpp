@@ -1,6 +1,7 @@
 // Drives the CLI in-process through cli::run (same code path as the binary),
 // asserting exit codes, messages and outputs.
 #include "cli/cli.hpp"
+#include "core/limits.hpp"
 #include "imageio/still_writer.hpp"
 
 #include <gtest/gtest.h>
@@ -254,6 +255,21 @@ TEST_F(CliTest, SizeOverrideIsValidated) {
     Result r = run({"still", write("tiny.yaml", kTinyScene), "--time", "0", "-o", path("f.png"), "--size", "12by5"});
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("--size"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, SizeAndFpsLimitsAreTheSharedOnes) {
+    const std::string scene = write("tiny.yaml", kTinyScene);
+    const std::string side = std::to_string(cgem::kMaxFrameSide);
+    Result big = run({"still", scene, "-o", path("f.png"), "--size", std::to_string(cgem::kMaxFrameSide + 1) + "x8"});
+    EXPECT_EQ(big.code, 2);
+    EXPECT_NE(big.err.find("1.." + side), std::string::npos) << big.err;
+    EXPECT_FALSE(fs::exists(path("f.png")));
+    Result fast = run({"render", scene, "-o", path("x.y4m"), "--fps", std::to_string(cgem::kMaxFps + 1)});
+    EXPECT_EQ(fast.code, 2);
+    EXPECT_NE(fast.err.find("--fps"), std::string::npos) << fast.err;
+    Result fastest = run({"render", scene, "-o", path("y.y4m"), "--fps", std::to_string(cgem::kMaxFps), "--size", "16x16"});
+    EXPECT_EQ(fastest.code, 0) << fastest.err;
+    EXPECT_NE(fastest.err.find(std::to_string(cgem::kMaxFps / 2) + " frames"), std::string::npos) << fastest.err;
 }
 
 TEST_F(CliTest, NonUnitAxisInSceneWarnsOnceWithPosition) {

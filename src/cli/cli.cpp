@@ -284,9 +284,17 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
                        "CODEC:OUTPUT picks that output's codec (e.g. divx:out.avi); repeat for several outputs "
                        "from one render (default: the scene's settings.output)");
     addFrameOptions(render, fo, true);
-    render->add_option("--codec", fo.codec,
-                       "Codec for outputs without a CODEC: prefix (default: the container's first): .mp4 h264|hevc, "
-                       ".webm vp9|av1, .avi cinepak|msmpeg4v3|divx, .gif gif, DIR/ png, .y4m rawvideo");
+    // The names come from src/encode's format table, so a codec added there shows up here.
+    render
+        ->add_option("--codec", fo.codec,
+                     "Codec for outputs without a CODEC: prefix (default: the container's first): " +
+                         encode::codecChoicesText())
+        ->check(CLI::Validator(
+            [](std::string& name) {
+                return encode::isCodecName(name) ? std::string()
+                                                 : "unknown codec '" + name + "'; codecs: " + encode::codecChoicesText();
+            },
+            "CODEC"));
     render->add_option("--crf", fo.crf,
                        "Constant quality where the codec has one: h264 0..51 (default 18), hevc 0..51 (22), "
                        "vp9 0..63 (31), av1 1..63 (32), msmpeg4v3 and divx quantizer 1..31 (3)");

@@ -64,6 +64,14 @@ struct OutputRequest {
 };
 OutputRequest parseOutputArgument(const std::string& argument);
 
+// True when name is any codec name of any container (case-insensitive).
+bool isCodecName(const std::string& name);
+
+// Every container's codecs by their main names, from the format table, for
+// help texts and messages: ".mp4 h264|hevc, .webm vp9|av1, ..., .y4m rawvideo"
+// (each container's default first).
+std::string codecChoicesText();
+
 // "2500000", "2500k", "2.5M" (k = 1000, M = 1000000) -> bits per second.
 // Throws cgem::InputError naming the accepted forms.
 std::int64_t parseBitRate(const std::string& text);

@@ -360,6 +360,19 @@ std::string supportedOutputsText() {
     return out;
 }
 
+std::string codecChoicesText() {
+    std::string out;
+    for (const ContainerSpec& c : table()) {
+        if (!out.empty()) out += ", ";
+        out += c.label;
+        for (std::size_t i = 0; i < c.codecs.size(); ++i) {
+            out += i == 0 ? " " : "|";
+            out += c.codecs[i].names.front();
+        }
+    }
+    return out;
+}
+
 std::string supportedCodecsText(const ContainerSpec& container) {
     std::string out;
     for (const CodecSpec& codec : container.codecs) {

@@ -84,9 +84,6 @@ const ContainerSpec& stdoutContainer();
 // The codec row for a VideoSettings::codec name (empty: the default), or null.
 const CodecSpec* findCodec(const ContainerSpec& container, const std::string& name);
 
-// True when name is any codec name of any container (case-insensitive).
-bool isCodecName(const std::string& name);
-
 // The containers with a codec of this name, "" when none: ".webm" for "vp9".
 std::string containersTaking(const std::string& codecName);
 

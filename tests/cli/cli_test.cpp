@@ -2,6 +2,7 @@
 // asserting exit codes, messages and outputs.
 #include "cli/cli.hpp"
 #include "core/limits.hpp"
+#include "encode/frame_sink.hpp"
 #include "imageio/still_writer.hpp"
 
 #include <gtest/gtest.h>
@@ -86,6 +87,27 @@ TEST_F(CliTest, SubcommandHelpShowsItsFlags) {
     EXPECT_EQ(r.code, 0);
     for (const char* flag : {"--size", "--fps", "--output", "--quality"})
         EXPECT_NE(r.out.find(flag), std::string::npos) << flag << "\n" << r.out;
+}
+
+// The --codec help and the unknown-codec error list the encoder's table, not a
+// copy of it: every container with every codec name.
+TEST_F(CliTest, CodecHelpAndErrorListTheFormatTable) {
+    const std::string choices = cgem::encode::codecChoicesText();
+    for (const char* name : {".mp4 h264|hevc", ".webm vp9|av1", ".avi cinepak|msmpeg4v3|divx", "DIR/ png", "rawvideo"})
+        ASSERT_NE(choices.find(name), std::string::npos) << name << " in: " << choices;
+    Result help = run({"render", "--help"});
+    EXPECT_EQ(help.code, 0);
+    // CLI11 wraps long help texts; compare with the whitespace squeezed.
+    const auto squeeze = [](const std::string& s) { return std::regex_replace(s, std::regex(R"(\s+)"), " "); };
+    EXPECT_NE(squeeze(help.out).find(choices), std::string::npos) << help.out;
+    Result bad = run({"render", write("tiny.yaml", kTinyScene), "-o", path("x.mp4"), "--codec", "theora"});
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("--codec"), std::string::npos) << bad.err;
+    EXPECT_NE(bad.err.find("unknown codec 'theora'"), std::string::npos) << bad.err;
+    EXPECT_NE(bad.err.find(choices), std::string::npos) << bad.err;
+    EXPECT_FALSE(fs::exists(path("x.mp4")));
+    // Names are case-insensitive, as in -o CODEC:PATH.
+    EXPECT_EQ(run({"render", write("tiny2.yaml", kTinyScene), "-o", path("y.y4m"), "--codec", "RawVideo"}).code, 0);
 }
 
 TEST_F(CliTest, UnknownFlagIsUsageError) {

@@ -15,6 +15,7 @@ extern "C" {
 #include <map>
 #include <optional>
 #include <pthread.h>
+#include <set>
 #include <sched.h>
 #include <string>
 #include <vector>
@@ -325,6 +326,43 @@ TEST(Formats, CodecNamesAndAliases) {
         ASSERT_NE(c, nullptr) << path;
         for (const std::string& n : list) EXPECT_NE(findCodec(*c, n), nullptr) << path << " " << n;
     }
+}
+
+// The help's codec list is the table: every container with all its codecs,
+// default first, and nothing else.
+TEST(Formats, CodecChoicesTextIsTheTable) {
+    const std::string text = codecChoicesText();
+    // ".mp4 h264|hevc, .webm vp9|av1, ...": split into "LABEL NAME|NAME" items.
+    std::vector<std::string> items;
+    for (std::size_t start = 0;;) {
+        const std::size_t comma = text.find(", ", start);
+        items.push_back(text.substr(start, comma - start));
+        if (comma == std::string::npos) break;
+        start = comma + 2;
+    }
+    const std::map<std::string, std::string> pathFor = {{".mp4", "x.mp4"}, {".webm", "x.webm"}, {".avi", "x.avi"},
+                                                        {".gif", "x.gif"}, {"DIR/", "x/"},      {".y4m", "x.y4m"}};
+    ASSERT_EQ(items.size(), pathFor.size()) << text;
+    std::set<std::string> labels;
+    for (const std::string& item : items) {
+        const std::size_t space = item.find(' ');
+        ASSERT_NE(space, std::string::npos) << item;
+        const std::string label = item.substr(0, space);
+        ASSERT_EQ(pathFor.count(label), 1u) << label << " in: " << text;
+        labels.insert(label);
+        const ContainerSpec* c = findContainer(pathFor.at(label));
+        ASSERT_NE(c, nullptr) << label;
+        EXPECT_EQ(c->label, label);
+        std::string expected;
+        for (const CodecSpec& codec : c->codecs) expected += (expected.empty() ? "" : "|") + std::string(codec.names.front());
+        EXPECT_EQ(item.substr(space + 1), expected) << label;
+    }
+    EXPECT_EQ(labels.size(), pathFor.size()) << text;
+    for (const char* name : {"h264", "hevc", "vp9", "av1", "cinepak", "msmpeg4v3", "divx", "gif", "png", "rawvideo"}) {
+        EXPECT_TRUE(isCodecName(name)) << name;
+        EXPECT_NE(text.find(name), std::string::npos) << name;
+    }
+    EXPECT_FALSE(isCodecName("theora"));
 }
 
 TEST(Formats, ACodecTheContainerCannotHoldNamesTheChoices) {

@@ -120,6 +120,14 @@ std::unique_ptr<text::Typesetter> typesetterFor(const scene::Scene& sc) {
     return std::make_unique<text::Typesetter>(text::Typesetter::defaultFonts());
 }
 
+// A --time must lie within the scene, 0..duration (NaN does not).
+double checkedTime(double timeSec, const scene::Settings& s) {
+    if (!(timeSec >= 0) || timeSec > s.durationSec)
+        throw InputError("--time " + exact(timeSec) + ": must be within the scene's duration, 0.." +
+                         exact(s.durationSec) + " s");
+    return timeSec;
+}
+
 // ---- render ---------------------------------------------------------------
 
 int cmdRender(const std::string& scenePath, const std::vector<std::string>& outputs, const FrameOptions& fo,
@@ -180,15 +188,13 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
 
 // ---- still ----------------------------------------------------------------
 
-int cmdStill(const std::string& scenePath, double timeSec, const std::string& output, const FrameOptions& fo,
+int cmdStill(const std::string& scenePath, std::optional<double> time, const std::string& output, const FrameOptions& fo,
              std::ostream& err) {
     WarningPrinter warnings(err);
     scene::Scene sc = scene::loadSceneFile(scenePath, warnings.sink());
     applyFrameOptions(fo, sc.settings);
-    if (timeSec == -1) timeSec = sc.settings.durationSec;
-    if (!(timeSec >= 0) || timeSec > sc.settings.durationSec)
-        throw InputError("--time " + exact(timeSec) + ": must be within the scene's duration, 0.." +
-                         exact(sc.settings.durationSec) + " s");
+    // Without --time: the end of the scene, where a figure settles.
+    const double timeSec = checkedTime(time.value_or(sc.settings.durationSec), sc.settings);
     auto context = render::createOffscreenContext();
     const auto typesetter = typesetterFor(sc);
     render::Renderer renderer(*context, {sc.settings.width, sc.settings.height, fo.samples}, typesetter.get());
@@ -272,7 +278,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
 
     std::string scenePath, axisText, angleText, stillOut;
     std::vector<std::string> outputs;
-    double timeSec = -1;  // -1: the end of the scene
+    std::optional<double> timeSec;  // still: unset is the end of the scene
     bool json = false;
     FrameOptions fo;
 

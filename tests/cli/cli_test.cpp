@@ -273,6 +273,20 @@ TEST_F(CliTest, StillRejectsTimeOutsideTheScene) {
     EXPECT_FALSE(fs::exists(path("f.png")));
 }
 
+// -1 is a time like any other, not "unset": out of range, with the range named.
+TEST_F(CliTest, StillRejectsNegativeTimesIncludingMinusOne) {
+    const std::string scene = write("tiny.yaml", kTinyScene);
+    for (const char* t : {"-1", "-0.25", "-1e-9", "0.50001", "nan"}) {
+        Result r = run({"still", scene, "--time", t, "-o", path("f.png")});
+        EXPECT_EQ(r.code, 2) << t << ": " << r.err;
+        EXPECT_NE(r.err.find(": must be within the scene's duration, 0..0.5 s"), std::string::npos) << t << ": " << r.err;
+        EXPECT_FALSE(fs::exists(path("f.png"))) << t;
+    }
+    Result minusOne = run({"still", scene, "--time", "-1", "-o", path("f.png")});
+    EXPECT_NE(minusOne.err.find("--time -1: must be within the scene's duration, 0..0.5 s"), std::string::npos)
+        << minusOne.err;
+}
+
 TEST_F(CliTest, SizeOverrideIsValidated) {
     Result r = run({"still", write("tiny.yaml", kTinyScene), "--time", "0", "-o", path("f.png"), "--size", "12by5"});
     EXPECT_EQ(r.code, 2);

@@ -1,6 +1,7 @@
 #include "cli/cli.hpp"
 
 #include "cli/progress.hpp"
+#include "cli/warnings.hpp"
 #include "core/error.hpp"
 #include "core/limits.hpp"
 #include "encode/frame_sink.hpp"
@@ -20,7 +21,6 @@
 #include <iomanip>
 #include <iostream>
 #include <optional>
-#include <set>
 #include <sstream>
 
 namespace cgem::cli {
@@ -52,23 +52,6 @@ struct SignalGuard {
 
 struct Interrupted {
     int signal;
-};
-
-// Prints each warning once per source position: a non-unit axis used in every
-// frame is reported once, not once per frame.
-class WarningPrinter {
-public:
-    explicit WarningPrinter(std::ostream& err) : err_(err) {}
-    WarningSink sink() {
-        return [this](const std::string& m) {
-            const auto cut = m.find(": warning:");
-            if (seen_.insert(cut == std::string::npos ? m : m.substr(0, cut)).second) err_ << m << "\n";
-        };
-    }
-
-private:
-    std::ostream& err_;
-    std::set<std::string> seen_;
 };
 
 // Shortest text that reads back as the same double.
@@ -114,6 +97,19 @@ void applyFrameOptions(const FrameOptions& o, scene::Settings& s) {
     if (o.fps > 0) s.fps = o.fps;
 }
 
+// Loads a scene and prints the warnings loading gave, grouped; also when it
+// fails, before the error.
+scene::Scene loadScene(const std::string& path, WarningPrinter& warnings) {
+    try {
+        scene::Scene sc = scene::loadSceneFile(path, warnings.sink());
+        warnings.flush();
+        return sc;
+    } catch (...) {
+        warnings.flush();
+        throw;
+    }
+}
+
 // Fonts are loaded only for scenes that have text.
 std::unique_ptr<text::Typesetter> typesetterFor(const scene::Scene& sc) {
     if (!scene::usesLabels(sc)) return nullptr;
@@ -133,7 +129,7 @@ double checkedTime(double timeSec, const scene::Settings& s) {
 int cmdRender(const std::string& scenePath, const std::vector<std::string>& outputs, const FrameOptions& fo,
               std::ostream& err) {
     WarningPrinter warnings(err);
-    scene::Scene sc = scene::loadSceneFile(scenePath, warnings.sink());
+    scene::Scene sc = loadScene(scenePath, warnings);
     applyFrameOptions(fo, sc.settings);
     const scene::Settings& s = sc.settings;
 
@@ -179,6 +175,7 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     }
     for (auto& sink : sinks) sink->finish();
     progress.finish();
+    warnings.flush();  // any a frame gave that loading did not
     for (const auto& r : requests)
         if (r.path != "-")
             err << "wrote " << r.path << " (" << s.width << "x" << s.height << ", " << s.fps << " fps, " << frames
@@ -191,7 +188,7 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
 int cmdStill(const std::string& scenePath, std::optional<double> time, const std::string& output, const FrameOptions& fo,
              std::ostream& err) {
     WarningPrinter warnings(err);
-    scene::Scene sc = scene::loadSceneFile(scenePath, warnings.sink());
+    scene::Scene sc = loadScene(scenePath, warnings);
     applyFrameOptions(fo, sc.settings);
     // Without --time: the end of the scene, where a figure settles.
     const double timeSec = checkedTime(time.value_or(sc.settings.durationSec), sc.settings);
@@ -199,6 +196,7 @@ int cmdStill(const std::string& scenePath, std::optional<double> time, const std
     const auto typesetter = typesetterFor(sc);
     render::Renderer renderer(*context, {sc.settings.width, sc.settings.height, fo.samples}, typesetter.get());
     imageio::writeStill(output, renderer.render(scene::evaluate(sc, timeSec, warnings.sink())));
+    warnings.flush();
     err << "wrote " << output << " (" << sc.settings.width << "x" << sc.settings.height << ", t = " << timeSec
         << " s)\n";
     return 0;
@@ -208,10 +206,11 @@ int cmdStill(const std::string& scenePath, std::optional<double> time, const std
 
 int cmdCheck(const std::string& scenePath, std::ostream& out, std::ostream& err) {
     WarningPrinter warnings(err);
-    scene::Scene sc = scene::loadSceneFile(scenePath, warnings.sink());
+    scene::Scene sc = loadScene(scenePath, warnings);
     const long long frames = scene::frameCount(sc.settings);
     // Evaluate every frame: catches failures that only appear mid-animation.
     for (long long i = 0; i < frames; ++i) scene::evaluate(sc, static_cast<double>(i) / sc.settings.fps, warnings.sink());
+    warnings.flush();
     out << scenePath << ": ok (" << sc.settings.width << "x" << sc.settings.height << ", " << sc.settings.fps
         << " fps, " << frames << " frames, " << sc.values.size() << " values, " << sc.objects.size() << " objects)\n";
     return 0;

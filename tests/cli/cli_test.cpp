@@ -1,6 +1,7 @@
 // Drives the CLI in-process through cli::run (same code path as the binary),
 // asserting exit codes, messages and outputs.
 #include "cli/cli.hpp"
+#include "cli/warnings.hpp"
 #include "core/limits.hpp"
 #include "encode/frame_sink.hpp"
 #include "imageio/still_writer.hpp"
@@ -319,6 +320,104 @@ TEST_F(CliTest, NonUnitAxisInSceneWarnsOnceWithPosition) {
     ASSERT_NE(first, std::string::npos) << r.err;
     EXPECT_NE(r.err.find("length 3", first), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find(needle, first + 1), std::string::npos) << "warned more than once:\n" << r.err;
+}
+
+// A scene whose values use the non-unit axis literal [1, 2, 2] `uses` times,
+// one per line; positions gets each literal's "line:column".
+std::string sceneWithAxisUses(int uses, std::vector<std::string>& positions) {
+    std::string text = "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 0.5}\nvalues:\n"
+                       "  theta: {track: [[0, 0], [0.5, 90deg]]}\n";
+    int line = 5;
+    for (int i = 0; i < uses; ++i, ++line) {
+        // Alternate the operation so the columns differ too.
+        const std::string row = i % 2 ? "  p" + std::to_string(i) + ": {parallel: [1, 1, 0], axis: [1, 2, 2]}\n"
+                                      : "  r" + std::to_string(i) + ": {rotate: [1, 0, 0], axis: [1, 2, 2], angle: theta}\n";
+        positions.push_back(std::to_string(line) + ":" + std::to_string(row.find("[1, 2, 2]") + 1));
+        text += row;
+    }
+    return text + "objects:\n  - arrow: {to: r0, color: red}\n";
+}
+
+std::vector<std::string> linesWith(const std::string& text, const std::string& needle) {
+    std::vector<std::string> found;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+        if (line.find(needle) != std::string::npos) found.push_back(line);
+    return found;
+}
+
+TEST_F(CliTest, OneNonUnitAxisAtSeveralPlacesIsOneWarningWithCountPositionsAndFix) {
+    std::vector<std::string> at;
+    const std::string scene = write("axes.yaml", sceneWithAxisUses(4, at));
+    // render evaluates every frame too: still one line.
+    for (const std::vector<std::string>& args : {std::vector<std::string>{"check", scene},
+                                                 std::vector<std::string>{"render", scene, "-o", path("x.y4m")}}) {
+        Result r = run(args);
+        ASSERT_EQ(r.code, 0) << r.err;
+        const std::vector<std::string> warnings = linesWith(r.err, "warning:");
+        ASSERT_EQ(warnings.size(), 1u) << args[0] << ":\n" << r.err;
+        EXPECT_EQ(warnings[0], scene + ":" + at[0] +
+                                   ": warning: axis has length 3, not 1; normalized to (0.333333, 0.666667, "
+                                   "0.666667) (and 3 more uses, at " +
+                                   at[1] + ", " + at[2] + ", " + at[3] +
+                                   "); to normalize on purpose, write the axis as {normalize: ...}, which does not warn")
+            << args[0];
+    }
+}
+
+TEST_F(CliTest, ManyUsesOfOneAxisListAFewPositionsThenDots) {
+    std::vector<std::string> at;
+    const std::string scene = write("axes.yaml", sceneWithAxisUses(9, at));
+    Result r = run({"check", scene});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::vector<std::string> warnings = linesWith(r.err, "warning:");
+    ASSERT_EQ(warnings.size(), 1u) << r.err;
+    EXPECT_EQ(warnings[0].rfind(scene + ":" + at[0] + ": warning: axis has length 3", 0), 0u) << warnings[0];
+    std::string listed;
+    for (std::size_t i = 1; i <= cgem::cli::WarningPrinter::kListedPositions; ++i) listed += at[i] + ", ";
+    EXPECT_NE(warnings[0].find("(and 8 more uses, at " + listed + "...)"), std::string::npos) << warnings[0];
+    EXPECT_EQ(warnings[0].find(at[cgem::cli::WarningPrinter::kListedPositions + 1]), std::string::npos) << warnings[0];
+}
+
+// Warnings loading gave come out before the error that stopped it.
+TEST_F(CliTest, WarningsBeforeALoadErrorArePrintedFirst) {
+    // The axis is (1, 2, 2) at t = 0 (a warning) and zero at the end (an error).
+    const std::string use = "  r: {rotate: [1, 0, 0], axis: ax, angle: 1rad}\n";
+    const std::string scene = write("late.yaml", "settings: {duration: 1}\nvalues:\n"
+                                                 "  ax: {track: [[0, [1, 2, 2]], [1, [0, 0, 0]]]}\n" + use);
+    Result r = run({"check", scene});
+    EXPECT_EQ(r.code, 2) << r.err;
+    const auto warning = r.err.find(scene + ":4:" + std::to_string(use.find("ax,") + 1) + ": warning: axis has length 3");
+    const auto error = r.err.find("zero vector");
+    ASSERT_NE(warning, std::string::npos) << r.err;
+    ASSERT_NE(error, std::string::npos) << r.err;
+    EXPECT_LT(warning, error) << r.err;
+}
+
+TEST(WarningPrinter, BuffersUntilFlushAndGroupsByText) {
+    std::ostringstream err;
+    {
+        cgem::cli::WarningPrinter p(err);
+        const cgem::WarningSink sink = p.sink();
+        sink("a.yaml:3:4: warning: something odd");
+        sink("a.yaml:9:1: warning: another thing");
+        sink("a.yaml:5:6: warning: something odd");
+        sink("a.yaml:3:4: warning: something odd");  // the same place again (the next frame): not a use
+        sink("b.yaml:7:8: warning: something odd");  // another file: named in full
+        sink("no position here");
+        sink("no position here");
+        EXPECT_EQ(err.str(), "") << "printed before flush";
+        p.flush();
+        EXPECT_EQ(err.str(), "a.yaml:3:4: warning: something odd (and 2 more uses, at 5:6, b.yaml:7:8)\n"
+                             "a.yaml:9:1: warning: another thing\n"
+                             "no position here\n");
+        err.str("");
+        sink("a.yaml:5:6: warning: something odd");  // reported already
+        p.flush();
+        EXPECT_EQ(err.str(), "");
+        sink("a.yaml:12:2: warning: something odd");  // a new use after the flush
+    }
+    EXPECT_EQ(err.str(), "a.yaml:12:2: warning: something odd\n") << "the destructor flushes what is left";
 }
 
 TEST_F(CliTest, CodecPrefixPicksEachOutputsCodecFromOneRender) {

@@ -1,6 +1,7 @@
 #include "cli/cli.hpp"
 
 #include "cli/progress.hpp"
+#include "cli/value_text.hpp"
 #include "cli/warnings.hpp"
 #include "core/error.hpp"
 #include "core/limits.hpp"
@@ -15,7 +16,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <charconv>
 #include <cmath>
 #include <csignal>
 #include <iomanip>
@@ -53,13 +53,6 @@ struct SignalGuard {
 struct Interrupted {
     int signal;
 };
-
-// Shortest text that reads back as the same double.
-std::string exact(double v) {
-    char buf[64];
-    auto res = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, res.ptr);
-}
 
 struct FrameOptions {
     std::string size;  // "WxH"
@@ -216,6 +209,42 @@ int cmdCheck(const std::string& scenePath, std::ostream& out, std::ostream& err)
     return 0;
 }
 
+// ---- eval -----------------------------------------------------------------
+
+int cmdEval(const std::string& scenePath, std::optional<double> time, bool json, std::ostream& out,
+            std::ostream& err) {
+    WarningPrinter warnings(err);
+    scene::Scene sc = loadScene(scenePath, warnings);
+    const double t = checkedTime(time.value_or(0.0), sc.settings);
+    const scene::Environment env = scene::evaluateValues(sc, t, warnings.sink());
+    warnings.flush();
+    // The loader keeps values in dependency order; print them as the file has them.
+    std::vector<const scene::NamedValue*> order;
+    for (const scene::NamedValue& nv : sc.values) order.push_back(&nv);
+    std::stable_sort(order.begin(), order.end(), [](const scene::NamedValue* a, const scene::NamedValue* b) {
+        return std::pair(a->loc.line, a->loc.column) < std::pair(b->loc.line, b->loc.column);
+    });
+    std::string text = json ? "{\"time\": " + exact(t) + ", \"values\": {" : "";
+    bool first = true;
+    for (const scene::NamedValue* nv : order) {
+        const scene::Value& v = env.at(nv->name);
+        if (json) {
+            // JSON has no inf or nan: such a number is written as null, and said so.
+            if (!isFinite(v))
+                warnings.sink()(nv->loc.str() + ": warning: value " + nv->name + " = " + valueText(v) + " at t = " +
+                                exact(t) + " s is not finite; JSON has no such number, so it is written as null");
+            text += (first ? "" : ", ") + jsonString(nv->name) + ": " + valueJson(v);
+        } else {
+            text += nv->name + " = " + valueText(v) + "\n";
+        }
+        first = false;
+    }
+    if (json) text += "}}\n";
+    out << text;
+    warnings.flush();
+    return 0;
+}
+
 // ---- matrix ---------------------------------------------------------------
 
 math::Vec3 parseAxis(const std::string& text) {
@@ -277,7 +306,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
 
     std::string scenePath, axisText, angleText, stillOut;
     std::vector<std::string> outputs;
-    std::optional<double> timeSec;  // still: unset is the end of the scene
+    std::optional<double> timeSec;  // unset: still, the end of the scene; eval, 0
     bool json = false;
     FrameOptions fo;
 
@@ -316,6 +345,13 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     auto* check = app.add_subcommand("check", "Validate a scene without rendering (no GL needed)");
     check->add_option("scene", scenePath, "Scene file (YAML)")->required();
 
+    auto* eval = app.add_subcommand("eval", "Print every named value of a scene at a time, as the file lists them (no GL needed)");
+    eval->add_option("scene", scenePath, "Scene file (YAML)")->required();
+    eval->add_option("-t,--time", timeSec, "Time in seconds, within 0..the scene's duration (default: 0)");
+    eval->add_flag("--json", json,
+                   "Print JSON: {\"time\": T, \"values\": {NAME: {\"type\": number|vector|matrix, \"value\": ...}}} "
+                   "(matrices by rows; a non-finite number is null, with a warning)");
+
     auto* matrix = app.add_subcommand("matrix", "Print M_R, the matrix of the rotation about an axis");
     matrix->add_option("--axis", axisText, "Rotation axis X,Y,Z (a non-unit axis is normalized, with a warning)")
         ->required()
@@ -339,6 +375,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         if (*render) return cmdRender(scenePath, outputs, fo, err);
         if (*still) return cmdStill(scenePath, timeSec, stillOut, fo, err);
         if (*check) return cmdCheck(scenePath, out, err);
+        if (*eval) return cmdEval(scenePath, timeSec, json, out, err);
         if (*matrix) return cmdMatrix(axisText, angleText, json, out, err);
     } catch (const InputError& e) {
         const std::string msg = e.what();

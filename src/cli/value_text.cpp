@@ -1,0 +1,90 @@
+#include "cli/value_text.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+namespace cgem::cli {
+
+namespace {
+
+// A number as JSON has it: null for what JSON cannot say.
+std::string jsonNumber(double v) {
+    return std::isfinite(v) ? exact(v) : "null";
+}
+
+template <class Number>
+std::string vectorText(const glm::dvec3& v, Number number) {
+    return number(v.x) + ", " + number(v.y) + ", " + number(v.z);
+}
+
+// Rows of a GLM matrix (m[c][r] is row r of column c), each as "[a, b, c]".
+template <class Number>
+std::string rowsText(const glm::dmat3& m, Number number) {
+    std::string out = "[";
+    for (int r = 0; r < 3; ++r)
+        out += (r ? ", [" : "[") + number(m[0][r]) + ", " + number(m[1][r]) + ", " + number(m[2][r]) + "]";
+    return out + "]";
+}
+
+}  // namespace
+
+std::string exact(double v) {
+    char buf[64];
+    const auto res = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, res.ptr);
+}
+
+bool isFinite(const scene::Value& value) {
+    switch (value.type) {
+        case scene::ValueType::Scalar: return std::isfinite(value.scalar);
+        case scene::ValueType::Vector:
+            return std::isfinite(value.vector.x) && std::isfinite(value.vector.y) && std::isfinite(value.vector.z);
+        case scene::ValueType::Matrix:
+            for (int c = 0; c < 3; ++c)
+                for (int r = 0; r < 3; ++r)
+                    if (!std::isfinite(value.matrix[c][r])) return false;
+            return true;
+    }
+    return false;
+}
+
+std::string valueText(const scene::Value& value) {
+    switch (value.type) {
+        case scene::ValueType::Scalar: return exact(value.scalar);
+        case scene::ValueType::Vector: return "(" + vectorText(value.vector, exact) + ")";
+        case scene::ValueType::Matrix: return rowsText(value.matrix, exact);
+    }
+    return "?";
+}
+
+std::string valueJson(const scene::Value& value) {
+    switch (value.type) {
+        case scene::ValueType::Scalar: return "{\"type\": \"number\", \"value\": " + jsonNumber(value.scalar) + "}";
+        case scene::ValueType::Vector:
+            return "{\"type\": \"vector\", \"value\": [" + vectorText(value.vector, jsonNumber) + "]}";
+        case scene::ValueType::Matrix:
+            return "{\"type\": \"matrix\", \"value\": " + rowsText(value.matrix, jsonNumber) + "}";
+    }
+    return "null";
+}
+
+std::string jsonString(const std::string& text) {
+    std::string out = "\"";
+    for (const char ch : text) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (ch == '"' || ch == '\\') {
+            out += '\\';
+            out += ch;
+        } else if (c < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", c);
+            out += buf;
+        } else {
+            out += ch;
+        }
+    }
+    return out + "\"";
+}
+
+}  // namespace cgem::cli

@@ -1,7 +1,10 @@
 #include "cli/cli.hpp"
 
 #include "cli/progress.hpp"
+#include "cli/value_text.hpp"
+#include "cli/warnings.hpp"
 #include "core/error.hpp"
+#include "core/limits.hpp"
 #include "encode/frame_sink.hpp"
 #include "imageio/still_writer.hpp"
 #include "math/rotation.hpp"
@@ -13,13 +16,11 @@
 
 #include <algorithm>
 #include <atomic>
-#include <charconv>
 #include <cmath>
 #include <csignal>
 #include <iomanip>
 #include <iostream>
 #include <optional>
-#include <set>
 #include <sstream>
 
 namespace cgem::cli {
@@ -53,30 +54,6 @@ struct Interrupted {
     int signal;
 };
 
-// Prints each warning once per source position: a non-unit axis used in every
-// frame is reported once, not once per frame.
-class WarningPrinter {
-public:
-    explicit WarningPrinter(std::ostream& err) : err_(err) {}
-    WarningSink sink() {
-        return [this](const std::string& m) {
-            const auto cut = m.find(": warning:");
-            if (seen_.insert(cut == std::string::npos ? m : m.substr(0, cut)).second) err_ << m << "\n";
-        };
-    }
-
-private:
-    std::ostream& err_;
-    std::set<std::string> seen_;
-};
-
-// Shortest text that reads back as the same double.
-std::string exact(double v) {
-    char buf[64];
-    auto res = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, res.ptr);
-}
-
 struct FrameOptions {
     std::string size;  // "WxH"
     int fps = 0;
@@ -91,7 +68,7 @@ void addFrameOptions(CLI::App* cmd, FrameOptions& o, bool withFps) {
     cmd->add_option("-q,--quality", o.quality, "Preset: l 854x480@15, m 1280x720@30, h 1920x1080@60, k 3840x2160@60")
         ->check(CLI::IsMember({"l", "m", "h", "k"}));
     cmd->add_option("--size", o.size, "Frame size WxH (overrides the scene and -q)");
-    if (withFps) cmd->add_option("--fps", o.fps, "Frames per second (overrides the scene and -q)")->check(CLI::Range(1, 240));
+    if (withFps) cmd->add_option("--fps", o.fps, "Frames per second (overrides the scene and -q)")->check(CLI::Range(1, kMaxFps));
     cmd->add_option("--samples", o.samples, "MSAA samples per pixel (1 = off)")->capture_default_str()->check(CLI::Range(1, 16));
 }
 
@@ -104,12 +81,26 @@ void applyFrameOptions(const FrameOptions& o, scene::Settings& s) {
         int w = 0, h = 0;
         char x = 0, extra = 0;
         std::istringstream in(o.size);
-        if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w <= 0 || h <= 0 || w > 16384 ||
-            h > 16384)
-            throw InputError("--size: expected WxH with each side in 1..16384, e.g. 1280x720; got '" + o.size + "'");
+        if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w <= 0 || h <= 0 || w > kMaxFrameSide ||
+            h > kMaxFrameSide)
+            throw InputError("--size: expected WxH with each side in 1.." + std::to_string(kMaxFrameSide) +
+                             ", e.g. 1280x720; got '" + o.size + "'");
         s.width = w, s.height = h;
     }
     if (o.fps > 0) s.fps = o.fps;
+}
+
+// Loads a scene and prints the warnings loading gave, grouped; also when it
+// fails, before the error.
+scene::Scene loadScene(const std::string& path, WarningPrinter& warnings) {
+    try {
+        scene::Scene sc = scene::loadSceneFile(path, warnings.sink());
+        warnings.flush();
+        return sc;
+    } catch (...) {
+        warnings.flush();
+        throw;
+    }
 }
 
 // Fonts are loaded only for scenes that have text.
@@ -118,12 +109,20 @@ std::unique_ptr<text::Typesetter> typesetterFor(const scene::Scene& sc) {
     return std::make_unique<text::Typesetter>(text::Typesetter::defaultFonts());
 }
 
+// A --time must lie within the scene, 0..duration (NaN does not).
+double checkedTime(double timeSec, const scene::Settings& s) {
+    if (!(timeSec >= 0) || timeSec > s.durationSec)
+        throw InputError("--time " + exact(timeSec) + ": must be within the scene's duration, 0.." +
+                         exact(s.durationSec) + " s");
+    return timeSec;
+}
+
 // ---- render ---------------------------------------------------------------
 
 int cmdRender(const std::string& scenePath, const std::vector<std::string>& outputs, const FrameOptions& fo,
               std::ostream& err) {
     WarningPrinter warnings(err);
-    scene::Scene sc = scene::loadSceneFile(scenePath, warnings.sink());
+    scene::Scene sc = loadScene(scenePath, warnings);
     applyFrameOptions(fo, sc.settings);
     const scene::Settings& s = sc.settings;
 
@@ -169,6 +168,7 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     }
     for (auto& sink : sinks) sink->finish();
     progress.finish();
+    warnings.flush();  // any a frame gave that loading did not
     for (const auto& r : requests)
         if (r.path != "-")
             err << "wrote " << r.path << " (" << s.width << "x" << s.height << ", " << s.fps << " fps, " << frames
@@ -178,19 +178,18 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
 
 // ---- still ----------------------------------------------------------------
 
-int cmdStill(const std::string& scenePath, double timeSec, const std::string& output, const FrameOptions& fo,
+int cmdStill(const std::string& scenePath, std::optional<double> time, const std::string& output, const FrameOptions& fo,
              std::ostream& err) {
     WarningPrinter warnings(err);
-    scene::Scene sc = scene::loadSceneFile(scenePath, warnings.sink());
+    scene::Scene sc = loadScene(scenePath, warnings);
     applyFrameOptions(fo, sc.settings);
-    if (timeSec == -1) timeSec = sc.settings.durationSec;
-    if (!(timeSec >= 0) || timeSec > sc.settings.durationSec)
-        throw InputError("--time " + exact(timeSec) + ": must be within the scene's duration, 0.." +
-                         exact(sc.settings.durationSec) + " s");
+    // Without --time: the end of the scene, where a figure settles.
+    const double timeSec = checkedTime(time.value_or(sc.settings.durationSec), sc.settings);
     auto context = render::createOffscreenContext();
     const auto typesetter = typesetterFor(sc);
     render::Renderer renderer(*context, {sc.settings.width, sc.settings.height, fo.samples}, typesetter.get());
     imageio::writeStill(output, renderer.render(scene::evaluate(sc, timeSec, warnings.sink())));
+    warnings.flush();
     err << "wrote " << output << " (" << sc.settings.width << "x" << sc.settings.height << ", t = " << timeSec
         << " s)\n";
     return 0;
@@ -200,12 +199,49 @@ int cmdStill(const std::string& scenePath, double timeSec, const std::string& ou
 
 int cmdCheck(const std::string& scenePath, std::ostream& out, std::ostream& err) {
     WarningPrinter warnings(err);
-    scene::Scene sc = scene::loadSceneFile(scenePath, warnings.sink());
+    scene::Scene sc = loadScene(scenePath, warnings);
     const long long frames = scene::frameCount(sc.settings);
     // Evaluate every frame: catches failures that only appear mid-animation.
     for (long long i = 0; i < frames; ++i) scene::evaluate(sc, static_cast<double>(i) / sc.settings.fps, warnings.sink());
+    warnings.flush();
     out << scenePath << ": ok (" << sc.settings.width << "x" << sc.settings.height << ", " << sc.settings.fps
         << " fps, " << frames << " frames, " << sc.values.size() << " values, " << sc.objects.size() << " objects)\n";
+    return 0;
+}
+
+// ---- eval -----------------------------------------------------------------
+
+int cmdEval(const std::string& scenePath, std::optional<double> time, bool json, std::ostream& out,
+            std::ostream& err) {
+    WarningPrinter warnings(err);
+    scene::Scene sc = loadScene(scenePath, warnings);
+    const double t = checkedTime(time.value_or(0.0), sc.settings);
+    const scene::Environment env = scene::evaluateValues(sc, t, warnings.sink());
+    warnings.flush();
+    // The loader keeps values in dependency order; print them as the file has them.
+    std::vector<const scene::NamedValue*> order;
+    for (const scene::NamedValue& nv : sc.values) order.push_back(&nv);
+    std::stable_sort(order.begin(), order.end(), [](const scene::NamedValue* a, const scene::NamedValue* b) {
+        return std::pair(a->loc.line, a->loc.column) < std::pair(b->loc.line, b->loc.column);
+    });
+    std::string text = json ? "{\"time\": " + exact(t) + ", \"values\": {" : "";
+    bool first = true;
+    for (const scene::NamedValue* nv : order) {
+        const scene::Value& v = env.at(nv->name);
+        if (json) {
+            // JSON has no inf or nan: such a number is written as null, and said so.
+            if (!isFinite(v))
+                warnings.sink()(nv->loc.str() + ": warning: value " + nv->name + " = " + valueText(v) + " at t = " +
+                                exact(t) + " s is not finite; JSON has no such number, so it is written as null");
+            text += (first ? "" : ", ") + jsonString(nv->name) + ": " + valueJson(v);
+        } else {
+            text += nv->name + " = " + valueText(v) + "\n";
+        }
+        first = false;
+    }
+    if (json) text += "}}\n";
+    out << text;
+    warnings.flush();
     return 0;
 }
 
@@ -270,7 +306,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
 
     std::string scenePath, axisText, angleText, stillOut;
     std::vector<std::string> outputs;
-    double timeSec = -1;  // -1: the end of the scene
+    std::optional<double> timeSec;  // unset: still, the end of the scene; eval, 0
     bool json = false;
     FrameOptions fo;
 
@@ -282,9 +318,17 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
                        "CODEC:OUTPUT picks that output's codec (e.g. divx:out.avi); repeat for several outputs "
                        "from one render (default: the scene's settings.output)");
     addFrameOptions(render, fo, true);
-    render->add_option("--codec", fo.codec,
-                       "Codec for outputs without a CODEC: prefix (default: the container's first): .mp4 h264|hevc, "
-                       ".webm vp9|av1, .avi cinepak|msmpeg4v3|divx, .gif gif, DIR/ png, .y4m rawvideo");
+    // The names come from src/encode's format table, so a codec added there shows up here.
+    render
+        ->add_option("--codec", fo.codec,
+                     "Codec for outputs without a CODEC: prefix (default: the container's first): " +
+                         encode::codecChoicesText())
+        ->check(CLI::Validator(
+            [](std::string& name) {
+                return encode::isCodecName(name) ? std::string()
+                                                 : "unknown codec '" + name + "'; codecs: " + encode::codecChoicesText();
+            },
+            "CODEC"));
     render->add_option("--crf", fo.crf,
                        "Constant quality where the codec has one: h264 0..51 (default 18), hevc 0..51 (22), "
                        "vp9 0..63 (31), av1 1..63 (32), msmpeg4v3 and divx quantizer 1..31 (3)");
@@ -300,6 +344,13 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
 
     auto* check = app.add_subcommand("check", "Validate a scene without rendering (no GL needed)");
     check->add_option("scene", scenePath, "Scene file (YAML)")->required();
+
+    auto* eval = app.add_subcommand("eval", "Print every named value of a scene at a time, as the file lists them (no GL needed)");
+    eval->add_option("scene", scenePath, "Scene file (YAML)")->required();
+    eval->add_option("-t,--time", timeSec, "Time in seconds, within 0..the scene's duration (default: 0)");
+    eval->add_flag("--json", json,
+                   "Print JSON: {\"time\": T, \"values\": {NAME: {\"type\": number|vector|matrix, \"value\": ...}}} "
+                   "(matrices by rows; a non-finite number is null, with a warning)");
 
     auto* matrix = app.add_subcommand("matrix", "Print M_R, the matrix of the rotation about an axis");
     matrix->add_option("--axis", axisText, "Rotation axis X,Y,Z (a non-unit axis is normalized, with a warning)")
@@ -324,6 +375,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         if (*render) return cmdRender(scenePath, outputs, fo, err);
         if (*still) return cmdStill(scenePath, timeSec, stillOut, fo, err);
         if (*check) return cmdCheck(scenePath, out, err);
+        if (*eval) return cmdEval(scenePath, timeSec, json, out, err);
         if (*matrix) return cmdMatrix(axisText, angleText, json, out, err);
     } catch (const InputError& e) {
         const std::string msg = e.what();

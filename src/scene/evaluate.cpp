@@ -223,20 +223,25 @@ void append(std::vector<T>& to, std::vector<T>& from) {
 // times, through it. Values are evaluated once per distinct time.
 class FrameBuilder : public Builder {
 public:
-    FrameBuilder(DrawList& out, const Scene& scene, std::map<double, Environment>& envs, const WarningSink& warn)
-        : Builder(out), scene_(scene), envs_(envs), warn_(warn) {}
+    FrameBuilder(DrawList& out, const Scene& scene, std::map<double, Environment>& envs, const WarningSink& warn,
+                 int depth = 0)
+        : Builder(out), scene_(scene), envs_(envs), warn_(warn), depth_(depth) {}
 
     void draw(const ObjectDef& def, double t, DrawList& into, double opacityScale) const override {
         if (timelineFactor(def.show, t) <= 0) return;  // off screen: not evaluated at all
+        // Groups, ghosts and copies nest; a copy inside the group it copies would never end.
+        if (depth_ > kMaxNesting)
+            throw InputError(def.loc.str() + ": error: objects copy or contain each other more than " +
+                             std::to_string(kMaxNesting) + " deep (a copy or ghost inside what it copies?)");
         const Environment& env = environmentAt(t);
         const Props props(def, env, t, warn_);
         if (opacityScale == 1.0) {
-            FrameBuilder b(into, scene_, envs_, warn_);
+            FrameBuilder b(into, scene_, envs_, warn_, depth_ + 1);
             def.kind->build(props, b);
             return;
         }
         DrawList part;
-        FrameBuilder b(part, scene_, envs_, warn_);
+        FrameBuilder b(part, scene_, envs_, warn_, depth_ + 1);
         def.kind->build(props, b);
         scaleOpacity(part, opacityScale);
         append(into.primitives, part.primitives);
@@ -261,9 +266,11 @@ public:
     }
 
 private:
+    static constexpr int kMaxNesting = 32;
     const Scene& scene_;
     std::map<double, Environment>& envs_;
     const WarningSink& warn_;
+    int depth_;
 };
 
 DrawList evaluateFrame(const Scene& scene, double t, const WarningSink& warn) {

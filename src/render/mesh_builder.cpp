@@ -1,5 +1,6 @@
 #include "render/mesh_builder.hpp"
 
+#include "core/limits.hpp"
 #include "math/rotation.hpp"
 
 #include <algorithm>
@@ -8,7 +9,6 @@
 namespace cgem::render {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kArrowSides = 28;
 constexpr int kTubeSides = 14;
 // Segments per full turn for arcs and cone surfaces: smooth at 1080p.
@@ -66,7 +66,7 @@ void MeshBuilder::addFrustum(const glm::dvec3& p0, double r0, const glm::dvec3& 
     }
 }
 
-void MeshBuilder::addArrow(const ArrowPrim& arrow) {
+void MeshBuilder::add(const ArrowPrim& arrow) {
     const glm::dvec3 d = arrow.to - arrow.from;
     const double len = glm::length(d);
     if (len < 1e-12) return;
@@ -86,7 +86,7 @@ void MeshBuilder::addArrow(const ArrowPrim& arrow) {
     addFrustum(headBase, headRadius, arrow.to, 0.0, kArrowSides, true, false);
 }
 
-void MeshBuilder::addSegment(const SegmentPrim& s) {
+void MeshBuilder::add(const SegmentPrim& s) {
     const glm::dvec3 d = s.to - s.from;
     const double len = glm::length(d);
     if (len < 1e-12) return;
@@ -103,7 +103,7 @@ void MeshBuilder::addSegment(const SegmentPrim& s) {
     }
 }
 
-void MeshBuilder::addConeSurface(const ConeSurfacePrim& cone) {
+void MeshBuilder::add(const ConeSurfacePrim& cone) {
     const int n = segmentsFor(cone.sweepRad);
     if (std::abs(cone.sweepRad) < 1e-9 || glm::length(cone.startEdge) < 1e-12) return;
     const glm::dvec3 a = cone.unitAxis;
@@ -128,7 +128,7 @@ void MeshBuilder::addConeSurface(const ConeSurfacePrim& cone) {
     }
 }
 
-void MeshBuilder::addArc(const ArcPrim& arc) {
+void MeshBuilder::add(const ArcPrim& arc) {
     const double radius = glm::length(arc.startRadial);
     if (std::abs(arc.sweepRad) < 1e-9 || radius < 1e-12) return;
     const int n = segmentsFor(arc.sweepRad);
@@ -153,11 +153,11 @@ void MeshBuilder::addArc(const ArcPrim& arc) {
         }
     }
     // Round the ends so the growing tip looks finished.
-    addPoint(PointPrim{arc.center + ring[0], r, arc.material});
-    addPoint(PointPrim{arc.center + ring[n], r, arc.material});
+    add(PointPrim{arc.center + ring[0], r, arc.material});
+    add(PointPrim{arc.center + ring[n], r, arc.material});
 }
 
-void MeshBuilder::addDisk(const DiskPrim& disk) {
+void MeshBuilder::add(const DiskPrim& disk) {
     if (disk.radius <= 0) return;
     glm::dvec3 u, w;
     orthonormalBasis(disk.unitNormal, u, w);
@@ -171,7 +171,7 @@ void MeshBuilder::addDisk(const DiskPrim& disk) {
     }
 }
 
-void MeshBuilder::addBox(const BoxPrim& box) {
+void MeshBuilder::add(const BoxPrim& box) {
     const glm::dvec3 center = box.origin + 0.5 * (box.edges[0] + box.edges[1] + box.edges[2]);
     for (int axis = 0; axis < 3; ++axis) {
         const glm::dvec3& u = box.edges[(axis + 1) % 3];
@@ -189,7 +189,18 @@ void MeshBuilder::addBox(const BoxPrim& box) {
     }
 }
 
-void MeshBuilder::addPoint(const PointPrim& point) {
+void MeshBuilder::add(const PlanePrim& plane) {
+    const glm::dvec3 n = glm::cross(plane.halfU, plane.halfV);
+    const double len = glm::length(n);
+    if (len < 1e-12) return;  // flattened to a line or a point: nothing to fill
+    const glm::dvec3 nrm = n / len;
+    const glm::dvec3 &c = plane.center, &u = plane.halfU, &v = plane.halfV;
+    // Counter-clockwise about u x v, so the front face is the side nrm points to.
+    addTriangle(c - u - v, c + u - v, c + u + v, nrm, nrm, nrm);
+    addTriangle(c - u - v, c + u + v, c - u + v, nrm, nrm, nrm);
+}
+
+void MeshBuilder::add(const PointPrim& point) {
     const int stacks = 12, slices = 20;
     auto at = [&](int i, int j) {
         const double phi = kPi * i / stacks, lam = 2 * kPi * j / slices;

@@ -15,16 +15,18 @@ struct Vertex {
 };
 
 // Triangles (every three vertices one triangle, counter-clockwise seen from
-// the side the normal points to).
+// the side the normal points to). One add() per primitive kind, so a new kind
+// without one fails to compile where the renderer visits the Primitive.
 class MeshBuilder {
 public:
-    void addArrow(const ArrowPrim& arrow);
-    void addSegment(const SegmentPrim& segment);
-    void addConeSurface(const ConeSurfacePrim& cone);
-    void addArc(const ArcPrim& arc);
-    void addDisk(const DiskPrim& disk);
-    void addPoint(const PointPrim& point);
-    void addBox(const BoxPrim& box);
+    void add(const ArrowPrim& arrow);
+    void add(const SegmentPrim& segment);
+    void add(const ConeSurfacePrim& cone);
+    void add(const ArcPrim& arc);
+    void add(const DiskPrim& disk);
+    void add(const PointPrim& point);
+    void add(const BoxPrim& box);
+    void add(const PlanePrim& plane);
 
     const std::vector<Vertex>& vertices() const { return vertices_; }
     void clear() { vertices_.clear(); }
@@ -41,6 +43,19 @@ private:
                      const glm::dvec3& na, const glm::dvec3& nb, const glm::dvec3& nc);
     std::vector<Vertex> vertices_;
 };
+
+// Whether the renderer lights a kind from whichever side is seen: open or flat
+// surfaces, whose back is as visible as their front.
+template <class P>
+inline constexpr bool kTwoSided = false;
+template <>
+inline constexpr bool kTwoSided<ConeSurfacePrim> = true;
+template <>
+inline constexpr bool kTwoSided<DiskPrim> = true;
+template <>
+inline constexpr bool kTwoSided<BoxPrim> = true;
+template <>
+inline constexpr bool kTwoSided<PlanePrim> = true;
 
 // Two unit vectors completing unitDir to a right-handed orthonormal basis.
 void orthonormalBasis(const glm::dvec3& unitDir, glm::dvec3& u, glm::dvec3& w);

@@ -1,6 +1,7 @@
 #include "render/renderer.hpp"
 
 #include "core/error.hpp"
+#include "core/limits.hpp"
 #include "math/camera.hpp"
 #include "render/gl.hpp"
 #include "render/mesh_builder.hpp"
@@ -10,7 +11,9 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace cgem::render {
@@ -19,7 +22,6 @@ namespace {
 
 constexpr double kNear = 0.05;
 constexpr double kFar = 200.0;
-constexpr int kMaxSize = 16384;
 
 const char* kVertexShader = R"(#version 450 core
 layout(location = 0) in vec3 worldPosition;
@@ -100,32 +102,29 @@ struct DrawItem {
     GLint first = 0;
     GLsizei count = 0;
     Material material;
-    bool twoSided = false;  // open surfaces (cone, disk) are seen from both sides
+    bool twoSided = false;  // open surfaces (cone, disk, ...) are seen from both sides
     double viewDepth = 0;   // distance of the slice's centroid from the eye, for sorting
 };
 
-bool isOpenSurface(const Primitive& p) {
-    return std::holds_alternative<ConeSurfacePrim>(p) || std::holds_alternative<DiskPrim>(p) ||
-           std::holds_alternative<BoxPrim>(p);
+double centroidDistance(const std::vector<Vertex>& vertices, std::size_t first, std::size_t count,
+                        const glm::dvec3& eye) {
+    glm::dvec3 centroid(0);
+    for (auto i = first; i < first + count; ++i) centroid += glm::dvec3(vertices[i].position);
+    centroid /= static_cast<double>(count);
+    return glm::length(centroid - eye);
 }
 
-const Material& materialOf(const Primitive& p) {
-    return std::visit([](const auto& prim) -> const Material& { return prim.material; }, p);
-}
-
-void addToMesh(MeshBuilder& mesh, const Primitive& p) {
-    std::visit(
-        [&](const auto& prim) {
-            using T = std::decay_t<decltype(prim)>;
-            if constexpr (std::is_same_v<T, ArrowPrim>) mesh.addArrow(prim);
-            else if constexpr (std::is_same_v<T, SegmentPrim>) mesh.addSegment(prim);
-            else if constexpr (std::is_same_v<T, ConeSurfacePrim>) mesh.addConeSurface(prim);
-            else if constexpr (std::is_same_v<T, ArcPrim>) mesh.addArc(prim);
-            else if constexpr (std::is_same_v<T, DiskPrim>) mesh.addDisk(prim);
-            else if constexpr (std::is_same_v<T, PointPrim>) mesh.addPoint(prim);
-            else if constexpr (std::is_same_v<T, BoxPrim>) mesh.addBox(prim);
-        },
-        p);
+// Tessellates one visible primitive into the mesh and says how to draw it;
+// nothing for an invisible or empty one.
+template <class P>
+std::optional<DrawItem> tessellate(MeshBuilder& mesh, const P& prim, const glm::dvec3& eye) {
+    if (prim.material.opacity <= 0.0) return std::nullopt;
+    const std::size_t first = mesh.vertices().size();
+    mesh.add(prim);  // a kind without an overload fails to compile here rather than vanish
+    const std::size_t count = mesh.vertices().size() - first;
+    if (count == 0) return std::nullopt;
+    return DrawItem{static_cast<GLint>(first), static_cast<GLsizei>(count), prim.material, kTwoSided<P>,
+                    centroidDistance(mesh.vertices(), first, count, eye)};
 }
 
 }  // namespace
@@ -312,18 +311,9 @@ struct Renderer::Impl {
         mesh.clear();
         std::vector<DrawItem> opaque, translucent;
         for (const Primitive& p : frame.primitives) {
-            const Material& m = materialOf(p);
-            if (m.opacity <= 0.0) continue;
-            const auto first = mesh.vertices().size();
-            addToMesh(mesh, p);
-            const auto count = mesh.vertices().size() - first;
-            if (count == 0) continue;
-            DrawItem item{static_cast<GLint>(first), static_cast<GLsizei>(count), m, isOpenSurface(p), 0.0};
-            glm::dvec3 centroid(0);
-            for (auto i = first; i < first + count; ++i) centroid += glm::dvec3(mesh.vertices()[i].position);
-            centroid /= static_cast<double>(count);
-            item.viewDepth = glm::length(centroid - frame.camera.eye);
-            (m.opacity >= 1.0 ? opaque : translucent).push_back(item);
+            const std::optional<DrawItem> item =
+                std::visit([&](const auto& prim) { return tessellate(mesh, prim, frame.camera.eye); }, p);
+            if (item) (item->material.opacity >= 1.0 ? opaque : translucent).push_back(*item);
         }
         // Translucent surfaces are blended back to front over the opaque scene.
         std::stable_sort(translucent.begin(), translucent.end(),
@@ -401,9 +391,9 @@ struct Renderer::Impl {
 };
 
 Renderer::Renderer(GlContext& context, const RenderSettings& settings, const text::Typesetter* typesetter) {
-    if (settings.width <= 0 || settings.height <= 0 || settings.width > kMaxSize || settings.height > kMaxSize)
+    if (settings.width <= 0 || settings.height <= 0 || settings.width > kMaxFrameSide || settings.height > kMaxFrameSide)
         throw InputError("frame size " + std::to_string(settings.width) + "x" + std::to_string(settings.height) +
-                         " is out of range (1.." + std::to_string(kMaxSize) + " per side)");
+                         " is out of range (1.." + std::to_string(kMaxFrameSide) + " per side)");
     impl_ = std::make_unique<Impl>(context, settings, typesetter);
 }
 

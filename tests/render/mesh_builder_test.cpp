@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 using namespace cgem;
 using render::MeshBuilder;
@@ -10,7 +11,7 @@ using render::MeshBuilder;
 TEST(MeshBuilder, ArrowEndsExactlyAtItsTip) {
     MeshBuilder mesh;
     const glm::dvec3 to(0.3, -1.2, 0.8);
-    mesh.addArrow(ArrowPrim{{0.1, 0.1, 0.1}, to, 0.03, {}});
+    mesh.add(ArrowPrim{{0.1, 0.1, 0.1}, to, 0.03, {}});
     ASSERT_FALSE(mesh.vertices().empty());
     double best = 1e9;
     double farthest = 0;
@@ -25,7 +26,7 @@ TEST(MeshBuilder, ArrowEndsExactlyAtItsTip) {
 
 TEST(MeshBuilder, ShortArrowKeepsHeadWithinLength) {
     MeshBuilder mesh;
-    mesh.addArrow(ArrowPrim{{0, 0, 0}, {0, 0, 0.05}, 0.05, {}});
+    mesh.add(ArrowPrim{{0, 0, 0}, {0, 0, 0.05}, 0.05, {}});
     for (const auto& v : mesh.vertices()) {
         EXPECT_GE(v.position.z, -1e-6);
         EXPECT_LE(v.position.z, 0.05 + 1e-6);
@@ -39,7 +40,7 @@ TEST(MeshBuilder, ArcVerticesLieOnTubeAroundCircle) {
     glm::dvec3 u, w;
     render::orthonormalBasis(n, u, w);
     const double radius = 0.75, tube = 0.02;
-    mesh.addArc(ArcPrim{center, n, radius * u, 2.0, tube, {}, {}});
+    mesh.add(ArcPrim{center, n, radius * u, 2.0, tube, {}, {}});
     ASSERT_FALSE(mesh.vertices().empty());
     size_t onTube = 0;
     for (const auto& v : mesh.vertices()) {
@@ -59,7 +60,7 @@ TEST(MeshBuilder, ConeRimFollowsRotation) {
     MeshBuilder mesh;
     const glm::dvec3 a = glm::dvec3(1, 2, 2) / 3.0;
     const glm::dvec3 v(1.5, 0, 0);
-    mesh.addConeSurface(ConeSurfacePrim{{0, 0, 0}, a, v, 3.0, {}, {}});
+    mesh.add(ConeSurfacePrim{{0, 0, 0}, a, v, 3.0, {}, {}});
     ASSERT_FALSE(mesh.vertices().empty());
     for (const auto& vert : mesh.vertices()) {
         glm::dvec3 p(vert.position);
@@ -72,17 +73,17 @@ TEST(MeshBuilder, ConeRimFollowsRotation) {
 
 TEST(MeshBuilder, NormalsAreUnit) {
     MeshBuilder mesh;
-    mesh.addArrow(ArrowPrim{{0, 0, 0}, {1, 1, 0}, 0.05, {}});
-    mesh.addPoint(PointPrim{{0, 0, 0}, 0.1, {}});
-    mesh.addDisk(DiskPrim{{0, 0, 0}, {0, 0, 1}, 1.0, {}, {}});
-    mesh.addSegment(SegmentPrim{{0, 0, 0}, {0, 1, 0}, 0.01, 0.1, {}});
+    mesh.add(ArrowPrim{{0, 0, 0}, {1, 1, 0}, 0.05, {}});
+    mesh.add(PointPrim{{0, 0, 0}, 0.1, {}});
+    mesh.add(DiskPrim{{0, 0, 0}, {0, 0, 1}, 1.0, {}, {}});
+    mesh.add(SegmentPrim{{0, 0, 0}, {0, 1, 0}, 0.01, 0.1, {}});
     for (const auto& v : mesh.vertices()) EXPECT_NEAR(glm::length(glm::dvec3(v.normal)), 1.0, 1e-5);
 }
 
 TEST(MeshBuilder, BoxCornersAreTheImagesOfTheUnitCube) {
     MeshBuilder mesh;
     const glm::dvec3 o(1, -1, 0.5), e0(0.5, 0.2, 0), e1(-0.1, 0.7, 0.3), e2(0, 0.1, 0.9);
-    mesh.addBox(BoxPrim{o, {e0, e1, e2}, {}});
+    mesh.add(BoxPrim{o, {e0, e1, e2}, {}});
     ASSERT_EQ(mesh.vertices().size(), 36u);  // 6 faces, 2 triangles each
     for (const auto& v : mesh.vertices()) {
         // Every vertex is o + i e0 + j e1 + k e2 with i, j, k in {0, 1}.
@@ -96,4 +97,92 @@ TEST(MeshBuilder, BoxCornersAreTheImagesOfTheUnitCube) {
         const glm::dvec3 faceMid = (glm::dvec3(mesh.vertices()[i].position) + glm::dvec3(mesh.vertices()[i + 2].position)) / 2.0;
         EXPECT_GT(glm::dot(glm::dvec3(mesh.vertices()[i].normal), faceMid - centre), 0.0);
     }
+}
+
+TEST(MeshBuilder, DashedSegmentStaysOnItsLineWithGaps) {
+    MeshBuilder mesh;
+    const glm::dvec3 from(0.2, -0.3, 0.1), to(1.2, -0.3, 0.1);  // length 1
+    const double radius = 0.01, dash = 0.1;
+    mesh.add(SegmentPrim{from, to, radius, dash, {}});
+    ASSERT_FALSE(mesh.vertices().empty());
+    // round((1 / 0.1 + 1) / 2) = 6 dashes and 5 gaps of equal length.
+    const double period = 1.0 / 11;
+    std::set<long> ends;  // dash ends reached, in periods from `from`
+    for (const auto& v : mesh.vertices()) {
+        const glm::dvec3 d = glm::dvec3(v.position) - from;
+        const double along = d.x;
+        EXPECT_LE(std::hypot(d.y, d.z), radius + 1e-6);
+        EXPECT_GE(along, -1e-6);
+        EXPECT_LE(along, 1.0 + 1e-6);
+        // Even periods are dashes, odd ones gaps: no vertex strictly inside a gap.
+        const double k = along / period;
+        const int slot = static_cast<int>(std::floor(k));
+        if (slot % 2 == 1) {
+            EXPECT_NEAR(k, std::round(k), 1e-4) << "vertex inside gap " << slot;
+        }
+        if (std::abs(k - std::round(k)) < 1e-4) ends.insert(std::lround(k));
+    }
+    EXPECT_EQ(ends.size(), 12u) << "every dash starts and ends on its period";
+}
+
+TEST(MeshBuilder, DiskIsAFanFromItsCentreToItsRim) {
+    MeshBuilder mesh;
+    const glm::dvec3 c(0.5, -0.2, 0.3), n = glm::normalize(glm::dvec3(2, -1, 2));
+    mesh.add(DiskPrim{c, n, 0.8, {}, {}});
+    ASSERT_FALSE(mesh.vertices().empty());
+    for (size_t i = 0; i < mesh.vertices().size(); i += 3) {
+        // (centre, rim, rim), counter-clockwise about the normal.
+        const glm::dvec3 a(mesh.vertices()[i].position), b(mesh.vertices()[i + 1].position),
+            d(mesh.vertices()[i + 2].position);
+        EXPECT_NEAR(glm::length(a - c), 0.0, 1e-6);
+        EXPECT_NEAR(glm::length(b - c), 0.8, 1e-6);
+        EXPECT_NEAR(glm::length(d - c), 0.8, 1e-6);
+        EXPECT_NEAR(glm::dot(b - c, n), 0.0, 1e-6);
+        EXPECT_NEAR(glm::dot(d - c, n), 0.0, 1e-6);
+        EXPECT_GT(glm::dot(glm::cross(b - a, d - a), n), 0.0);
+    }
+    for (const auto& v : mesh.vertices()) EXPECT_NEAR(glm::length(glm::dvec3(v.normal) - n), 0.0, 1e-6);
+}
+
+TEST(MeshBuilder, PointIsASphereOfItsRadius) {
+    MeshBuilder mesh;
+    const glm::dvec3 c(-0.4, 0.7, 1.1);
+    mesh.add(PointPrim{c, 0.05, {}});
+    ASSERT_FALSE(mesh.vertices().empty());
+    for (const auto& v : mesh.vertices()) {
+        const glm::dvec3 d = glm::dvec3(v.position) - c;
+        EXPECT_NEAR(glm::length(d), 0.05, 1e-6);
+        EXPECT_NEAR(glm::length(glm::dvec3(v.normal) - d / 0.05), 0.0, 1e-4);  // radial, outward
+    }
+}
+
+TEST(MeshBuilder, PlaneFillsItsParallelogramFacingUCrossV) {
+    MeshBuilder mesh;
+    const glm::dvec3 c(0.3, 0.1, -0.2), u(0.8, 0.1, 0), v(0.2, 0.5, 0.4);
+    mesh.add(PlanePrim{c, u, v, {}});
+    ASSERT_EQ(mesh.vertices().size(), 6u);  // two triangles
+    const glm::dvec3 n = glm::normalize(glm::cross(u, v));
+    double area = 0;
+    for (size_t i = 0; i < 6; i += 3) {
+        const glm::dvec3 a(mesh.vertices()[i].position), b(mesh.vertices()[i + 1].position),
+            d(mesh.vertices()[i + 2].position);
+        const glm::dvec3 winding = glm::cross(b - a, d - a);
+        area += glm::length(winding) / 2;
+        EXPECT_GT(glm::dot(winding, n), 0.0) << "front face must be the side u x v points to";
+    }
+    for (const auto& vert : mesh.vertices()) {
+        // Each vertex is a corner c +- u +- v, and carries the plane's normal.
+        const glm::dvec3 st = glm::inverse(glm::dmat3(u, v, n)) * (glm::dvec3(vert.position) - c);
+        EXPECT_NEAR(std::abs(st.x), 1.0, 1e-5);
+        EXPECT_NEAR(std::abs(st.y), 1.0, 1e-5);
+        EXPECT_NEAR(st.z, 0.0, 1e-5);
+        EXPECT_NEAR(glm::length(glm::dvec3(vert.normal) - n), 0.0, 1e-6);
+    }
+    EXPECT_NEAR(area, 4 * glm::length(glm::cross(u, v)), 1e-5);  // the whole parallelogram, once
+}
+
+TEST(MeshBuilder, FlattenedPlaneAddsNothing) {
+    MeshBuilder mesh;
+    mesh.add(PlanePrim{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {}});
+    EXPECT_TRUE(mesh.vertices().empty());
 }

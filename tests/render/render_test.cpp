@@ -260,3 +260,33 @@ TEST(Renderer, ScreenTextAndRectsLandWhereTheyArePlaced) {
     EXPECT_EQ(outside, (Rgba8{255, 255, 255, 255}));
     if (HasFailure()) keepForInspection(img, "overlays");
 }
+
+TEST(Renderer, PlaneAppearsWhereItProjectsAndAlikeFromEitherSide) {
+    render::Renderer r(context(), {kW, kH, 4});
+    DrawList frame;
+    frame.background = kWhite;
+    frame.camera = frontCamera();
+    // In the y = 0 plane, facing the camera (u x v = -y); then the same patch facing away.
+    const glm::dvec3 c(0.3, 0, 0.2), u(0.6, 0, 0), v(0, 0, 0.4);
+    frame.primitives.push_back(PlanePrim{c, u, v, {kRed, 1.0}});
+    const ImageRGBA8 front = r.render(frame);
+    for (double s : {-0.8, 0.0, 0.8})
+        for (double t : {-0.8, 0.8}) {
+            const glm::dvec2 inside = project(frame.camera, c + s * u + t * v, kW, kH);
+            EXPECT_TRUE(isReddish(front.at(int(inside.x), int(inside.y)))) << "inside at " << s << "," << t;
+            const glm::dvec2 outside = project(frame.camera, c + 1.3 * s * u + 1.3 * t * v + 0.3 * t * v, kW, kH);
+            EXPECT_EQ(front.at(int(outside.x), int(outside.y)), (Rgba8{255, 255, 255, 255})) << "outside at " << s << "," << t;
+        }
+    // Two-sided: seen from its back it is lit like its front.
+    std::get<PlanePrim>(frame.primitives[0]).halfV = -v;
+    const ImageRGBA8 back = r.render(frame);
+    const glm::dvec2 mid = project(frame.camera, c, kW, kH);
+    const Rgba8 f = front.at(int(mid.x), int(mid.y)), b = back.at(int(mid.x), int(mid.y));
+    EXPECT_NEAR(f.r, b.r, 2);
+    EXPECT_NEAR(f.g, b.g, 2);
+    EXPECT_NEAR(f.b, b.b, 2);
+    if (HasFailure()) {
+        keepForInspection(front, "plane_front");
+        keepForInspection(back, "plane_back");
+    }
+}

@@ -17,6 +17,18 @@ constexpr int kSegmentsPerTurn = 180;
 int segmentsFor(double sweepRad) {
     return std::max(1, static_cast<int>(std::ceil(std::abs(sweepRad) / (2 * kPi) * kSegmentsPerTurn)));
 }
+
+// The cofactor matrix det(m) * inverse(transpose(m)): maps a surface normal
+// like the inverse transpose but stays defined when m flattens space.
+glm::dmat3 cofactor(const glm::dmat3& m) {
+    return glm::dmat3(glm::cross(m[1], m[2]), glm::cross(m[2], m[0]), glm::cross(m[0], m[1]));
+}
+
+glm::dvec3 unitOrUp(const glm::dvec3& v) {
+    const double len = glm::length(v);
+    // Zero only under a singular map, where the surface keeps no area here to shade.
+    return len > 0 ? v / len : glm::dvec3(0, 0, 1);
+}
 }  // namespace
 
 void orthonormalBasis(const glm::dvec3& n, glm::dvec3& u, glm::dvec3& w) {
@@ -29,8 +41,39 @@ void orthonormalBasis(const glm::dvec3& n, glm::dvec3& u, glm::dvec3& w) {
     w = glm::cross(n, u);
 }
 
+template <class Tessellate>
+void MeshBuilder::addPlaced(const Placement& placement, Tessellate&& tessellate) {
+    if (placement.isIdentity()) {
+        tessellate();
+        return;
+    }
+    const bool mirrored = glm::determinant(placement.linear) < 0;
+    const ActivePlacement active{placement, (mirrored ? -1.0 : 1.0) * cofactor(placement.linear), mirrored};
+    struct Reset {
+        const ActivePlacement*& p;
+        ~Reset() { p = nullptr; }
+    } reset{placement_};
+    placement_ = &active;
+    tessellate();
+}
+
+void MeshBuilder::addPlacedTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                                    const glm::dvec3& na, const glm::dvec3& nb, const glm::dvec3& nc) {
+    const ActivePlacement& p = *placement_;
+    const glm::dvec3 pa = p.map.point(a), pb = p.map.point(b), pc = p.map.point(c);
+    const glm::dvec3 ma = unitOrUp(p.normalMap * na), mb = unitOrUp(p.normalMap * nb), mc = unitOrUp(p.normalMap * nc);
+    if (p.mirrored) emitTriangle(pa, pc, pb, ma, mc, mb);
+    else emitTriangle(pa, pb, pc, ma, mb, mc);
+}
+
 void MeshBuilder::addTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                               const glm::dvec3& na, const glm::dvec3& nb, const glm::dvec3& nc) {
+    if (placement_) addPlacedTriangle(a, b, c, na, nb, nc);
+    else emitTriangle(a, b, c, na, nb, nc);
+}
+
+void MeshBuilder::emitTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                               const glm::dvec3& na, const glm::dvec3& nb, const glm::dvec3& nc) {
     vertices_.push_back({glm::vec3(a), glm::vec3(na)});
     vertices_.push_back({glm::vec3(b), glm::vec3(nb)});
     vertices_.push_back({glm::vec3(c), glm::vec3(nc)});
@@ -104,6 +147,10 @@ void MeshBuilder::add(const SegmentPrim& s) {
 }
 
 void MeshBuilder::add(const ConeSurfacePrim& cone) {
+    addPlaced(cone.placement, [&] { addConeUnplaced(cone); });
+}
+
+void MeshBuilder::addConeUnplaced(const ConeSurfacePrim& cone) {
     const int n = segmentsFor(cone.sweepRad);
     if (std::abs(cone.sweepRad) < 1e-9 || glm::length(cone.startEdge) < 1e-12) return;
     const glm::dvec3 a = cone.unitAxis;
@@ -129,6 +176,10 @@ void MeshBuilder::add(const ConeSurfacePrim& cone) {
 }
 
 void MeshBuilder::add(const ArcPrim& arc) {
+    addPlaced(arc.placement, [&] { addArcUnplaced(arc); });
+}
+
+void MeshBuilder::addArcUnplaced(const ArcPrim& arc) {
     const double radius = glm::length(arc.startRadial);
     if (std::abs(arc.sweepRad) < 1e-9 || radius < 1e-12) return;
     const int n = segmentsFor(arc.sweepRad);
@@ -158,6 +209,10 @@ void MeshBuilder::add(const ArcPrim& arc) {
 }
 
 void MeshBuilder::add(const DiskPrim& disk) {
+    addPlaced(disk.placement, [&] { addDiskUnplaced(disk); });
+}
+
+void MeshBuilder::addDiskUnplaced(const DiskPrim& disk) {
     if (disk.radius <= 0) return;
     glm::dvec3 u, w;
     orthonormalBasis(disk.unitNormal, u, w);

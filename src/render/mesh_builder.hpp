@@ -36,12 +36,32 @@ public:
     static constexpr double kHeadLengthPerShaft = 7.0;
 
 private:
+    // The affine map applied to the triangles being emitted, while a placed
+    // surface is tessellated.
+    struct ActivePlacement {
+        Placement map;
+        glm::dmat3 normalMap;  // positive multiple of the inverse transpose (the cofactor matrix)
+        bool mirrored;         // det < 0: winding reversed so front faces stay outward
+    };
+    // Runs `tessellate` with its triangles mapped by `placement`; the
+    // identity is skipped, so unplaced surfaces stay bit-identical.
+    template <class Tessellate>
+    void addPlaced(const Placement& placement, Tessellate&& tessellate);
+    void addConeUnplaced(const ConeSurfacePrim& cone);
+    void addArcUnplaced(const ArcPrim& arc);
+    void addDiskUnplaced(const DiskPrim& disk);
     // A capped or open frustum from p0 (radius r0) to p1 (radius r1).
     void addFrustum(const glm::dvec3& p0, double r0, const glm::dvec3& p1, double r1, int sides,
                     bool capStart, bool capEnd);
     void addTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                      const glm::dvec3& na, const glm::dvec3& nb, const glm::dvec3& nc);
+    void addPlacedTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                           const glm::dvec3& na, const glm::dvec3& nb, const glm::dvec3& nc);
+    void emitTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                      const glm::dvec3& na, const glm::dvec3& nb, const glm::dvec3& nc);
+
     std::vector<Vertex> vertices_;
+    const ActivePlacement* placement_ = nullptr;  // null: emit as tessellated
 };
 
 // Whether the renderer lights a kind from whichever side is seen: open or flat

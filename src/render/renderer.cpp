@@ -63,7 +63,8 @@ void main() {
 )";
 
 GLuint compileShader(GLenum type, const char* source) {
-    GLuint shader = glCreateShader(type);
+    const GLuint shader = glCreateShader(type);
+    if (shader == 0) throw RuntimeError("glCreateShader failed");
     glShaderSource(shader, 1, &source, nullptr);
     glCompileShader(shader);
     GLint ok = 0;
@@ -77,15 +78,12 @@ GLuint compileShader(GLenum type, const char* source) {
     return shader;
 }
 
-GLuint linkProgram() {
-    GLuint vs = compileShader(GL_VERTEX_SHADER, kVertexShader);
-    GLuint fs = compileShader(GL_FRAGMENT_SHADER, kFragmentShader);
-    GLuint program = glCreateProgram();
+GLuint linkShaders(GLuint vs, GLuint fs) {
+    const GLuint program = glCreateProgram();
+    if (program == 0) throw RuntimeError("glCreateProgram failed");
     glAttachShader(program, vs);
     glAttachShader(program, fs);
     glLinkProgram(program);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
     GLint ok = 0;
     glGetProgramiv(program, GL_LINK_STATUS, &ok);
     if (!ok) {
@@ -95,6 +93,31 @@ GLuint linkProgram() {
         throw RuntimeError(std::string("GL program link failed: ") + log);
     }
     return program;
+}
+
+GLuint linkProgram() {
+    const GLuint vs = compileShader(GL_VERTEX_SHADER, kVertexShader);
+    GLuint fs = 0, program = 0;
+    try {
+        fs = compileShader(GL_FRAGMENT_SHADER, kFragmentShader);
+        program = linkShaders(vs, fs);
+    } catch (...) {
+        glDeleteShader(vs);
+        if (fs) glDeleteShader(fs);
+        throw;
+    }
+    // The program keeps what it needs; the shaders go when it does.
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    checkGl("shader set-up");
+    return program;
+}
+
+// Every uniform is used by the shaders, so a missing one is a broken program.
+GLint uniformLocation(GLuint program, const char* name) {
+    const GLint loc = glGetUniformLocation(program, name);
+    if (loc < 0) throw RuntimeError(std::string("the GL program has no uniform '") + name + "'");
+    return loc;
 }
 
 // One primitive's slice of the frame's vertex buffer and how to draw it.
@@ -228,13 +251,35 @@ struct Renderer::Impl {
 
     Impl(GlContext& ctx, const RenderSettings& s, const text::Typesetter* t) : context(ctx), settings(s), typesetter(t) {
         context.makeCurrent();
-        program = linkProgram();
-        locClipFromWorld = glGetUniformLocation(program, "clipFromWorld");
-        locViewFromWorld = glGetUniformLocation(program, "viewFromWorld");
-        locBaseColor = glGetUniformLocation(program, "baseColor");
-        locOpacity = glGetUniformLocation(program, "opacity");
-        locTwoSided = glGetUniformLocation(program, "twoSided");
+        try {
+            createResources();
+        } catch (...) {
+            release();  // no destructor runs for a half-made Impl
+            throw;
+        }
+    }
 
+    ~Impl() {
+        context.makeCurrent();
+        release();
+    }
+
+    void createResources() {
+        program = linkProgram();
+        locClipFromWorld = uniformLocation(program, "clipFromWorld");
+        locViewFromWorld = uniformLocation(program, "viewFromWorld");
+        locBaseColor = uniformLocation(program, "baseColor");
+        locOpacity = uniformLocation(program, "opacity");
+        locTwoSided = uniformLocation(program, "twoSided");
+        createVertexBuffer();
+        GLint maxSamples = 1;
+        glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+        checkGl("querying the sample count");
+        samples = std::clamp(settings.msaaSamples, 1, std::max(1, static_cast<int>(maxSamples)));
+        createFramebuffers();
+    }
+
+    void createVertexBuffer() {
         glGenVertexArrays(1, &vao);
         glGenBuffers(1, &vbo);
         glBindVertexArray(vao);
@@ -246,11 +291,6 @@ struct Renderer::Impl {
         glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                               reinterpret_cast<void*>(offsetof(Vertex, normal)));
         checkGl("vertex buffer set-up");
-
-        GLint maxSamples = 1;
-        glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-        samples = std::clamp(settings.msaaSamples, 1, std::max(1, static_cast<int>(maxSamples)));
-        createFramebuffers();
     }
 
     void createFramebuffers() {
@@ -287,8 +327,8 @@ struct Renderer::Impl {
         checkGl("framebuffer set-up");
     }
 
-    ~Impl() {
-        context.makeCurrent();
+    // GL ignores the name 0, so this also frees a partly created set.
+    void release() {
         glDeleteFramebuffers(1, &msaaFbo);
         glDeleteFramebuffers(1, &resolveFbo);
         glDeleteRenderbuffers(1, &msaaColor);
@@ -301,23 +341,38 @@ struct Renderer::Impl {
 
     ImageRGBA8 render(const DrawList& frame) {
         context.makeCurrent();
-        const int w = settings.width, h = settings.height;
-        const glm::dmat4 viewFromWorld =
-            math::lookAtGuarded(frame.camera.eye, frame.camera.target, frame.camera.upHint);
-        const glm::mat4 clip(clipFromWorld(frame.camera, static_cast<double>(w) / h));
-        const glm::mat4 view(viewFromWorld);
-
-        // Tessellate every visible primitive into one buffer, remembering slices.
-        mesh.clear();
         std::vector<DrawItem> opaque, translucent;
+        tessellateFrame(frame, opaque, translucent);
+        drawScene(frame, opaque, translucent);
+        ImageRGBA8 image = readBack();
+        if (!frame.labels.empty()) {
+            if (!typesetter) throw RuntimeError("the frame has labels but the renderer was given no typesetter");
+            drawLabels(image, frame, *typesetter);
+        }
+        drawOverlays(image, frame, typesetter);
+        return image;
+    }
+
+    // Every visible primitive into one buffer, remembering slices; translucent
+    // ones sorted back to front, to be blended over the opaque scene.
+    void tessellateFrame(const DrawList& frame, std::vector<DrawItem>& opaque, std::vector<DrawItem>& translucent) {
+        mesh.clear();
         for (const Primitive& p : frame.primitives) {
             const std::optional<DrawItem> item =
                 std::visit([&](const auto& prim) { return tessellate(mesh, prim, frame.camera.eye); }, p);
             if (item) (item->material.opacity >= 1.0 ? opaque : translucent).push_back(*item);
         }
-        // Translucent surfaces are blended back to front over the opaque scene.
         std::stable_sort(translucent.begin(), translucent.end(),
                          [](const DrawItem& a, const DrawItem& b) { return a.viewDepth > b.viewDepth; });
+    }
+
+    void drawScene(const DrawList& frame, const std::vector<DrawItem>& opaque,
+                   const std::vector<DrawItem>& translucent) {
+        const int w = settings.width, h = settings.height;
+        const glm::dmat4 viewFromWorld =
+            math::lookAtGuarded(frame.camera.eye, frame.camera.target, frame.camera.upHint);
+        const glm::mat4 clip(clipFromWorld(frame.camera, static_cast<double>(w) / h));
+        const glm::mat4 view(viewFromWorld);
 
         glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo);
         glViewport(0, 0, w, h);
@@ -335,13 +390,7 @@ struct Renderer::Impl {
         glBindBuffer(GL_ARRAY_BUFFER, vbo);
         glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices().size() * sizeof(Vertex)),
                      mesh.vertices().data(), GL_STREAM_DRAW);
-
-        auto draw = [&](const DrawItem& item) {
-            glUniform3f(locBaseColor, item.material.color.r, item.material.color.g, item.material.color.b);
-            glUniform1f(locOpacity, static_cast<float>(item.material.opacity));
-            glUniform1i(locTwoSided, item.twoSided ? 1 : 0);
-            glDrawArrays(GL_TRIANGLES, item.first, item.count);
-        };
+        checkGl("uploading the frame's vertices");
 
         glDisable(GL_BLEND);
         glDepthMask(GL_TRUE);
@@ -364,8 +413,18 @@ struct Renderer::Impl {
         glDepthMask(GL_TRUE);
         glDisable(GL_BLEND);
         checkGl("drawing the frame");
+    }
 
-        // Resolve the samples, then read back.
+    void draw(const DrawItem& item) {
+        glUniform3f(locBaseColor, item.material.color.r, item.material.color.g, item.material.color.b);
+        glUniform1f(locOpacity, static_cast<float>(item.material.opacity));
+        glUniform1i(locTwoSided, item.twoSided ? 1 : 0);
+        glDrawArrays(GL_TRIANGLES, item.first, item.count);
+    }
+
+    // Resolves the samples and reads the picture back, rows top to bottom.
+    ImageRGBA8 readBack() {
+        const int w = settings.width, h = settings.height;
         glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo);
         glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -381,11 +440,6 @@ struct Renderer::Impl {
         for (int y = 0; y < h; ++y)
             std::memcpy(image.data() + static_cast<size_t>(y) * row,
                         readback.data() + static_cast<size_t>(h - 1 - y) * row, row);
-        if (!frame.labels.empty()) {
-            if (!typesetter) throw RuntimeError("the frame has labels but the renderer was given no typesetter");
-            drawLabels(image, frame, *typesetter);
-        }
-        drawOverlays(image, frame, typesetter);
         return image;
     }
 };

@@ -5,8 +5,8 @@
 #include "math/camera.hpp"
 #include "render/gl.hpp"
 #include "render/mesh_builder.hpp"
+#include "render/overlay.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
@@ -19,9 +19,6 @@
 namespace cgem::render {
 
 namespace {
-
-constexpr double kNear = 0.05;
-constexpr double kFar = 200.0;
 
 const char* kVertexShader = R"(#version 450 core
 layout(location = 0) in vec3 worldPosition;
@@ -152,90 +149,6 @@ std::optional<DrawItem> tessellate(MeshBuilder& mesh, const P& prim, const glm::
 
 }  // namespace
 
-glm::dmat4 clipFromWorld(const CameraView& camera, double aspect) {
-    const glm::dmat4 viewFromWorld = math::lookAtGuarded(camera.eye, camera.target, camera.upHint);
-    const glm::dmat4 clipFromView = glm::perspective(glm::radians(camera.fovYDeg), aspect, kNear, kFar);
-    return clipFromView * viewFromWorld;
-}
-
-ScreenPoint projectToScreen(const CameraView& camera, const glm::dvec3& world, int width, int height) {
-    const glm::dvec4 clip = clipFromWorld(camera, static_cast<double>(width) / height) * glm::dvec4(world, 1.0);
-    if (clip.w <= kNear * 0.5) return {};
-    const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
-    // NDC y points up; image rows go down.
-    return {{(ndc.x * 0.5 + 0.5) * width, (0.5 - ndc.y * 0.5) * height}, true};
-}
-
-namespace {
-
-// Lays labels over the finished picture. Sizes are given at 720 rows and
-// scale with the frame, so every resolution looks alike.
-void drawLabels(ImageRGBA8& image, const DrawList& frame, const text::Typesetter& typesetter) {
-    const double scale = image.height() / 720.0;
-    const int halo = std::max(1, static_cast<int>(std::lround(3 * scale)));
-    for (const LabelPrim& label : frame.labels) {
-        if (label.material.opacity <= 0 || label.markup.empty()) continue;
-        const ScreenPoint anchor = projectToScreen(frame.camera, label.anchor, image.width(), image.height());
-        if (!anchor.visible) continue;
-        const text::TextBitmap bitmap = typesetter.layout(text::parseMarkup(label.markup), label.sizePx * scale, halo);
-        glm::dvec2 center = anchor.px + label.offsetPx * scale;
-        const ScreenPoint away = projectToScreen(frame.camera, label.awayFrom, image.width(), image.height());
-        if (away.visible && glm::length(label.anchor - label.awayFrom) > 1e-12) {
-            // An arrow seen nearly end-on gives no direction worth following:
-            // the label goes up and to the right of its tip instead.
-            const bool endOn = glm::length(anchor.px - away.px) < 1.2 * label.sizePx * scale;
-            // Continue the on-screen direction of the arrow past its tip, far
-            // enough that the label's box clears the tip.
-            const glm::dvec2 dir = endOn ? glm::normalize(glm::dvec2(1, -1)) : glm::normalize(anchor.px - away.px);
-            const double halfW = bitmap.width / 2.0, halfH = bitmap.height / 2.0;
-            const double reach = std::min(std::abs(dir.x) > 1e-9 ? halfW / std::abs(dir.x) : 1e9,
-                                          std::abs(dir.y) > 1e-9 ? halfH / std::abs(dir.y) : 1e9);
-            // End-on, the arrow's head is a disc around the tip: clear it too.
-            center += dir * (reach + (endOn ? 0.5 * label.sizePx : 6.0) * scale);
-        }
-        text::blendText(image, bitmap, static_cast<int>(std::lround(center.x - bitmap.width / 2.0)),
-                        static_cast<int>(std::lround(center.y - bitmap.height / 2.0)), label.material.color,
-                        frame.background, halo, label.material.opacity);
-    }
-}
-
-// Screen-space text and rectangles, in pixels at 720 rows; negative
-// coordinates count from the right or bottom edge.
-void drawOverlays(ImageRGBA8& image, const DrawList& frame, const text::Typesetter* typesetter) {
-    const double scale = image.height() / 720.0;
-    auto place = [&](double v, int extent) { return v < 0 ? extent + v * scale : v * scale; };
-    for (const ScreenRect& r : frame.rects) {
-        if (r.material.opacity <= 0) continue;
-        const int x0 = static_cast<int>(std::lround(place(r.topLeftPx.x, image.width())));
-        const int y0 = static_cast<int>(std::lround(place(r.topLeftPx.y, image.height())));
-        const int x1 = x0 + std::max(1, static_cast<int>(std::lround(r.sizePx.x * scale)));
-        const int y1 = y0 + std::max(1, static_cast<int>(std::lround(r.sizePx.y * scale)));
-        const double a = std::min(1.0, r.material.opacity);
-        for (int y = std::max(0, y0); y < std::min(image.height(), y1); ++y)
-            for (int x = std::max(0, x0); x < std::min(image.width(), x1); ++x)
-                image.set(x, y, blendOver(image.at(x, y), r.material.color, a));
-    }
-    if (frame.texts.empty()) return;
-    if (!typesetter) throw RuntimeError("the frame has text but the renderer was given no typesetter");
-    const int halo = std::max(1, static_cast<int>(std::lround(2 * scale)));
-    for (const ScreenText& t : frame.texts) {
-        if (t.material.opacity <= 0 || t.markup.empty()) continue;
-        const text::TextBitmap b = typesetter->layout(text::parseMarkup(t.markup), t.sizePx * scale, halo);
-        double x = place(t.positionPx.x, image.width()), y = place(t.positionPx.y, image.height());
-        // Align by the ink box without the halo margin; vertical middle is the x-height's middle.
-        const double inkW = b.width - 2.0 * halo;
-        x -= halo + (t.halign == HAlign::Center ? inkW / 2 : t.halign == HAlign::Right ? inkW : 0.0);
-        const double topToBaseline = t.valign == VAlign::Top      ? 0.8 * t.sizePx * scale
-                                     : t.valign == VAlign::Middle ? 0.3 * t.sizePx * scale
-                                                                  : -0.2 * t.sizePx * scale;
-        y += topToBaseline - b.baselineY;
-        text::blendText(image, b, static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)), t.material.color,
-                        frame.background, halo, t.material.opacity);
-    }
-}
-
-}  // namespace
-
 struct Renderer::Impl {
     GlContext& context;
     RenderSettings settings;
@@ -345,10 +258,6 @@ struct Renderer::Impl {
         tessellateFrame(frame, opaque, translucent);
         drawScene(frame, opaque, translucent);
         ImageRGBA8 image = readBack();
-        if (!frame.labels.empty()) {
-            if (!typesetter) throw RuntimeError("the frame has labels but the renderer was given no typesetter");
-            drawLabels(image, frame, *typesetter);
-        }
         drawOverlays(image, frame, typesetter);
         return image;
     }

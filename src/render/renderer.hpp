@@ -4,6 +4,7 @@
 #include "core/draw_list.hpp"
 #include "core/image.hpp"
 #include "render/gl_context.hpp"
+#include "render/projection.hpp"  // clipFromWorld, projectToScreen: part of what callers see
 #include "text/typesetter.hpp"
 
 #include <memory>
@@ -19,8 +20,9 @@ struct RenderSettings {
 class Renderer {
 public:
     // The context (and the typesetter, if any) must outlive the renderer.
-    // Without a typesetter, frames with labels are an error. Throws InputError
-    // for a bad size, RuntimeError when GL set-up fails.
+    // Without a typesetter, frames with any text (labels, screen text) are an
+    // error. Throws InputError for a bad size, RuntimeError when GL set-up
+    // fails.
     Renderer(GlContext& context, const RenderSettings& settings, const text::Typesetter* typesetter = nullptr);
     ~Renderer();
     Renderer(const Renderer&) = delete;
@@ -35,17 +37,5 @@ private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
-
-// clipFromWorld for a camera and an aspect ratio (also used by tests to know
-// where a world point lands).
-glm::dmat4 clipFromWorld(const CameraView& camera, double aspect);
-
-// Where a world point lands in a w x h image: pixel coordinates, x right, y
-// down. `visible` is false behind the camera.
-struct ScreenPoint {
-    glm::dvec2 px{0};
-    bool visible = false;
-};
-ScreenPoint projectToScreen(const CameraView& camera, const glm::dvec3& world, int width, int height);
 
 }  // namespace cgem::render

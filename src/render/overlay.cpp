@@ -1,0 +1,98 @@
+#include "render/overlay.hpp"
+
+#include "core/error.hpp"
+#include "render/projection.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cgem::render {
+
+namespace {
+
+// Overlay units are pixels at 720 rows, so every resolution looks alike.
+double scaleOf(const ImageRGBA8& image) { return image.height() / 720.0; }
+
+// One screen coordinate in this image's pixels; negative counts from the far edge.
+double placeOnAxis(double v, int extent, double scale) { return v < 0 ? extent + v * scale : v * scale; }
+
+// Where a label's bitmap centre goes: beside its projected anchor, beyond it
+// along awayFrom -> anchor when the two differ.
+glm::dvec2 labelCenter(const LabelPrim& label, const ScreenPoint& anchor, const ScreenPoint& away,
+                       const text::TextBitmap& bitmap, double scale) {
+    glm::dvec2 center = anchor.px + label.offsetPx * scale;
+    if (!away.visible || glm::length(label.anchor - label.awayFrom) <= 1e-12) return center;
+    // An arrow seen nearly end-on gives no direction worth following:
+    // the label goes up and to the right of its tip instead.
+    const bool endOn = glm::length(anchor.px - away.px) < 1.2 * label.sizePx * scale;
+    // Continue the on-screen direction of the arrow past its tip, far
+    // enough that the label's box clears the tip.
+    const glm::dvec2 dir = endOn ? glm::normalize(glm::dvec2(1, -1)) : glm::normalize(anchor.px - away.px);
+    const double halfW = bitmap.width / 2.0, halfH = bitmap.height / 2.0;
+    const double reach = std::min(std::abs(dir.x) > 1e-9 ? halfW / std::abs(dir.x) : 1e9,
+                                  std::abs(dir.y) > 1e-9 ? halfH / std::abs(dir.y) : 1e9);
+    // End-on, the arrow's head is a disc around the tip: clear it too.
+    return center + dir * (reach + (endOn ? 0.5 * label.sizePx : 6.0) * scale);
+}
+
+void drawLabel(ImageRGBA8& image, const LabelPrim& label, const DrawList& frame, const text::Typesetter& typesetter) {
+    if (label.material.opacity <= 0 || label.markup.empty()) return;
+    const ScreenPoint anchor = projectToScreen(frame.camera, label.anchor, image.width(), image.height());
+    if (!anchor.visible) return;
+    const double scale = scaleOf(image);
+    const int halo = std::max(1, static_cast<int>(std::lround(3 * scale)));
+    const text::TextBitmap bitmap = typesetter.layout(text::parseMarkup(label.markup), label.sizePx * scale, halo);
+    const ScreenPoint away = projectToScreen(frame.camera, label.awayFrom, image.width(), image.height());
+    const glm::dvec2 center = labelCenter(label, anchor, away, bitmap, scale);
+    text::blendText(image, bitmap, static_cast<int>(std::lround(center.x - bitmap.width / 2.0)),
+                    static_cast<int>(std::lround(center.y - bitmap.height / 2.0)), label.material.color,
+                    frame.background, halo, label.material.opacity);
+}
+
+void drawRect(ImageRGBA8& image, const ScreenRect& r) {
+    if (r.material.opacity <= 0) return;
+    const double scale = scaleOf(image);
+    const int x0 = static_cast<int>(std::lround(placeOnAxis(r.topLeftPx.x, image.width(), scale)));
+    const int y0 = static_cast<int>(std::lround(placeOnAxis(r.topLeftPx.y, image.height(), scale)));
+    // At least one pixel, so thin rules never vanish at small sizes.
+    const int x1 = x0 + std::max(1, static_cast<int>(std::lround(r.sizePx.x * scale)));
+    const int y1 = y0 + std::max(1, static_cast<int>(std::lround(r.sizePx.y * scale)));
+    const double a = std::min(1.0, r.material.opacity);
+    for (int y = std::max(0, y0); y < std::min(image.height(), y1); ++y)
+        for (int x = std::max(0, x0); x < std::min(image.width(), x1); ++x)
+            image.set(x, y, blendOver(image.at(x, y), r.material.color, a));
+}
+
+void drawText(ImageRGBA8& image, const ScreenText& t, Color background, const text::Typesetter& typesetter) {
+    if (t.material.opacity <= 0 || t.markup.empty()) return;
+    const double scale = scaleOf(image);
+    const int halo = std::max(1, static_cast<int>(std::lround(2 * scale)));
+    const text::TextBitmap b = typesetter.layout(text::parseMarkup(t.markup), t.sizePx * scale, halo);
+    double x = placeOnAxis(t.positionPx.x, image.width(), scale);
+    double y = placeOnAxis(t.positionPx.y, image.height(), scale);
+    // Align by the ink box without the halo margin; vertical middle is the x-height's middle.
+    const double inkW = b.width - 2.0 * halo;
+    x -= halo + (t.halign == HAlign::Center ? inkW / 2 : t.halign == HAlign::Right ? inkW : 0.0);
+    const double topToBaseline = t.valign == VAlign::Top      ? 0.8 * t.sizePx * scale
+                                 : t.valign == VAlign::Middle ? 0.3 * t.sizePx * scale
+                                                              : -0.2 * t.sizePx * scale;
+    y += topToBaseline - b.baselineY;
+    text::blendText(image, b, static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)), t.material.color,
+                    background, halo, t.material.opacity);
+}
+
+bool hasText(const DrawList& frame) {
+    return !frame.labels.empty() || !frame.texts.empty();
+}
+
+}  // namespace
+
+void drawOverlays(ImageRGBA8& image, const DrawList& frame, const text::Typesetter* typesetter) {
+    if (hasText(frame) && !typesetter)
+        throw RuntimeError("the frame has text (labels or screen text) but the renderer was given no typesetter");
+    for (const LabelPrim& label : frame.labels) drawLabel(image, label, frame, *typesetter);
+    for (const ScreenRect& r : frame.rects) drawRect(image, r);
+    for (const ScreenText& t : frame.texts) drawText(image, t, frame.background, *typesetter);
+}
+
+}  // namespace cgem::render

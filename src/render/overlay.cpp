@@ -82,17 +82,63 @@ void drawText(ImageRGBA8& image, const ScreenText& t, Color background, const te
 }
 
 bool hasText(const DrawList& frame) {
-    return !frame.labels.empty() || !frame.texts.empty();
+    return !frame.labels.empty() || !frame.texts.empty() || !frame.matrices.empty();
 }
 
 }  // namespace
 
+MatrixLayout layoutMatrix(const ScreenMatrix& matrix) {
+    // Cells are wide enough for a sign, a digit, the point and `decimals` digits.
+    const double size = matrix.sizePx;
+    const double cellW = size * 0.56 * (matrix.decimals + 3), rowH = size * 1.3, gap = size * 0.5;
+    const double bracketW = std::max(1.5, size * 0.07), serif = size * 0.3, pad = size * 0.25;
+    const double width = 2 * (bracketW + pad) + 3 * cellW + 2 * gap, height = 3 * rowH + pad;
+    // The anchor applies to the bracketed block.
+    glm::dvec2 topLeft = matrix.positionPx;
+    if (matrix.halign == HAlign::Center) topLeft.x -= width / 2;
+    if (matrix.halign == HAlign::Right) topLeft.x -= width;
+    if (matrix.valign == VAlign::Middle) topLeft.y -= height / 2;
+    if (matrix.valign == VAlign::Bottom) topLeft.y -= height;
+    const double x0 = topLeft.x, y0 = topLeft.y;
+    const Material& m = matrix.material;
+    MatrixLayout out;
+    // Brackets: a bar with two serifs on each side.
+    for (double side : {0.0, 1.0}) {
+        const double bx = side == 0 ? x0 : x0 + width - bracketW;
+        const double sx = side == 0 ? x0 : x0 + width - serif;
+        out.brackets.push_back(ScreenRect{{bx, y0}, {bracketW, height}, m});
+        out.brackets.push_back(ScreenRect{{sx, y0}, {serif, bracketW}, m});
+        out.brackets.push_back(ScreenRect{{sx, y0 + height - bracketW}, {serif, bracketW}, m});
+    }
+    // Entries right-aligned in their cells, so decimal points line up.
+    for (int c = 0; c < 3; ++c) {
+        const Material cm{matrix.columnColors[static_cast<size_t>(c)], m.opacity};
+        const double right = x0 + bracketW + pad + (c + 1) * cellW + c * gap;
+        for (int r = 0; r < 3; ++r)
+            out.texts.push_back(ScreenText{matrix.entries[static_cast<size_t>(r)][static_cast<size_t>(c)],
+                                           {right, y0 + pad / 2 + (r + 0.5) * rowH}, HAlign::Right, VAlign::Middle,
+                                           size, cm});
+    }
+    if (!matrix.label.empty())
+        out.texts.push_back(
+            ScreenText{matrix.label, {x0 - size * 0.4, y0 + height / 2}, HAlign::Right, VAlign::Middle, size, m});
+    return out;
+}
+
 void drawOverlays(ImageRGBA8& image, const DrawList& frame, const text::Typesetter* typesetter) {
     if (hasText(frame) && !typesetter)
-        throw RuntimeError("the frame has text (labels or screen text) but the renderer was given no typesetter");
+        throw RuntimeError("the frame has text (labels, screen text or matrices) but the renderer was given no "
+                           "typesetter");
     for (const LabelPrim& label : frame.labels) drawLabel(image, label, frame, *typesetter);
+    std::vector<MatrixLayout> matrices;
+    matrices.reserve(frame.matrices.size());
+    for (const ScreenMatrix& m : frame.matrices) matrices.push_back(layoutMatrix(m));
     for (const ScreenRect& r : frame.rects) drawRect(image, r);
+    for (const MatrixLayout& m : matrices)
+        for (const ScreenRect& r : m.brackets) drawRect(image, r);
     for (const ScreenText& t : frame.texts) drawText(image, t, frame.background, *typesetter);
+    for (const MatrixLayout& m : matrices)
+        for (const ScreenText& t : m.texts) drawText(image, t, frame.background, *typesetter);
 }
 
 }  // namespace cgem::render

@@ -1,17 +1,27 @@
 #pragma once
 // All 2D compositing over the finished 3D picture, in one place: labels
-// anchored to world points, screen rectangles and screen text. Sizes and
-// positions are pixels at 720 rows and scale with the frame; negative screen
-// coordinates count from the right or bottom edge.
+// anchored to world points, screen rectangles, screen text and bracketed
+// matrices. Sizes and positions are pixels at 720 rows and scale with the
+// frame; negative screen coordinates count from the right or bottom edge.
 #include "core/draw_list.hpp"
 #include "core/image.hpp"
 #include "text/typesetter.hpp"
 
+#include <vector>
+
 namespace cgem::render {
 
-// Composites the frame's labels, then its rects, then its texts, each over
-// what came before. Throws RuntimeError when the frame has labels or texts
-// but no typesetter.
+// What a ScreenMatrix becomes: plain rects and texts, no pixels, so tests and
+// layout checks can read where each part lands.
+struct MatrixLayout {
+    std::vector<ScreenRect> brackets;  // per side: the bar, the top serif, the bottom serif
+    std::vector<ScreenText> texts;     // entries column by column, top to bottom; then the label, if any
+};
+MatrixLayout layoutMatrix(const ScreenMatrix& matrix);
+
+// Composites the frame's labels, then its rects, the matrices' brackets, its
+// texts and the matrices' texts, each over what came before. Throws
+// RuntimeError when the frame has labels, texts or matrices but no typesetter.
 void drawOverlays(ImageRGBA8& image, const DrawList& frame, const text::Typesetter* typesetter);
 
 }  // namespace cgem::render

@@ -20,9 +20,9 @@ struct RenderSettings {
 class Renderer {
 public:
     // The context (and the typesetter, if any) must outlive the renderer.
-    // Without a typesetter, frames with any text (labels, screen text) are an
-    // error. Throws InputError for a bad size, RuntimeError when GL set-up
-    // fails.
+    // Without a typesetter, frames with any text (labels, screen text,
+    // matrices) are an error. Throws InputError for a bad size, RuntimeError
+    // when GL set-up fails.
     Renderer(GlContext& context, const RenderSettings& settings, const text::Typesetter* typesetter = nullptr);
     ~Renderer();
     Renderer(const Renderer&) = delete;

@@ -15,16 +15,18 @@ struct Vertex {
 };
 
 // Triangles (every three vertices one triangle, counter-clockwise seen from
-// the side the normal points to).
+// the side the normal points to). One add() per primitive kind, so a new kind
+// without one fails to compile where the renderer visits the Primitive.
 class MeshBuilder {
 public:
-    void addArrow(const ArrowPrim& arrow);
-    void addSegment(const SegmentPrim& segment);
-    void addConeSurface(const ConeSurfacePrim& cone);
-    void addArc(const ArcPrim& arc);
-    void addDisk(const DiskPrim& disk);
-    void addPoint(const PointPrim& point);
-    void addBox(const BoxPrim& box);
+    void add(const ArrowPrim& arrow);
+    void add(const SegmentPrim& segment);
+    void add(const ConeSurfacePrim& cone);
+    void add(const ArcPrim& arc);
+    void add(const DiskPrim& disk);
+    void add(const PointPrim& point);
+    void add(const BoxPrim& box);
+    void add(const PlanePrim& plane);
 
     const std::vector<Vertex>& vertices() const { return vertices_; }
     void clear() { vertices_.clear(); }
@@ -34,13 +36,46 @@ public:
     static constexpr double kHeadLengthPerShaft = 7.0;
 
 private:
+    // The affine map applied to the triangles being emitted, while a placed
+    // surface is tessellated.
+    struct ActivePlacement {
+        Placement map;
+        glm::dmat3 normalMap;  // positive multiple of the inverse transpose (the cofactor matrix)
+        bool mirrored;         // det < 0: winding reversed so front faces stay outward
+    };
+    // Runs `tessellate` with its triangles mapped by `placement`; the
+    // identity is skipped, so unplaced surfaces stay bit-identical.
+    template <class Tessellate>
+    void addPlaced(const Placement& placement, Tessellate&& tessellate);
+    void addConeUnplaced(const ConeSurfacePrim& cone);
+    void addArcUnplaced(const ArcPrim& arc);
+    void addDiskUnplaced(const DiskPrim& disk);
     // A capped or open frustum from p0 (radius r0) to p1 (radius r1).
     void addFrustum(const glm::dvec3& p0, double r0, const glm::dvec3& p1, double r1, int sides,
                     bool capStart, bool capEnd);
     void addTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                      const glm::dvec3& na, const glm::dvec3& nb, const glm::dvec3& nc);
+    void addPlacedTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                           const glm::dvec3& na, const glm::dvec3& nb, const glm::dvec3& nc);
+    void emitTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                      const glm::dvec3& na, const glm::dvec3& nb, const glm::dvec3& nc);
+
     std::vector<Vertex> vertices_;
+    const ActivePlacement* placement_ = nullptr;  // null: emit as tessellated
 };
+
+// Whether the renderer lights a kind from whichever side is seen: open or flat
+// surfaces, whose back is as visible as their front.
+template <class P>
+inline constexpr bool kTwoSided = false;
+template <>
+inline constexpr bool kTwoSided<ConeSurfacePrim> = true;
+template <>
+inline constexpr bool kTwoSided<DiskPrim> = true;
+template <>
+inline constexpr bool kTwoSided<BoxPrim> = true;
+template <>
+inline constexpr bool kTwoSided<PlanePrim> = true;
 
 // Two unit vectors completing unitDir to a right-handed orthonormal basis.
 void orthonormalBasis(const glm::dvec3& unitDir, glm::dvec3& u, glm::dvec3& w);

@@ -1,25 +1,24 @@
 #include "render/renderer.hpp"
 
 #include "core/error.hpp"
+#include "core/limits.hpp"
 #include "math/camera.hpp"
 #include "render/gl.hpp"
 #include "render/mesh_builder.hpp"
+#include "render/overlay.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace cgem::render {
 
 namespace {
-
-constexpr double kNear = 0.05;
-constexpr double kFar = 200.0;
-constexpr int kMaxSize = 16384;
 
 const char* kVertexShader = R"(#version 450 core
 layout(location = 0) in vec3 worldPosition;
@@ -61,7 +60,8 @@ void main() {
 )";
 
 GLuint compileShader(GLenum type, const char* source) {
-    GLuint shader = glCreateShader(type);
+    const GLuint shader = glCreateShader(type);
+    if (shader == 0) throw RuntimeError("glCreateShader failed");
     glShaderSource(shader, 1, &source, nullptr);
     glCompileShader(shader);
     GLint ok = 0;
@@ -75,15 +75,12 @@ GLuint compileShader(GLenum type, const char* source) {
     return shader;
 }
 
-GLuint linkProgram() {
-    GLuint vs = compileShader(GL_VERTEX_SHADER, kVertexShader);
-    GLuint fs = compileShader(GL_FRAGMENT_SHADER, kFragmentShader);
-    GLuint program = glCreateProgram();
+GLuint linkShaders(GLuint vs, GLuint fs) {
+    const GLuint program = glCreateProgram();
+    if (program == 0) throw RuntimeError("glCreateProgram failed");
     glAttachShader(program, vs);
     glAttachShader(program, fs);
     glLinkProgram(program);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
     GLint ok = 0;
     glGetProgramiv(program, GL_LINK_STATUS, &ok);
     if (!ok) {
@@ -95,121 +92,59 @@ GLuint linkProgram() {
     return program;
 }
 
+GLuint linkProgram() {
+    const GLuint vs = compileShader(GL_VERTEX_SHADER, kVertexShader);
+    GLuint fs = 0, program = 0;
+    try {
+        fs = compileShader(GL_FRAGMENT_SHADER, kFragmentShader);
+        program = linkShaders(vs, fs);
+    } catch (...) {
+        glDeleteShader(vs);
+        if (fs) glDeleteShader(fs);
+        throw;
+    }
+    // The program keeps what it needs; the shaders go when it does.
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    checkGl("shader set-up");
+    return program;
+}
+
+// Every uniform is used by the shaders, so a missing one is a broken program.
+GLint uniformLocation(GLuint program, const char* name) {
+    const GLint loc = glGetUniformLocation(program, name);
+    if (loc < 0) throw RuntimeError(std::string("the GL program has no uniform '") + name + "'");
+    return loc;
+}
+
 // One primitive's slice of the frame's vertex buffer and how to draw it.
 struct DrawItem {
     GLint first = 0;
     GLsizei count = 0;
     Material material;
-    bool twoSided = false;  // open surfaces (cone, disk) are seen from both sides
+    bool twoSided = false;  // open surfaces (cone, disk, ...) are seen from both sides
     double viewDepth = 0;   // distance of the slice's centroid from the eye, for sorting
 };
 
-bool isOpenSurface(const Primitive& p) {
-    return std::holds_alternative<ConeSurfacePrim>(p) || std::holds_alternative<DiskPrim>(p) ||
-           std::holds_alternative<BoxPrim>(p);
+double centroidDistance(const std::vector<Vertex>& vertices, std::size_t first, std::size_t count,
+                        const glm::dvec3& eye) {
+    glm::dvec3 centroid(0);
+    for (auto i = first; i < first + count; ++i) centroid += glm::dvec3(vertices[i].position);
+    centroid /= static_cast<double>(count);
+    return glm::length(centroid - eye);
 }
 
-const Material& materialOf(const Primitive& p) {
-    return std::visit([](const auto& prim) -> const Material& { return prim.material; }, p);
-}
-
-void addToMesh(MeshBuilder& mesh, const Primitive& p) {
-    std::visit(
-        [&](const auto& prim) {
-            using T = std::decay_t<decltype(prim)>;
-            if constexpr (std::is_same_v<T, ArrowPrim>) mesh.addArrow(prim);
-            else if constexpr (std::is_same_v<T, SegmentPrim>) mesh.addSegment(prim);
-            else if constexpr (std::is_same_v<T, ConeSurfacePrim>) mesh.addConeSurface(prim);
-            else if constexpr (std::is_same_v<T, ArcPrim>) mesh.addArc(prim);
-            else if constexpr (std::is_same_v<T, DiskPrim>) mesh.addDisk(prim);
-            else if constexpr (std::is_same_v<T, PointPrim>) mesh.addPoint(prim);
-            else if constexpr (std::is_same_v<T, BoxPrim>) mesh.addBox(prim);
-        },
-        p);
-}
-
-}  // namespace
-
-glm::dmat4 clipFromWorld(const CameraView& camera, double aspect) {
-    const glm::dmat4 viewFromWorld = math::lookAtGuarded(camera.eye, camera.target, camera.upHint);
-    const glm::dmat4 clipFromView = glm::perspective(glm::radians(camera.fovYDeg), aspect, kNear, kFar);
-    return clipFromView * viewFromWorld;
-}
-
-ScreenPoint projectToScreen(const CameraView& camera, const glm::dvec3& world, int width, int height) {
-    const glm::dvec4 clip = clipFromWorld(camera, static_cast<double>(width) / height) * glm::dvec4(world, 1.0);
-    if (clip.w <= kNear * 0.5) return {};
-    const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
-    // NDC y points up; image rows go down.
-    return {{(ndc.x * 0.5 + 0.5) * width, (0.5 - ndc.y * 0.5) * height}, true};
-}
-
-namespace {
-
-// Lays labels over the finished picture. Sizes are given at 720 rows and
-// scale with the frame, so every resolution looks alike.
-void drawLabels(ImageRGBA8& image, const DrawList& frame, const text::Typesetter& typesetter) {
-    const double scale = image.height() / 720.0;
-    const int halo = std::max(1, static_cast<int>(std::lround(3 * scale)));
-    for (const LabelPrim& label : frame.labels) {
-        if (label.material.opacity <= 0 || label.markup.empty()) continue;
-        const ScreenPoint anchor = projectToScreen(frame.camera, label.anchor, image.width(), image.height());
-        if (!anchor.visible) continue;
-        const text::TextBitmap bitmap = typesetter.layout(text::parseMarkup(label.markup), label.sizePx * scale, halo);
-        glm::dvec2 center = anchor.px + label.offsetPx * scale;
-        const ScreenPoint away = projectToScreen(frame.camera, label.awayFrom, image.width(), image.height());
-        if (away.visible && glm::length(label.anchor - label.awayFrom) > 1e-12) {
-            // An arrow seen nearly end-on gives no direction worth following:
-            // the label goes up and to the right of its tip instead.
-            const bool endOn = glm::length(anchor.px - away.px) < 1.2 * label.sizePx * scale;
-            // Continue the on-screen direction of the arrow past its tip, far
-            // enough that the label's box clears the tip.
-            const glm::dvec2 dir = endOn ? glm::normalize(glm::dvec2(1, -1)) : glm::normalize(anchor.px - away.px);
-            const double halfW = bitmap.width / 2.0, halfH = bitmap.height / 2.0;
-            const double reach = std::min(std::abs(dir.x) > 1e-9 ? halfW / std::abs(dir.x) : 1e9,
-                                          std::abs(dir.y) > 1e-9 ? halfH / std::abs(dir.y) : 1e9);
-            // End-on, the arrow's head is a disc around the tip: clear it too.
-            center += dir * (reach + (endOn ? 0.5 * label.sizePx : 6.0) * scale);
-        }
-        text::blendText(image, bitmap, static_cast<int>(std::lround(center.x - bitmap.width / 2.0)),
-                        static_cast<int>(std::lround(center.y - bitmap.height / 2.0)), label.material.color,
-                        frame.background, halo, label.material.opacity);
-    }
-}
-
-// Screen-space text and rectangles, in pixels at 720 rows; negative
-// coordinates count from the right or bottom edge.
-void drawOverlays(ImageRGBA8& image, const DrawList& frame, const text::Typesetter* typesetter) {
-    const double scale = image.height() / 720.0;
-    auto place = [&](double v, int extent) { return v < 0 ? extent + v * scale : v * scale; };
-    for (const ScreenRect& r : frame.rects) {
-        if (r.material.opacity <= 0) continue;
-        const int x0 = static_cast<int>(std::lround(place(r.topLeftPx.x, image.width())));
-        const int y0 = static_cast<int>(std::lround(place(r.topLeftPx.y, image.height())));
-        const int x1 = x0 + std::max(1, static_cast<int>(std::lround(r.sizePx.x * scale)));
-        const int y1 = y0 + std::max(1, static_cast<int>(std::lround(r.sizePx.y * scale)));
-        const double a = std::min(1.0, r.material.opacity);
-        for (int y = std::max(0, y0); y < std::min(image.height(), y1); ++y)
-            for (int x = std::max(0, x0); x < std::min(image.width(), x1); ++x)
-                image.set(x, y, blendOver(image.at(x, y), r.material.color, a));
-    }
-    if (frame.texts.empty()) return;
-    if (!typesetter) throw RuntimeError("the frame has text but the renderer was given no typesetter");
-    const int halo = std::max(1, static_cast<int>(std::lround(2 * scale)));
-    for (const ScreenText& t : frame.texts) {
-        if (t.material.opacity <= 0 || t.markup.empty()) continue;
-        const text::TextBitmap b = typesetter->layout(text::parseMarkup(t.markup), t.sizePx * scale, halo);
-        double x = place(t.positionPx.x, image.width()), y = place(t.positionPx.y, image.height());
-        // Align by the ink box without the halo margin; vertical middle is the x-height's middle.
-        const double inkW = b.width - 2.0 * halo;
-        x -= halo + (t.halign == HAlign::Center ? inkW / 2 : t.halign == HAlign::Right ? inkW : 0.0);
-        const double topToBaseline = t.valign == VAlign::Top      ? 0.8 * t.sizePx * scale
-                                     : t.valign == VAlign::Middle ? 0.3 * t.sizePx * scale
-                                                                  : -0.2 * t.sizePx * scale;
-        y += topToBaseline - b.baselineY;
-        text::blendText(image, b, static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)), t.material.color,
-                        frame.background, halo, t.material.opacity);
-    }
+// Tessellates one visible primitive into the mesh and says how to draw it;
+// nothing for an invisible or empty one.
+template <class P>
+std::optional<DrawItem> tessellate(MeshBuilder& mesh, const P& prim, const glm::dvec3& eye) {
+    if (prim.material.opacity <= 0.0) return std::nullopt;
+    const std::size_t first = mesh.vertices().size();
+    mesh.add(prim);  // a kind without an overload fails to compile here rather than vanish
+    const std::size_t count = mesh.vertices().size() - first;
+    if (count == 0) return std::nullopt;
+    return DrawItem{static_cast<GLint>(first), static_cast<GLsizei>(count), prim.material, kTwoSided<P>,
+                    centroidDistance(mesh.vertices(), first, count, eye)};
 }
 
 }  // namespace
@@ -229,13 +164,35 @@ struct Renderer::Impl {
 
     Impl(GlContext& ctx, const RenderSettings& s, const text::Typesetter* t) : context(ctx), settings(s), typesetter(t) {
         context.makeCurrent();
-        program = linkProgram();
-        locClipFromWorld = glGetUniformLocation(program, "clipFromWorld");
-        locViewFromWorld = glGetUniformLocation(program, "viewFromWorld");
-        locBaseColor = glGetUniformLocation(program, "baseColor");
-        locOpacity = glGetUniformLocation(program, "opacity");
-        locTwoSided = glGetUniformLocation(program, "twoSided");
+        try {
+            createResources();
+        } catch (...) {
+            release();  // no destructor runs for a half-made Impl
+            throw;
+        }
+    }
 
+    ~Impl() {
+        context.makeCurrent();
+        release();
+    }
+
+    void createResources() {
+        program = linkProgram();
+        locClipFromWorld = uniformLocation(program, "clipFromWorld");
+        locViewFromWorld = uniformLocation(program, "viewFromWorld");
+        locBaseColor = uniformLocation(program, "baseColor");
+        locOpacity = uniformLocation(program, "opacity");
+        locTwoSided = uniformLocation(program, "twoSided");
+        createVertexBuffer();
+        GLint maxSamples = 1;
+        glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+        checkGl("querying the sample count");
+        samples = std::clamp(settings.msaaSamples, 1, std::max(1, static_cast<int>(maxSamples)));
+        createFramebuffers();
+    }
+
+    void createVertexBuffer() {
         glGenVertexArrays(1, &vao);
         glGenBuffers(1, &vbo);
         glBindVertexArray(vao);
@@ -247,11 +204,6 @@ struct Renderer::Impl {
         glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                               reinterpret_cast<void*>(offsetof(Vertex, normal)));
         checkGl("vertex buffer set-up");
-
-        GLint maxSamples = 1;
-        glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-        samples = std::clamp(settings.msaaSamples, 1, std::max(1, static_cast<int>(maxSamples)));
-        createFramebuffers();
     }
 
     void createFramebuffers() {
@@ -288,8 +240,8 @@ struct Renderer::Impl {
         checkGl("framebuffer set-up");
     }
 
-    ~Impl() {
-        context.makeCurrent();
+    // GL ignores the name 0, so this also frees a partly created set.
+    void release() {
         glDeleteFramebuffers(1, &msaaFbo);
         glDeleteFramebuffers(1, &resolveFbo);
         glDeleteRenderbuffers(1, &msaaColor);
@@ -302,32 +254,34 @@ struct Renderer::Impl {
 
     ImageRGBA8 render(const DrawList& frame) {
         context.makeCurrent();
+        std::vector<DrawItem> opaque, translucent;
+        tessellateFrame(frame, opaque, translucent);
+        drawScene(frame, opaque, translucent);
+        ImageRGBA8 image = readBack();
+        drawOverlays(image, frame, typesetter);
+        return image;
+    }
+
+    // Every visible primitive into one buffer, remembering slices; translucent
+    // ones sorted back to front, to be blended over the opaque scene.
+    void tessellateFrame(const DrawList& frame, std::vector<DrawItem>& opaque, std::vector<DrawItem>& translucent) {
+        mesh.clear();
+        for (const Primitive& p : frame.primitives) {
+            const std::optional<DrawItem> item =
+                std::visit([&](const auto& prim) { return tessellate(mesh, prim, frame.camera.eye); }, p);
+            if (item) (item->material.opacity >= 1.0 ? opaque : translucent).push_back(*item);
+        }
+        std::stable_sort(translucent.begin(), translucent.end(),
+                         [](const DrawItem& a, const DrawItem& b) { return a.viewDepth > b.viewDepth; });
+    }
+
+    void drawScene(const DrawList& frame, const std::vector<DrawItem>& opaque,
+                   const std::vector<DrawItem>& translucent) {
         const int w = settings.width, h = settings.height;
         const glm::dmat4 viewFromWorld =
             math::lookAtGuarded(frame.camera.eye, frame.camera.target, frame.camera.upHint);
         const glm::mat4 clip(clipFromWorld(frame.camera, static_cast<double>(w) / h));
         const glm::mat4 view(viewFromWorld);
-
-        // Tessellate every visible primitive into one buffer, remembering slices.
-        mesh.clear();
-        std::vector<DrawItem> opaque, translucent;
-        for (const Primitive& p : frame.primitives) {
-            const Material& m = materialOf(p);
-            if (m.opacity <= 0.0) continue;
-            const auto first = mesh.vertices().size();
-            addToMesh(mesh, p);
-            const auto count = mesh.vertices().size() - first;
-            if (count == 0) continue;
-            DrawItem item{static_cast<GLint>(first), static_cast<GLsizei>(count), m, isOpenSurface(p), 0.0};
-            glm::dvec3 centroid(0);
-            for (auto i = first; i < first + count; ++i) centroid += glm::dvec3(mesh.vertices()[i].position);
-            centroid /= static_cast<double>(count);
-            item.viewDepth = glm::length(centroid - frame.camera.eye);
-            (m.opacity >= 1.0 ? opaque : translucent).push_back(item);
-        }
-        // Translucent surfaces are blended back to front over the opaque scene.
-        std::stable_sort(translucent.begin(), translucent.end(),
-                         [](const DrawItem& a, const DrawItem& b) { return a.viewDepth > b.viewDepth; });
 
         glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo);
         glViewport(0, 0, w, h);
@@ -345,13 +299,7 @@ struct Renderer::Impl {
         glBindBuffer(GL_ARRAY_BUFFER, vbo);
         glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices().size() * sizeof(Vertex)),
                      mesh.vertices().data(), GL_STREAM_DRAW);
-
-        auto draw = [&](const DrawItem& item) {
-            glUniform3f(locBaseColor, item.material.color.r, item.material.color.g, item.material.color.b);
-            glUniform1f(locOpacity, static_cast<float>(item.material.opacity));
-            glUniform1i(locTwoSided, item.twoSided ? 1 : 0);
-            glDrawArrays(GL_TRIANGLES, item.first, item.count);
-        };
+        checkGl("uploading the frame's vertices");
 
         glDisable(GL_BLEND);
         glDepthMask(GL_TRUE);
@@ -374,8 +322,18 @@ struct Renderer::Impl {
         glDepthMask(GL_TRUE);
         glDisable(GL_BLEND);
         checkGl("drawing the frame");
+    }
 
-        // Resolve the samples, then read back.
+    void draw(const DrawItem& item) {
+        glUniform3f(locBaseColor, item.material.color.r, item.material.color.g, item.material.color.b);
+        glUniform1f(locOpacity, static_cast<float>(item.material.opacity));
+        glUniform1i(locTwoSided, item.twoSided ? 1 : 0);
+        glDrawArrays(GL_TRIANGLES, item.first, item.count);
+    }
+
+    // Resolves the samples and reads the picture back, rows top to bottom.
+    ImageRGBA8 readBack() {
+        const int w = settings.width, h = settings.height;
         glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo);
         glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -391,19 +349,14 @@ struct Renderer::Impl {
         for (int y = 0; y < h; ++y)
             std::memcpy(image.data() + static_cast<size_t>(y) * row,
                         readback.data() + static_cast<size_t>(h - 1 - y) * row, row);
-        if (!frame.labels.empty()) {
-            if (!typesetter) throw RuntimeError("the frame has labels but the renderer was given no typesetter");
-            drawLabels(image, frame, *typesetter);
-        }
-        drawOverlays(image, frame, typesetter);
         return image;
     }
 };
 
 Renderer::Renderer(GlContext& context, const RenderSettings& settings, const text::Typesetter* typesetter) {
-    if (settings.width <= 0 || settings.height <= 0 || settings.width > kMaxSize || settings.height > kMaxSize)
+    if (settings.width <= 0 || settings.height <= 0 || settings.width > kMaxFrameSide || settings.height > kMaxFrameSide)
         throw InputError("frame size " + std::to_string(settings.width) + "x" + std::to_string(settings.height) +
-                         " is out of range (1.." + std::to_string(kMaxSize) + " per side)");
+                         " is out of range (1.." + std::to_string(kMaxFrameSide) + " per side)");
     impl_ = std::make_unique<Impl>(context, settings, typesetter);
 }
 

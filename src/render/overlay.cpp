@@ -85,43 +85,72 @@ bool hasText(const DrawList& frame) {
     return !frame.labels.empty() || !frame.texts.empty() || !frame.matrices.empty();
 }
 
+// A matrix block's measures, in overlay units, all from its text size.
+struct MatrixMetrics {
+    double cellW, rowH, gap, bracketW, serif, pad, width, height;
+};
+
+MatrixMetrics metricsOf(const ScreenMatrix& matrix) {
+    const double size = matrix.sizePx;
+    MatrixMetrics k{};
+    // Cells are wide enough for a sign, a digit, the point and `decimals` digits.
+    k.cellW = size * 0.56 * (matrix.decimals + 3);
+    k.rowH = size * 1.3;
+    k.gap = size * 0.5;
+    k.bracketW = std::max(1.5, size * 0.07);
+    k.serif = size * 0.3;
+    k.pad = size * 0.25;
+    k.width = 2 * (k.bracketW + k.pad) + 3 * k.cellW + 2 * k.gap;
+    k.height = 3 * k.rowH + k.pad;
+    return k;
+}
+
+// The anchor applies to the bracketed block (not to the label).
+glm::dvec2 topLeftOf(const ScreenMatrix& matrix, const MatrixMetrics& k) {
+    glm::dvec2 topLeft = matrix.positionPx;
+    if (matrix.halign == HAlign::Center) topLeft.x -= k.width / 2;
+    if (matrix.halign == HAlign::Right) topLeft.x -= k.width;
+    if (matrix.valign == VAlign::Middle) topLeft.y -= k.height / 2;
+    if (matrix.valign == VAlign::Bottom) topLeft.y -= k.height;
+    return topLeft;
+}
+
+// Brackets: a bar with two serifs on each side.
+void addBrackets(MatrixLayout& out, glm::dvec2 topLeft, const MatrixMetrics& k, const Material& m) {
+    const double x0 = topLeft.x, y0 = topLeft.y;
+    for (double side : {0.0, 1.0}) {
+        const double bx = side == 0 ? x0 : x0 + k.width - k.bracketW;
+        const double sx = side == 0 ? x0 : x0 + k.width - k.serif;
+        out.brackets.push_back(ScreenRect{{bx, y0}, {k.bracketW, k.height}, m});
+        out.brackets.push_back(ScreenRect{{sx, y0}, {k.serif, k.bracketW}, m});
+        out.brackets.push_back(ScreenRect{{sx, y0 + k.height - k.bracketW}, {k.serif, k.bracketW}, m});
+    }
+}
+
+// Entries right-aligned in their cells, so decimal points line up.
+void addEntries(MatrixLayout& out, const ScreenMatrix& matrix, glm::dvec2 topLeft, const MatrixMetrics& k) {
+    for (size_t c = 0; c < 3; ++c) {
+        const Material cm{matrix.columnColors[c], matrix.material.opacity};
+        const double right = topLeft.x + k.bracketW + k.pad + static_cast<double>(c + 1) * k.cellW +
+                             static_cast<double>(c) * k.gap;
+        for (size_t r = 0; r < 3; ++r)
+            out.texts.push_back(ScreenText{matrix.entries[r][c],
+                                           {right, topLeft.y + k.pad / 2 + (static_cast<double>(r) + 0.5) * k.rowH},
+                                           HAlign::Right, VAlign::Middle, matrix.sizePx, cm});
+    }
+}
+
 }  // namespace
 
 MatrixLayout layoutMatrix(const ScreenMatrix& matrix) {
-    // Cells are wide enough for a sign, a digit, the point and `decimals` digits.
-    const double size = matrix.sizePx;
-    const double cellW = size * 0.56 * (matrix.decimals + 3), rowH = size * 1.3, gap = size * 0.5;
-    const double bracketW = std::max(1.5, size * 0.07), serif = size * 0.3, pad = size * 0.25;
-    const double width = 2 * (bracketW + pad) + 3 * cellW + 2 * gap, height = 3 * rowH + pad;
-    // The anchor applies to the bracketed block.
-    glm::dvec2 topLeft = matrix.positionPx;
-    if (matrix.halign == HAlign::Center) topLeft.x -= width / 2;
-    if (matrix.halign == HAlign::Right) topLeft.x -= width;
-    if (matrix.valign == VAlign::Middle) topLeft.y -= height / 2;
-    if (matrix.valign == VAlign::Bottom) topLeft.y -= height;
-    const double x0 = topLeft.x, y0 = topLeft.y;
-    const Material& m = matrix.material;
+    const MatrixMetrics k = metricsOf(matrix);
+    const glm::dvec2 topLeft = topLeftOf(matrix, k);
     MatrixLayout out;
-    // Brackets: a bar with two serifs on each side.
-    for (double side : {0.0, 1.0}) {
-        const double bx = side == 0 ? x0 : x0 + width - bracketW;
-        const double sx = side == 0 ? x0 : x0 + width - serif;
-        out.brackets.push_back(ScreenRect{{bx, y0}, {bracketW, height}, m});
-        out.brackets.push_back(ScreenRect{{sx, y0}, {serif, bracketW}, m});
-        out.brackets.push_back(ScreenRect{{sx, y0 + height - bracketW}, {serif, bracketW}, m});
-    }
-    // Entries right-aligned in their cells, so decimal points line up.
-    for (int c = 0; c < 3; ++c) {
-        const Material cm{matrix.columnColors[static_cast<size_t>(c)], m.opacity};
-        const double right = x0 + bracketW + pad + (c + 1) * cellW + c * gap;
-        for (int r = 0; r < 3; ++r)
-            out.texts.push_back(ScreenText{matrix.entries[static_cast<size_t>(r)][static_cast<size_t>(c)],
-                                           {right, y0 + pad / 2 + (r + 0.5) * rowH}, HAlign::Right, VAlign::Middle,
-                                           size, cm});
-    }
+    addBrackets(out, topLeft, k, matrix.material);
+    addEntries(out, matrix, topLeft, k);
     if (!matrix.label.empty())
-        out.texts.push_back(
-            ScreenText{matrix.label, {x0 - size * 0.4, y0 + height / 2}, HAlign::Right, VAlign::Middle, size, m});
+        out.texts.push_back(ScreenText{matrix.label, {topLeft.x - matrix.sizePx * 0.4, topLeft.y + k.height / 2},
+                                       HAlign::Right, VAlign::Middle, matrix.sizePx, matrix.material});
     return out;
 }
 

@@ -8,6 +8,7 @@
 #include "encode/frame_sink.hpp"
 #include "imageio/still_writer.hpp"
 #include "math/rotation.hpp"
+#include "render/overlay.hpp"
 #include "render/renderer.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/load_yaml.hpp"
@@ -117,6 +118,23 @@ double checkedTime(double timeSec, const scene::Settings& s) {
     return timeSec;
 }
 
+// Text that runs off the frame is a mistake nobody sees until the video plays:
+// say so, once per object, with the first time it happens.
+void warnClippedText(const DrawList& frame, const scene::Settings& s, double t, const text::Typesetter& typesetter,
+                     std::set<std::string>& reported, const WarningSink& warn) {
+    for (const render::OverlayBox& box : render::overlayBoxes(frame, s.width, s.height, typesetter)) {
+        const bool inside = box.x0 >= 0 && box.y0 >= 0 && box.x1 <= s.width && box.y1 <= s.height;
+        if (inside) continue;
+        const std::string where = render::drawnBy(frame, box);
+        if (where.empty() || !reported.insert(where).second) continue;
+        const char* what = box.of == render::OverlayBox::Of::Label  ? "a label"
+                           : box.of == render::OverlayBox::Of::Text ? "the text"
+                                                                    : "the matrix";
+        warn(where + ": warning: " + what + " is cut off by the frame's edge at t = " + exact(t) + " s (" +
+             std::to_string(s.width) + "x" + std::to_string(s.height) + "); move it inside or give it an offset");
+    }
+}
+
 // ---- render ---------------------------------------------------------------
 
 int cmdRender(const std::string& scenePath, const std::vector<std::string>& outputs, const FrameOptions& fo,
@@ -202,7 +220,16 @@ int cmdCheck(const std::string& scenePath, std::ostream& out, std::ostream& err)
     scene::Scene sc = loadScene(scenePath, warnings);
     const long long frames = scene::frameCount(sc.settings);
     // Evaluate every frame: catches failures that only appear mid-animation.
-    for (long long i = 0; i < frames; ++i) scene::evaluate(sc, static_cast<double>(i) / sc.settings.fps, warnings.sink());
+    // Text cut off by the frame's edge is looked for ten times a second.
+    const auto typesetter = typesetterFor(sc);
+    const long long stride = std::max(1, sc.settings.fps / 10);
+    std::set<std::string> clippedReported;
+    for (long long i = 0; i < frames; ++i) {
+        const double t = static_cast<double>(i) / sc.settings.fps;
+        const DrawList frame = scene::evaluate(sc, t, warnings.sink());
+        if (typesetter && (i % stride == 0 || i == frames - 1))
+            warnClippedText(frame, sc.settings, t, *typesetter, clippedReported, warnings.sink());
+    }
     warnings.flush();
     out << scenePath << ": ok (" << sc.settings.width << "x" << sc.settings.height << ", " << sc.settings.fps
         << " fps, " << frames << " frames, " << sc.values.size() << " values, " << sc.objects.size() << " objects)\n";

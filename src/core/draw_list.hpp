@@ -180,6 +180,14 @@ struct ScreenMatrix {
     Material material;
 };
 
+// Which object drew which overlays, for messages: each entry covers the
+// labels, texts and matrices up to its ends (exclusive) that follow the entry
+// before it.
+struct DrawnBy {
+    std::string where;  // file:line:column of the object
+    std::size_t labelsEnd = 0, textsEnd = 0, matricesEnd = 0;
+};
+
 struct DrawList {
     Color background{1, 1, 1};
     CameraView camera;
@@ -188,6 +196,7 @@ struct DrawList {
     std::vector<ScreenText> texts;
     std::vector<ScreenRect> rects;
     std::vector<ScreenMatrix> matrices;
+    std::vector<DrawnBy> drawnBy;  // may be empty (hand-built frames)
 };
 
 }  // namespace cgem

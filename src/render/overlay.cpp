@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace cgem::render {
 
@@ -35,18 +36,33 @@ glm::dvec2 labelCenter(const LabelPrim& label, const ScreenPoint& anchor, const 
     return center + dir * (reach + (endOn ? 0.5 * label.sizePx : 6.0) * scale);
 }
 
+// A label's bitmap and where its top-left corner goes; nothing when it is not drawn.
+struct PlacedText {
+    text::TextBitmap bitmap;
+    int x = 0, y = 0, halo = 0;
+};
+
+std::optional<PlacedText> placeLabel(const LabelPrim& label, const DrawList& frame, int width, int height,
+                                     const text::Typesetter& typesetter) {
+    if (label.material.opacity <= 0 || label.markup.empty()) return std::nullopt;
+    const ScreenPoint anchor = projectToScreen(frame.camera, label.anchor, width, height);
+    if (!anchor.visible) return std::nullopt;
+    const double scale = height / 720.0;
+    PlacedText out;
+    out.halo = std::max(1, static_cast<int>(std::lround(3 * scale)));
+    out.bitmap = typesetter.layout(text::parseMarkup(label.markup), label.sizePx * scale, out.halo);
+    const ScreenPoint away = projectToScreen(frame.camera, label.awayFrom, width, height);
+    const glm::dvec2 center = labelCenter(label, anchor, away, out.bitmap, scale);
+    out.x = static_cast<int>(std::lround(center.x - out.bitmap.width / 2.0));
+    out.y = static_cast<int>(std::lround(center.y - out.bitmap.height / 2.0));
+    return out;
+}
+
 void drawLabel(ImageRGBA8& image, const LabelPrim& label, const DrawList& frame, const text::Typesetter& typesetter) {
-    if (label.material.opacity <= 0 || label.markup.empty()) return;
-    const ScreenPoint anchor = projectToScreen(frame.camera, label.anchor, image.width(), image.height());
-    if (!anchor.visible) return;
-    const double scale = scaleOf(image);
-    const int halo = std::max(1, static_cast<int>(std::lround(3 * scale)));
-    const text::TextBitmap bitmap = typesetter.layout(text::parseMarkup(label.markup), label.sizePx * scale, halo);
-    const ScreenPoint away = projectToScreen(frame.camera, label.awayFrom, image.width(), image.height());
-    const glm::dvec2 center = labelCenter(label, anchor, away, bitmap, scale);
-    text::blendText(image, bitmap, static_cast<int>(std::lround(center.x - bitmap.width / 2.0)),
-                    static_cast<int>(std::lround(center.y - bitmap.height / 2.0)), label.material.color,
-                    frame.background, halo, label.material.opacity);
+    const auto placed = placeLabel(label, frame, image.width(), image.height(), typesetter);
+    if (!placed) return;
+    text::blendText(image, placed->bitmap, placed->x, placed->y, label.material.color, frame.background, placed->halo,
+                    label.material.opacity);
 }
 
 void drawRect(ImageRGBA8& image, const ScreenRect& r) {
@@ -63,22 +79,32 @@ void drawRect(ImageRGBA8& image, const ScreenRect& r) {
             image.set(x, y, blendOver(image.at(x, y), r.material.color, a));
 }
 
-void drawText(ImageRGBA8& image, const ScreenText& t, Color background, const text::Typesetter& typesetter) {
-    if (t.material.opacity <= 0 || t.markup.empty()) return;
-    const double scale = scaleOf(image);
-    const int halo = std::max(1, static_cast<int>(std::lround(2 * scale)));
-    const text::TextBitmap b = typesetter.layout(text::parseMarkup(t.markup), t.sizePx * scale, halo);
-    double x = placeOnAxis(t.positionPx.x, image.width(), scale);
-    double y = placeOnAxis(t.positionPx.y, image.height(), scale);
+std::optional<PlacedText> placeText(const ScreenText& t, int width, int height, const text::Typesetter& typesetter) {
+    if (t.material.opacity <= 0 || t.markup.empty()) return std::nullopt;
+    const double scale = height / 720.0;
+    PlacedText out;
+    out.halo = std::max(1, static_cast<int>(std::lround(2 * scale)));
+    out.bitmap = typesetter.layout(text::parseMarkup(t.markup), t.sizePx * scale, out.halo);
+    const text::TextBitmap& b = out.bitmap;
+    double x = placeOnAxis(t.positionPx.x, width, scale);
+    double y = placeOnAxis(t.positionPx.y, height, scale);
     // Align by the ink box without the halo margin; vertical middle is the x-height's middle.
-    const double inkW = b.width - 2.0 * halo;
-    x -= halo + (t.halign == HAlign::Center ? inkW / 2 : t.halign == HAlign::Right ? inkW : 0.0);
+    const double inkW = b.width - 2.0 * out.halo;
+    x -= out.halo + (t.halign == HAlign::Center ? inkW / 2 : t.halign == HAlign::Right ? inkW : 0.0);
     const double topToBaseline = t.valign == VAlign::Top      ? 0.8 * t.sizePx * scale
                                  : t.valign == VAlign::Middle ? 0.3 * t.sizePx * scale
                                                               : -0.2 * t.sizePx * scale;
     y += topToBaseline - b.baselineY;
-    text::blendText(image, b, static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)), t.material.color,
-                    background, halo, t.material.opacity);
+    out.x = static_cast<int>(std::lround(x));
+    out.y = static_cast<int>(std::lround(y));
+    return out;
+}
+
+void drawText(ImageRGBA8& image, const ScreenText& t, Color background, const text::Typesetter& typesetter) {
+    const auto placed = placeText(t, image.width(), image.height(), typesetter);
+    if (!placed) return;
+    text::blendText(image, placed->bitmap, placed->x, placed->y, t.material.color, background, placed->halo,
+                    t.material.opacity);
 }
 
 bool hasText(const DrawList& frame) {
@@ -168,6 +194,54 @@ void drawOverlays(ImageRGBA8& image, const DrawList& frame, const text::Typesett
     for (const ScreenText& t : frame.texts) drawText(image, t, frame.background, *typesetter);
     for (const MatrixLayout& m : matrices)
         for (const ScreenText& t : m.texts) drawText(image, t, frame.background, *typesetter);
+}
+
+namespace {
+// The ink box of a placed text: the bitmap without its halo margin.
+OverlayBox inkBox(OverlayBox::Of of, std::size_t index, const PlacedText& p) {
+    return {of, index, double(p.x + p.halo), double(p.y + p.halo), double(p.x + p.bitmap.width - p.halo),
+            double(p.y + p.bitmap.height - p.halo)};
+}
+}  // namespace
+
+std::vector<OverlayBox> overlayBoxes(const DrawList& frame, int width, int height, const text::Typesetter& typesetter) {
+    std::vector<OverlayBox> out;
+    for (std::size_t i = 0; i < frame.labels.size(); ++i)
+        if (auto p = placeLabel(frame.labels[i], frame, width, height, typesetter))
+            out.push_back(inkBox(OverlayBox::Of::Label, i, *p));
+    for (std::size_t i = 0; i < frame.texts.size(); ++i)
+        if (auto p = placeText(frame.texts[i], width, height, typesetter)) out.push_back(inkBox(OverlayBox::Of::Text, i, *p));
+    for (std::size_t i = 0; i < frame.matrices.size(); ++i) {
+        if (frame.matrices[i].material.opacity <= 0) continue;
+        const MatrixLayout layout = layoutMatrix(frame.matrices[i]);
+        const double scale = height / 720.0;
+        OverlayBox box{OverlayBox::Of::Matrix, i, 1e300, 1e300, -1e300, -1e300};
+        auto grow = [&](double x0, double y0, double x1, double y1) {
+            box.x0 = std::min(box.x0, x0), box.y0 = std::min(box.y0, y0);
+            box.x1 = std::max(box.x1, x1), box.y1 = std::max(box.y1, y1);
+        };
+        for (const ScreenRect& r : layout.brackets) {
+            const double x = placeOnAxis(r.topLeftPx.x, width, scale), y = placeOnAxis(r.topLeftPx.y, height, scale);
+            grow(x, y, x + r.sizePx.x * scale, y + r.sizePx.y * scale);
+        }
+        for (const ScreenText& t : layout.texts)
+            if (auto p = placeText(t, width, height, typesetter)) {
+                const OverlayBox b = inkBox(OverlayBox::Of::Matrix, i, *p);
+                grow(b.x0, b.y0, b.x1, b.y1);
+            }
+        out.push_back(box);
+    }
+    return out;
+}
+
+std::string drawnBy(const DrawList& frame, const OverlayBox& box) {
+    for (const DrawnBy& d : frame.drawnBy) {
+        const std::size_t end = box.of == OverlayBox::Of::Label  ? d.labelsEnd
+                                : box.of == OverlayBox::Of::Text ? d.textsEnd
+                                                                 : d.matricesEnd;
+        if (box.index < end) return d.where;
+    }
+    return "";
 }
 
 }  // namespace cgem::render

@@ -19,6 +19,20 @@ struct MatrixLayout {
 };
 MatrixLayout layoutMatrix(const ScreenMatrix& matrix);
 
+// Where each piece of text lands in a width x height frame: its ink box in
+// pixels (without the halo), so a layout check can see what is cut off by the
+// frame's edge. Matrices give one box for the bracketed block and its label.
+struct OverlayBox {
+    enum class Of { Label, Text, Matrix };
+    Of of;
+    std::size_t index;  // into frame.labels, frame.texts or frame.matrices
+    double x0, y0, x1, y1;
+};
+std::vector<OverlayBox> overlayBoxes(const DrawList& frame, int width, int height, const text::Typesetter& typesetter);
+
+// The object that drew a box, "file:line:column", or "" when the frame does not say.
+std::string drawnBy(const DrawList& frame, const OverlayBox& box);
+
 // Composites the frame's labels, then its rects, the matrices' brackets, its
 // texts and the matrices' texts, each over what came before. Throws
 // RuntimeError when the frame has labels, texts or matrices but no typesetter.

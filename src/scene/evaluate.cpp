@@ -279,7 +279,10 @@ DrawList evaluateFrame(const Scene& scene, double t, const WarningSink& warn) {
     out.background = scene.settings.background;
     FrameBuilder builder(out, scene, envs, warn);
     out.camera = evaluateCamera(scene.camera, builder.environmentAt(t), t, warn);
-    for (const ObjectDef& obj : scene.objects) builder.draw(obj, t, out, 1.0);
+    for (const ObjectDef& obj : scene.objects) {
+        builder.draw(obj, t, out, 1.0);
+        out.drawnBy.push_back({obj.loc.str(), out.labels.size(), out.texts.size(), out.matrices.size()});
+    }
     return out;
 }
 

@@ -467,3 +467,34 @@ TEST_F(CliTest, SceneOutputIsTheDefaultAndDashOOverridesIt) {
     EXPECT_EQ(none.code, 2);
     EXPECT_NE(none.err.find("no output"), std::string::npos) << none.err;
 }
+
+namespace {
+
+// check lays out every text as the renderer would and says which object runs
+// off the frame, once, with when; text that fits says nothing.
+TEST_F(CliTest, CheckWarnsOfTextCutOffByTheFrameOnceWithItsPosition) {
+    const std::string scene = write("clip.yaml",
+                                    "settings: {size: [640, 360], duration: 2, fps: 10}\n"
+                                    "objects:\n"
+                                    "  - text: {text: \"Fits\", position: [40, 40]}\n"
+                                    "  - text: {text: \"Runs off the right edge\", position: [1100, 600]}\n"
+                                    "  - label: {text: \"**v**\", at: [0, 0, 0]}\n");
+    Result r = run({"check", scene});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::vector<std::string> warnings = linesWith(r.err, "warning:");
+    ASSERT_EQ(warnings.size(), 1u) << r.err;
+    EXPECT_EQ(warnings[0].rfind(scene + ":4:5: warning: the text is cut off by the frame's edge at t = 0 s (640x360)", 0),
+              0u)
+        << warnings[0];
+
+    const std::string clean = write("fits.yaml",
+                                    "settings: {size: [640, 360], duration: 1, fps: 10}\n"
+                                    "objects:\n"
+                                    "  - text: {text: \"Fits\", position: [-40, -40], anchor: bottom-right}\n"
+                                    "  - matrix: {value: identity, position: [-20, 20], anchor: top-right}\n");
+    r = run({"check", clean});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(linesWith(r.err, "warning:").empty()) << r.err;
+}
+
+}  // namespace

@@ -190,9 +190,18 @@ CameraView evaluateCamera(const CameraDef& cam, const Environment& env, double t
         view.distance = va.distance + (vb.distance - va.distance) * u;
         view.target = va.target + (vb.target - va.target) * u;
         if (b.level) {
-            // Keep the horizon level: the slerped direction, with no roll about it.
+            // Keep the horizon level: the slerped direction, with the roll each key
+            // has about the pole blended from one to the other (none when both are
+            // level), so the camera never snaps at either key.
+            auto rollOf = [&](const math::ViewFrame& f) {
+                const math::ViewFrame l = math::levelFrame(f, vb.pole);
+                return std::atan2(glm::dot(glm::cross(l.right, f.right), f.back), glm::dot(l.right, f.right));
+            };
             const math::ViewFrame turned = math::frameOf(view.orientation);
-            view.orientation = math::orientationOf(math::levelFrame(turned, vb.pole));
+            const math::ViewFrame level = math::levelFrame(turned, vb.pole);
+            const double roll =
+                (1 - u) * rollOf(math::frameOf(va.orientation)) + u * rollOf(math::frameOf(vb.orientation));
+            view.orientation = glm::angleAxis(roll, level.back) * math::orientationOf(level);
         }
     }
     const math::ViewFrame frame = math::frameOf(view.orientation);

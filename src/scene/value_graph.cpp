@@ -172,6 +172,7 @@ private:
             std::string msg = what + " must be a " + (want == ValueType::Vector ? std::string("vector [x, y, z]")
                                                                                   : std::string(typeName(want)));
             if (e.kind == Expr::Kind::Ref) msg += ", but '" + e.ref + "' is a " + typeName(*t);
+            else msg += std::string(", got a ") + typeName(*t);
             error(e.loc, msg);
         }
     }

@@ -293,7 +293,6 @@ TEST(CameraKeys, LevelUsesTheOrbitsAboutAndTheEyeFormsUpAsThePole) {
 // orbit about z to an orbit about a. evaluateCamera (src/scene/evaluate.cpp)
 // replaces the slerped frame by levelFrame(turned, vb.pole) for every u.
 TEST(CameraKeys, LevelMoveHasNoJumpAtEitherKey) {
-    GTEST_SKIP() << "known bug: level moves snap at keys whose own view is not level about the pole";
     const std::string along = "look_along: {axis: a, right: [1.6, 0, 0]}";
     const std::string orbit = "orbit: {azimuth: -30deg, elevation: 20deg}";
     const std::string orbitAboutA = "orbit: {about: a, azimuth: 40deg, elevation: 20deg}";

@@ -96,7 +96,6 @@ TEST(TypeErrors, ObjectAndCameraPropertiesNameTheTypeOfANamedValue) {
 // matrix") or a named value ("..., but 'M' is a matrix"). GraphCheck::expect
 // in src/scene/value_graph.cpp adds the type only for a Ref.
 TEST(TypeErrors, ObjectAndCameraPropertiesNameTheTypeOfAnExpression) {
-    GTEST_SKIP() << "known bug: GraphCheck::expect names the type it got only for a named value";
     const std::string scene =
         "camera: {eye: {scaling: 2}}\n"
         "objects:\n"

@@ -230,7 +230,6 @@ TEST(Ghost, OfAGroupCopiesEveryChildAtTheGhostsTime) {
 // (`cgem check` dies with SIGSEGV). The ghost's load check only refuses a
 // ghost of a ghost. Skipped because it would take the whole test binary down.
 TEST(Ghost, ThatWouldDrawItselfIsAnErrorAtLoad) {
-    GTEST_SKIP() << "known bug: a ghost of a group that contains it recurses until the stack overflows";
     const std::string inside = test::loadError(
         "objects:\n"
         "  - group:\n"

@@ -158,7 +158,11 @@ EvaluatedView evaluateView(const ViewDef& v, const Environment& env, double t, c
             break;
         case ViewDef::Kind::LookAt: {
             const glm::dvec3 eye = vec(v.eye);
-            out.pole = unitAxisOf(vec(v.up), v.up, warn, "camera up");
+            // `up` is a hint (only its part across the view counts), so any length will do.
+            const glm::dvec3 up = vec(v.up);
+            if (!(glm::length(up) > 1e-12) || !std::isfinite(glm::length(up)))
+                fail(v.up.loc, "camera up must be a non-zero vector");
+            out.pole = glm::normalize(up);
             const auto look = math::lookAtFrame(eye, out.target, out.pole);
             if (!look) fail(v.eye.loc, "the camera's eye is at its target: there is no direction to look");
             frame = look->frame;

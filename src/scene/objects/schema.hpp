@@ -84,6 +84,7 @@ struct KindSpec {
     double defaultOpacity = 1.0;
     std::string defaultColor;  // a palette name; "" = the theme's ink
     bool drawsText = false;    // uses fonts even without a text property (a matrix's entries)
+    bool takesColor = true;    // false: it draws others' shapes in their colours (group, ghost, copy)
     void (*check)(const KindCheck&) = nullptr;  // cross-property rules, at load
     void (*build)(const Props&, Builder&) = nullptr;
 

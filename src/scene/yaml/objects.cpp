@@ -188,6 +188,9 @@ void SceneReader::readObjects(const YAML::Node& n, std::vector<ObjectDef>& into,
                 if (key == "id") {
                     obj.id = it->second.IsScalar() ? it->second.Scalar() : "";
                     if (obj.id.empty()) error(it->second, "id must be a name");
+                } else if (key == "color" && !kind->takesColor) {
+                    error(it->first, kind->name + " takes no color: it draws its objects in their own colours "
+                                     "(colour those)");
                 } else if (key == "color") {
                     readObjectColor(it->second, obj);
                 } else if (key == "opacity") {

@@ -15,7 +15,7 @@ KindSpec kind("angle",
 const auto center = kind.vector("center", glm::dvec3(0), "", "the vertex of the angle");
 const auto axis = kind.axis("axis", false, "turn form: the axis of the turn (unit)");
 const auto start = kind.optionalVector("start", "turn form: where the turn starts");
-const auto angle = kind.number("angle", 0, "0", "turn form: how far it turns");
+const auto angle = kind.number("angle", 0, "", "turn form: how far it turns (required in that form)");
 const auto from = kind.optionalVector("from", "between form: the first vector");
 const auto to = kind.optionalVector("to", "between form: the second vector");
 const auto radius = kind.number("radius", 0.5, "0.5", "the arc's radius");
@@ -75,7 +75,7 @@ void build(const Props& p, Builder& b) {
 void check(const KindCheck& c) {
     const bool anyTurn = c.given(axis) || c.given(start) || c.given(angle);
     const bool anyBetween = c.given(from) || c.given(to);
-    const bool turn = c.given(axis) && c.given(start) && !anyBetween;
+    const bool turn = c.given(axis) && c.given(start) && c.given(angle) && !anyBetween;
     const bool between = c.given(from) && c.given(to) && !anyTurn;
     if (turn == between)
         c.error("angle takes either axis, start and angle (a turn about an axis) or from and to (the angle between two "

@@ -36,7 +36,7 @@ void check(const KindCheck& c) {
     else if (original->kind == c.def.kind) c.error(c[of].loc, "a copy cannot copy another copy (copy its original)");
 }
 
-const bool registered = (kind.check = check, kind.build = build, true);
+const bool registered = (kind.takesColor = false, kind.check = check, kind.build = build, true);
 
 }  // namespace
 

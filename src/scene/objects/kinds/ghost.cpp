@@ -59,7 +59,7 @@ void check(const KindCheck& c) {
                                  seconds(c.scene.settings.durationSec) + ")");
 }
 
-const bool registered = (kind.defaultOpacity = 0.3, kind.check = check, kind.build = build, true);
+const bool registered = (kind.takesColor = false, kind.defaultOpacity = 0.3, kind.check = check, kind.build = build, true);
 
 }  // namespace
 

@@ -10,6 +10,7 @@ endif()
 
 option(CGEM_BUILD_TESTS "Build the unit tests" ON)
 option(CGEM_WERROR "Treat warnings as errors" OFF)
+option(CGEM_FUZZ "Build the libFuzzer targets (clang; see scripts/fuzz.sh)" OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
@@ -88,6 +89,12 @@ target_link_libraries(cgem_imageio PUBLIC cgem_core PRIVATE PkgConfig::OIIO)
 
 cgem_module(cli)
 target_link_libraries(cgem_cli PUBLIC cgem_core cgem_math cgem_scene cgem_render cgem_encode cgem_imageio)
+
+if(CGEM_FUZZ)
+  add_executable(fuzz_scene tests/fuzz/scene_fuzzer.cpp)
+  target_link_libraries(fuzz_scene PRIVATE cgem_scene)
+  target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)
+endif()
 
 add_executable(cgem src/main.cpp)
 target_link_libraries(cgem PRIVATE cgem_cli)

@@ -1,0 +1,25 @@
+// libFuzzer target: any bytes as a scene file, through the reader, the value
+// graph check, the label markup and ${...} templates and the evaluator. A bad
+// scene may only ever be an InputError; anything else (a crash, a sanitizer
+// report, another exception) is a bug. Built by scripts/fuzz.sh.
+#include "core/diagnostics.hpp"
+#include "scene/evaluate.hpp"
+#include "scene/load_yaml.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const std::string text(reinterpret_cast<const char*>(data), size);
+    const cgem::WarningSink ignore = [](const std::string&) {};
+    try {
+        const cgem::scene::Scene scene = cgem::scene::loadSceneString(text, "fuzz.yaml", ignore);
+        // A few frames between the ends the loader already evaluated.
+        const double end = scene.settings.durationSec;
+        for (double t : {end * 0.37, end * 0.5}) cgem::scene::evaluate(scene, t, ignore);
+    } catch (const cgem::InputError&) {
+        // Bad input, reported as such: the expected outcome for most inputs.
+    }
+    return 0;
+}

@@ -92,6 +92,9 @@ public:
     void error(const SourceLoc& loc, const std::string& message) const { error_(loc, message); }
     void error(const std::string& message) const { error_(def.loc, message); }
     const ObjectDef* find(const std::string& id) const;
+    // Whether drawing `from` draws `target`: through a group's objects and the
+    // objects that ghosts and copies name (so one inside what it copies never ends).
+    bool reaches(const ObjectDef& from, const ObjectDef& target) const;
 
 private:
     std::function<void(const SourceLoc&, const std::string&)> error_;

@@ -5,6 +5,7 @@
 #include "scene/text_template.hpp"
 
 #include <algorithm>
+#include <set>
 #include <stdexcept>
 
 namespace cgem::scene {
@@ -166,6 +167,22 @@ const ObjectDef* KindCheck::find(const std::string& id) const {
         if (!found && o.id == id) found = &o;
     });
     return found;
+}
+
+bool KindCheck::reaches(const ObjectDef& from, const ObjectDef& target) const {
+    std::set<const ObjectDef*> seen;
+    std::function<bool(const ObjectDef&)> walk = [&](const ObjectDef& o) {
+        if (&o == &target) return true;
+        if (!seen.insert(&o).second) return false;
+        for (size_t i = 0; i < o.props.size(); ++i)
+            if (o.kind->props[i].type == PropType::ObjectRef && o.props[i].given)
+                if (const ObjectDef* named = find(std::get<std::string>(o.props[i].fixed)); named && walk(*named))
+                    return true;
+        for (const ObjectDef& child : o.children)
+            if (walk(child)) return true;
+        return false;
+    };
+    return walk(from);
 }
 
 void forEachObject(const std::vector<ObjectDef>& objects, const std::function<void(const ObjectDef&)>& f) {

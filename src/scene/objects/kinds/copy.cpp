@@ -34,6 +34,8 @@ void check(const KindCheck& c) {
     if (!original) c.error(c[of].loc, "copy of '" + id + "': no object has that id");
     else if (original == &c.def) c.error(c[of].loc, "a copy cannot copy itself");
     else if (original->kind == c.def.kind) c.error(c[of].loc, "a copy cannot copy another copy (copy its original)");
+    else if (c.reaches(*original, c.def))
+        c.error(c[of].loc, "copy of '" + id + "' would draw itself: drawing '" + id + "' draws this copy again");
 }
 
 const bool registered = (kind.takesColor = false, kind.check = check, kind.build = build, true);

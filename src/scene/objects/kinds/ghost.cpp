@@ -2,7 +2,6 @@
 #include "scene/objects/build.hpp"
 
 #include <cstdio>
-#include <set>
 
 namespace cgem::scene {
 namespace {
@@ -31,26 +30,13 @@ std::string seconds(double t) {
     return buf;
 }
 
-// Whether drawing `o` draws `target`: through its children, and through the
-// objects the ghosts among them copy.
-bool draws(const KindCheck& c, const ObjectDef& o, const ObjectDef* target, std::set<const ObjectDef*>& seen) {
-    if (&o == target) return true;
-    if (!seen.insert(&o).second) return false;
-    if (o.kind == c.def.kind && o.given(of))
-        if (const ObjectDef* copied = c.find(std::get<std::string>(o[of].fixed)))
-            if (draws(c, *copied, target, seen)) return true;
-    for (const ObjectDef& child : o.children)
-        if (draws(c, child, target, seen)) return true;
-    return false;
-}
-
 void check(const KindCheck& c) {
     if (!c.given(of)) return;  // reported as a missing required property
     const std::string& id = std::get<std::string>(c[of].fixed);
     const ObjectDef* original = c.find(id);
     if (!original) c.error("ghost of '" + id + "': no object has that id");
     else if (original->kind == c.def.kind) c.error("a ghost cannot copy another ghost");
-    else if (std::set<const ObjectDef*> seen; draws(c, *original, &c.def, seen))
+    else if (c.reaches(*original, c.def))
         c.error("ghost of '" + id + "' would draw itself: drawing '" + id + "' draws this ghost again");
     if (!c.given(time)) return;
     const double t = std::get<double>(c[time].fixed);

@@ -1,5 +1,7 @@
 #include "scene/text_template.hpp"
 
+#include "core/limits.hpp"
+
 #include "core/error.hpp"
 #include "scene/scene.hpp"
 
@@ -42,7 +44,7 @@ std::vector<TemplateField> parseTemplate(const std::string& text) {
 
 std::string formatNumber(double value, const TemplateField& field, int defaultDecimals) {
     const int decimals = field.decimals >= 0 ? field.decimals : (field.degrees ? 1 : defaultDecimals);
-    double v = field.degrees ? value * 180.0 / 3.14159265358979323846 : value;
+    double v = field.degrees ? value / kRadPerDeg : value;
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*f", decimals, std::abs(v));
     // No "-0.000": a value that rounds to zero has no sign.

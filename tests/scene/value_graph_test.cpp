@@ -89,3 +89,14 @@ TEST(ValueGraph, UndefinedNamesCyclesAndTypeErrorsAtTheirPositions) {
 
 }  // namespace
 }  // namespace cgem::scene
+
+namespace cgem::scene {
+namespace {
+
+TEST(MatrixLiteral, TheWrongNumberOfRowsSaysMatrix) {
+    const std::string what = test::loadError("values:\n  M: [[1, 0, 0], [0, 1, 0]]\n");
+    EXPECT_TRUE(test::hasError(what, "2:6", {"a matrix is three rows", "got 2 rows"})) << what;
+}
+
+}  // namespace
+}  // namespace cgem::scene

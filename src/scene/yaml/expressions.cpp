@@ -36,8 +36,13 @@ Expr SceneReader::readExpr(const YAML::Node& n) {
     }
     if (n.IsSequence()) {
         // [x, y, z] is a vector; [[..], [..], [..]] a matrix, written by rows.
-        if (n.size() == 3 && n[0].IsSequence()) {
+        if (n.size() > 0 && n[0].IsSequence()) {
             e.kind = Expr::Kind::Matrix;
+            if (n.size() != 3) {
+                error(n, "a matrix is three rows of three numbers [[a, b, c], [d, e, f], [g, h, i]], got " +
+                             std::to_string(n.size()) + " rows");
+                return e;
+            }
             for (int r = 0; r < 3; ++r) {
                 if (!n[r].IsSequence() || n[r].size() != 3) {
                     error(n[r], "a matrix is three rows of three numbers [[a, b, c], [d, e, f], [g, h, i]]");

@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <sys/wait.h>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -495,6 +497,25 @@ TEST_F(CliTest, CheckWarnsOfTextCutOffByTheFrameOnceWithItsPosition) {
     r = run({"check", clean});
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_TRUE(linesWith(r.err, "warning:").empty()) << r.err;
+}
+
+}  // namespace
+
+namespace {
+
+// Output that never reaches its file is a failure (coreutils' close_stdout):
+// the binary itself, since the check is in main.
+TEST(CliBinary, LostStandardOutputExitsOneNotZero) {
+    if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full here";
+    const std::string cgem = CGEM_BINARY;
+    auto status = [](const std::string& command) {
+        const int raw = std::system(command.c_str());
+        return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    };
+    EXPECT_EQ(status(cgem + " matrix --axis 1,0,0 --angle 90deg --json > /dev/null 2>&1"), 0);
+    EXPECT_EQ(status(cgem + " matrix --axis 1,0,0 --angle 90deg --json > /dev/full 2>/dev/null"), 1);
+    EXPECT_EQ(status(cgem + " --version > /dev/full 2>/dev/null"), 1);
+    EXPECT_EQ(status(cgem + " matrix --axis 1,0,0 --angle 90deg >&- 2>/dev/null"), 1);
 }
 
 }  // namespace

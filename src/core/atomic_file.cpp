@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
@@ -11,6 +12,14 @@
 namespace cgem {
 
 namespace fs = std::filesystem;
+
+std::string temporaryName(const std::string& base, const std::string& tag, const std::string& extension) {
+    constexpr std::size_t kNameMax = 255;
+    std::string tail = tag + extension;
+    if (tail.size() + 2 > kNameMax) tail = tag;  // an absurd extension: keep the name legal
+    std::string head = base.substr(0, std::min(base.size(), kNameMax - 1 - tail.size()));
+    return "." + head + tail;
+}
 
 AtomicOutputPath::AtomicOutputPath(fs::path finalPath) : final_(std::move(finalPath)) {
     fs::path dir = final_.parent_path();
@@ -22,9 +31,8 @@ AtomicOutputPath::AtomicOutputPath(fs::path finalPath) : final_(std::move(finalP
         throw InputError("output path is a directory: " + final_.string());
     static std::atomic<unsigned> counter{0};
     // Keep the extension last so libraries that pick a format by name still can.
-    std::string stem = "." + final_.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                       std::to_string(counter++);
-    temp_ = dir / (stem + final_.extension().string());
+    const std::string tag = ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+    temp_ = dir / temporaryName(final_.stem().string(), tag, final_.extension().string());
 }
 
 AtomicOutputPath::~AtomicOutputPath() {

@@ -6,6 +6,11 @@
 
 namespace cgem {
 
+// A hidden temporary's name beside a final one: "." + base + tag + extension,
+// with base shortened so the whole stays within NAME_MAX (255 bytes): a final
+// name that fits must never fail because its temporary does not.
+std::string temporaryName(const std::string& base, const std::string& tag, const std::string& extension);
+
 class AtomicOutputPath {
 public:
     // Chooses a unique temporary name in the same directory as finalPath (so

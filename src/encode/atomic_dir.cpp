@@ -1,5 +1,6 @@
 #include "encode/atomic_dir.hpp"
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
 #include <algorithm>
@@ -56,7 +57,7 @@ AtomicOutputDir::AtomicOutputDir(fs::path finalDir, std::string framePattern) {
         throw InputError("output directory does not exist: " + dir.string() + " (for " + finalDir.string() + ")");
     checkReplaceable();
 
-    temp_ = dir / ("." + name + uniqueSuffix(".tmp-"));
+    temp_ = dir / temporaryName(name, uniqueSuffix(".tmp-"), "");
     if (!fs::create_directory(temp_, ec) || ec)
         throw RuntimeError("cannot create " + temp_.string() + ": " + (ec ? ec.message() : std::string("it exists")));
 }

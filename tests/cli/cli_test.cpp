@@ -519,3 +519,21 @@ TEST(CliBinary, LostStandardOutputExitsOneNotZero) {
 }
 
 }  // namespace
+
+namespace {
+
+// A final name that fits in NAME_MAX works even though its temporary, with its
+// ".tmp-PID-N" tag, would not: the temporary's name is shortened instead.
+TEST_F(CliTest, LongestFileNamesStillRenderAtomically) {
+    const std::string scene = write("tiny.yaml", kTinyScene);
+    const std::string file = std::string(251, 'n') + ".mp4";  // 255 bytes
+    const std::string dir = std::string(255, 'd');              // a PNG sequence directory
+    Result r = run({"render", scene, "-o", path(file), "-o", path(dir) + "/"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_GT(fs::file_size(path(file)), 0u);
+    EXPECT_TRUE(fs::exists(path(dir) + "/frame_00000.png"));
+    for (const auto& entry : fs::directory_iterator(path("")))
+        EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << "left " << entry.path();
+}
+
+}  // namespace

@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -27,17 +28,21 @@ Scene loadSceneString(const std::string& text, const std::string& fileName, cons
 }
 
 Scene loadSceneFile(const std::string& path, const WarningSink& warn) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": error: is a directory, not a scene file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": error: cannot open scene file: " + std::strerror(errno));
-    in.seekg(0, std::ios::end);
-    const auto size = static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg()));
-    if (size > kMaxSceneFileBytes)
-        throw InputError(path + ": error: scene file is " + std::to_string(size) + " bytes; the limit is " +
-                         std::to_string(kMaxSceneFileBytes));
-    in.seekg(0);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return loadSceneString(text.str(), path, warn);
+    // Read at most one byte past the limit, so /dev/zero or an endless pipe
+    // stops at the limit instead of filling memory.
+    std::string text;
+    char chunk[65536];
+    while (text.size() <= kMaxSceneFileBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+        text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (in.bad()) throw InputError(path + ": error: cannot read scene file: " + std::strerror(errno));
+    if (text.size() > kMaxSceneFileBytes)
+        throw InputError(path + ": error: scene file is larger than the limit of " + std::to_string(kMaxSceneFileBytes) +
+                         " bytes");
+    return loadSceneString(text, path, warn);
 }
 
 }  // namespace cgem::scene

@@ -537,3 +537,22 @@ TEST_F(CliTest, LongestFileNamesStillRenderAtomically) {
 }
 
 }  // namespace
+
+namespace {
+
+// Reading is bounded: an endless file stops at the limit with a clear
+// message, a directory is named as one, and a pipe still works.
+TEST_F(CliTest, SceneInputIsReadWithABound) {
+    Result zero = run({"check", "/dev/zero"});
+    EXPECT_EQ(zero.code, 2);
+    EXPECT_NE(zero.err.find("/dev/zero: error: scene file is larger than the limit of 4194304 bytes"), std::string::npos)
+        << zero.err;
+    Result dir = run({"check", path("")});
+    EXPECT_EQ(dir.code, 2);
+    EXPECT_NE(dir.err.find("is a directory, not a scene file"), std::string::npos) << dir.err;
+    EXPECT_EQ(dir.err.find("9223372036854775807"), std::string::npos) << dir.err;
+    const std::string scene = write("tiny.yaml", kTinyScene);
+    EXPECT_EQ(run({"check", scene}).code, 0);
+}
+
+}  // namespace

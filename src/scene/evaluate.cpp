@@ -30,6 +30,27 @@ glm::dvec3 unitAxisOf(const glm::dvec3& axis, const Expr& e, const WarningSink& 
     return checked.unitAxis;
 }
 
+bool isFinite(const Value& v) {
+    switch (v.type) {
+        case ValueType::Scalar: return std::isfinite(v.scalar);
+        case ValueType::Vector: return std::isfinite(v.vector.x) && std::isfinite(v.vector.y) && std::isfinite(v.vector.z);
+        case ValueType::Matrix:
+            for (int c = 0; c < 3; ++c)
+                for (int r = 0; r < 3; ++r)
+                    if (!std::isfinite(v.matrix[c][r])) return false;
+            return true;
+    }
+    return false;
+}
+
+std::string describe(const Value& v) {
+    char buf[96];
+    if (v.type == ValueType::Scalar) std::snprintf(buf, sizeof buf, "%g", v.scalar);
+    else if (v.type == ValueType::Vector) std::snprintf(buf, sizeof buf, "(%g, %g, %g)", v.vector.x, v.vector.y, v.vector.z);
+    else std::snprintf(buf, sizeof buf, "a matrix with a non-finite entry");
+    return buf;
+}
+
 }  // namespace
 
 double ease(Easing easing, double u) {
@@ -109,7 +130,13 @@ Value evaluateExpr(const Expr& e, const Environment& env, double t, const Warnin
                                     typeName(a.back().type));
         if (spec.unitAxis) a.back().vector = unitAxisOf(a.back().vector, e.args[i], warn, spec.key);
     }
-    return op.evaluate(OperandValues(e, a, warn));
+    const Value result = op.evaluate(OperandValues(e, a, warn));
+    // A value that overflowed or lost its meaning is said where it is computed,
+    // not drawn as a blank frame or a "(nan, ...)" label later.
+    if (!isFinite(result))
+        fail(e.loc, std::string("'") + op.key + "' gives a value that is not finite: " + describe(result) +
+                        "; check its operands");
+    return result;
 }
 
 Environment evaluateValues(const Scene& scene, double t, const WarningSink& warn) {
@@ -214,6 +241,9 @@ CameraView evaluateCamera(const CameraDef& cam, const Environment& env, double t
     out.eye = view.target + view.distance * frame.back;
     out.upHint = frame.up;  // exact: the renderer's lookAt keeps it
     out.fovYDeg = evaluateExpr(cam.fovYRad, env, t, warn).scalar * 180.0 / kPi;
+    if (!(out.fovYDeg > 0 && out.fovYDeg < 180))
+        fail(cam.fovYRad.loc, "camera fov must be between 0 and 180 degrees, got " + describe(Value::of(out.fovYDeg)) +
+                                  " degrees");
     return out;
 }
 

@@ -318,18 +318,18 @@ TEST_F(EvalTest, JsonParsesAndHoldsTheSameNumbersInFileOrder) {
 }
 
 // inf cannot be written in JSON: null, a warning naming the value, exit 0.
-TEST_F(EvalTest, NonFiniteNumbersAreNullInJsonWithAWarning) {
+// A value that overflows is an error where it is computed (the evaluator checks
+// every operation's result), so eval never has to print inf or invalid JSON.
+TEST_F(EvalTest, NonFiniteValuesAreAnErrorAtTheOperation) {
     const std::string scene = write("big.yaml", "values:\n  ok: 2\n  big: {dot: [[1e200, 0, 0], [1e200, 0, 0]]}\n");
-    Result json = run({"eval", scene, "--json"});
-    ASSERT_EQ(json.code, 0) << json.err;
-    const Json doc = parseJson(json.out);  // valid JSON
-    EXPECT_EQ(doc.at("values").at("big").at("value").kind, Json::Null);
-    EXPECT_EQ(doc.at("values").at("ok").at("value").number, 2.0);
-    EXPECT_NE(json.err.find(scene + ":3:3: warning: value big = inf"), std::string::npos) << json.err;
-    EXPECT_NE(json.err.find("null"), std::string::npos) << json.err;
-    Result text = run({"eval", scene});
-    ASSERT_EQ(text.code, 0) << text.err;
-    EXPECT_NE(text.out.find("big = inf\n"), std::string::npos) << text.out;
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"eval", scene, "--json"}, std::vector<std::string>{"eval", scene}}) {
+        Result r = run(args);
+        EXPECT_EQ(r.code, 2) << r.err;
+        EXPECT_NE(r.err.find(scene + ":3:8: error: 'dot' gives a value that is not finite: inf"), std::string::npos)
+            << r.err;
+        EXPECT_EQ(r.out, "");
+    }
 }
 
 TEST_F(EvalTest, TimeOutsideTheSceneIsAnError) {

@@ -100,3 +100,30 @@ TEST(MatrixLiteral, TheWrongNumberOfRowsSaysMatrix) {
 
 }  // namespace
 }  // namespace cgem::scene
+
+namespace cgem::scene {
+namespace {
+
+TEST(Finite, AComputedValueThatIsNotFiniteIsAnErrorWhereItIsComputedAndWhen) {
+    const std::string what = test::loadError(
+        "settings: {duration: 2}\n"
+        "values:\n"
+        "  s: {track: [[0, 1], [2, 1e300]]}\n"
+        "  big: {scale: [1e300, 0, 0], by: s}\n"
+        "objects: [{arrow: {to: big}}]\n");
+    EXPECT_TRUE(test::hasError(what, "4:8", {"'scale' gives a value that is not finite: (inf, 0, 0)", "(at t = 2 s)"}))
+        << what;
+}
+
+TEST(Finite, TheFieldOfViewIsBetweenZeroAndHalfATurn) {
+    for (const char* fov : {"0", "-10deg", "180deg", "200deg"}) {
+        const std::string what =
+            test::loadError(std::string("camera: {orbit: {azimuth: 0}, fov: ") + fov + "}\nobjects: [{arrow: {to: x}}]\n");
+        EXPECT_TRUE(test::hasError(what, "1:36", {"camera fov must be between 0 and 180 degrees"})) << fov << ": " << what;
+    }
+    WarningLog log;
+    EXPECT_NO_THROW(test::load("camera: {orbit: {azimuth: 0}, fov: 179deg}\n", log));
+}
+
+}  // namespace
+}  // namespace cgem::scene

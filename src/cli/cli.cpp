@@ -394,7 +394,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
             app.exit(e, out, err);
             return 0;
         }
-        err << "cgem: " << e.what() << "\nRun 'cgem --help' for usage.\n";
+        err << "cgem: " << terminalSafe(e.what()) << "\nRun 'cgem --help' for usage.\n";
         return 2;
     }
 
@@ -407,13 +407,13 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     } catch (const InputError& e) {
         const std::string msg = e.what();
         // Scene errors already start with file:line:column.
-        err << (msg.rfind(scenePath, 0) == 0 && !scenePath.empty() ? "" : "cgem: error: ") << msg << "\n";
+        err << (msg.rfind(scenePath, 0) == 0 && !scenePath.empty() ? "" : "cgem: error: ") << terminalSafe(msg) << "\n";
         return 2;
     } catch (const Interrupted& i) {
         err << "\ncgem: interrupted by signal " << i.signal << "; no output was left behind\n";
         return 128 + i.signal;
     } catch (const std::exception& e) {
-        err << "cgem: error: " << e.what() << "\n";
+        err << "cgem: error: " << terminalSafe(e.what()) << "\n";
         return 1;
     }
     return 2;

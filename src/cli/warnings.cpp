@@ -1,9 +1,31 @@
 #include "cli/warnings.hpp"
 
+#include <cstdio>
+
 #include <cctype>
 #include <ostream>
 
 namespace cgem::cli {
+
+std::string terminalSafe(const std::string& text) {
+    std::string out;
+    out.reserve(text.size());
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        const bool c0 = (c < 0x20 && c != '\n' && c != '\t') || c == 0x7f;
+        // U+0080..U+009F in UTF-8: 0xC2 then 0x80..0x9F.
+        const bool c1 = c == 0xc2 && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) >= 0x80 &&
+                        static_cast<unsigned char>(text[i + 1]) <= 0x9f;
+        if (!c0 && !c1) {
+            out += text[i];
+            continue;
+        }
+        char buf[8];
+        std::snprintf(buf, sizeof buf, "\\x%02x", c1 ? static_cast<unsigned char>(text[++i]) : c);
+        out += buf;
+    }
+    return out;
+}
 
 namespace {
 
@@ -65,11 +87,11 @@ void WarningPrinter::flush() {
         if (g.positions.empty()) continue;
         const std::string& first = g.positions.front();
         if (first.empty()) {
-            err_ << g.text << "\n";
+            err_ << terminalSafe(g.text) << "\n";
             g.positions.clear();
             continue;
         }
-        err_ << first << kMarker << g.text;
+        err_ << terminalSafe(first) << kMarker << terminalSafe(g.text);
         if (g.positions.size() > 1) {
             const std::string firstFile = splitPosition(first).first;
             err_ << " (and " << g.positions.size() - 1 << " more " << (g.positions.size() == 2 ? "use" : "uses")
@@ -80,7 +102,7 @@ void WarningPrinter::flush() {
                     break;
                 }
                 const auto [file, lineColumn] = splitPosition(g.positions[i]);
-                err_ << (i > 1 ? ", " : "") << (!file.empty() && file == firstFile ? lineColumn : g.positions[i]);
+                err_ << (i > 1 ? ", " : "") << terminalSafe(!file.empty() && file == firstFile ? lineColumn : g.positions[i]);
             }
             err_ << ")";
         }

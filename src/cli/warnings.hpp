@@ -16,6 +16,11 @@
 
 namespace cgem::cli {
 
+// `text` safe to print on a terminal: control bytes (ESC, OSC, BEL, ... and the
+// C1 controls), which a scene file could carry into a message, become \xNN;
+// newlines and tabs stay.
+std::string terminalSafe(const std::string& text);
+
 class WarningPrinter {
 public:
     // At most this many further positions are listed, then "...".

@@ -556,3 +556,20 @@ TEST_F(CliTest, SceneInputIsReadWithABound) {
 }
 
 }  // namespace
+
+namespace {
+
+// A scene's bytes reach the terminal through messages: control sequences (ESC,
+// OSC, BEL, C1) must arrive escaped, never as commands to the terminal.
+TEST_F(CliTest, ControlBytesFromASceneAreEscapedInMessages) {
+    const std::string scene = write("esc.yaml", "objects:\n  - arrow: {to: x, \"\x1b]0;pwned\x07\xc2\x9b\": 1}\n");
+    Result r = run({"check", scene});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.err.find('\x1b'), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\x07'), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("\xc2\x9b"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("unknown key '\\x1b]0;pwned\\x07\\x9b'"), std::string::npos) << r.err;
+    EXPECT_EQ(cgem::cli::terminalSafe("θ = 90°\tok\n"), "θ = 90°\tok\n");  // text and layout stay
+}
+
+}  // namespace

@@ -209,9 +209,16 @@ TextDef SceneReader::readText(const YAML::Node& n) {
     t.loc = locOf(n);
     t.markup = n.Scalar();
     try {
-        std::string sample = t.markup;
-        const auto fields = parseTemplate(sample);
-        for (auto f = fields.rbegin(); f != fields.rend(); ++f) sample.replace(f->begin, f->end - f->begin, "0");
+        // The markup is checked with every field as a plain 0 (built in one pass:
+        // linear however many fields there are).
+        const auto fields = parseTemplate(t.markup);
+        std::string sample;
+        std::size_t copied = 0;
+        for (const TemplateField& f : fields) {
+            sample.append(t.markup, copied, f.begin - copied).append("0");
+            copied = f.end;
+        }
+        sample.append(t.markup, copied, std::string::npos);
         text::parseMarkup(sample);
         for (const TemplateField& f : fields) {
             Expr ref;

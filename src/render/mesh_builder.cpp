@@ -14,9 +14,14 @@ constexpr int kTubeSides = 14;
 // Segments per full turn for arcs and cone surfaces: smooth at 1080p.
 constexpr int kSegmentsPerTurn = 180;
 
-int segmentsFor(double sweepRad) {
-    return std::max(1, static_cast<int>(std::ceil(std::abs(sweepRad) / (2 * kPi) * kSegmentsPerTurn)));
+// A count computed in double becomes an int only within bounds: a huge or NaN
+// input must not be undefined behaviour (a float-to-int overflow).
+int boundedCount(double n) {
+    if (!(n >= 1)) return 1;
+    return n >= MeshBuilder::kMaxPieces ? MeshBuilder::kMaxPieces : static_cast<int>(n);
 }
+
+int segmentsFor(double sweepRad) { return boundedCount(std::ceil(std::abs(sweepRad) / (2 * kPi) * kSegmentsPerTurn)); }
 
 // The cofactor matrix det(m) * inverse(transpose(m)): maps a surface normal
 // like the inverse transpose but stays defined when m flattens space.
@@ -138,7 +143,7 @@ void MeshBuilder::add(const SegmentPrim& s) {
         return;
     }
     // Dash and gap of equal length, starting and ending with a dash.
-    const int dashes = std::max(1, static_cast<int>(std::round((len / s.dashLength + 1) / 2)));
+    const int dashes = boundedCount(std::round((len / s.dashLength + 1) / 2));
     const double period = len / (2 * dashes - 1);
     for (int i = 0; i < dashes; ++i) {
         const double a = 2 * i * period, b = a + period;

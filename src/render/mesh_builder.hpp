@@ -34,6 +34,9 @@ public:
     // Head proportions relative to the shaft radius (exposed for tests).
     static constexpr double kHeadRadiusPerShaft = 2.6;
     static constexpr double kHeadLengthPerShaft = 7.0;
+    // At most this many segments in one arc or cone, or dashes in one line:
+    // bounds memory for absurd inputs until the scene's work budget refuses them.
+    static constexpr int kMaxPieces = 1 << 14;
 
 private:
     // The affine map applied to the triangles being emitted, while a placed

@@ -186,3 +186,33 @@ TEST(MeshBuilder, FlattenedPlaneAddsNothing) {
     mesh.add(PlanePrim{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {}});
     EXPECT_TRUE(mesh.vertices().empty());
 }
+
+namespace cgem::render {
+namespace {
+
+// Counts computed in double are bounded before they become ints: no undefined
+// float-to-int conversion (UBSan's float-cast-overflow) and bounded memory.
+TEST(MeshBuilderBounds, HugeOrNaNSweepsAndDashesStayBounded) {
+    const double nan = std::nan("");
+    for (double sweep : {-5e299, nan}) {
+        MeshBuilder mesh;
+        mesh.add(ArcPrim{{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, sweep, 0.01, {}, {}});
+        EXPECT_LE(mesh.vertices().size(), 2 * static_cast<size_t>(MeshBuilder::kMaxPieces) * 14 * 6) << sweep;
+        // Not one segment, as a wrapped-around int used to give: the arc is drawn at the bound.
+        if (!std::isnan(sweep)) {
+            EXPECT_GE(mesh.vertices().size(), static_cast<size_t>(MeshBuilder::kMaxPieces) * 14 * 6 / 2);
+        }
+        MeshBuilder cone;
+        cone.add(ConeSurfacePrim{{0, 0, 0}, {0, 0, 1}, {1, 0, 1}, sweep, {}, {}});
+        EXPECT_LE(cone.vertices().size(), 2 * static_cast<size_t>(MeshBuilder::kMaxPieces) * 12) << sweep;
+    }
+    for (double dash : {1e-300}) {
+        MeshBuilder mesh;
+        mesh.add(SegmentPrim{{0, 0, 0}, {1, 0, 0}, 0.01, dash, {}});
+        EXPECT_GT(mesh.vertices().size(), 0u);
+        EXPECT_LE(mesh.vertices().size(), 2 * static_cast<size_t>(MeshBuilder::kMaxPieces) * 14 * 12) << dash;
+    }
+}
+
+}  // namespace
+}  // namespace cgem::render

@@ -573,3 +573,43 @@ TEST_F(CliTest, ControlBytesFromASceneAreEscapedInMessages) {
 }
 
 }  // namespace
+
+namespace {
+
+// Frame k of a render is the scene at t = k / fps, exactly as `still --time`
+// draws it: an off-by-one in time (frame i at (i+1)/fps) fails here.
+TEST_F(CliTest, FrameKOfARenderIsTheStillAtKOverFps) {
+    const std::string scene = write("tiny.yaml", kTinyScene);
+    ASSERT_EQ(run({"render", scene, "-o", path("frames") + "/"}).code, 0);
+    for (int k : {0, 2, 4}) {
+        const std::string still = path("still" + std::to_string(k) + ".png");
+        char t[16];
+        std::snprintf(t, sizeof t, "%g", k / 10.0);
+        ASSERT_EQ(run({"still", scene, "--time", t, "-o", still}).code, 0);
+        char frame[32];
+        std::snprintf(frame, sizeof frame, "/frame_%05d.png", k);
+        EXPECT_TRUE(cgem::imageio::readImage(still) == cgem::imageio::readImage(path("frames") + frame)) << "k=" << k;
+    }
+    // And neighbouring frames differ (the arrow turns), so the comparison means something.
+    EXPECT_FALSE(cgem::imageio::readImage(path("frames") + "/frame_00002.png") ==
+                 cgem::imageio::readImage(path("frames") + "/frame_00003.png"));
+}
+
+// --fps and --size reach the file: its header and its number of frames.
+TEST_F(CliTest, FpsAndSizeOverridesReachTheFilesHeaderAndFrameCount) {
+    const std::string scene = write("tiny.yaml", kTinyScene);  // 64x48, 10 fps, 0.5 s
+    ASSERT_EQ(run({"render", scene, "--fps", "24", "--size", "80x60", "-o", path("x.y4m")}).code, 0);
+    std::ifstream in(path("x.y4m"), std::ios::binary);
+    std::string header;
+    std::getline(in, header);
+    EXPECT_NE(header.find(" W80 "), std::string::npos) << header;
+    EXPECT_NE(header.find(" H60 "), std::string::npos) << header;
+    EXPECT_NE(header.find(" F24:1"), std::string::npos) << header;
+    const std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    size_t frames = 0;
+    for (size_t at = body.find("FRAME"); at != std::string::npos; at = body.find("FRAME", at + 5)) ++frames;
+    EXPECT_EQ(frames, 12u);  // 0.5 s at 24 fps
+    EXPECT_EQ(body.size(), frames * (6 + 80 * 60 * 3 / 2));
+}
+
+}  // namespace

@@ -1,11 +1,15 @@
 #include "cli/cli.hpp"
 
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
 
 int main(int argc, char** argv) {
+    // A file-size limit (ulimit -f) makes write() fail with EFBIG, reported like
+    // a full disk, instead of killing the process with nothing said.
+    std::signal(SIGXFSZ, SIG_IGN);
     std::vector<std::string> args(argv + 1, argv + argc);
     int code = cgem::cli::run(args, std::cout, std::cerr);
     // Output that never reached its file is a failure, as in coreutils'

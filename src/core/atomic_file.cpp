@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 #include <system_error>
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace cgem {
@@ -47,6 +48,36 @@ void AtomicOutputPath::commit() {
     fs::rename(temp_, final_, ec);
     if (ec) throw RuntimeError("cannot move " + temp_.string() + " to " + final_.string() + ": " + ec.message());
     committed_ = true;
+}
+
+void writeFileAtomically(const fs::path& path, const unsigned char* bytes, std::size_t size, const std::string& what) {
+    AtomicOutputPath out(path);
+    const std::string temp = out.tempPath().string();
+    auto failed = [&](const char* step) {
+        return RuntimeError("cannot write " + what + " " + path.string() + ": " + step + " " + temp + ": " +
+                            std::strerror(errno));
+    };
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0) throw failed("open");
+    std::size_t done = 0;
+    while (done < size) {
+        const ssize_t n = ::write(fd, bytes + done, size - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            if (n == 0) errno = ENOSPC;
+            const RuntimeError error = failed("write");
+            ::close(fd);
+            throw error;
+        }
+        done += static_cast<std::size_t>(n);
+    }
+    if (::fsync(fd) != 0 && errno != EINVAL) {  // EINVAL: a file system that cannot sync (fine)
+        const RuntimeError error = failed("fsync");
+        ::close(fd);
+        throw error;
+    }
+    if (::close(fd) != 0) throw failed("close");
+    out.commit();
 }
 
 }  // namespace cgem

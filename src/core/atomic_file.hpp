@@ -33,4 +33,11 @@ private:
     bool committed_ = false;
 };
 
+// Writes `bytes` to `path` atomically: a temporary beside it, every write(2)
+// checked (a full disk is an error, never a short file), fsync, close checked,
+// then rename. On any failure the temporary is removed and `path` is untouched.
+// `what` names the file in messages ("still", "manifest").
+void writeFileAtomically(const std::filesystem::path& path, const unsigned char* bytes, std::size_t size,
+                         const std::string& what);
+
 }  // namespace cgem

@@ -3,28 +3,36 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 namespace cgem::imageio {
 
 namespace OIIO = OIIO_NAMESPACE;
 
+// Encoded into memory first, then written by the one atomic writer: a full disk
+// is an error and never a truncated still under the final name, and no
+// library (libjpeg calls exit() on a write error) writes to the disk itself.
 void writeStill(const std::string& path, const ImageRGBA8& image) {
-    AtomicOutputPath out(path);
-    auto writer = OIIO::ImageOutput::create(path);  // chooses the format by the final name
+    OIIO::Filesystem::IOVecOutput memory;
+    auto writer = OIIO::ImageOutput::create(path, &memory);  // chooses the format by the final name
     if (!writer)
         throw InputError("cannot write still '" + path + "': " + OIIO::geterror() +
                          " (use .png, .tif, .jpg or .exr)");
+    if (!writer->supports("ioproxy"))
+        throw InputError("cannot write still '" + path + "': OpenImageIO's " + writer->format_name() +
+                         " writer cannot encode to memory (use .png, .tif, .jpg or .exr)");
     OIIO::ImageSpec spec(image.width(), image.height(), 4, OIIO::TypeDesc::UINT8);
     spec.attribute("oiio:ColorSpace", "sRGB");
     spec.attribute("Software", "cgem");
-    if (!writer->open(out.tempPath().string(), spec))
-        throw RuntimeError("OpenImageIO could not open " + out.tempPath().string() + ": " + writer->geterror());
+    if (!writer->open(path, spec, OIIO::ImageOutput::Create))
+        throw RuntimeError("OpenImageIO could not start encoding " + path + ": " + writer->geterror());
     if (!writer->write_image(OIIO::TypeDesc::UINT8, image.data()))
-        throw RuntimeError("OpenImageIO could not write " + path + ": " + writer->geterror());
-    if (!writer->close())
-        throw RuntimeError("OpenImageIO could not close " + path + ": " + writer->geterror());
-    out.commit();
+        throw RuntimeError("OpenImageIO could not encode " + path + ": " + writer->geterror());
+    if (!writer->close()) throw RuntimeError("OpenImageIO could not finish " + path + ": " + writer->geterror());
+    const std::vector<unsigned char>& bytes = memory.buffer();
+    if (bytes.empty()) throw RuntimeError("OpenImageIO encoded " + path + " to nothing");
+    writeFileAtomically(path, bytes.data(), bytes.size(), "still");
 }
 
 ImageRGBA8 readImage(const std::string& path) {

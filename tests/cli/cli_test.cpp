@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -610,6 +611,40 @@ TEST_F(CliTest, FpsAndSizeOverridesReachTheFilesHeaderAndFrameCount) {
     for (size_t at = body.find("FRAME"); at != std::string::npos; at = body.find("FRAME", at + 5)) ++frames;
     EXPECT_EQ(frames, 12u);  // 0.5 s at 24 fps
     EXPECT_EQ(body.size(), frames * (6 + 80 * 60 * 3 / 2));
+}
+
+}  // namespace
+
+namespace {
+
+// A full disk (here a file-size limit, which fails write() with EFBIG like
+// ENOSPC) must neither replace a good still with a truncated one nor exit 0,
+// for PNG and for JPEG (whose library would otherwise exit() by itself).
+TEST(CliBinary, AStillThatCannotBeWrittenLeavesTheOldFileAndExitsOne) {
+    const fs::path dir = fs::temp_directory_path() / ("cgem-full-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const std::string scene = (dir / "s.yaml").string();
+    {
+        std::ofstream(scene) << kTinyScene;
+    }
+    const std::string cgem = CGEM_BINARY;
+    for (const char* ext : {".png", ".jpg"}) {
+        const std::string out = (dir / (std::string("keep") + ext)).string();
+        ASSERT_EQ(std::system((cgem + " still " + scene + " -o " + out + " 2>/dev/null").c_str()), 0);
+        const auto before = fs::file_size(out);
+        const std::string limited = "bash -c 'ulimit -f 1; " + cgem + " still " + scene + " --size 640x480 -o " + out +
+                                    " 2>" + (dir / "err.txt").string() + "'";
+        const int raw = std::system(limited.c_str());
+        ASSERT_TRUE(WIFEXITED(raw)) << ext;
+        EXPECT_EQ(WEXITSTATUS(raw), 1) << ext;
+        EXPECT_EQ(fs::file_size(out), before) << ext << ": the good file was replaced";
+        std::ifstream err(dir / "err.txt");
+        const std::string message((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+        EXPECT_NE(message.find("cannot write still " + out), std::string::npos) << message;
+        for (const auto& e : fs::directory_iterator(dir))
+            EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << "left " << e.path();
+    }
+    fs::remove_all(dir);
 }
 
 }  // namespace

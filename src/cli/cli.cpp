@@ -36,18 +36,28 @@ std::atomic<int> gStopSignal{0};
 
 extern "C" void onStopSignal(int sig) { gStopSignal = sig; }
 
+// Installed before any output is opened. Without SA_RESTART, so a write
+// blocked on a full pipe returns (EINTR) instead of ignoring the signal until
+// the reader goes away.
 struct SignalGuard {
-    using Handler = void (*)(int);
-    Handler oldInt, oldTerm, oldPipe;
-    SignalGuard()
-        : oldInt(std::signal(SIGINT, onStopSignal)), oldTerm(std::signal(SIGTERM, onStopSignal)),
-          oldPipe(std::signal(SIGPIPE, SIG_IGN)) {
+    struct sigaction oldInt {}, oldTerm {}, oldPipe {};
+    SignalGuard() {
         gStopSignal = 0;
+        struct sigaction stop {};
+        stop.sa_handler = onStopSignal;
+        sigemptyset(&stop.sa_mask);
+        stop.sa_flags = 0;
+        sigaction(SIGINT, &stop, &oldInt);
+        sigaction(SIGTERM, &stop, &oldTerm);
+        struct sigaction ignore {};
+        ignore.sa_handler = SIG_IGN;
+        sigemptyset(&ignore.sa_mask);
+        sigaction(SIGPIPE, &ignore, &oldPipe);
     }
     ~SignalGuard() {
-        std::signal(SIGINT, oldInt);
-        std::signal(SIGTERM, oldTerm);
-        std::signal(SIGPIPE, oldPipe);
+        sigaction(SIGINT, &oldInt, nullptr);
+        sigaction(SIGTERM, &oldTerm, nullptr);
+        sigaction(SIGPIPE, &oldPipe, nullptr);
     }
 };
 
@@ -155,7 +165,9 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
         throw InputError("-o -: standard output can be given only once");
 
     const long long frames = scene::frameCount(s);
+    SignalGuard signals;  // before anything is opened; also ignores SIGPIPE (a closed pipe is a write error)
     encode::VideoSettings vs;
+    vs.stopRequested = [] { return gStopSignal != 0; };
     vs.width = s.width;
     vs.height = s.height;
     vs.fps = s.fps;
@@ -174,7 +186,6 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     auto context = render::createOffscreenContext();
     const auto typesetter = typesetterFor(sc);
     render::Renderer renderer(*context, {s.width, s.height, fo.samples}, typesetter.get());
-    SignalGuard signals;  // also ignores SIGPIPE: a closed pipe becomes a write error, not a silent death
     Progress progress(scenePath, frames);
     for (long long i = 0; i < frames; ++i) {
         if (gStopSignal) throw Interrupted{gStopSignal};
@@ -184,7 +195,11 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
         for (auto& sink : sinks) sink->write(image);
         progress.update(i + 1);
     }
-    for (auto& sink : sinks) sink->finish();
+    try {
+        for (auto& sink : sinks) sink->finish();
+    } catch (const encode::Stopped&) {
+        throw Interrupted{gStopSignal};
+    }
     progress.finish();
     warnings.flush();  // any a frame gave that loading did not
     for (const auto& r : requests)
@@ -203,10 +218,13 @@ int cmdStill(const std::string& scenePath, std::optional<double> time, const std
     applyFrameOptions(fo, sc.settings);
     // Without --time: the end of the scene, where a figure settles.
     const double timeSec = checkedTime(time.value_or(sc.settings.durationSec), sc.settings);
+    SignalGuard signals;
     auto context = render::createOffscreenContext();
     const auto typesetter = typesetterFor(sc);
     render::Renderer renderer(*context, {sc.settings.width, sc.settings.height, fo.samples}, typesetter.get());
-    imageio::writeStill(output, renderer.render(scene::evaluate(sc, timeSec, warnings.sink())));
+    const ImageRGBA8 image = renderer.render(scene::evaluate(sc, timeSec, warnings.sink()));
+    if (gStopSignal) throw Interrupted{gStopSignal};  // asked to stop: write nothing
+    imageio::writeStill(output, image);
     warnings.flush();
     err << "wrote " << output << " (" << sc.settings.width << "x" << sc.settings.height << ", t = " << timeSec
         << " s)\n";
@@ -386,6 +404,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     matrix->add_option("--angle", angleText, "Angle with unit: 90deg, 1.5708rad, pi/2")->required();
     matrix->add_flag("--json", json, "Print JSON: axis, axis_length, angle_rad, matrix (rows)");
 
+    gStopSignal = 0;  // a signal belongs to the run it arrived in
     std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes arguments in reverse
     try {
         app.parse(reversed);
@@ -413,6 +432,12 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         err << "\ncgem: interrupted by signal " << i.signal << "; no output was left behind\n";
         return 128 + i.signal;
     } catch (const std::exception& e) {
+        // A write that a signal interrupted (EINTR) fails like any other; the
+        // signal is the reason, so say that.
+        if (const int sig = gStopSignal.load()) {
+            err << "\ncgem: interrupted by signal " << sig << "; no output was left behind\n";
+            return 128 + sig;
+        }
         err << "cgem: error: " << terminalSafe(e.what()) << "\n";
         return 1;
     }

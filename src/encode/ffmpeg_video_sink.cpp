@@ -98,7 +98,12 @@ FfmpegVideoSink::FfmpegVideoSink(const std::string& path, const ContainerSpec& c
     check(avcodec_parameters_from_context(stream_->codecpar, codec_.get()), "avcodec_parameters_from_context");
     if (codec.codecTag != 0) stream_->codecpar->codec_tag = codec.codecTag;
 
-    if (!(format_->oformat->flags & AVFMT_NOFILE)) check(avio_open(&format_->pb, url.c_str(), AVIO_FLAG_WRITE), "avio_open");
+    // FFmpeg retries a write that a signal interrupted; its interrupt callback
+    // is how a stop request ends a write blocked on a full pipe.
+    format_->interrupt_callback.callback = &FfmpegVideoSink::interrupted;
+    format_->interrupt_callback.opaque = this;
+    if (!(format_->oformat->flags & AVFMT_NOFILE))
+        check(avio_open2(&format_->pb, url.c_str(), AVIO_FLAG_WRITE, &format_->interrupt_callback, nullptr), "avio_open2");
 
     Dictionary muxOpts;
     check(av_dict_parse_string(&muxOpts.d, container.muxerOptions, "=", ":", 0), "av_dict_parse_string");
@@ -268,13 +273,24 @@ void FfmpegVideoSink::finish() {
     if (framesWritten_ == 0) throw RuntimeError(displayName_ + ": no frames were written");
 
     state_ = State::Failed;
+    stopIfAsked();
     if (keepLimitBytes_ > 0) encodeKeptFrames();
     encode(nullptr);  // flush the frames the encoder still holds (B-frames, lookahead)
     check(av_write_trailer(format_.get()), "av_write_trailer");
     if (!(format_->oformat->flags & AVFMT_NOFILE)) check(avio_closep(&format_->pb), "avio_closep");
+    stopIfAsked();  // the last moment: after this the file is the user's
     if (atomic_) atomic_->commit();
     if (atomicDir_) atomicDir_->commit();
     state_ = State::Finished;
+}
+
+int FfmpegVideoSink::interrupted(void* self) {
+    const auto* sink = static_cast<const FfmpegVideoSink*>(self);
+    return sink->settings_.stopRequested && sink->settings_.stopRequested() ? 1 : 0;
+}
+
+void FfmpegVideoSink::stopIfAsked() const {
+    if (settings_.stopRequested && settings_.stopRequested()) throw Stopped();
 }
 
 void FfmpegVideoSink::encodeKeptFrames() {
@@ -293,6 +309,7 @@ void FfmpegVideoSink::encodeKeptFrames() {
     palette[kTransparentIndex] = 0;
     PaletteMapper mapper(std::move(colours));
     for (std::size_t i = 0; i < kept_.size(); ++i) {
+        stopIfAsked();
         check(av_frame_make_writable(frame_.get()), "av_frame_make_writable");
         mapper.map(kept_[i].data(), settings_.width, settings_.height, frame_->data[0], frame_->linesize[0]);
         std::memcpy(frame_->data[1], palette, sizeof palette);

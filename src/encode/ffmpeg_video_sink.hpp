@@ -53,6 +53,8 @@ private:
     void openConverter(AVChromaLocation chromaLocation);
     // GIF: palette for all kept frames, then each mapped and encoded.
     void encodeKeptFrames();
+    void stopIfAsked() const;  // throws Stopped when settings_.stopRequested says so
+    static int interrupted(void* self);  // FFmpeg's interrupt callback: 1 to give up a blocked write
     // Sends a frame (null: flush) and muxes every packet the encoder has ready.
     void encode(const AVFrame* frame);
     int check(int ret, const char* call) const { return avCheck(ret, call, displayName_); }

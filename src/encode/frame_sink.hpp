@@ -4,6 +4,8 @@
 #include "core/image.hpp"
 
 #include <cstdint>
+#include <functional>
+#include <stdexcept>
 #include <memory>
 #include <optional>
 #include <string>
@@ -22,6 +24,15 @@ struct VideoSettings {
     // frames until finish() (GIF) refuse a clip that would not fit up front
     // instead of after rendering it.
     std::optional<std::int64_t> frameCount;
+    // Asked while finishing (a GIF's palette and encoding take a while) and
+    // just before the file is moved into place: when it says stop, finish()
+    // throws Stopped and the file is not committed (the temporary goes).
+    std::function<bool()> stopRequested;
+};
+
+// Finishing was stopped on request (stopRequested); nothing was committed.
+struct Stopped : std::runtime_error {
+    Stopped() : std::runtime_error("stopped on request") {}
 };
 
 // Something that takes frames: open in the factory, write() each frame, then

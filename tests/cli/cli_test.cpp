@@ -648,3 +648,50 @@ TEST(CliBinary, AStillThatCannotBeWrittenLeavesTheOldFileAndExitsOne) {
 }
 
 }  // namespace
+
+namespace {
+
+// SIGTERM is honoured even while a write is blocked on a full pipe (the
+// reader here never reads): exit 143 at once, not when the reader goes away.
+// And SIGINT mid-render to files leaves neither the file nor a temporary.
+TEST(CliBinary, SignalsStopARenderAtOnceEvenWhenAWriteIsBlocked) {
+    const fs::path dir = fs::temp_directory_path() / ("cgem-sig-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const std::string scene = (dir / "long.yaml").string();
+    std::ofstream(scene) << "settings: {size: [64, 48], fps: 30, duration: 100}\n"
+                            "values:\n  theta: {track: [[0, 0], [100, 20pi]]}\n"
+                            "  Rv: {rotate: [1, 0, 0], axis: z, angle: theta}\n"
+                            "objects:\n  - arrow: {to: Rv, color: blue}\n";
+    const std::string cgem = CGEM_BINARY;
+    auto runScript = [&](const std::string& script) {
+        const std::string file = (dir / "run.sh").string();
+        std::ofstream(file) << script;
+        FILE* p = ::popen(("bash " + file).c_str(), "r");
+        std::string out;
+        char buf[256];
+        while (p && std::fgets(buf, sizeof buf, p)) out += buf;
+        if (p) ::pclose(p);
+        return out;
+    };
+    // "RC SECONDS": cgem's exit status and how long it took to stop after the signal.
+    const std::string blocked = runScript("exec 3> >(sleep 8 >/dev/null); reader=$!\n" + cgem + " render " + scene +
+                                          " -o - >&3 2>/dev/null & pid=$!\nexec 3>&-\n"
+                                          "sleep 1; t0=$(date +%s%N); kill -TERM $pid; wait $pid; rc=$?\n"
+                                          "echo \"$rc $(( ($(date +%s%N) - t0) / 1000000 ))\"; kill $reader\n");
+    int rc = -1, ms = -1;
+    ASSERT_EQ(std::sscanf(blocked.c_str(), "%d %d", &rc, &ms), 2) << blocked;
+    EXPECT_EQ(rc, 143);
+    EXPECT_LT(ms, 3000) << "waited for the reader instead of stopping";
+
+    const std::string out = (dir / "clip.mp4").string(), seq = (dir / "seq").string();
+    const std::string interrupted = runScript(cgem + " render " + scene + " -o " + out + " -o " + seq +
+                                              "/ 2>/dev/null & pid=$!\nsleep 1; kill -INT $pid; wait $pid; echo $?\n");
+    EXPECT_EQ(std::atoi(interrupted.c_str()), 130) << interrupted;
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_FALSE(fs::exists(seq));
+    for (const auto& e : fs::directory_iterator(dir))
+        EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << "left " << e.path();
+    fs::remove_all(dir);
+}
+
+}  // namespace

@@ -429,3 +429,35 @@ TEST(ColourTags, MatrixFollowsTheSizeRulePlayersUseForUntaggedVideo) {
 
 }  // namespace
 }  // namespace cgem::encode
+
+namespace cgem::encode {
+namespace {
+
+// A stop asked for while finishing (a GIF's palette and encoding, or just
+// before the rename) commits nothing: no final file, no temporary; and an
+// output that is not asked to stop is written as usual.
+TEST(VideoOutput, StopRequestedWhileFinishingCommitsNothing) {
+    TempDir dir;
+    const auto frames = makeFrames(kW, kH, kFrames);
+    for (const char* name : {"clip.gif", "clip.mp4", "seq/"}) {
+        int asked = 0;
+        VideoSettings s = settings();
+        s.stopRequested = [&] { return ++asked >= 2; };  // not at the first question: mid-finish
+        const std::string path = (dir.path() / name).string();
+        {
+            auto sink = openVideoOutput(path, s);
+            for (const auto& f : frames) sink->write(f);
+            EXPECT_THROW(sink->finish(), Stopped) << name;
+        }
+        EXPECT_GE(asked, 2) << name;
+        EXPECT_FALSE(fs::exists(dir.path() / std::string(name).substr(0, std::string(name).find('/')))) << name;
+        for (const auto& e : fs::directory_iterator(dir.path()))
+            EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << "left " << e.path();
+        s.stopRequested = [] { return false; };
+        encodeTo(path, s, frames);
+        EXPECT_TRUE(fs::exists(dir.path() / std::string(name).substr(0, std::string(name).find('/')))) << name;
+    }
+}
+
+}  // namespace
+}  // namespace cgem::encode

@@ -57,7 +57,12 @@ private:
     static int interrupted(void* self);  // FFmpeg's interrupt callback: 1 to give up a blocked write
     // Sends a frame (null: flush) and muxes every packet the encoder has ready.
     void encode(const AVFrame* frame);
-    int check(int ret, const char* call) const { return avCheck(ret, call, displayName_); }
+    // A call that gave up because a stop was asked (the interrupt callback) is
+    // a Stopped, not a failure; anything else negative is a RuntimeError.
+    int check(int ret, const char* call) const {
+        if (ret == AVERROR_EXIT && settings_.stopRequested && settings_.stopRequested()) throw Stopped();
+        return avCheck(ret, call, displayName_);
+    }
 
     std::string displayName_;  // the user's path, for messages
     VideoSettings settings_;

@@ -441,12 +441,15 @@ TEST(VideoOutput, StopRequestedWhileFinishingCommitsNothing) {
     const auto frames = makeFrames(kW, kH, kFrames);
     for (const char* name : {"clip.gif", "clip.mp4", "seq/"}) {
         int asked = 0;
+        bool finishing = false;
         VideoSettings s = settings();
-        s.stopRequested = [&] { return ++asked >= 2; };  // not at the first question: mid-finish
+        // Only once finishing, and not at its first question: a stop mid-finish.
+        s.stopRequested = [&] { return finishing && ++asked >= 2; };
         const std::string path = (dir.path() / name).string();
         {
             auto sink = openVideoOutput(path, s);
             for (const auto& f : frames) sink->write(f);
+            finishing = true;
             EXPECT_THROW(sink->finish(), Stopped) << name;
         }
         EXPECT_GE(asked, 2) << name;

@@ -15,8 +15,7 @@ namespace cgem::scene {
 // that is not given takes its schema default.
 class Props {
 public:
-    Props(const ObjectDef& def, const Environment& env, double timeSec, const WarningSink& warn,
-          double inheritedOpacity = 1.0);
+    Props(const ObjectDef& def, const Environment& env, double timeSec, const WarningSink& warn);
 
     double operator[](Prop<double> p) const;
     glm::dvec3 operator[](Prop<glm::dvec3> p) const;  // an Axis property is unit (normalized with a warning)
@@ -37,8 +36,8 @@ public:
     template <class T>
     const SourceLoc& where(Prop<T> p) const { return has(p) ? def_.props[p.index].loc : def_.loc; }
 
-    // The object's colour at this time, and its opacity (clamped to 0..1)
-    // times its timeline's fade and what a group or ghost passes down.
+    // The object's colour at this time, and its opacity (clamped to 0..1) times
+    // its timeline's fade (a group, ghost or copy scales what its objects draw).
     Material material() const;
     double opacity() const;
     Color color() const;
@@ -62,7 +61,6 @@ private:
     const Environment& env_;
     double t_;
     const WarningSink& warn_;
-    double inherited_;
 };
 
 // Where a kind draws, and how it reaches other objects (ghosts, copies, groups).

@@ -10,8 +10,8 @@
 
 namespace cgem::scene {
 
-Props::Props(const ObjectDef& def, const Environment& env, double t, const WarningSink& warn, double inherited)
-    : def_(def), env_(env), t_(t), warn_(warn), inherited_(inherited) {}
+Props::Props(const ObjectDef& def, const Environment& env, double t, const WarningSink& warn)
+    : def_(def), env_(env), t_(t), warn_(warn) {}
 
 void Props::fail(const std::string& message) const { fail(def_.loc, message); }
 void Props::fail(const SourceLoc& loc, const std::string& message) const {
@@ -117,11 +117,6 @@ std::string Props::operator[](Prop<std::string> p) const {
     return d.given ? std::get<std::string>(d.fixed) : std::get<std::string>(fallback(p.index));
 }
 
-template <class T>
-static T fixedOr(const PropertyDef& d, const Fixed& fallback) {
-    return d.given ? std::get<T>(d.fixed) : std::get<T>(fallback);
-}
-
 bool Props::operator[](Prop<bool> p) const {
     const PropertyDef& d = given(p.index, PropType::Bool);
     return d.given ? std::get<bool>(d.fixed) : std::get<bool>(fallback(p.index));
@@ -160,7 +155,7 @@ Color Props::color() const {
 
 double Props::opacity() const {
     const double own = std::clamp(evaluate(def_.opacity).scalar, 0.0, 1.0);
-    return own * timelineFactor(def_.show, t_) * inherited_;
+    return own * timelineFactor(def_.show, t_);
 }
 
 Material Props::material() const { return Material{color(), opacity()}; }

@@ -48,7 +48,7 @@ void SceneReader::readTimeline(const YAML::Node& n, Timeline& show) {
     }
 }
 
-void SceneReader::readProperty(const PropSpec& spec, const YAML::Node& key, const YAML::Node& v, PropertyDef& out,
+void SceneReader::readProperty(const PropSpec& spec, const YAML::Node& v, PropertyDef& out,
                                const Settings& settings, ObjectDef& obj) {
     out.given = true;
     out.loc = locOf(v);
@@ -144,7 +144,6 @@ void SceneReader::readProperty(const PropSpec& spec, const YAML::Node& key, cons
             else readObjects(v, obj.children, settings);
             return;
     }
-    (void)key;  // positions come from the value; the key is kept for messages that want it
 }
 
 void SceneReader::readObjects(const YAML::Node& n, std::vector<ObjectDef>& into, const Settings& settings) {
@@ -207,7 +206,7 @@ void SceneReader::readObjects(const YAML::Node& n, std::vector<ObjectDef>& into,
                         error(it->second, "fade must be a number of seconds >= 0");
                 } else if (const PropSpec* spec = kind->find(key)) {
                     const size_t index = static_cast<size_t>(spec - kind->props.data());
-                    readProperty(*spec, it->first, it->second, obj.props[index], settings, obj);
+                    readProperty(*spec, it->second, obj.props[index], settings, obj);
                 }
             }
             if (body["fade"] && !body["show"]) error(body["fade"], "fade goes with show: [t0, t1]");

@@ -58,7 +58,7 @@ private:
 
     // objects.cpp
     void readObjects(const YAML::Node& n, std::vector<ObjectDef>& into, const Settings& settings);
-    void readProperty(const PropSpec& spec, const YAML::Node& key, const YAML::Node& value, PropertyDef& out,
+    void readProperty(const PropSpec& spec, const YAML::Node& value, PropertyDef& out,
                       const Settings& settings, ObjectDef& obj);
     void readTimeline(const YAML::Node& n, Timeline& show);
     void checkObjects(const Scene& scene);

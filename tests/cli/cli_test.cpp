@@ -684,8 +684,13 @@ TEST(CliBinary, SignalsStopARenderAtOnceEvenWhenAWriteIsBlocked) {
     EXPECT_LT(ms, 3000) << "waited for the reader instead of stopping";
 
     const std::string out = (dir / "clip.mp4").string(), seq = (dir / "seq").string();
+    // A background job of a script starts with SIGINT ignored until cgem installs
+    // its handler, so the signal is sent once the outputs' temporaries exist.
     const std::string interrupted = runScript(cgem + " render " + scene + " -o " + out + " -o " + seq +
-                                              "/ 2>/dev/null & pid=$!\nsleep 1; kill -INT $pid; wait $pid; echo $?\n");
+                                              "/ 2>/dev/null & pid=$!\n"
+                                              "for i in $(seq 200); do ls -a " + dir.string() +
+                                              " | grep -q '^\\.clip\\.tmp-' && break; sleep 0.05; done\n"
+                                              "kill -INT $pid; wait $pid; echo $?\n");
     EXPECT_EQ(std::atoi(interrupted.c_str()), 130) << interrupted;
     EXPECT_FALSE(fs::exists(out));
     EXPECT_FALSE(fs::exists(seq));

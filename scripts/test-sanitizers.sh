@@ -12,6 +12,7 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
 cmake --build "$build" -j"$(nproc)"
 cd "$build"
-# Leak checking is off: Mesa's llvmpipe and FreeType keep process-lifetime caches.
+# Leak checking is off: this lane is for memory errors and undefined behaviour;
+# leaks (e.g. in the GL and codec libraries) have not been examined yet.
 ASAN_OPTIONS=detect_leaks=0:halt_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   ctest --output-on-failure -j"$(nproc)" --timeout 900

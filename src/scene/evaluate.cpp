@@ -18,18 +18,6 @@ namespace {
     throw InputError(loc.str() + ": error: " + message);
 }
 
-// The handout's warning, enforced: an axis is unit or we say so.
-glm::dvec3 unitAxisOf(const glm::dvec3& axis, const Expr& e, const WarningSink& warn, const char* role) {
-    math::CheckedAxis checked;
-    try {
-        checked = math::checkAxis(axis, role);
-    } catch (const InputError& err) {
-        fail(e.loc, err.what());
-    }
-    if (!checked.wasUnit && warn) warn(e.loc.str() + ": warning: " + math::nonUnitAxisWarning(checked, role));
-    return checked.unitAxis;
-}
-
 bool isFinite(const Value& v) {
     switch (v.type) {
         case ValueType::Scalar: return std::isfinite(v.scalar);
@@ -52,6 +40,17 @@ std::string describe(const Value& v) {
 }
 
 }  // namespace
+
+glm::dvec3 unitAxisAt(const glm::dvec3& axis, const SourceLoc& at, const WarningSink& warn, const std::string& role) {
+    math::CheckedAxis checked;
+    try {
+        checked = math::checkAxis(axis, role);
+    } catch (const InputError& err) {
+        fail(at, err.what());
+    }
+    if (!checked.wasUnit && warn) warn(at.str() + ": warning: " + math::nonUnitAxisWarning(checked, role));
+    return checked.unitAxis;
+}
 
 double ease(Easing easing, double u) {
     u = std::clamp(u, 0.0, 1.0);
@@ -128,7 +127,7 @@ Value evaluateExpr(const Expr& e, const Environment& env, double t, const Warnin
         if (!(spec.accepts & typeBit(a.back().type)))
             fail(e.args[i].loc, std::string(spec.role) + " must be " + describeTypes(spec.accepts) + ", got a " +
                                     typeName(a.back().type));
-        if (spec.unitAxis) a.back().vector = unitAxisOf(a.back().vector, e.args[i], warn, spec.key);
+        if (spec.unitAxis) a.back().vector = unitAxisAt(a.back().vector, e.args[i].loc, warn, spec.key);
     }
     const Value result = op.evaluate(OperandValues(e, a, warn));
     // A value that overflowed or lost its meaning is said where it is computed,
@@ -172,7 +171,7 @@ EvaluatedView evaluateView(const ViewDef& v, const Environment& env, double t, c
     switch (v.kind) {
         case ViewDef::Kind::Orbit:
             if (v.aboutGiven) {
-                out.pole = unitAxisOf(vec(v.about), v.about, warn, "orbit about");
+                out.pole = unitAxisAt(vec(v.about), v.about.loc, warn, "orbit about");
                 frame = math::orbitFrameAbout(out.pole, glm::dvec3(1, 0, 0), num(v.azimuthRad), num(v.elevationRad));
             } else {
                 frame = math::orbitFrame(num(v.azimuthRad), num(v.elevationRad));
@@ -180,7 +179,7 @@ EvaluatedView evaluateView(const ViewDef& v, const Environment& env, double t, c
             out.distance = num(v.distance);
             break;
         case ViewDef::Kind::LookAlong:
-            frame = math::lookAlongFrame(unitAxisOf(vec(v.along), v.along, warn, "look_along axis"), vec(v.right));
+            frame = math::lookAlongFrame(unitAxisAt(vec(v.along), v.along.loc, warn, "look_along axis"), vec(v.right));
             out.distance = num(v.distance);
             break;
         case ViewDef::Kind::LookAt: {

@@ -22,6 +22,11 @@ double sampleTrack(const std::vector<Keyframe>& keys, double timeSec);
 // The same for a vector track, component by component.
 glm::dvec3 sampleVectorTrack(const std::vector<Keyframe>& keys, double timeSec);
 
+// The handout's warning, enforced in one place: `axis` (written at `at`) as a
+// unit vector, normalized with a warning to `warn` when it is not unit; a zero
+// or non-finite axis is an InputError at `at`. `role` names it in messages.
+glm::dvec3 unitAxisAt(const glm::dvec3& axis, const SourceLoc& at, const WarningSink& warn, const std::string& role);
+
 // Evaluates one expression against already-evaluated named values (and the
 // built-in x, y, z, identity). Operands the operation table marks as axes are
 // normalized and, when not unit, reported to `warn` with their position; zero

@@ -20,17 +20,6 @@ std::string describeTypes(TypeSet set) {
     return out;
 }
 
-glm::dvec3 OperandValues::unitAxis(std::size_t i, const char* role) const {
-    math::CheckedAxis checked;
-    try {
-        checked = math::checkAxis(values_[i].vector, role);
-    } catch (const InputError& err) {
-        failAt(i, err.what());
-    }
-    if (!checked.wasUnit) warnAt(i, math::nonUnitAxisWarning(checked, role));
-    return checked.unitAxis;
-}
-
 void OperandValues::fail(const std::string& message) const {
     throw InputError(expr_.loc.str() + ": error: " + message);
 }

@@ -42,8 +42,6 @@ public:
     double number(std::size_t i) const { return values_[i].scalar; }
     const glm::dvec3& vector(std::size_t i) const { return values_[i].vector; }
     const glm::dmat3& matrix(std::size_t i) const { return values_[i].matrix; }
-    // The operand as a unit axis: normalized with a warning, or an error if zero.
-    glm::dvec3 unitAxis(std::size_t i, const char* role) const;
     [[noreturn]] void fail(const std::string& message) const;             // at the operation
     [[noreturn]] void failAt(std::size_t i, const std::string& message) const;  // at operand i
     void warnAt(std::size_t i, const std::string& message) const;

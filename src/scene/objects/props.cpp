@@ -1,6 +1,5 @@
 #include "scene/objects/build.hpp"
 
-#include "math/rotation.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/text_template.hpp"
 
@@ -50,16 +49,7 @@ glm::dvec3 Props::operator[](Prop<glm::dvec3> p) const {
     const PropSpec& spec = def_.kind->props[p.index];
     if (!d.given) return std::get<glm::dvec3>(fallback(p.index));
     const glm::dvec3 v = evaluate(d.expr).vector;
-    if (spec.type != PropType::Axis) return v;
-    // The handout's warning, enforced: an axis is unit or we say so.
-    math::CheckedAxis checked;
-    try {
-        checked = math::checkAxis(v, spec.name);
-    } catch (const InputError& err) {
-        fail(d.expr.loc, err.what());
-    }
-    if (!checked.wasUnit && warn_) warn_(d.expr.loc.str() + ": warning: " + math::nonUnitAxisWarning(checked, spec.name));
-    return checked.unitAxis;
+    return spec.type == PropType::Axis ? unitAxisAt(v, d.expr.loc, warn_, spec.name) : v;
 }
 
 glm::dmat3 Props::operator[](Prop<glm::dmat3> p) const {

@@ -275,7 +275,7 @@ int cmdEval(const std::string& scenePath, std::optional<double> time, bool json,
         const scene::Value& v = env.at(nv->name);
         if (json) {
             // JSON has no inf or nan: such a number is written as null, and said so.
-            if (!isFinite(v))
+            if (!scene::isFinite(v))
                 warnings.sink()(nv->loc.str() + ": warning: value " + nv->name + " = " + valueText(v) + " at t = " +
                                 exact(t) + " s is not finite; JSON has no such number, so it is written as null");
             text += (first ? "" : ", ") + jsonString(nv->name) + ": " + valueJson(v);

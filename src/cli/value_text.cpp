@@ -35,20 +35,6 @@ std::string exact(double v) {
     return std::string(buf, res.ptr);
 }
 
-bool isFinite(const scene::Value& value) {
-    switch (value.type) {
-        case scene::ValueType::Scalar: return std::isfinite(value.scalar);
-        case scene::ValueType::Vector:
-            return std::isfinite(value.vector.x) && std::isfinite(value.vector.y) && std::isfinite(value.vector.z);
-        case scene::ValueType::Matrix:
-            for (int c = 0; c < 3; ++c)
-                for (int r = 0; r < 3; ++r)
-                    if (!std::isfinite(value.matrix[c][r])) return false;
-            return true;
-    }
-    return false;
-}
-
 std::string valueText(const scene::Value& value) {
     switch (value.type) {
         case scene::ValueType::Scalar: return exact(value.scalar);

@@ -11,15 +11,12 @@ namespace cgem::cli {
 // "1e+300"; non-finite values print as "inf", "-inf", "nan".
 std::string exact(double v);
 
-// True when every number of the value is finite.
-bool isFinite(const scene::Value& value);
-
 // Plain text: "1.5", "(x, y, z)", or a matrix by rows "[[r0c0, r0c1, r0c2], [r1...], [r2...]]".
 std::string valueText(const scene::Value& value);
 
 // JSON: {"type": "number", "value": 1.5}, {"type": "vector", "value": [x, y, z]},
 // {"type": "matrix", "value": [[row 0], [row 1], [row 2]]}. A non-finite number
-// (which JSON cannot hold) is written as null; check isFinite to warn.
+// (which JSON cannot hold) is written as null; check scene::isFinite to warn.
 std::string valueJson(const scene::Value& value);
 
 // A JSON string literal: quotes, backslashes and control characters escaped.

@@ -18,19 +18,6 @@ namespace {
     throw InputError(loc.str() + ": error: " + message);
 }
 
-bool isFinite(const Value& v) {
-    switch (v.type) {
-        case ValueType::Scalar: return std::isfinite(v.scalar);
-        case ValueType::Vector: return std::isfinite(v.vector.x) && std::isfinite(v.vector.y) && std::isfinite(v.vector.z);
-        case ValueType::Matrix:
-            for (int c = 0; c < 3; ++c)
-                for (int r = 0; r < 3; ++r)
-                    if (!std::isfinite(v.matrix[c][r])) return false;
-            return true;
-    }
-    return false;
-}
-
 std::string describe(const Value& v) {
     char buf[96];
     if (v.type == ValueType::Scalar) std::snprintf(buf, sizeof buf, "%g", v.scalar);

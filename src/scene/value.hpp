@@ -3,6 +3,7 @@
 // names the language uses for their types in messages.
 #include <glm/glm.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -23,6 +24,20 @@ struct Value {
 };
 
 using Environment = std::map<std::string, Value>;
+
+// True when every number of the value is finite.
+inline bool isFinite(const Value& v) {
+    switch (v.type) {
+        case ValueType::Scalar: return std::isfinite(v.scalar);
+        case ValueType::Vector: return std::isfinite(v.vector.x) && std::isfinite(v.vector.y) && std::isfinite(v.vector.z);
+        case ValueType::Matrix:
+            for (int c = 0; c < 3; ++c)
+                for (int r = 0; r < 3; ++r)
+                    if (!std::isfinite(v.matrix[c][r])) return false;
+            return true;
+    }
+    return false;
+}
 
 // "number", "vector", "matrix": the words messages use.
 inline const char* typeName(ValueType t) {

@@ -399,14 +399,14 @@ TEST(ValueText, NonFiniteAndScalarsAndVectors) {
     v.type = cgem::scene::ValueType::Vector;
     v.vector = {0.1, -0.0, 1e-300};
     EXPECT_EQ(cgem::cli::valueText(v), "(0.1, -0, 1e-300)");
-    EXPECT_TRUE(cgem::cli::isFinite(v));
+    EXPECT_TRUE(cgem::scene::isFinite(v));
     v.vector.y = -INFINITY;
-    EXPECT_FALSE(cgem::cli::isFinite(v));
+    EXPECT_FALSE(cgem::scene::isFinite(v));
     EXPECT_EQ(cgem::cli::valueJson(v), R"({"type": "vector", "value": [0.1, null, 1e-300]})");
     cgem::scene::Value m;
     m.type = cgem::scene::ValueType::Matrix;
     m.matrix[2][1] = NAN;
-    EXPECT_FALSE(cgem::cli::isFinite(m));
+    EXPECT_FALSE(cgem::scene::isFinite(m));
     EXPECT_NO_THROW(parseJson(cgem::cli::valueJson(m)));
     cgem::scene::Value s;
     s.scalar = std::numbers::pi / 2;

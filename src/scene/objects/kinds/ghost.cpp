@@ -1,7 +1,7 @@
 // ghost: a faded copy of another object as it was at an earlier time.
+#include "scene/numbers.hpp"
 #include "scene/objects/build.hpp"
 
-#include <cstdio>
 
 namespace cgem::scene {
 namespace {
@@ -22,12 +22,6 @@ void build(const Props& p, Builder& b) {
         std::visit([&](auto& q) { q.material.opacity *= opacity; }, prim);
         b.out.primitives.push_back(std::move(prim));
     }
-}
-
-std::string seconds(double t) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g s", t);
-    return buf;
 }
 
 void check(const KindCheck& c) {

@@ -235,17 +235,25 @@ CameraView evaluateCamera(const CameraDef& cam, const Environment& env, double t
 
 namespace {
 
-void scaleOpacity(DrawList& d, double s) {
-    for (Primitive& prim : d.primitives) std::visit([&](auto& q) { q.material.opacity *= s; }, prim);
-    for (LabelPrim& l : d.labels) l.material.opacity *= s;
-    for (ScreenText& x : d.texts) x.material.opacity *= s;
-    for (ScreenRect& r : d.rects) r.material.opacity *= s;
-    for (ScreenMatrix& m : d.matrices) m.material.opacity *= s;
-}
+// How much of a DrawList there is, so what one object adds can be found.
+struct DrawCounts {
+    std::size_t primitives, labels, texts, rects, matrices;
+    explicit DrawCounts(const DrawList& d)
+        : primitives(d.primitives.size()), labels(d.labels.size()), texts(d.texts.size()), rects(d.rects.size()),
+          matrices(d.matrices.size()) {}
+};
 
-template <class T>
-void append(std::vector<T>& to, std::vector<T>& from) {
-    for (T& x : from) to.push_back(std::move(x));
+// Fades what was added to `d` since `from` (a group's, ghost's or copy's own opacity).
+void scaleOpacityFrom(DrawList& d, const DrawCounts& from, double s) {
+    auto scale = [s](auto& items, std::size_t first) {
+        for (std::size_t i = first; i < items.size(); ++i) items[i].material.opacity *= s;
+    };
+    for (std::size_t i = from.primitives; i < d.primitives.size(); ++i)
+        std::visit([&](auto& q) { q.material.opacity *= s; }, d.primitives[i]);
+    scale(d.labels, from.labels);
+    scale(d.texts, from.texts);
+    scale(d.rects, from.rects);
+    scale(d.matrices, from.matrices);
 }
 
 // Draws objects for one frame; ghosts and copies reach other objects, at other
@@ -264,29 +272,13 @@ public:
                              std::to_string(kMaxNesting) + " deep (a copy or ghost inside what it copies?)");
         const Environment& env = environmentAt(t);
         const Props props(def, env, t, warn_);
-        if (opacityScale == 1.0) {
-            FrameBuilder b(into, scene_, envs_, warn_, depth_ + 1);
-            def.kind->build(props, b);
-            return;
-        }
-        DrawList part;
-        FrameBuilder b(part, scene_, envs_, warn_, depth_ + 1);
+        const DrawCounts before(into);
+        FrameBuilder b(into, scene_, envs_, warn_, depth_ + 1);
         def.kind->build(props, b);
-        scaleOpacity(part, opacityScale);
-        append(into.primitives, part.primitives);
-        append(into.labels, part.labels);
-        append(into.texts, part.texts);
-        append(into.rects, part.rects);
-        append(into.matrices, part.matrices);
+        if (opacityScale != 1.0) scaleOpacityFrom(into, before, opacityScale);
     }
 
-    const ObjectDef* find(const std::string& id) const override {
-        const ObjectDef* found = nullptr;
-        forEachObject(scene_.objects, [&](const ObjectDef& o) {
-            if (!found && o.id == id) found = &o;
-        });
-        return found;
-    }
+    const ObjectDef* find(const std::string& id) const override { return findObject(scene_.objects, id); }
 
     const Environment& environmentAt(double t) const {
         auto it = envs_.find(t);

@@ -101,4 +101,7 @@ private:
 // Every object of the scene and of its groups, depth first.
 void forEachObject(const std::vector<ObjectDef>& objects, const std::function<void(const ObjectDef&)>& f);
 
+// The object (at any depth) with this id, or nullptr.
+const ObjectDef* findObject(const std::vector<ObjectDef>& objects, const std::string& id);
+
 }  // namespace cgem::scene

@@ -150,12 +150,14 @@ double Props::opacity() const {
 
 Material Props::material() const { return Material{color(), opacity()}; }
 
-const ObjectDef* KindCheck::find(const std::string& id) const {
-    const ObjectDef* found = nullptr;
-    forEachObject(scene.objects, [&](const ObjectDef& o) {
-        if (!found && o.id == id) found = &o;
-    });
-    return found;
+const ObjectDef* KindCheck::find(const std::string& id) const { return findObject(scene.objects, id); }
+
+const ObjectDef* findObject(const std::vector<ObjectDef>& objects, const std::string& id) {
+    for (const ObjectDef& o : objects) {
+        if (o.id == id) return &o;
+        if (const ObjectDef* inside = findObject(o.children, id)) return inside;
+    }
+    return nullptr;
 }
 
 bool KindCheck::reaches(const ObjectDef& from, const ObjectDef& target) const {

@@ -47,6 +47,22 @@ struct Expr {
     SourceLoc loc;
 };
 
+// A constant, as the reader builds them for literals and defaults.
+inline Expr constant(double v, const SourceLoc& loc = {}) {
+    Expr e;
+    e.kind = Expr::Kind::Number;
+    e.number = v;
+    e.loc = loc;
+    return e;
+}
+inline Expr constant(const glm::dvec3& v, const SourceLoc& loc = {}) {
+    Expr e;
+    e.kind = Expr::Kind::Vector;
+    e.vector = v;
+    e.loc = loc;
+    return e;
+}
+
 struct NamedValue {
     std::string name;
     Expr expr;

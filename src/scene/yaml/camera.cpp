@@ -5,19 +5,6 @@ namespace cgem::scene::yaml {
 
 namespace {
 
-Expr constant(double v) {
-    Expr e;
-    e.kind = Expr::Kind::Number;
-    e.number = v;
-    return e;
-}
-Expr constant(const glm::dvec3& v) {
-    Expr e;
-    e.kind = Expr::Kind::Vector;
-    e.vector = v;
-    return e;
-}
-
 // Defaults: an oblique view of the origin from the +x, -y side, above.
 ViewDef defaultView() {
     ViewDef v;

@@ -7,16 +7,6 @@
 
 namespace cgem::scene::yaml {
 
-namespace {
-Expr constantAt(double v, const SourceLoc& loc) {
-    Expr e;
-    e.kind = Expr::Kind::Number;
-    e.number = v;
-    e.loc = loc;
-    return e;
-}
-}  // namespace
-
 void SceneReader::noteKeyTime(double t, const SourceLoc& loc, const char* what) { keyTimes_.push_back({t, loc, what}); }
 
 Expr SceneReader::readExpr(const YAML::Node& n) {
@@ -24,7 +14,7 @@ Expr SceneReader::readExpr(const YAML::Node& n) {
     e.loc = locOf(n);
     if (n.IsScalar()) {
         double v;
-        if (parseNumber(n.Scalar(), v)) return constantAt(v, e.loc);
+        if (parseNumber(n.Scalar(), v)) return constant(v, e.loc);
         const std::string& s = n.Scalar();
         if (isIdentifier(s)) {
             e.kind = Expr::Kind::Ref;

@@ -169,9 +169,7 @@ void SceneReader::readObjects(const YAML::Node& n, std::vector<ObjectDef>& into,
         obj.props.resize(kind->props.size());
         // Uncoloured objects take the theme's ink, so they show on either background.
         obj.color = kind->defaultColor.empty() ? inkFor(settings.background) : palette().at(kind->defaultColor);
-        obj.opacity.kind = Expr::Kind::Number;
-        obj.opacity.number = kind->defaultOpacity;
-        obj.opacity.loc = obj.loc;
+        obj.opacity = constant(kind->defaultOpacity, obj.loc);
         if (!body.IsMap() && !body.IsNull()) {
             error(body, kind->name + " takes a mapping of properties");
             continue;

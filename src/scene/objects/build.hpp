@@ -53,6 +53,8 @@ public:
 private:
     const PropertyDef& given(std::size_t index, PropType expected) const;
     const Fixed& fallback(std::size_t index) const;
+    template <class T>
+    T fixed(std::size_t index, PropType type) const;
     Value evaluate(const Expr& e) const;
     std::string fill(const TextDef& text, int decimals) const;
     int decimalsFor(std::size_t index) const;

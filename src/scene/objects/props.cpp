@@ -39,8 +39,7 @@ Value Props::evaluate(const Expr& e) const { return evaluateExpr(e, env_, t_, wa
 
 double Props::operator[](Prop<double> p) const {
     const PropertyDef& d = given(p.index, PropType::Number);
-    if (def_.kind->props[p.index].type == PropType::Seconds)
-        return d.given ? std::get<double>(d.fixed) : std::get<double>(fallback(p.index));
+    if (def_.kind->props[p.index].type == PropType::Seconds) return fixed<double>(p.index, PropType::Number);
     return d.given ? evaluate(d.expr).scalar : std::get<double>(fallback(p.index));
 }
 
@@ -102,27 +101,18 @@ std::vector<std::string> Props::operator[](Prop<MarkupList> p) const {
     return out;
 }
 
-std::string Props::operator[](Prop<std::string> p) const {
-    const PropertyDef& d = given(p.index, PropType::Letters);
-    return d.given ? std::get<std::string>(d.fixed) : std::get<std::string>(fallback(p.index));
+// A property that is not an expression: as given, or its default.
+template <class T>
+T Props::fixed(std::size_t index, PropType type) const {
+    const PropertyDef& d = given(index, type);
+    return std::get<T>(d.given ? d.fixed : fallback(index));
 }
 
-bool Props::operator[](Prop<bool> p) const {
-    const PropertyDef& d = given(p.index, PropType::Bool);
-    return d.given ? std::get<bool>(d.fixed) : std::get<bool>(fallback(p.index));
-}
-int Props::operator[](Prop<int> p) const {
-    const PropertyDef& d = given(p.index, PropType::Count);
-    return d.given ? std::get<int>(d.fixed) : std::get<int>(fallback(p.index));
-}
-glm::dvec2 Props::operator[](Prop<glm::dvec2> p) const {
-    const PropertyDef& d = given(p.index, PropType::ScreenPoint);
-    return d.given ? std::get<glm::dvec2>(d.fixed) : std::get<glm::dvec2>(fallback(p.index));
-}
-Anchor Props::operator[](Prop<Anchor> p) const {
-    const PropertyDef& d = given(p.index, PropType::Anchor);
-    return d.given ? std::get<Anchor>(d.fixed) : std::get<Anchor>(fallback(p.index));
-}
+std::string Props::operator[](Prop<std::string> p) const { return fixed<std::string>(p.index, PropType::Letters); }
+bool Props::operator[](Prop<bool> p) const { return fixed<bool>(p.index, PropType::Bool); }
+int Props::operator[](Prop<int> p) const { return fixed<int>(p.index, PropType::Count); }
+glm::dvec2 Props::operator[](Prop<glm::dvec2> p) const { return fixed<glm::dvec2>(p.index, PropType::ScreenPoint); }
+Anchor Props::operator[](Prop<Anchor> p) const { return fixed<Anchor>(p.index, PropType::Anchor); }
 std::array<glm::dvec3, 3> Props::operator[](Prop<std::array<glm::dvec3, 3>> p) const {
     const PropertyDef& d = given(p.index, PropType::Vectors3);
     if (!d.given) return std::get<std::array<glm::dvec3, 3>>(fallback(p.index));

@@ -51,6 +51,8 @@ public:
     explicit GraphCheck(Scene& scene) : scene_(scene) {}
 
     std::vector<std::string> run() {
+        // Collected once: they point into objects and the camera, which sorting the values leaves alone.
+        exprs_ = expressionsOf(scene_);
         order();
         if (!errors_.empty()) return errors_;
         types();
@@ -62,6 +64,7 @@ private:
     std::vector<std::string> errors_;
     std::map<std::string, std::optional<ValueType>> types_;
     std::map<std::string, SourceLoc> definedAt_;
+    std::vector<TypedExpr> exprs_;  // every object and camera expression with its type
 
     void error(const SourceLoc& loc, const std::string& msg) { errors_.push_back(loc.str() + ": error: " + msg); }
 
@@ -80,7 +83,7 @@ private:
                                       " (define it under values:)");
         };
         for (const auto& v : scene_.values) checkDefined(v.expr);
-        for (const TypedExpr& t : expressionsOf(scene_)) checkDefined(*t.expr);
+        for (const TypedExpr& t : exprs_) checkDefined(*t.expr);
         if (!errors_.empty()) return;
 
         enum Mark { Unvisited, Active, Done };
@@ -184,7 +187,7 @@ private:
             if (t) v.type = *t;
             types_[v.name] = t;
         }
-        for (const TypedExpr& t : expressionsOf(scene_)) {
+        for (const TypedExpr& t : exprs_) {
             if (t.type) expect(*t.expr, *t.type, t.what);
             else typeOf(*t.expr);
         }

@@ -65,6 +65,11 @@ struct Interrupted {
     int signal;
 };
 
+int reportInterrupted(std::ostream& err, int signal) {
+    err << "\ncgem: interrupted by signal " << signal << "; no output was left behind\n";
+    return 128 + signal;
+}
+
 struct FrameOptions {
     std::string size;  // "WxH"
     int fps = 0;
@@ -429,15 +434,11 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         err << (msg.rfind(scenePath, 0) == 0 && !scenePath.empty() ? "" : "cgem: error: ") << terminalSafe(msg) << "\n";
         return 2;
     } catch (const Interrupted& i) {
-        err << "\ncgem: interrupted by signal " << i.signal << "; no output was left behind\n";
-        return 128 + i.signal;
+        return reportInterrupted(err, i.signal);
     } catch (const std::exception& e) {
         // A write that a signal interrupted (EINTR) fails like any other; the
         // signal is the reason, so say that.
-        if (const int sig = gStopSignal.load()) {
-            err << "\ncgem: interrupted by signal " << sig << "; no output was left behind\n";
-            return 128 + sig;
-        }
+        if (const int sig = gStopSignal.load()) return reportInterrupted(err, sig);
         err << "cgem: error: " << terminalSafe(e.what()) << "\n";
         return 1;
     }

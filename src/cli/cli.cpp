@@ -10,6 +10,7 @@
 #include "math/rotation.hpp"
 #include "render/overlay.hpp"
 #include "render/renderer.hpp"
+#include "render/work_budget.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/load_yaml.hpp"
 
@@ -150,6 +151,17 @@ void warnClippedText(const DrawList& frame, const scene::Settings& s, double t, 
     }
 }
 
+// Runs `work` for the frame at t; an InputError it throws (a frame over the
+// work budget) says when, as the evaluator's own errors do.
+template <class Work>
+auto atTime(double t, Work&& work) {
+    try {
+        return work();
+    } catch (const InputError& e) {
+        throw InputError(std::string(e.what()) + " (at t = " + exact(t) + " s)");
+    }
+}
+
 // ---- render ---------------------------------------------------------------
 
 int cmdRender(const std::string& scenePath, const std::vector<std::string>& outputs, const FrameOptions& fo,
@@ -196,7 +208,8 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
         if (gStopSignal) throw Interrupted{gStopSignal};
         // Time is an argument: frame i is at i / fps, nothing accumulates.
         const double t = static_cast<double>(i) / s.fps;
-        const ImageRGBA8 image = renderer.render(scene::evaluate(sc, t, warnings.sink()));
+        const DrawList frame = scene::evaluate(sc, t, warnings.sink());
+        const ImageRGBA8 image = atTime(t, [&] { return renderer.render(frame); });
         for (auto& sink : sinks) sink->write(image);
         progress.update(i + 1);
     }
@@ -227,7 +240,8 @@ int cmdStill(const std::string& scenePath, std::optional<double> time, const std
     auto context = render::createOffscreenContext();
     const auto typesetter = typesetterFor(sc);
     render::Renderer renderer(*context, {sc.settings.width, sc.settings.height, fo.samples}, typesetter.get());
-    const ImageRGBA8 image = renderer.render(scene::evaluate(sc, timeSec, warnings.sink()));
+    const DrawList frame = scene::evaluate(sc, timeSec, warnings.sink());
+    const ImageRGBA8 image = atTime(timeSec, [&] { return renderer.render(frame); });
     if (gStopSignal) throw Interrupted{gStopSignal};  // asked to stop: write nothing
     imageio::writeStill(output, image);
     warnings.flush();
@@ -238,24 +252,30 @@ int cmdStill(const std::string& scenePath, std::optional<double> time, const std
 
 // ---- check ----------------------------------------------------------------
 
-int cmdCheck(const std::string& scenePath, std::ostream& out, std::ostream& err) {
+int cmdCheck(const std::string& scenePath, const FrameOptions& fo, std::ostream& out, std::ostream& err) {
     WarningPrinter warnings(err);
     scene::Scene sc = loadScene(scenePath, warnings);
-    const long long frames = scene::frameCount(sc.settings);
-    // Evaluate every frame: catches failures that only appear mid-animation.
-    // Text cut off by the frame's edge is looked for ten times a second.
+    applyFrameOptions(fo, sc.settings);
+    const scene::Settings& s = sc.settings;
+    const render::RenderSettings rs{s.width, s.height, fo.samples};
+    render::checkBufferBudget(rs);
+    const long long frames = scene::frameCount(s);
+    // Evaluate every frame and hold it to the renderer's work budget: catches
+    // failures that only appear mid-animation. Text cut off by the frame's
+    // edge is looked for ten times a second.
     const auto typesetter = typesetterFor(sc);
-    const long long stride = std::max(1, sc.settings.fps / 10);
+    const long long stride = std::max(1, s.fps / 10);
     std::set<std::string> clippedReported;
     for (long long i = 0; i < frames; ++i) {
-        const double t = static_cast<double>(i) / sc.settings.fps;
+        const double t = static_cast<double>(i) / s.fps;
         const DrawList frame = scene::evaluate(sc, t, warnings.sink());
+        atTime(t, [&] { render::checkFrameBudget(frame, rs, typesetter.get()); });
         if (typesetter && (i % stride == 0 || i == frames - 1))
-            warnClippedText(frame, sc.settings, t, *typesetter, clippedReported, warnings.sink());
+            warnClippedText(frame, s, t, *typesetter, clippedReported, warnings.sink());
     }
     warnings.flush();
-    out << scenePath << ": ok (" << sc.settings.width << "x" << sc.settings.height << ", " << sc.settings.fps
-        << " fps, " << frames << " frames, " << sc.values.size() << " values, " << sc.objects.size() << " objects)\n";
+    out << scenePath << ": ok (" << s.width << "x" << s.height << ", " << s.fps << " fps, " << frames << " frames, "
+        << sc.values.size() << " values, " << sc.objects.size() << " objects)\n";
     return 0;
 }
 
@@ -394,6 +414,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
 
     auto* check = app.add_subcommand("check", "Validate a scene without rendering (no GL needed)");
     check->add_option("scene", scenePath, "Scene file (YAML)")->required();
+    addFrameOptions(check, fo, true);  // the work budget depends on them, as render's does
 
     auto* eval = app.add_subcommand("eval", "Print every named value of a scene at a time, as the file lists them (no GL needed)");
     eval->add_option("scene", scenePath, "Scene file (YAML)")->required();
@@ -425,7 +446,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     try {
         if (*render) return cmdRender(scenePath, outputs, fo, err);
         if (*still) return cmdStill(scenePath, timeSec, stillOut, fo, err);
-        if (*check) return cmdCheck(scenePath, out, err);
+        if (*check) return cmdCheck(scenePath, fo, out, err);
         if (*eval) return cmdEval(scenePath, timeSec, json, out, err);
         if (*matrix) return cmdMatrix(axisText, angleText, json, out, err);
     } catch (const InputError& e) {

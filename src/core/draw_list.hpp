@@ -180,13 +180,16 @@ struct ScreenMatrix {
     Material material;
 };
 
-// Which object drew which overlays, for messages: each entry covers the
+// Which object drew what, for messages: each entry covers the primitives,
 // labels, texts and matrices up to its ends (exclusive) that follow the entry
-// before it.
+// before it. Entries are the innermost objects that drew into the frame (a
+// copy's shapes are the copy's).
 struct DrawnBy {
     std::string where;  // file:line:column of the object
-    std::size_t labelsEnd = 0, textsEnd = 0, matricesEnd = 0;
+    std::size_t primitivesEnd = 0, labelsEnd = 0, textsEnd = 0, matricesEnd = 0;
 };
+
+enum class DrawnItem { Primitive, Label, Text, Matrix };
 
 struct DrawList {
     Color background{1, 1, 1};
@@ -197,6 +200,18 @@ struct DrawList {
     std::vector<ScreenRect> rects;
     std::vector<ScreenMatrix> matrices;
     std::vector<DrawnBy> drawnBy;  // may be empty (hand-built frames)
+
+    // Where the object that drew item `index` of that kind is; "" when unknown.
+    std::string whereDrawn(DrawnItem item, std::size_t index) const {
+        for (const DrawnBy& d : drawnBy) {
+            const std::size_t end = item == DrawnItem::Primitive ? d.primitivesEnd
+                                    : item == DrawnItem::Label   ? d.labelsEnd
+                                    : item == DrawnItem::Text    ? d.textsEnd
+                                                                 : d.matricesEnd;
+            if (index < end) return d.where;
+        }
+        return "";
+    }
 };
 
 }  // namespace cgem

@@ -13,5 +13,10 @@ inline constexpr int kMaxFrameSide = 16384;           // pixels per side of a fr
 inline constexpr int kMaxFps = 240;                   // frames per second
 inline constexpr double kMaxDurationSec = 3600.0;     // one scene's length
 inline constexpr std::size_t kMaxSceneFileBytes = 4u << 20;  // refused before parsing
+// YAML nodes of a scene with every alias expanded: what the reader and the
+// evaluator walk. A 4 MiB file without aliases has fewer.
+inline constexpr std::size_t kMaxSceneNodes = 1u << 20;
+// Shapes and texts one frame may draw, counting what copies draw on the way.
+inline constexpr std::size_t kMaxDrawnItemsPerFrame = 1u << 18;
 
 }  // namespace cgem

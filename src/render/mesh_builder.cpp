@@ -21,7 +21,11 @@ int boundedCount(double n) {
     return n >= MeshBuilder::kMaxPieces ? MeshBuilder::kMaxPieces : static_cast<int>(n);
 }
 
-int segmentsFor(double sweepRad) { return boundedCount(std::ceil(std::abs(sweepRad) / (2 * kPi) * kSegmentsPerTurn)); }
+int segmentsFor(double sweepRad) { return boundedCount(MeshBuilder::sweepSegments(sweepRad)); }
+
+constexpr int kPointStacks = 12, kPointSlices = 20;
+constexpr std::size_t kPointTriangles = 2 * kPointStacks * kPointSlices - 2 * kPointSlices;  // no slivers at the poles
+constexpr std::size_t kTubeTriangles = 4 * kTubeSides;  // a capped cylinder: sides and both caps
 
 // The cofactor matrix det(m) * inverse(transpose(m)): maps a surface normal
 // like the inverse transpose but stays defined when m flattens space.
@@ -35,6 +39,34 @@ glm::dvec3 unitOrUp(const glm::dvec3& v) {
     return len > 0 ? v / len : glm::dvec3(0, 0, 1);
 }
 }  // namespace
+
+double MeshBuilder::sweepSegments(double sweepRad) {
+    return std::ceil(std::abs(sweepRad) / (2 * kPi) * kSegmentsPerTurn);
+}
+
+double MeshBuilder::dashCount(const SegmentPrim& s) {
+    if (s.dashLength <= 0) return 0;
+    return std::round((glm::length(s.to - s.from) / s.dashLength + 1) / 2);
+}
+
+std::size_t MeshBuilder::maxTriangles(const Primitive& primitive) {
+    struct Count {
+        static std::size_t pieces(double n) { return static_cast<std::size_t>(boundedCount(n)); }
+        std::size_t operator()(const ArrowPrim&) const { return 5 * kArrowSides; }  // shaft 2 + cap 1, head 1 + cap 1
+        std::size_t operator()(const SegmentPrim& s) const {
+            return s.dashLength > 0 ? pieces(dashCount(s)) * kTubeTriangles : kTubeTriangles;
+        }
+        std::size_t operator()(const ConeSurfacePrim& c) const { return pieces(sweepSegments(c.sweepRad)); }
+        std::size_t operator()(const ArcPrim& a) const {
+            return pieces(sweepSegments(a.sweepRad)) * 2 * kTubeSides + 2 * kPointTriangles;
+        }
+        std::size_t operator()(const DiskPrim&) const { return kSegmentsPerTurn; }
+        std::size_t operator()(const PointPrim&) const { return kPointTriangles; }
+        std::size_t operator()(const BoxPrim&) const { return 12; }
+        std::size_t operator()(const PlanePrim&) const { return 2; }
+    };
+    return std::visit(Count{}, primitive);
+}
 
 void orthonormalBasis(const glm::dvec3& n, glm::dvec3& u, glm::dvec3& w) {
     // Pick the world axis least aligned with n, so the basis is stable.
@@ -143,7 +175,7 @@ void MeshBuilder::add(const SegmentPrim& s) {
         return;
     }
     // Dash and gap of equal length, starting and ending with a dash.
-    const int dashes = boundedCount(std::round((len / s.dashLength + 1) / 2));
+    const int dashes = boundedCount(dashCount(s));
     const double period = len / (2 * dashes - 1);
     for (int i = 0; i < dashes; ++i) {
         const double a = 2 * i * period, b = a + period;
@@ -261,7 +293,7 @@ void MeshBuilder::add(const PlanePrim& plane) {
 }
 
 void MeshBuilder::add(const PointPrim& point) {
-    const int stacks = 12, slices = 20;
+    const int stacks = kPointStacks, slices = kPointSlices;
     auto at = [&](int i, int j) {
         const double phi = kPi * i / stacks, lam = 2 * kPi * j / slices;
         return glm::dvec3(std::sin(phi) * std::cos(lam), std::sin(phi) * std::sin(lam), std::cos(phi));

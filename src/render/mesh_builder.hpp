@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstddef>
 #include <vector>
 
 namespace cgem::render {
@@ -34,9 +35,16 @@ public:
     // Head proportions relative to the shaft radius (exposed for tests).
     static constexpr double kHeadRadiusPerShaft = 2.6;
     static constexpr double kHeadLengthPerShaft = 7.0;
-    // At most this many segments in one arc or cone, or dashes in one line:
-    // bounds memory for absurd inputs until the scene's work budget refuses them.
+    // At most this many segments in one arc or cone, or dashes in one line.
+    // The work budget (work_budget.hpp) refuses more; the clamp in add() only
+    // keeps a caller that skips the budget from undefined behaviour.
     static constexpr int kMaxPieces = 1 << 14;
+
+    // What add() makes of a primitive, worked out without making it. Piece
+    // counts are not clamped, so a budget can refuse what kMaxPieces would cut.
+    static double sweepSegments(double sweepRad);  // an arc's or cone's segments
+    static double dashCount(const SegmentPrim& segment);  // 0 for a solid line
+    static std::size_t maxTriangles(const Primitive& primitive);  // an upper bound
 
 private:
     // The affine map applied to the triangles being emitted, while a placed

@@ -49,7 +49,7 @@ std::optional<PlacedText> placeLabel(const LabelPrim& label, const DrawList& fra
     if (!anchor.visible) return std::nullopt;
     const double scale = height / 720.0;
     PlacedText out;
-    out.halo = std::max(1, static_cast<int>(std::lround(3 * scale)));
+    out.halo = labelHaloPx(height);
     out.bitmap = typesetter.layout(text::parseMarkup(label.markup), label.sizePx * scale, out.halo);
     const ScreenPoint away = projectToScreen(frame.camera, label.awayFrom, width, height);
     const glm::dvec2 center = labelCenter(label, anchor, away, out.bitmap, scale);
@@ -83,7 +83,7 @@ std::optional<PlacedText> placeText(const ScreenText& t, int width, int height, 
     if (t.material.opacity <= 0 || t.markup.empty()) return std::nullopt;
     const double scale = height / 720.0;
     PlacedText out;
-    out.halo = std::max(1, static_cast<int>(std::lround(2 * scale)));
+    out.halo = textHaloPx(height);
     out.bitmap = typesetter.layout(text::parseMarkup(t.markup), t.sizePx * scale, out.halo);
     const text::TextBitmap& b = out.bitmap;
     double x = placeOnAxis(t.positionPx.x, width, scale);
@@ -168,6 +168,9 @@ void addEntries(MatrixLayout& out, const ScreenMatrix& matrix, glm::dvec2 topLef
 
 }  // namespace
 
+int labelHaloPx(int height) { return std::max(1, static_cast<int>(std::lround(3 * height / 720.0))); }
+int textHaloPx(int height) { return std::max(1, static_cast<int>(std::lround(2 * height / 720.0))); }
+
 MatrixLayout layoutMatrix(const ScreenMatrix& matrix) {
     const MatrixMetrics k = metricsOf(matrix);
     const glm::dvec2 topLeft = topLeftOf(matrix, k);
@@ -235,13 +238,10 @@ std::vector<OverlayBox> overlayBoxes(const DrawList& frame, int width, int heigh
 }
 
 std::string drawnBy(const DrawList& frame, const OverlayBox& box) {
-    for (const DrawnBy& d : frame.drawnBy) {
-        const std::size_t end = box.of == OverlayBox::Of::Label  ? d.labelsEnd
-                                : box.of == OverlayBox::Of::Text ? d.textsEnd
-                                                                 : d.matricesEnd;
-        if (box.index < end) return d.where;
-    }
-    return "";
+    const DrawnItem item = box.of == OverlayBox::Of::Label  ? DrawnItem::Label
+                           : box.of == OverlayBox::Of::Text ? DrawnItem::Text
+                                                            : DrawnItem::Matrix;
+    return frame.whereDrawn(item, box.index);
 }
 
 }  // namespace cgem::render

@@ -33,6 +33,10 @@ std::vector<OverlayBox> overlayBoxes(const DrawList& frame, int width, int heigh
 // The object that drew a box, "file:line:column", or "" when the frame does not say.
 std::string drawnBy(const DrawList& frame, const OverlayBox& box);
 
+// The halo around a label and around screen text, in pixels of a frame this tall.
+int labelHaloPx(int height);
+int textHaloPx(int height);
+
 // Composites the frame's labels, then its rects, the matrices' brackets, its
 // texts and the matrices' texts, each over what came before. Throws
 // RuntimeError when the frame has labels, texts or matrices but no typesetter.

@@ -6,6 +6,7 @@
 #include "render/gl.hpp"
 #include "render/mesh_builder.hpp"
 #include "render/overlay.hpp"
+#include "render/work_budget.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -253,6 +254,7 @@ struct Renderer::Impl {
     }
 
     ImageRGBA8 render(const DrawList& frame) {
+        checkFrameBudget(frame, settings, typesetter);  // before anything is built
         context.makeCurrent();
         std::vector<DrawItem> opaque, translucent;
         tessellateFrame(frame, opaque, translucent);
@@ -357,6 +359,7 @@ Renderer::Renderer(GlContext& context, const RenderSettings& settings, const tex
     if (settings.width <= 0 || settings.height <= 0 || settings.width > kMaxFrameSide || settings.height > kMaxFrameSide)
         throw InputError("frame size " + std::to_string(settings.width) + "x" + std::to_string(settings.height) +
                          " is out of range (1.." + std::to_string(kMaxFrameSide) + " per side)");
+    checkBufferBudget(settings);
     impl_ = std::make_unique<Impl>(context, settings, typesetter);
 }
 

@@ -256,13 +256,31 @@ void scaleOpacityFrom(DrawList& d, const DrawCounts& from, double s) {
     scale(d.matrices, from.matrices);
 }
 
+// The items one frame has drawn so far, copies' intermediate images included,
+// against kMaxDrawnItemsPerFrame: a copy of a group of copies multiplies, so a
+// few lines could otherwise ask for billions.
+struct FrameTally {
+    std::size_t items = 0;
+};
+
+std::size_t itemsAddedSince(const DrawList& d, const DrawCounts& from) {
+    return (d.primitives.size() - from.primitives) + (d.labels.size() - from.labels) + (d.texts.size() - from.texts) +
+           (d.rects.size() - from.rects) + (d.matrices.size() - from.matrices);
+}
+
+bool drawsAnother(const ObjectDef& def) {
+    return std::any_of(def.kind->props.begin(), def.kind->props.end(),
+                       [](const PropSpec& p) { return p.type == PropType::ObjectRef; });
+}
+
 // Draws objects for one frame; ghosts and copies reach other objects, at other
 // times, through it. Values are evaluated once per distinct time.
 class FrameBuilder : public Builder {
 public:
-    FrameBuilder(DrawList& out, const Scene& scene, std::map<double, Environment>& envs, const WarningSink& warn,
-                 int depth = 0)
-        : Builder(out), scene_(scene), envs_(envs), warn_(warn), depth_(depth) {}
+    FrameBuilder(DrawList& out, DrawList& frame, const Scene& scene, std::map<double, Environment>& envs,
+                 const WarningSink& warn, FrameTally& tally, int depth = 0, const ObjectDef* copier = nullptr)
+        : Builder(out), frame_(frame), scene_(scene), envs_(envs), warn_(warn), tally_(tally), depth_(depth),
+          copier_(copier) {}
 
     void draw(const ObjectDef& def, double t, DrawList& into, double opacityScale) const override {
         if (timelineFactor(def.show, t) <= 0) return;  // off screen: not evaluated at all
@@ -273,8 +291,19 @@ public:
         const Environment& env = environmentAt(t);
         const Props props(def, env, t, warn_);
         const DrawCounts before(into);
-        FrameBuilder b(into, scene_, envs_, warn_, depth_ + 1);
+        FrameBuilder b(into, frame_, scene_, envs_, warn_, tally_, depth_ + 1, copier_ || !drawsAnother(def) ? copier_ : &def);
         def.kind->build(props, b);
+        tally_.items += itemsAddedSince(into, before);
+        if (&into == &frame_)
+            frame_.drawnBy.push_back(
+                {def.loc.str(), frame_.primitives.size(), frame_.labels.size(), frame_.texts.size(), frame_.matrices.size()});
+        if (tally_.items > kMaxDrawnItemsPerFrame) {
+            const ObjectDef& blame = copier_ ? *copier_ : def;
+            throw InputError(blame.loc.str() + ": error: " + blame.kind->name + " makes the frame draw more than " +
+                             std::to_string(kMaxDrawnItemsPerFrame) +
+                             " shapes and texts, the limit per frame (a copy or ghost of a group that holds copies "
+                             "multiplies)");
+        }
         if (opacityScale != 1.0) scaleOpacityFrom(into, before, opacityScale);
     }
 
@@ -288,22 +317,23 @@ public:
 
 private:
     static constexpr int kMaxNesting = 32;
+    DrawList& frame_;  // the frame being built; a copy draws its original into a list of its own first
     const Scene& scene_;
     std::map<double, Environment>& envs_;
     const WarningSink& warn_;
+    FrameTally& tally_;
     int depth_;
+    const ObjectDef* copier_;  // the outermost copy or ghost this drawing happens through
 };
 
 DrawList evaluateFrame(const Scene& scene, double t, const WarningSink& warn) {
     std::map<double, Environment> envs;
     DrawList out;
     out.background = scene.settings.background;
-    FrameBuilder builder(out, scene, envs, warn);
+    FrameTally tally;
+    FrameBuilder builder(out, out, scene, envs, warn, tally);
     out.camera = evaluateCamera(scene.camera, builder.environmentAt(t), t, warn);
-    for (const ObjectDef& obj : scene.objects) {
-        builder.draw(obj, t, out, 1.0);
-        out.drawnBy.push_back({obj.loc.str(), out.labels.size(), out.texts.size(), out.matrices.size()});
-    }
+    for (const ObjectDef& obj : scene.objects) builder.draw(obj, t, out, 1.0);
     return out;
 }
 

@@ -4,6 +4,7 @@
 
 #include <ft2build.h>
 #include FT_FREETYPE_H
+#include FT_ADVANCES_H
 
 #include <algorithm>
 #include <cmath>
@@ -129,32 +130,94 @@ TextBitmap Typesetter::layout(const std::vector<Run>& runs, double sizePx, int m
     return out;
 }
 
+Typesetter::Extent Typesetter::bound(const std::vector<Run>& runs, double sizePx, int marginPx) const {
+    double width = 0, above = 0.7 * sizePx, below = 0, overhang = 0;
+    for (const Run& run : runs) {
+        const double scale = run.shift == Shift::Baseline ? 1.0 : kScriptScale;
+        const double shiftEm = run.shift == Shift::Subscript ? -kSubscriptDrop
+                               : run.shift == Shift::Superscript ? kSuperscriptRise
+                                                                 : 0.0;
+        const double px = std::max(1.0, std::round(sizePx * scale));
+        for (char32_t c : run.text) {
+            FT_Face face = impl_->faces[static_cast<size_t>(run.style)];
+            FT_UInt index = FT_Get_Char_Index(face, c);
+            if (index == 0) face = impl_->faces[0], index = FT_Get_Char_Index(face, c);
+            const double perUnit = px / face->units_per_EM;
+            FT_Fixed advance = 0;
+            if (FT_Get_Advance(face, index, FT_LOAD_NO_SCALE, &advance)) advance = face->max_advance_width;
+            // Rounding and hinting move a glyph by a pixel or so.
+            width += static_cast<double>(advance) * perUnit + 2;
+            const FT_BBox& box = face->bbox;  // every glyph of the face lies inside it
+            overhang = std::max(overhang, (box.xMax - box.xMin) * perUnit);
+            above = std::max(above, box.yMax * perUnit + shiftEm * sizePx + 2);
+            below = std::max(below, -box.yMin * perUnit - shiftEm * sizePx + 2);
+        }
+    }
+    return {width + overhang + 2.0 * marginPx + 2, above + below + 2.0 * marginPx + 2};
+}
+
+namespace {
+
+// out[x - from] = max(out[x - from], max of row[x - w .. x + w]) for x in
+// [from, to), with the row's ends clipped: a sliding maximum (a monotonic
+// queue of indices in `queue`), linear in the row, whatever w is.
+void maxOverWindow(const std::uint8_t* row, int width, int w, int from, int to, std::uint8_t* out,
+                   std::vector<int>& queue) {
+    queue.resize(static_cast<size_t>(width));
+    int head = 0, tail = 0;
+    int next = std::max(0, from - w);
+    for (int x = from; x < to; ++x) {
+        for (const int last = std::min(width - 1, x + w); next <= last; ++next) {
+            while (tail > head && row[queue[static_cast<size_t>(tail) - 1]] <= row[next]) --tail;
+            queue[static_cast<size_t>(tail++)] = next;
+        }
+        while (head < tail && queue[static_cast<size_t>(head)] < x - w) ++head;
+        if (head < tail) out[x - from] = std::max(out[x - from], row[queue[static_cast<size_t>(head)]]);
+    }
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> dilateByDisc(const TextBitmap& text, int radius, int x0, int y0, int x1, int y1) {
+    const int w = std::max(0, x1 - x0);
+    std::vector<std::uint8_t> out(static_cast<size_t>(w) * std::max(0, y1 - y0), 0);
+    if (w == 0) return out;
+    // The disc is a stack of rows: at height dy it reaches |dx| <= halfWidth[dy].
+    std::vector<int> halfWidth(static_cast<size_t>(radius) + 1);
+    for (int dy = 0; dy <= radius; ++dy) {
+        int hw = radius;
+        while (hw * hw + dy * dy > radius * radius) --hw;
+        halfWidth[static_cast<size_t>(dy)] = hw;
+    }
+    std::vector<int> queue;
+    for (int y = y0; y < y1; ++y) {
+        std::uint8_t* dst = out.data() + static_cast<size_t>(y - y0) * w;
+        for (int dy = -radius; dy <= radius; ++dy) {
+            const int sy = y + dy;
+            if (sy < 0 || sy >= text.height) continue;
+            maxOverWindow(text.coverage.data() + static_cast<size_t>(sy) * text.width, text.width,
+                          halfWidth[static_cast<size_t>(std::abs(dy))], x0, x1, dst, queue);
+        }
+    }
+    return out;
+}
+
 void blendText(ImageRGBA8& image, const TextBitmap& text, int x0, int y0, Color color, Color halo, int haloPx,
                double opacity) {
     if (text.width == 0 || opacity <= 0) return;
-    // Halo: the coverage dilated by a disc of radius haloPx.
-    std::vector<std::uint8_t> haloCov(text.coverage.size(), 0);
-    if (haloPx > 0) {
-        for (int y = 0; y < text.height; ++y)
-            for (int x = 0; x < text.width; ++x) {
-                std::uint8_t m = 0;
-                for (int dy = -haloPx; dy <= haloPx; ++dy)
-                    for (int dx = -haloPx; dx <= haloPx; ++dx) {
-                        if (dx * dx + dy * dy > haloPx * haloPx) continue;
-                        const int sx = x + dx, sy = y + dy;
-                        if (sx >= 0 && sy >= 0 && sx < text.width && sy < text.height) m = std::max(m, text.at(sx, sy));
-                    }
-                haloCov[static_cast<size_t>(y) * text.width + x] = m;
-            }
-    }
-    for (int y = 0; y < text.height; ++y) {
-        const int iy = y0 + y;
-        if (iy < 0 || iy >= image.height()) continue;
-        for (int x = 0; x < text.width; ++x) {
-            const int ix = x0 + x;
-            if (ix < 0 || ix >= image.width()) continue;
+    // Only the part of the bitmap that lands in the image is worked on.
+    const int bx0 = std::max(0, -x0), bx1 = std::min(text.width, image.width() - x0);
+    const int by0 = std::max(0, -y0), by1 = std::min(text.height, image.height() - y0);
+    if (bx0 >= bx1 || by0 >= by1) return;
+    const std::vector<std::uint8_t> haloCov =
+        haloPx > 0 ? dilateByDisc(text, haloPx, bx0, by0, bx1, by1) : std::vector<std::uint8_t>();
+    const int haloW = bx1 - bx0;
+    for (int y = by0; y < by1; ++y) {
+        for (int x = bx0; x < bx1; ++x) {
+            const int ix = x0 + x, iy = y0 + y;
             Rgba8 p = image.at(ix, iy);
-            const double ha = haloCov[static_cast<size_t>(y) * text.width + x] / 255.0 * opacity * 0.85;
+            const double ha =
+                haloPx > 0 ? haloCov[static_cast<size_t>(y - by0) * haloW + (x - bx0)] / 255.0 * opacity * 0.85 : 0.0;
             if (ha > 0) p = blendOver(p, halo, ha);
             const double ta = text.at(x, y) / 255.0 * opacity;
             if (ta > 0) p = blendOver(p, color, ta);

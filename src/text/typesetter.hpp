@@ -45,10 +45,23 @@ public:
     // `marginPx` on every side (room for a halo).
     TextBitmap layout(const std::vector<Run>& runs, double sizePx, int marginPx = 0) const;
 
+    // An upper bound on the size of layout()'s bitmap, from the glyphs'
+    // advances and the fonts' bounding boxes, rasterizing nothing: what a work
+    // budget needs before a huge text is set.
+    struct Extent {
+        double width = 0, height = 0;
+    };
+    Extent bound(const std::vector<Run>& runs, double sizePx, int marginPx = 0) const;
+
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
+
+// The coverage dilated by a disc of `radius` pixels (max over the disc), for
+// the bitmap's pixels x0 <= x < x1, y0 <= y < y1 only, rows of x1 - x0. Its
+// cost grows with the window's area times 2 * radius + 1.
+std::vector<std::uint8_t> dilateByDisc(const TextBitmap& text, int radius, int x0, int y0, int x1, int y1);
 
 // Blends text into an image with its top-left at (x, y): first a halo of
 // `halo` colour `haloPx` wide (keeps labels legible over geometry), then the

@@ -132,3 +132,80 @@ TEST(Typesetter, MissingFontIsRuntimeErrorNamingIt) {
         EXPECT_NE(std::string(e.what()).find("/nonexistent/a.otf"), std::string::npos);
     }
 }
+
+// ---- halo dilation and the size bound the work budget uses ------------------
+
+namespace {
+
+// The disc dilation written the obvious way: every pixel, every offset.
+std::uint8_t bruteDilated(const text::TextBitmap& t, int r, int x, int y) {
+    std::uint8_t m = 0;
+    for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx) {
+            const int sx = x + dx, sy = y + dy;
+            if (dx * dx + dy * dy <= r * r && sx >= 0 && sy >= 0 && sx < t.width && sy < t.height)
+                m = std::max(m, t.at(sx, sy));
+        }
+    return m;
+}
+
+text::TextBitmap randomBitmap(unsigned seed, int w, int h) {
+    text::TextBitmap t;
+    t.width = w, t.height = h;
+    t.coverage.resize(static_cast<size_t>(w) * h);
+    for (auto& c : t.coverage) {
+        seed = seed * 1103515245u + 12345u;
+        // Mostly empty, like text: sparse ink of every level.
+        c = (seed >> 16) % 7 == 0 ? static_cast<std::uint8_t>(seed >> 8) : 0;
+    }
+    return t;
+}
+
+}  // namespace
+
+TEST(Halo, DilationEqualsTheDiscMaximumEverywhere) {
+    for (int r : {1, 2, 3, 5, 9}) {
+        const text::TextBitmap t = randomBitmap(static_cast<unsigned>(r), 23, 17);
+        // A window inside the bitmap, and the whole of it.
+        for (auto [x0, y0, x1, y1] : {std::array<int, 4>{0, 0, 23, 17}, std::array<int, 4>{4, 3, 19, 11}}) {
+            const std::vector<std::uint8_t> d = text::dilateByDisc(t, r, x0, y0, x1, y1);
+            ASSERT_EQ(d.size(), static_cast<size_t>((x1 - x0) * (y1 - y0)));
+            for (int y = y0; y < y1; ++y)
+                for (int x = x0; x < x1; ++x)
+                    ASSERT_EQ(d[static_cast<size_t>(y - y0) * (x1 - x0) + (x - x0)], bruteDilated(t, r, x, y))
+                        << "r " << r << " at " << x << "," << y;
+        }
+    }
+}
+
+TEST(Halo, TextHalfOutsideTheImageBlendsAsTheVisiblePartOfAWholeOne) {
+    const text::TextBitmap t = randomBitmap(7u, 40, 30);
+    // Drawn whole into a big image, and drawn hanging off a small one's corner:
+    // the overlapping pixels must agree.
+    ImageRGBA8 big(80, 60), small(20, 15);
+    for (ImageRGBA8* im : {&big, &small})
+        for (int y = 0; y < im->height(); ++y)
+            for (int x = 0; x < im->width(); ++x) im->set(x, y, {200, 180, 160, 255});
+    text::blendText(big, t, 20, 20, {0, 0, 1}, {1, 1, 1}, 3, 1.0);
+    text::blendText(small, t, -10, -12, {0, 0, 1}, {1, 1, 1}, 3, 1.0);
+    for (int y = 0; y < small.height(); ++y)
+        for (int x = 0; x < small.width(); ++x) {
+            const Rgba8 a = small.at(x, y), b = big.at(x + 30, y + 32);
+            ASSERT_EQ(std::tie(a.r, a.g, a.b), std::tie(b.r, b.g, b.b)) << x << "," << y;
+        }
+}
+
+TEST(TextBound, IsNeverSmallerThanTheBitmapLayoutSets) {
+    const text::Typesetter typesetter(text::Typesetter::defaultFonts());
+    for (const char* markup : {"v", "**v**_⊥", "R(**v**) = **v**_∥ + cos *θ* **v**_⊥", "*x*^{n+1} a\\*b", "WWWWWW", "",
+                               "θ = 120.000°", "((((", "ggjjyy"})
+        for (double size : {8.0, 30.0, 97.5}) {
+            const auto runs = text::parseMarkup(markup);
+            const text::TextBitmap b = typesetter.layout(runs, size, 3);
+            const text::Typesetter::Extent e = typesetter.bound(runs, size, 3);
+            EXPECT_GE(e.width, b.width) << markup << " at " << size;
+            EXPECT_GE(e.height, b.height) << markup << " at " << size;
+            // A bound, not a guess: within a few em of the real thing.
+            EXPECT_LE(e.width, b.width + 8 * size + 40) << markup << " at " << size;
+        }
+}

@@ -4,7 +4,36 @@
 #include "scene/value_graph.hpp"
 #include "scene/yaml/reader.hpp"
 
+#include "core/limits.hpp"
+
+#include <optional>
+#include <vector>
+
 namespace cgem::scene::yaml {
+
+namespace {
+// Aliases (*name) make a small file stand for a huge tree: each use is the
+// whole anchored node again, and uses nest. Every later pass walks the
+// expanded tree, so its size is bounded before any of them runs. Returns a
+// node at which the count passed the limit, or nothing.
+std::optional<YAML::Node> nodePastLimit(const YAML::Node& root) {
+    std::vector<YAML::Node> pending{root};
+    std::size_t seen = 0;
+    while (!pending.empty()) {
+        const YAML::Node n = pending.back();
+        pending.pop_back();
+        if (++seen > kMaxSceneNodes) return n;
+        if (n.IsSequence())
+            for (const YAML::Node& child : n) pending.push_back(child);
+        else if (n.IsMap())
+            for (const auto& kv : n) {
+                pending.push_back(kv.first);
+                pending.push_back(kv.second);
+            }
+    }
+    return std::nullopt;
+}
+}  // namespace
 
 Scene SceneReader::read(const std::string& text) {
     checkIndentation(text);
@@ -14,6 +43,10 @@ Scene SceneReader::read(const std::string& text) {
     } catch (const YAML::ParserException& e) {
         throw InputError(locOf(e.mark).str() + ": error: YAML syntax: " + e.msg);
     }
+    if (const auto past = nodePastLimit(root))
+        throw InputError(locOf(*past).str() + ": error: the scene has more than " + std::to_string(kMaxSceneNodes) +
+                         " YAML nodes once its aliases (*name) are expanded, the limit; the count passes it at this "
+                         "node (an anchor used many times inside another anchor used many times multiplies)");
     Scene scene;
     scene.file = file_;
     if (!root.IsMap()) {

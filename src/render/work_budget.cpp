@@ -1,0 +1,150 @@
+#include "render/work_budget.hpp"
+
+#include "core/error.hpp"
+#include "render/mesh_builder.hpp"
+#include "render/overlay.hpp"
+#include "render/renderer.hpp"
+#include "text/markup.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+namespace cgem::render {
+
+namespace {
+
+std::string num(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
+
+std::string count(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+}
+
+[[noreturn]] void over(const std::string& where, const std::string& message) {
+    throw InputError((where.empty() ? std::string() : where + ": ") + "error: " + message);
+}
+
+// Arcs, cones and dashed lines are cut into pieces by their own properties.
+void checkPieces(const DrawList& frame) {
+    for (std::size_t i = 0; i < frame.primitives.size(); ++i) {
+        const Primitive& p = frame.primitives[i];
+        auto where = [&] { return frame.whereDrawn(DrawnItem::Primitive, i); };
+        double sweep = 0;
+        const char* shape = std::holds_alternative<ArcPrim>(p) ? "arc" : "cone";
+        if (const auto* arc = std::get_if<ArcPrim>(&p)) sweep = arc->sweepRad;
+        if (const auto* cone = std::get_if<ConeSurfacePrim>(&p)) sweep = cone->sweepRad;
+        const double segments = MeshBuilder::sweepSegments(sweep);
+        if (segments > WorkLimits::kSegmentsPerSweep)
+            over(where(), std::string("the ") + shape + "'s angle of " + num(sweep) + " rad needs " + count(segments) + " segments; the limit is " +
+                              count(WorkLimits::kSegmentsPerSweep) + " per arc or cone (91 turns)");
+        if (const auto* line = std::get_if<SegmentPrim>(&p)) {
+            const double dashes = MeshBuilder::dashCount(*line);
+            if (dashes > WorkLimits::kDashesPerLine)
+                over(where(), "the line's dash of " + num(line->dashLength) + " on a line " +
+                                  num(glm::length(line->to - line->from)) + " long makes " + count(dashes) +
+                                  " dashes; the limit is " + count(WorkLimits::kDashesPerLine) +
+                                  " per line (make `dash` longer)");
+        }
+    }
+}
+
+void checkTriangles(const DrawList& frame) {
+    double total = 0, largest = 0;
+    std::size_t largestAt = 0;
+    for (std::size_t i = 0; i < frame.primitives.size(); ++i) {
+        const double n = static_cast<double>(MeshBuilder::maxTriangles(frame.primitives[i]));
+        total += n;
+        if (n > largest) largest = n, largestAt = i;
+    }
+    if (total > WorkLimits::kTrianglesPerFrame)
+        over(frame.whereDrawn(DrawnItem::Primitive, largestAt),
+             "the frame's shapes need " + count(total) + " triangles, the limit is " +
+                 count(WorkLimits::kTrianglesPerFrame) + " per frame; the largest share (" + count(largest) +
+                 ") is this object's");
+}
+
+// Every text item of the frame as the overlay will set it: its markup, its
+// size in this frame's pixels, its halo and who drew it.
+struct TextItem {
+    const std::string* markup;
+    double sizePx;
+    int haloPx;
+    DrawnItem item;
+    std::size_t index;
+};
+
+std::vector<TextItem> textItems(const DrawList& frame, int height) {
+    const double scale = height / 720.0;
+    std::vector<TextItem> out;
+    for (std::size_t i = 0; i < frame.labels.size(); ++i)
+        out.push_back({&frame.labels[i].markup, frame.labels[i].sizePx * scale, labelHaloPx(height), DrawnItem::Label, i});
+    for (std::size_t i = 0; i < frame.texts.size(); ++i)
+        out.push_back({&frame.texts[i].markup, frame.texts[i].sizePx * scale, textHaloPx(height), DrawnItem::Text, i});
+    return out;
+}
+
+void checkText(const DrawList& frame, int width, int height, const text::Typesetter* typesetter) {
+    std::vector<TextItem> items = textItems(frame, height);
+    // A matrix is set as its entries and its label.
+    std::vector<MatrixLayout> layouts;
+    layouts.reserve(frame.matrices.size());
+    for (std::size_t i = 0; i < frame.matrices.size(); ++i) {
+        layouts.push_back(layoutMatrix(frame.matrices[i]));
+        for (const ScreenText& t : layouts.back().texts)
+            items.push_back({&t.markup, t.sizePx * height / 720.0, textHaloPx(height), DrawnItem::Matrix, i});
+    }
+    if (items.empty()) return;
+    if (!typesetter) return;  // the renderer reports a frame with text and no fonts
+    double pixels = 0, haloWork = 0;
+    for (const TextItem& t : items) {
+        if (t.markup->empty()) continue;
+        const text::Typesetter::Extent e = typesetter->bound(text::parseMarkup(*t.markup), t.sizePx, t.haloPx);
+        const double area = e.width * e.height;
+        pixels += area;
+        // The halo is worked out for the part inside the frame only.
+        const double visibleW = std::min(e.width, double(width)), visibleH = std::min(e.height, double(height));
+        haloWork += (visibleW + 2.0 * t.haloPx) * visibleH * (2.0 * t.haloPx + 1);
+        const std::string limit = pixels > WorkLimits::kTextPixelsPerFrame ? "pixels"
+                                  : haloWork > WorkLimits::kHaloWorkPerFrame ? "halo"
+                                                                              : "";
+        if (limit.empty()) continue;
+        const std::string what = "the text at `size` " + num(t.sizePx * 720.0 / height) + " (" + num(t.sizePx) +
+                                 " px in a frame " + std::to_string(height) + " rows tall) is up to " + count(e.width) +
+                                 " x " + count(e.height) + " px";
+        if (limit == "pixels")
+            over(frame.whereDrawn(t.item, t.index), what + "; the frame's texts come to " + count(pixels) +
+                                                        " px, the limit is " +
+                                                        count(WorkLimits::kTextPixelsPerFrame) +
+                                                        " per frame (make the text smaller or shorter)");
+        over(frame.whereDrawn(t.item, t.index),
+             what + "; the halos around the frame's texts take " + count(haloWork) + " pixel visits, the limit is " +
+                 count(WorkLimits::kHaloWorkPerFrame) + " per frame (make the text smaller or the frame lower)");
+    }
+}
+
+}  // namespace
+
+void checkBufferBudget(const RenderSettings& s) {
+    // Multisampled colour and depth (4 + 4 bytes a sample), the resolved
+    // colour, the readback and the image (4 bytes a pixel each), OSMesa's own.
+    const double bytes = double(s.width) * s.height * (8.0 * std::max(1, s.msaaSamples) + 16);
+    if (bytes > WorkLimits::kFrameBufferBytes)
+        throw InputError("a " + std::to_string(s.width) + "x" + std::to_string(s.height) + " frame with " +
+                         std::to_string(s.msaaSamples) + " samples per pixel needs " + count(bytes / (1 << 20)) +
+                         " MiB of frame buffers; the limit is " + count(WorkLimits::kFrameBufferBytes / (1 << 20)) +
+                         " MiB (use a smaller --size or fewer --samples)");
+}
+
+void checkFrameBudget(const DrawList& frame, const RenderSettings& settings, const text::Typesetter* typesetter) {
+    checkPieces(frame);
+    checkTriangles(frame);
+    checkText(frame, settings.width, settings.height, typesetter);
+}
+
+}  // namespace cgem::render

@@ -700,3 +700,76 @@ TEST(CliBinary, SignalsStopARenderAtOnceEvenWhenAWriteIsBlocked) {
 }
 
 }  // namespace
+
+// ---- whatever check accepts, render and still can do ------------------------
+
+namespace {
+// Every kept fuzz and probe input (tests/fuzz/corpus/) and every lesson scene.
+std::vector<fs::path> acceptanceInputs() {
+    std::vector<fs::path> files;
+    for (const char* dir : {"/tests/fuzz/corpus", "/scenes"})
+        for (const auto& e : fs::directory_iterator(std::string(CGEM_SOURCE_DIR) + dir))
+            if (e.path().extension() == ".yaml") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+}  // namespace
+
+TEST_F(CliTest, CheckAcceptsOnlyWhatRenderAndStillCanDo) {
+    const std::vector<fs::path> inputs = acceptanceInputs();
+    ASSERT_GE(inputs.size(), 20u);
+    int accepted = 0, refused = 0;
+    for (const fs::path& scene : inputs) {
+        SCOPED_TRACE(scene.string());
+        // Lesson scenes at a small size; the corpus at its own (that is what it probes).
+        const bool lesson = scene.parent_path().filename() == "scenes";
+        std::vector<std::string> frame = {"--fps", "2"};
+        if (lesson) frame.insert(frame.end(), {"--size", "96x54"});
+        auto with = [&](std::vector<std::string> args) {
+            // still has no --fps: a still is one time, not a frame rate.
+            const bool isStill = args[0] == "still";
+            args.insert(args.end(), frame.begin() + (isStill ? 2 : 0), frame.end());
+            return run(args);
+        };
+        const Result check = with({"check", scene.string()});
+        ASSERT_TRUE(check.code == 0 || check.code == 2) << "check exits 0 or 2, got " << check.code << ": " << check.err;
+        if (check.code == 2) {
+            ++refused;
+            // Refused with a position in the file, never a bare failure.
+            EXPECT_EQ(check.err.rfind(scene.string() + ":", 0), 0u) << check.err;
+            continue;
+        }
+        ++accepted;
+        const Result render = with({"render", scene.string(), "-o", path("out.y4m")});
+        EXPECT_EQ(render.code, 0) << render.err;
+        EXPECT_TRUE(fs::exists(path("out.y4m")));
+        const Result still = with({"still", scene.string(), "--time", "0", "-o", path("out.png")});
+        EXPECT_EQ(still.code, 0) << still.err;
+        fs::remove(path("out.y4m"));
+        fs::remove(path("out.png"));
+    }
+    // Both outcomes are exercised: the probes are refused, the lesson accepted.
+    EXPECT_GE(accepted, 16);
+    EXPECT_GE(refused, 8);
+}
+
+TEST_F(CliTest, CheckHoldsTheSceneToTheBudgetAtTheSizeGiven) {
+    // Fine at 720 rows; at 16384 rows the same text is over the text limit.
+    const std::string scene = write("big.yaml", "settings: {duration: 1, size: [1280, 720]}\nobjects:\n"
+                                                "  - text: {position: [10, 10], text: \"" +
+                                                    std::string(400, 'W') + "\", size: 60}\n");
+    EXPECT_EQ(run({"check", scene}).code, 0);
+    const Result tall = run({"check", scene, "--size", "1024x16384", "--samples", "1"});
+    EXPECT_EQ(tall.code, 2);
+    EXPECT_NE(tall.err.find("big.yaml:3:5: error: the text at `size` 60"), std::string::npos) << tall.err;
+    EXPECT_NE(tall.err.find("(at t = 0 s)"), std::string::npos) << tall.err;
+    const Result still =
+        run({"still", scene, "--time", "0", "--size", "1024x16384", "--samples", "1", "-o", path("big.png")});
+    EXPECT_EQ(still.code, 2);
+    EXPECT_EQ(still.err, tall.err);  // the same budget, the same message
+    EXPECT_FALSE(fs::exists(path("big.png")));
+    // Buffers: refused by check as by render.
+    const Result huge = run({"check", scene, "--size", "16384x16384"});
+    EXPECT_EQ(huge.code, 2);
+    EXPECT_NE(huge.err.find("MiB of frame buffers; the limit is 2048 MiB"), std::string::npos) << huge.err;
+}

@@ -89,3 +89,16 @@ TEST(FanOut, EachShapeIsAttributedToTheInnermostObjectThatDrewIt) {
 
 }  // namespace
 }  // namespace cgem::scene
+
+namespace cgem::scene {
+namespace {
+
+TEST(Nesting, YamlNestedTooDeepSaysSoAtItsPosition) {
+    const std::string what = test::loadError("values:\n  x: " + std::string(600, '[') + std::string(600, ']') + "\n");
+    EXPECT_EQ(what.rfind("test.yaml:2:", 0), 0u) << what;
+    EXPECT_NE(what.find("levels deep here, more than the reader allows"), std::string::npos) << what;
+    EXPECT_EQ(what.find("bad file"), std::string::npos) << what;
+}
+
+}  // namespace
+}  // namespace cgem::scene

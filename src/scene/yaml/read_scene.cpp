@@ -6,6 +6,8 @@
 
 #include "core/limits.hpp"
 
+#include <yaml-cpp/depthguard.h>
+
 #include <optional>
 #include <vector>
 
@@ -40,6 +42,10 @@ Scene SceneReader::read(const std::string& text) {
     YAML::Node root;
     try {
         root = YAML::Load(text);
+    } catch (const YAML::DeepRecursion& e) {
+        // yaml-cpp's own message for this is only "bad file".
+        throw InputError(locOf(e.mark).str() + ": error: YAML nested " + std::to_string(e.depth()) +
+                         " levels deep here, more than the reader allows; a scene needs only a few levels");
     } catch (const YAML::ParserException& e) {
         throw InputError(locOf(e.mark).str() + ": error: YAML syntax: " + e.msg);
     }

@@ -1,0 +1,22 @@
+settings: {duration: 1}
+objects:
+  - arc: {axis: [0, 0, 1], start: [1, 0, 0], angle: 18000deg}
+  - arc: {axis: [0, 0, 1], start: [1, 0, 0], angle: 18360deg}
+  - arc: {axis: [0, 0, 1], start: [1, 0, 0], angle: 18720deg}
+  - arc: {axis: [0, 0, 1], start: [1, 0, 0], angle: 19080deg}
+  - arc: {axis: [0, 0, 1], start: [1, 0, 0], angle: 19440deg}
+  - arc: {axis: [0, 0, 1], start: [1, 0, 0], angle: 19800deg}
+  - arc: {axis: [0, 0, 1], start: [1, 0, 0], angle: 20160deg}
+  - arc: {axis: [0, 0, 1], start: [1, 0, 0], angle: 20520deg}
+  - arc: {axis: [0, 0, 1], start: [1, 0, 0], angle: 20880deg}
+  - arc: {axis: [0, 0, 1], start: [1, 0, 0], angle: 21240deg}
+  - arc: {axis: [0, 0, 1], start: [1, 0, 0], angle: 21600deg}
+  - arc: {axis: [0, 0, 1], start: [1, 0, 0], angle: 21960deg}
+  - arc: {axis: [0, 0, 1], start: [1, 0, 0], angle: 22320deg}
+  - arc: {axis: [0, 0, 1], start: [1, 0, 0], angle: 22680deg}
+  - arc: {axis: [0, 0, 1], start: [1, 0, 0], angle: 23040deg}
+  - arc: {axis: [0, 0, 1], start: [1, 0, 0], angle: 23400deg}
+  - arc: {axis: [0, 0, 1], start: [1, 0, 0], angle: 23760deg}
+  - arc: {axis: [0, 0, 1], start: [1, 0, 0], angle: 24120deg}
+  - arc: {axis: [0, 0, 1], start: [1, 0, 0], angle: 24480deg}
+  - arc: {axis: [0, 0, 1], start: [1, 0, 0], angle: 24840deg}

@@ -277,7 +277,8 @@ void FfmpegVideoSink::finish() {
     if (keepLimitBytes_ > 0) encodeKeptFrames();
     encode(nullptr);  // flush the frames the encoder still holds (B-frames, lookahead)
     check(av_write_trailer(format_.get()), "av_write_trailer");
-    if (!(format_->oformat->flags & AVFMT_NOFILE)) check(avio_closep(&format_->pb), "avio_closep");
+    if (!(format_->oformat->flags & AVFMT_NOFILE))
+        check(settings_.closeOutput ? settings_.closeOutput(&format_->pb) : avio_closep(&format_->pb), "avio_closep");
     stopIfAsked();  // the last moment: after this the file is the user's
     if (atomic_) atomic_->commit();
     if (atomicDir_) atomicDir_->commit();

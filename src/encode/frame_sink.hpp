@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+struct AVIOContext;  // FFmpeg's output context, for VideoSettings::closeOutput
+
 namespace cgem::encode {
 
 struct VideoSettings {
@@ -28,6 +30,9 @@ struct VideoSettings {
     // just before the file is moved into place: when it says stop, finish()
     // throws Stopped and the file is not committed (the temporary goes).
     std::function<bool()> stopRequested;
+    // Closes the written file; empty means FFmpeg's avio_closep. Replaceable so
+    // a test can make closing fail and see that nothing is moved into place.
+    std::function<int(AVIOContext**)> closeOutput;
 };
 
 // Finishing was stopped on request (stopRequested); nothing was committed.

@@ -5,6 +5,7 @@
 #include "core/limits.hpp"
 #include "encode/frame_sink.hpp"
 #include "imageio/still_writer.hpp"
+#include "video_test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -208,14 +209,30 @@ TEST_F(CliTest, RenderWritesVideoAndLeavesNoTemporaries) {
     const std::string scene = write("tiny.yaml", kTinyScene);
     Result r = run({"render", scene, "-o", path("tiny.mp4"), "-o", path("tiny.y4m")});
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_GT(fs::file_size(path("tiny.mp4")), 100u);
-    // y4m: a header line then 5 frames of 64x48 yuv420p, each behind "FRAME\n".
-    const auto y4mSize = fs::file_size(path("tiny.y4m"));
-    const std::uintmax_t frameBytes = 64 * 48 * 3 / 2 + 6;
-    EXPECT_GT(y4mSize, 5 * frameBytes);
-    EXPECT_LT(y4mSize, 5 * frameBytes + 200);
     EXPECT_EQ(listDir(), (std::vector<std::string>{"tiny.mp4", "tiny.y4m", "tiny.yaml"}));
     EXPECT_NE(r.err.find("5 frames"), std::string::npos) << r.err;
+    // Both files decode to the scene's 5 frames of 64x48, and agree with each
+    // other and with the stills of the same times.
+    const cgem::encode::test::DecodedVideo mp4 = cgem::encode::test::decodeVideo(path("tiny.mp4"));
+    const cgem::encode::test::DecodedVideo y4m = cgem::encode::test::decodeVideo(path("tiny.y4m"));
+    EXPECT_EQ(mp4.codecId, AV_CODEC_ID_H264);
+    EXPECT_EQ(y4m.codecId, AV_CODEC_ID_RAWVIDEO);
+    for (const auto* v : {&mp4, &y4m}) {
+        EXPECT_EQ(v->width, 64);
+        EXPECT_EQ(v->height, 48);
+        ASSERT_EQ(v->frames.size(), 5u);
+    }
+    cgem::encode::test::expectFramesClose(y4m.frames, mp4.frames, 3.0, 60);
+    for (int k : {0, 4}) {
+        const std::string still = path("s.png");
+        ASSERT_EQ(run({"still", scene, "--time", k == 0 ? "0" : "0.4", "-o", still}).code, 0);
+        const cgem::encode::test::PixelError e =
+            cgem::encode::test::compareRgb(cgem::imageio::readImage(still), y4m.frames[static_cast<size_t>(k)]);
+        EXPECT_LT(e.meanAbs, 1.0) << "frame " << k;  // 4:2:0 rounding only
+        fs::remove(still);
+    }
+    // Different frames: the arrow turns, so the comparison means something.
+    EXPECT_GT(cgem::encode::test::compareRgb(y4m.frames[0], y4m.frames[4]).meanAbs, 0.5);
 }
 
 TEST_F(CliTest, FailedRenderKeepsExistingOutput) {

@@ -446,16 +446,27 @@ TEST(Formats, SizeAndRateRulesPerCodec) {
         inputErrorOf([&] { openVideoOutput((dir / "x.avi").string(), settings(66, 48, "cinepak")); });
     EXPECT_NE(msg.find("multiples of 4"), std::string::npos) << msg;
     EXPECT_NE(msg.find("66x48"), std::string::npos) << msg;
-    // The MPEG-4 family only needs 4:2:0's even sides.
-    EXPECT_NO_THROW(encodeTo((dir / "ok.avi").string(), settings(66, 50, "divx"), makeFrames(66, 50, 2)));
-    EXPECT_NO_THROW(encodeTo((dir / "ok.avi").string(), settings(66, 50, "msmpeg4v3"), makeFrames(66, 50, 2)));
+    // The MPEG-4 family only needs 4:2:0's even sides; GIF and PNG take any size.
+    // Each such size decodes at that size, every frame.
+    auto decodesAtItsSize = [&](const std::string& file, const std::string& codec, int w, int h) {
+        SCOPED_TRACE(file + " " + codec + " " + std::to_string(w) + "x" + std::to_string(h));
+        const auto frames = makeFrames(w, h, 2);
+        encodeTo((dir / file).string(), settings(w, h, codec), frames);
+        const fs::path readBack = file.back() == '/' ? dir / (file + "frame_%05d.png") : dir / file;
+        const test::DecodedVideo v = test::decodeVideo(readBack);
+        EXPECT_EQ(v.width, w);
+        EXPECT_EQ(v.height, h);
+        ASSERT_EQ(v.frames.size(), 2u);
+        test::expectFramesClose(frames, v.frames, 6.0, 90);
+    };
+    decodesAtItsSize("ok.avi", "divx", 66, 50);
+    decodesAtItsSize("ok.avi", "msmpeg4v3", 66, 50);
     msg = inputErrorOf([&] { openVideoOutput((dir / "x.avi").string(), settings(65, 48, "divx")); });
     EXPECT_NE(msg.find("even"), std::string::npos) << msg;
     msg = inputErrorOf([&] { openVideoOutput((dir / "x.webm").string(), settings(64, 48, "av1")); });
     EXPECT_NE(msg.find("at least 64x64"), std::string::npos) << msg;
-    // GIF and PNG take any size.
-    EXPECT_NO_THROW(encodeTo((dir / "odd.gif").string(), settings(33, 25), makeFrames(33, 25, 2)));
-    EXPECT_NO_THROW(encodeTo((dir / "odd/").string(), settings(33, 25), makeFrames(33, 25, 2)));
+    decodesAtItsSize("odd.gif", "", 33, 25);
+    decodesAtItsSize("odd/", "", 33, 25);
     msg = inputErrorOf([&] { openVideoOutput((dir / "x.gif").string(), settings(32, 24, "", 60)); });
     EXPECT_NE(msg.find("at most 50 fps"), std::string::npos) << msg;
     VideoSettings longClip = settings(640, 480);

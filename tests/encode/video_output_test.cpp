@@ -240,16 +240,23 @@ TEST(VideoOutput, CrfAndBitRateChangeTheMp4) {
 TEST(VideoOutput, CodecNamesPerContainer) {
     TempDir dir;
     const auto frames = makeFrames(kW, kH, 2);
-    for (const char* name : {"", "h264", "libx264", "H264"}) {
-        VideoSettings s = settings();
-        s.codec = name;
-        EXPECT_NO_THROW(encodeTo((dir / "c.mp4").string(), s, frames)) << name;
-    }
-    for (const char* name : {"", "rawvideo"}) {
-        VideoSettings s = settings();
-        s.codec = name;
-        EXPECT_NO_THROW(encodeTo((dir / "c.y4m").string(), s, frames)) << name;
-    }
+    // Every spelling of a container's codec gives that codec, and the frames.
+    const std::pair<const char*, std::vector<const char*>> cases[] = {
+        {"c.mp4", {"", "h264", "libx264", "H264"}},
+        {"c.y4m", {"", "rawvideo"}},
+    };
+    for (const auto& [file, names] : cases)
+        for (const char* name : names) {
+            SCOPED_TRACE(std::string(file) + " with codec '" + name + "'");
+            VideoSettings s = settings();
+            s.codec = name;
+            encodeTo((dir / file).string(), s, frames);
+            const test::DecodedVideo v = test::decodeVideo(dir / file);
+            EXPECT_EQ(v.codecId, std::string(file) == "c.mp4" ? AV_CODEC_ID_H264 : AV_CODEC_ID_RAWVIDEO)
+                << avcodec_get_name(v.codecId);
+            ASSERT_EQ(v.frames.size(), frames.size());
+            expectFramesClose(frames, v.frames, 3.0, 40);
+        }
 
     VideoSettings vp9 = settings();
     vp9.codec = "vp9";
@@ -339,8 +346,18 @@ TEST(VideoOutput, MissingDirectoryIsAnInputError) {
 TEST(VideoOutput, PathWithColonIsAFileNotAProtocol) {
     TempDir dir;
     fs::create_directory(dir / "a:b");
-    encodeTo((dir / "a:b" / "x.y4m").string(), settings(), makeFrames(kW, kH, 2));
-    EXPECT_TRUE(fs::exists(dir / "a:b" / "x.y4m"));
+    const auto frames = makeFrames(kW, kH, 2);
+    encodeTo((dir / "a:b" / "x.y4m").string(), settings(), frames);
+    // The file is where the path says, holds the frames, and nothing else was made.
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"a:b"});
+    ASSERT_EQ(fs::directory_iterator(dir / "a:b")->path().filename(), "x.y4m");
+    const test::DecodedVideo v = test::decodeVideo(dir / "a:b" / "x.y4m");
+    ASSERT_EQ(v.frames.size(), 2u);
+    expectFramesClose(frames, v.frames, 0.6, 6);
+    // A protocol name as the whole prefix ("file:", "pipe:") is a name too.
+    fs::create_directory(dir / "pipe:1");
+    encodeTo((dir / "pipe:1" / "y.y4m").string(), settings(), frames);
+    EXPECT_EQ(test::decodeVideo(dir / "pipe:1" / "y.y4m").frames.size(), 2u);
 }
 
 // ---------------------------------------------------------------- lifetime
@@ -378,6 +395,33 @@ TEST(VideoOutput, FinishReplacesAnExistingFileAndLeavesNoTempFiles) {
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.mp4"});
     EXPECT_EQ(test::decodeVideo(dir / "out.mp4").frames.size(), 3u);
     EXPECT_NO_THROW(sink->finish());  // a second finish() is a no-op
+}
+
+// The file is closed, and closing checked, before it is moved into place: a
+// close that fails (a full disk on the last flush, a lost NFS server) leaves
+// the user's old file where it was and no temporary.
+TEST(VideoOutput, AFailingCloseLeavesTheFinalPathUntouched) {
+    for (const char* name : {"keep.mp4", "keep.y4m", "keep.avi", "keep.webm", "keep.gif"}) {
+        SCOPED_TRACE(name);
+        TempDir dir;
+        test::writeText(dir / name, "the user's old video");
+        VideoSettings s = settings();
+        s.closeOutput = [](AVIOContext** pb) {
+            avio_closep(pb);  // the bytes are written; the close reports an error
+            return AVERROR(EIO);
+        };
+        auto sink = openVideoOutput((dir / name).string(), s);
+        for (const auto& f : makeFrames(kW, kH, 3)) sink->write(f);
+        try {
+            sink->finish();
+            ADD_FAILURE() << "finish() should fail when closing fails";
+        } catch (const RuntimeError& e) {
+            EXPECT_NE(std::string(e.what()).find("avio_closep"), std::string::npos) << e.what();
+        }
+        sink.reset();
+        EXPECT_EQ(test::readText(dir / name), "the user's old video");
+        EXPECT_EQ(dir.entries(), std::vector<std::string>{name});
+    }
 }
 
 TEST(VideoOutput, WrongFrameSizeAndWriteAfterFinish) {

@@ -1,8 +1,11 @@
 // libFuzzer target: any bytes as a scene file, through the reader, the value
-// graph check, the label markup and ${...} templates and the evaluator. A bad
-// scene may only ever be an InputError; anything else (a crash, a sanitizer
-// report, another exception) is a bug. Built by scripts/fuzz.sh.
+// graph check, the label markup and ${...} templates, the evaluator and the
+// renderer's work budget (no GL: the budget is arithmetic). A bad scene may
+// only ever be an InputError; anything else (a crash, a sanitizer report,
+// another exception) is a bug. Built by scripts/fuzz.sh.
 #include "core/diagnostics.hpp"
+#include "render/renderer.hpp"
+#include "render/work_budget.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/load_yaml.hpp"
 
@@ -17,7 +20,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const cgem::scene::Scene scene = cgem::scene::loadSceneString(text, "fuzz.yaml", ignore);
         // A few frames between the ends the loader already evaluated.
         const double end = scene.settings.durationSec;
-        for (double t : {end * 0.37, end * 0.5}) cgem::scene::evaluate(scene, t, ignore);
+        static const cgem::text::Typesetter typesetter(cgem::text::Typesetter::defaultFonts());
+        const cgem::render::RenderSettings small{320, 180, 1};
+        for (double t : {end * 0.37, end * 0.5})
+            cgem::render::checkFrameBudget(cgem::scene::evaluate(scene, t, ignore), small, &typesetter);
     } catch (const cgem::InputError&) {
         // Bad input, reported as such: the expected outcome for most inputs.
     }

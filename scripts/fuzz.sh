@@ -31,5 +31,6 @@ cp "$root"/scenes/*.yaml "$root"/tests/fuzz/corpus/*.yaml "$corpus"/
 markup="$build/corpus-markup"
 mkdir -p "$markup"
 grep -ho '"[^"]*"' "$root"/scenes/*.yaml | sort -u | awk '{ print > ("'"$markup"'/text-" NR) }'
+cp "$root"/tests/fuzz/markup-corpus/* "$markup"/
 "$build/fuzz_markup" "$markup" -max_total_time="$half" -max_len=512 -timeout=10 -rss_limit_mb=2048 \
   -artifact_prefix="$build/crashes/markup-" -print_final_stats=1

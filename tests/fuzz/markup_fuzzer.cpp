@@ -1,7 +1,7 @@
 // libFuzzer target: any bytes as label text, through the ${...} template
 // parser and number formatting, the markup parser, the work budget's size
 // bound and the typesetter (set at a small size, so each input stays cheap).
-// A malformed field may only be an InputError. Built by scripts/fuzz.sh.
+// A malformed field or text that is not UTF-8 may only be an InputError. Built by scripts/fuzz.sh.
 #include "core/error.hpp"
 #include "scene/text_template.hpp"
 #include "text/markup.hpp"
@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <vector>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const cgem::text::Typesetter typesetter(cgem::text::Typesetter::defaultFonts());
@@ -24,7 +25,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const cgem::InputError&) {
         // A malformed field, reported as such.
     }
-    const auto runs = cgem::text::parseMarkup(text);
+    std::vector<cgem::text::Run> runs;
+    try {
+        runs = cgem::text::parseMarkup(text);
+    } catch (const cgem::InputError&) {
+        return 0;  // not UTF-8: the reader reports it, with its position (tests/fuzz/markup-corpus/)
+    }
     const cgem::text::Typesetter::Extent bound = typesetter.bound(runs, 9.0, 1);
     const cgem::text::TextBitmap bitmap = typesetter.layout(runs, 9.0, 1);
     // The budget's bound must hold for whatever the text is.

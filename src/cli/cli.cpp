@@ -203,6 +203,7 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     auto context = render::createOffscreenContext();
     const auto typesetter = typesetterFor(sc);
     render::Renderer renderer(*context, {s.width, s.height, fo.samples}, typesetter.get());
+    renderer.stopWhen(vs.stopRequested);
     Progress progress(scenePath, frames);
     for (long long i = 0; i < frames; ++i) {
         if (gStopSignal) throw Interrupted{gStopSignal};
@@ -240,6 +241,7 @@ int cmdStill(const std::string& scenePath, std::optional<double> time, const std
     auto context = render::createOffscreenContext();
     const auto typesetter = typesetterFor(sc);
     render::Renderer renderer(*context, {sc.settings.width, sc.settings.height, fo.samples}, typesetter.get());
+    renderer.stopWhen([] { return gStopSignal != 0; });
     const DrawList frame = scene::evaluate(sc, timeSec, warnings.sink());
     const ImageRGBA8 image = atTime(timeSec, [&] { return renderer.render(frame); });
     if (gStopSignal) throw Interrupted{gStopSignal};  // asked to stop: write nothing
@@ -456,6 +458,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         return 2;
     } catch (const Interrupted& i) {
         return reportInterrupted(err, i.signal);
+    } catch (const render::Stopped&) {  // a signal arrived within a frame
+        return reportInterrupted(err, gStopSignal);
     } catch (const std::exception& e) {
         // A write that a signal interrupted (EINTR) fails like any other; the
         // signal is the reason, so say that.

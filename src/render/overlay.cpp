@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "render/projection.hpp"
+#include "render/renderer.hpp"  // Stopped
 
 #include <algorithm>
 #include <cmath>
@@ -183,20 +184,32 @@ MatrixLayout layoutMatrix(const ScreenMatrix& matrix) {
     return out;
 }
 
-void drawOverlays(ImageRGBA8& image, const DrawList& frame, const text::Typesetter* typesetter) {
+void drawOverlays(ImageRGBA8& image, const DrawList& frame, const text::Typesetter* typesetter,
+                  const std::function<bool()>& stopRequested) {
     if (hasText(frame) && !typesetter)
         throw RuntimeError("the frame has text (labels, screen text or matrices) but the renderer was given no "
                            "typesetter");
-    for (const LabelPrim& label : frame.labels) drawLabel(image, label, frame, *typesetter);
+    auto stopIfAsked = [&] {
+        if (stopRequested && stopRequested()) throw Stopped();
+    };
+    for (const LabelPrim& label : frame.labels) {
+        stopIfAsked();
+        drawLabel(image, label, frame, *typesetter);
+    }
     std::vector<MatrixLayout> matrices;
     matrices.reserve(frame.matrices.size());
     for (const ScreenMatrix& m : frame.matrices) matrices.push_back(layoutMatrix(m));
     for (const ScreenRect& r : frame.rects) drawRect(image, r);
     for (const MatrixLayout& m : matrices)
         for (const ScreenRect& r : m.brackets) drawRect(image, r);
-    for (const ScreenText& t : frame.texts) drawText(image, t, frame.background, *typesetter);
-    for (const MatrixLayout& m : matrices)
+    for (const ScreenText& t : frame.texts) {
+        stopIfAsked();
+        drawText(image, t, frame.background, *typesetter);
+    }
+    for (const MatrixLayout& m : matrices) {
+        stopIfAsked();
         for (const ScreenText& t : m.texts) drawText(image, t, frame.background, *typesetter);
+    }
 }
 
 namespace {

@@ -7,6 +7,7 @@
 #include "core/image.hpp"
 #include "text/typesetter.hpp"
 
+#include <functional>
 #include <vector>
 
 namespace cgem::render {
@@ -40,6 +41,9 @@ int textHaloPx(int height);
 // Composites the frame's labels, then its rects, the matrices' brackets, its
 // texts and the matrices' texts, each over what came before. Throws
 // RuntimeError when the frame has labels, texts or matrices but no typesetter.
-void drawOverlays(ImageRGBA8& image, const DrawList& frame, const text::Typesetter* typesetter);
+// `stopRequested`, when given, is asked before each label and text; when it
+// says stop, throws Stopped (renderer.hpp).
+void drawOverlays(ImageRGBA8& image, const DrawList& frame, const text::Typesetter* typesetter,
+                  const std::function<bool()>& stopRequested = {});
 
 }  // namespace cgem::render

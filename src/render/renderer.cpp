@@ -162,6 +162,7 @@ struct Renderer::Impl {
     GLint locClipFromWorld = -1, locViewFromWorld = -1, locBaseColor = -1, locOpacity = -1, locTwoSided = -1;
     MeshBuilder mesh;
     std::vector<unsigned char> readback;
+    std::function<bool()> stopRequested;
 
     Impl(GlContext& ctx, const RenderSettings& s, const text::Typesetter* t) : context(ctx), settings(s), typesetter(t) {
         context.makeCurrent();
@@ -259,9 +260,14 @@ struct Renderer::Impl {
         std::vector<DrawItem> opaque, translucent;
         tessellateFrame(frame, opaque, translucent);
         drawScene(frame, opaque, translucent);
+        stopIfAsked();
         ImageRGBA8 image = readBack();
-        drawOverlays(image, frame, typesetter);
+        drawOverlays(image, frame, typesetter, stopRequested);
         return image;
+    }
+
+    void stopIfAsked() const {
+        if (stopRequested && stopRequested()) throw Stopped();
     }
 
     // Every visible primitive into one buffer, remembering slices; translucent
@@ -269,6 +275,7 @@ struct Renderer::Impl {
     void tessellateFrame(const DrawList& frame, std::vector<DrawItem>& opaque, std::vector<DrawItem>& translucent) {
         mesh.clear();
         for (const Primitive& p : frame.primitives) {
+            stopIfAsked();
             const std::optional<DrawItem> item =
                 std::visit([&](const auto& prim) { return tessellate(mesh, prim, frame.camera.eye); }, p);
             if (item) (item->material.opacity >= 1.0 ? opaque : translucent).push_back(*item);
@@ -331,7 +338,14 @@ struct Renderer::Impl {
         glUniform1f(locOpacity, static_cast<float>(item.material.opacity));
         glUniform1i(locTwoSided, item.twoSided ? 1 : 0);
         glDrawArrays(GL_TRIANGLES, item.first, item.count);
+        // llvmpipe draws when asked to finish: a large shape is finished here,
+        // so a stop request is seen after it rather than after the whole frame.
+        if (item.count >= kLargeDrawVertices && stopRequested) {
+            glFinish();
+            stopIfAsked();
+        }
     }
+    static constexpr GLsizei kLargeDrawVertices = 3 * 65536;
 
     // Resolves the samples and reads the picture back, rows top to bottom.
     ImageRGBA8 readBack() {
@@ -368,5 +382,7 @@ Renderer::~Renderer() = default;
 ImageRGBA8 Renderer::render(const DrawList& frame) { return impl_->render(frame); }
 
 int Renderer::samples() const { return impl_->samples; }
+
+void Renderer::stopWhen(std::function<bool()> stopRequested) { impl_->stopRequested = std::move(stopRequested); }
 
 }  // namespace cgem::render

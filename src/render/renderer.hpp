@@ -7,7 +7,9 @@
 #include "render/projection.hpp"  // clipFromWorld, projectToScreen: part of what callers see
 #include "text/typesetter.hpp"
 
+#include <functional>
 #include <memory>
+#include <stdexcept>
 
 namespace cgem::render {
 
@@ -15,6 +17,11 @@ struct RenderSettings {
     int width = 1280;
     int height = 720;
     int msaaSamples = 4;  // clamped to what the driver offers; 1 disables MSAA
+};
+
+// A frame was abandoned because stopRequested said so.
+struct Stopped : std::runtime_error {
+    Stopped() : std::runtime_error("frame stopped on request") {}
 };
 
 class Renderer {
@@ -32,6 +39,11 @@ public:
     ImageRGBA8 render(const DrawList& frame);
 
     int samples() const;  // MSAA samples actually in use
+
+    // Asked between the steps of a frame (tessellating each shape, drawing
+    // each large one, reading back, each overlay), so a signal is honoured
+    // within a frame, not after it; when it says stop, render() throws Stopped.
+    void stopWhen(std::function<bool()> stopRequested);
 
 private:
     struct Impl;

@@ -790,3 +790,128 @@ TEST_F(CliTest, CheckHoldsTheSceneToTheBudgetAtTheSizeGiven) {
     EXPECT_EQ(huge.code, 2);
     EXPECT_NE(huge.err.find("MiB of frame buffers; the limit is 2048 MiB"), std::string::npos) << huge.err;
 }
+
+// ---- faults: full disks, a read-only folder, two renders, a signal mid-frame --
+
+namespace {
+
+struct Shell {
+    fs::path dir = fs::temp_directory_path() / ("cgem-faults-" + std::to_string(::getpid()));
+    Shell() {
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+        std::ofstream(dir / "s.yaml") << kTinyScene;
+    }
+    ~Shell() { fs::remove_all(dir); }
+    // Runs a bash script in dir with $cgem set; returns what it prints.
+    std::string run(const std::string& script) const {
+        std::ofstream(dir / "run.sh") << "cd '" << dir.string() << "'\ncgem='" << CGEM_BINARY << "'\n" << script;
+        FILE* p = ::popen(("bash '" + (dir / "run.sh").string() + "'").c_str(), "r");
+        std::string out;
+        char buf[512];
+        while (p && std::fgets(buf, sizeof buf, p)) out += buf;
+        if (p) ::pclose(p);
+        return out;
+    }
+    std::vector<std::string> hidden() const {  // temporaries left behind
+        std::vector<std::string> names;
+        for (const auto& e : fs::recursive_directory_iterator(dir))
+            if (e.path().filename().string().rfind(".", 0) == 0) names.push_back(e.path().filename().string());
+        return names;
+    }
+};
+
+}  // namespace
+
+// Every kind of output, its disk full (a file-size limit fails write() with
+// EFBIG as a full disk fails it with ENOSPC): exit 1 with cgem's message, the
+// user's old file kept, no temporary.
+TEST(CliBinary, AFullDiskFailsEveryOutputKindAndKeepsTheOldFile) {
+    Shell sh;
+    for (const std::string out : {"keep.mp4", "keep.webm", "keep.avi", "keep.gif", "keep.y4m", "keep.png", "keep.jpg"}) {
+        SCOPED_TRACE(out);
+        std::ofstream(sh.dir / out) << "the user's old file";
+        const bool still = out == "keep.png" || out == "keep.jpg";
+        // At 640x480 every one of these is well over the 4 KiB the disk holds.
+        const std::string cmd = (still ? "still s.yaml -o " : "render s.yaml -o ") + out + " --size 640x480";
+        const std::string got = sh.run("(ulimit -f 4; $cgem " + cmd + " 2>err.txt); echo $?; cat err.txt");
+        EXPECT_EQ(got.substr(0, 2), "1\n") << got;
+        EXPECT_NE(got.find("File too large"), std::string::npos) << got;  // strerror(EFBIG), from cgem's message
+        std::ifstream in(sh.dir / out);
+        const std::string now((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        EXPECT_TRUE(now == "the user's old file") << "the old file was replaced (" << now.size() << " bytes now)";
+        EXPECT_EQ(sh.hidden(), std::vector<std::string>{});
+    }
+    // A PNG sequence: no directory appears.
+    const std::string got = sh.run("(ulimit -f 4; $cgem render s.yaml --size 640x480 -o seq/ 2>/dev/null); echo $?");
+    EXPECT_EQ(got, "1\n");
+    EXPECT_FALSE(fs::exists(sh.dir / "seq"));
+    EXPECT_EQ(sh.hidden(), std::vector<std::string>{});
+}
+
+// A folder that cannot be written: a clear error before any rendering.
+TEST(CliBinary, AReadOnlyFolderIsAnErrorBeforeRendering) {
+    Shell sh;
+    fs::create_directories(sh.dir / "ro");
+    std::ofstream(sh.dir / "ro" / "keep.mp4") << "old";
+    // Root ignores permission bits; an immutable directory stops root too.
+    const bool root = ::geteuid() == 0;
+    if (root && std::system(("chattr +i '" + (sh.dir / "ro").string() + "' 2>/dev/null").c_str()) != 0)
+        GTEST_SKIP() << "running as root on a file system without chattr +i";
+    if (!root) fs::permissions(sh.dir / "ro", fs::perms::owner_read | fs::perms::owner_exec);
+    const std::string got = sh.run("$cgem render s.yaml -o ro/keep.mp4 2>&1; echo \"rc=$?\"; "
+                                   "$cgem still s.yaml -o ro/x.png 2>&1; echo \"rc=$?\"");
+    if (root) std::system(("chattr -i '" + (sh.dir / "ro").string() + "'").c_str());
+    else fs::permissions(sh.dir / "ro", fs::perms::owner_all);
+    EXPECT_NE(got.find("rc=1"), std::string::npos) << got;
+    EXPECT_EQ(got.find("rc=0"), std::string::npos) << got;
+    EXPECT_NE(got.find("ro/keep.mp4"), std::string::npos) << got;
+    EXPECT_EQ(got.find("frames in"), std::string::npos) << "rendered before finding the folder read-only:\n" << got;
+    std::ifstream in(sh.dir / "ro" / "keep.mp4");
+    EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), "old");
+}
+
+// Two renders to one file at once: each writes its own temporary and renames
+// it into place, so the file is one whole video, never a mix.
+TEST(CliBinary, TwoRendersToOneFileLeaveOneWholeVideo) {
+    Shell sh;
+    const std::string got = sh.run("$cgem render s.yaml -o same.y4m 2>/dev/null & $cgem render s.yaml -o same.y4m "
+                                   "2>/dev/null; a=$?; wait $!; echo \"$a $?\"");
+    EXPECT_EQ(got, "0 0\n");
+    EXPECT_EQ(sh.hidden(), std::vector<std::string>{});
+    EXPECT_EQ(cgem::encode::test::decodeVideo(sh.dir / "same.y4m").frames.size(), 5u);
+    std::ifstream in(sh.dir / "same.y4m", std::ios::binary);
+    std::string header;
+    std::getline(in, header);
+    EXPECT_EQ(fs::file_size(sh.dir / "same.y4m"), header.size() + 1 + 5 * (6 + 64 * 48 * 3 / 2));  // no mix, no tail
+}
+
+// A signal during one long frame is honoured within it, not when it ends;
+// and SIGINT while a GIF keeps its frames leaves nothing either.
+TEST(CliBinary, ASignalMidFrameOrMidGifStopsAtOnceLeavingNothing) {
+    Shell sh;
+    // 4000 spheres at 3840x2160 with 8 samples: one frame takes seconds.
+    std::ofstream heavy(sh.dir / "heavy.yaml");
+    heavy << "settings: {size: [3840, 2160], duration: 1}\nobjects:\n";
+    for (int i = 0; i < 4000; ++i)
+        heavy << "  - point: {at: [" << (i % 63) / 30.0 - 1 << ", " << (i / 63) / 30.0 - 1 << ", 0], radius: 0.2}\n";
+    heavy.close();
+    const std::string got = sh.run("$cgem still heavy.yaml --samples 8 -o x.png 2>/dev/null & pid=$!\n"
+                                   "sleep 2; t0=$(date +%s%N); kill -TERM $pid; wait $pid; rc=$?\n"
+                                   "echo \"$rc $(( ($(date +%s%N) - t0) / 1000000 ))\"");
+    int rc = -1, ms = -1;
+    ASSERT_EQ(std::sscanf(got.c_str(), "%d %d", &rc, &ms), 2) << got;
+    EXPECT_EQ(rc, 143);
+    EXPECT_LT(ms, 3000) << "the frame ran to its end before the signal was seen";
+    EXPECT_FALSE(fs::exists(sh.dir / "x.png"));
+
+    std::ofstream(sh.dir / "long.yaml") << "settings: {size: [160, 120], fps: 20, duration: 60}\n"
+                                           "values:\n  theta: {track: [[0, 0], [60, 20pi]]}\n"
+                                           "objects:\n  - arrow: {to: {rotate: [1, 0, 0], axis: z, angle: theta}}\n";
+    const std::string gif = sh.run("$cgem render long.yaml -o clip.gif 2>/dev/null & pid=$!\n"
+                                   "for i in $(seq 200); do ls -a | grep -q '^\\.clip\\.tmp-' && break; sleep 0.05; done\n"
+                                   "sleep 0.5; kill -INT $pid; wait $pid; echo $?");
+    EXPECT_EQ(gif, "130\n");
+    EXPECT_FALSE(fs::exists(sh.dir / "clip.gif"));
+    EXPECT_EQ(sh.hidden(), std::vector<std::string>{});
+}

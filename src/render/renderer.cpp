@@ -297,6 +297,7 @@ struct Renderer::Impl {
         glClearColor(frame.background.r, frame.background.g, frame.background.b, 1.0f);
         glClearDepth(1.0);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        verticesSinceFinish = 0;
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
         if (samples > 1) glEnable(GL_MULTISAMPLE);
@@ -338,14 +339,18 @@ struct Renderer::Impl {
         glUniform1f(locOpacity, static_cast<float>(item.material.opacity));
         glUniform1i(locTwoSided, item.twoSided ? 1 : 0);
         glDrawArrays(GL_TRIANGLES, item.first, item.count);
-        // llvmpipe draws when asked to finish: a large shape is finished here,
-        // so a stop request is seen after it rather than after the whole frame.
-        if (item.count >= kLargeDrawVertices && stopRequested) {
+        // llvmpipe may draw only when asked to finish: after every large share
+        // of the frame it is finished here, so a stop request is seen within
+        // the frame rather than after it. Typical frames never reach one share.
+        verticesSinceFinish += item.count;
+        if (verticesSinceFinish >= kVerticesPerFinish && stopRequested) {
             glFinish();
+            verticesSinceFinish = 0;
             stopIfAsked();
         }
     }
-    static constexpr GLsizei kLargeDrawVertices = 3 * 65536;
+    static constexpr GLsizei kVerticesPerFinish = 3 * 65536;
+    GLsizei verticesSinceFinish = 0;
 
     // Resolves the samples and reads the picture back, rows top to bottom.
     ImageRGBA8 readBack() {

@@ -30,7 +30,8 @@ public:
     void add(const PlanePrim& plane);
 
     const std::vector<Vertex>& vertices() const { return vertices_; }
-    void clear() { vertices_.clear(); }
+    void clear() { vertices_.clear(); }  // keeps the capacity for the next frame
+    void reserveTriangles(std::size_t n) { vertices_.reserve(3 * n); }
 
     // Head proportions relative to the shaft radius (exposed for tests).
     static constexpr double kHeadRadiusPerShaft = 2.6;

@@ -274,6 +274,11 @@ struct Renderer::Impl {
     // ones sorted back to front, to be blended over the opaque scene.
     void tessellateFrame(const DrawList& frame, std::vector<DrawItem>& opaque, std::vector<DrawItem>& translucent) {
         mesh.clear();
+        // One allocation, sized by the same bound the work budget used: growing
+        // the buffer by copies mid-frame would cost time no stop request can cut.
+        std::size_t triangles = 0;
+        for (const Primitive& p : frame.primitives) triangles += MeshBuilder::maxTriangles(p);
+        mesh.reserveTriangles(triangles);
         for (const Primitive& p : frame.primitives) {
             stopIfAsked();
             const std::optional<DrawItem> item =

@@ -41,7 +41,9 @@ row() {
   local code=$?
   read -r secs kb < <(tail -1 t.txt)
   local msg
-  msg="$(grep -v '^Command exited' err.txt | grep -m1 -E 'error|warning|interrupted|cgem:|wrote|ok' | sed "s|$work/||g; s|$root/||g" | cut -c1-150)"
+  msg="$(grep -a -v '^Command exited' err.txt | grep -a -m1 -E 'error|interrupted')"
+  [ -z "$msg" ] && msg="$(grep -a -v '^Command exited' err.txt | grep -a -m1 -E 'warning|cgem:|wrote|ok')"
+  msg="$(printf '%s' "$msg" | sed "s|$work/||g; s|$root/||g" | LC_ALL=C tr -c '[:print:]' '?' | cut -c1-150)"
   [ -z "$msg" ] && msg="$(head -c 150 out.txt | tr '\n' ' ')"
   local kept="yes"
   eval "$check" || kept="**NO**"
@@ -76,21 +78,25 @@ row "render -o - > /dev/full" "no_temps" -- sh -c "'$cgem' render tiny.yaml -o -
 # ---- full disks and a read-only folder (root: tmpfs mounts) ---------------------
 if [ "$(id -u)" -eq 0 ]; then
   mkdir -p full ro
-  mount -t tmpfs -o size=24k tmpfs full
+  # A disk with a few KiB left: the old file, then filler up to the brim, then 8 KiB freed.
+  mount -t tmpfs -o size=1m tmpfs full
+  fill() { cat /dev/zero > full/filler 2>/dev/null; truncate -s -8192 full/filler; }
   for ext in png jpg tif; do
-    cp old.txt "full/keep.$ext"
-    row "still to a full disk (.$ext)" "intact full/keep.$ext && [ \$(ls -A full | wc -l) -eq 1 ]" -- \
+    cp old.txt "full/keep.$ext"; fill
+    row "still to a full disk (.$ext)" "intact full/keep.$ext && [ \$(ls -A full | wc -l) -eq 2 ]" -- \
       "$cgem" still tiny.yaml -o "full/keep.$ext" --size 1280x720
-    rm -f "full/keep.$ext"
+    rm -f "full/keep.$ext" full/filler
   done
   for ext in mp4 webm avi gif y4m; do
-    cp old.txt "full/keep.$ext"
-    row "render to a full disk (.$ext)" "intact full/keep.$ext && [ \$(ls -A full | wc -l) -eq 1 ]" -- \
+    cp old.txt "full/keep.$ext"; fill
+    row "render to a full disk (.$ext)" "intact full/keep.$ext && [ \$(ls -A full | wc -l) -eq 2 ]" -- \
       "$cgem" render tiny.yaml -o "full/keep.$ext" --size 640x480
-    rm -f "full/keep.$ext"
+    rm -f "full/keep.$ext" full/filler
   done
-  row "render a PNG sequence to a full disk" "[ \$(ls -A full | wc -l) -eq 0 ]" -- \
+  fill
+  row "render a PNG sequence to a full disk" "[ \$(ls -A full | wc -l) -eq 1 ]" -- \
     "$cgem" render tiny.yaml -o full/seq/ --size 640x480
+  rm -f full/filler
   umount full
   mount -t tmpfs -o size=1m tmpfs ro && cp old.txt ro/keep.mp4 && mount -o remount,ro ro
   row "render into a read-only folder" "intact ro/keep.mp4 && [ \$(ls -A ro | wc -l) -eq 1 ]" -- \
@@ -104,6 +110,9 @@ fi
 # ---- signals at each phase ----------------------------------------------------------
 # signal_at DELAY SIGNAL OUTPUT: starts a render of long.yaml and signals it.
 signal_run() {
+  # Job control, so the background render does not start with SIGINT ignored
+  # (what a script's background jobs get); a terminal's Ctrl-C is the case tried.
+  set -m
   local delay="$1" sig="$2" out="$3"; shift 3
   "$cgem" render long.yaml -o "$out" "$@" 2>err.inner &
   local pid=$!

@@ -182,6 +182,7 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
         throw InputError("-o -: standard output can be given only once");
 
     const long long frames = scene::frameCount(s);
+    render::checkBufferBudget({s.width, s.height, fo.samples});  // a size too large is bad input, before any output opens
     SignalGuard signals;  // before anything is opened; also ignores SIGPIPE (a closed pipe is a write error)
     encode::VideoSettings vs;
     vs.stopRequested = [] { return gStopSignal != 0; };
@@ -237,6 +238,7 @@ int cmdStill(const std::string& scenePath, std::optional<double> time, const std
     applyFrameOptions(fo, sc.settings);
     // Without --time: the end of the scene, where a figure settles.
     const double timeSec = checkedTime(time.value_or(sc.settings.durationSec), sc.settings);
+    render::checkBufferBudget({sc.settings.width, sc.settings.height, fo.samples});
     SignalGuard signals;
     auto context = render::createOffscreenContext();
     const auto typesetter = typesetterFor(sc);

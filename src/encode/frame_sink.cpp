@@ -53,6 +53,9 @@ void validate(const ContainerSpec& container, const CodecSpec& codec, const Vide
     if (codec.minSide > 0 && (s.width < codec.minSide || s.height < codec.minSide))
         throw InputError(what + " output needs at least " + sizeText(codec.minSide, codec.minSide) + "; got " +
                          sizeText(s.width, s.height));
+    if (codec.maxSide > 0 && (s.width >= codec.maxSide || s.height >= codec.maxSide))
+        throw InputError(what + " output needs width and height below " + std::to_string(codec.maxSide) + "; got " +
+                         sizeText(s.width, s.height));
     if (codec.maxFps > 0 && s.fps > codec.maxFps)
         throw InputError(what + " output plays at most " + std::to_string(codec.maxFps) + " fps (GIF delays are " +
                          "whole hundredths of a second; browsers slow shorter ones down); got " +

@@ -228,6 +228,7 @@ const std::vector<ContainerSpec>& table() {
                      .crf = &kMpeg4Quantizer,
                      .takesBitRate = true,
                      .codecTag = fourcc("DX50"),
+                     .maxSide = 8192,  // FFmpeg's mpeg4 encoder refuses 8192 and up (avcodec_open2: EINVAL)
                      .configure = configureDivx},
                 },
         },

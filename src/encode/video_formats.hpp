@@ -48,6 +48,7 @@ struct CodecSpec {
     // Size rules beyond the pixel format's chroma subsampling (0: none).
     int sizeMultiple = 0;  // width and height must be multiples of this
     int minSide = 0;       // width and height must be at least this
+    int maxSide = 0;       // and below this
     int maxFps = 0;
     // GIF: frames are kept (as RGB24) until finish(), which builds one palette
     // for the clip and then encodes; at most this many bytes of them.

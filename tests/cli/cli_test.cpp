@@ -785,10 +785,16 @@ TEST_F(CliTest, CheckHoldsTheSceneToTheBudgetAtTheSizeGiven) {
     EXPECT_EQ(still.code, 2);
     EXPECT_EQ(still.err, tall.err);  // the same budget, the same message
     EXPECT_FALSE(fs::exists(path("big.png")));
-    // Buffers: refused by check as by render.
-    const Result huge = run({"check", scene, "--size", "16384x16384"});
-    EXPECT_EQ(huge.code, 2);
-    EXPECT_NE(huge.err.find("MiB of frame buffers; the limit is 2048 MiB"), std::string::npos) << huge.err;
+    // Buffers: refused by check as by render and still, before any output is opened.
+    for (std::vector<std::string> args : {std::vector<std::string>{"check", scene},
+                                          {"render", scene, "-o", path("huge.mp4")},
+                                          {"still", scene, "-o", path("huge.png")}}) {
+        args.insert(args.end(), {"--size", "16384x16384"});
+        const Result huge = run(args);
+        EXPECT_EQ(huge.code, 2) << args[0];
+        EXPECT_NE(huge.err.find("MiB of frame buffers; the limit is 2048 MiB"), std::string::npos) << huge.err;
+    }
+    EXPECT_EQ(listDir(), std::vector<std::string>{"big.yaml"});
 }
 
 // ---- faults: full disks, a read-only folder, two renders, a signal mid-frame --

@@ -461,6 +461,10 @@ TEST(Formats, SizeAndRateRulesPerCodec) {
     };
     decodesAtItsSize("ok.avi", "divx", 66, 50);
     decodesAtItsSize("ok.avi", "msmpeg4v3", 66, 50);
+    // FFmpeg's MPEG-4 encoder stops below 8192 a side: bad input, not a failed avcodec_open2.
+    msg = inputErrorOf([&] { openVideoOutput((dir / "x.avi").string(), settings(8192, 64, "divx")); });
+    EXPECT_NE(msg.find("below 8192; got 8192x64"), std::string::npos) << msg;
+    decodesAtItsSize("wide.avi", "divx", 8190, 16);
     msg = inputErrorOf([&] { openVideoOutput((dir / "x.avi").string(), settings(65, 48, "divx")); });
     EXPECT_NE(msg.find("even"), std::string::npos) << msg;
     msg = inputErrorOf([&] { openVideoOutput((dir / "x.webm").string(), settings(64, 48, "av1")); });
@@ -473,7 +477,7 @@ TEST(Formats, SizeAndRateRulesPerCodec) {
     longClip.frameCount = 2000;
     msg = inputErrorOf([&] { openVideoOutput((dir / "x.gif").string(), longClip); });
     EXPECT_NE(msg.find("1024 MiB"), std::string::npos) << msg;
-    EXPECT_EQ(dir.entries(), (std::vector<std::string>{"odd", "odd.gif", "ok.avi"}));
+    EXPECT_EQ(dir.entries(), (std::vector<std::string>{"odd", "odd.gif", "ok.avi", "wide.avi"}));
 }
 
 TEST(Formats, MissingEncoderNamesThePackage) {

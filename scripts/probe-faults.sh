@@ -128,9 +128,13 @@ for phase in "0.02 before the first frame" "0.6 mid-render" ; do
     row "SIG$sig $what (.mp4)" "intact keep.mp4 && no_temps" -- bash -c "$(declare -f signal_run); cgem='$cgem' signal_run $delay $sig keep.mp4"
   done
 done
+# A GIF keeps its frames, then builds one palette and encodes at the end:
+# timed once whole, then signalled in the last tenth of that time.
+start=$(date +%s%N); "$cgem" render long.yaml -o whole.gif --size 320x240 2>/dev/null; rm -f whole.gif
+late=$(( ($(date +%s%N) - start) * 9 / 10 / 1000000 ))
 fresh keep.gif
-row "SIGINT while a GIF's palette is built" "intact keep.gif && no_temps" -- \
-  bash -c "$(declare -f signal_run); cgem='$cgem' signal_run 3 INT keep.gif --size 320x240 --fps 10"
+row "SIGINT while a GIF's palette is built ($late ms in)" "intact keep.gif && no_temps" -- \
+  bash -c "$(declare -f signal_run); cgem='$cgem' signal_run $(printf '%d.%03d' $((late / 1000)) $((late % 1000))) INT keep.gif --size 320x240"
 fresh keep.y4m
 row "SIGTERM while writing a blocked pipe" "intact keep.y4m && no_temps" -- bash -c "
   mkfifo pipe; ( exec 3<pipe; sleep 5 ) & '$cgem' render long.yaml -o - > pipe & pid=\$!

@@ -1,5 +1,6 @@
 // Ghosts, angle markers and the scene's own colour names.
 #include "math/rotation.hpp"
+#include "math/color_space.hpp"
 #include "scene_test_support.hpp"
 
 #include <cmath>
@@ -208,11 +209,19 @@ TEST(ColorTrack, BlendsBetweenKeyedColours) {
     WarningLog log;
     const Scene s = test::load(
         "objects:\n  - point: {at: [0,0,0], color: {track: [[0, [0, 0, 1]], [2, [1, 0, 0], linear]]}}\n", log);
-    const Color mid = std::get<PointPrim>(evaluate(s, 0.5, log.sink()).primitives[0]).material.color;
-    EXPECT_FLOAT_EQ(mid.r, 0.25f);
-    EXPECT_FLOAT_EQ(mid.b, 0.75f);
-    const Color end = std::get<PointPrim>(evaluate(s, 3.0, log.sink()).primitives[0]).material.color;
-    EXPECT_EQ(end, (Color{1, 0, 0}));
+    auto colorAt = [&](double t) { return std::get<PointPrim>(evaluate(s, t, log.sink()).primitives[0]).material.color; };
+    // A quarter of the way in OKLab, from blue to red (not the sRGB quarter, 0.25 / 0.75).
+    const glm::dvec3 lab = 0.75 * math::oklabFromSrgb({0, 0, 1}) + 0.25 * math::oklabFromSrgb({1, 0, 0});
+    const glm::dvec3 want = math::srgbFromOklab(lab);
+    const Color mid = colorAt(0.5);
+    EXPECT_FLOAT_EQ(mid.r, float(want.x));
+    EXPECT_FLOAT_EQ(mid.g, float(want.y));
+    EXPECT_FLOAT_EQ(mid.b, float(want.z));
+    EXPECT_GT(mid.r, 0.25f);  // lighter than the sRGB blend, as the eye expects
+    // On a key and after the last one: the colour as written, exactly.
+    EXPECT_EQ(colorAt(0.0), (Color{0, 0, 1}));
+    EXPECT_EQ(colorAt(2.0), (Color{1, 0, 0}));
+    EXPECT_EQ(colorAt(3.0), (Color{1, 0, 0}));
     EXPECT_TRUE(test::hasError(
         test::loadError("objects:\n  - point: {at: [0,0,0], color: {track: [[1, red], [0, blue]]}}\n"), "2:52",
         {"increasing time order"}));

@@ -1,5 +1,6 @@
 #include "scene/objects/build.hpp"
 
+#include "math/color_space.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/text_template.hpp"
 
@@ -127,9 +128,16 @@ std::array<Color, 3> Props::operator[](Prop<std::array<Color, 3>> p) const {
     return {c, c, c};
 }
 
+// A colour track blends in OKLab, so red -> green passes through yellow,
+// not a dark brown; the keys themselves come out exactly as written.
 Color Props::color() const {
     if (def_.colorKeys.empty()) return def_.color;
-    const glm::dvec3 c = sampleVectorTrack(def_.colorKeys, t_);
+    std::vector<Keyframe> lab = def_.colorKeys;
+    for (Keyframe& k : lab) k.vector = math::oklabFromSrgb(k.vector);
+    const glm::dvec3 mixed = sampleVectorTrack(lab, t_);
+    glm::dvec3 c = math::srgbFromOklab(mixed);
+    for (std::size_t i = 0; i < lab.size(); ++i)
+        if (lab[i].vector == mixed) c = def_.colorKeys[i].vector;  // on a key (or held): as written, no round trip
     return {float(c.x), float(c.y), float(c.z)};
 }
 

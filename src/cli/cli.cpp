@@ -7,6 +7,7 @@
 #include "core/limits.hpp"
 #include "encode/frame_sink.hpp"
 #include "imageio/still_writer.hpp"
+#include "lint/layout_lint.hpp"
 #include "math/rotation.hpp"
 #include "render/overlay.hpp"
 #include "render/renderer.hpp"
@@ -283,6 +284,47 @@ int cmdCheck(const std::string& scenePath, const FrameOptions& fo, std::ostream&
     return 0;
 }
 
+// ---- lint -----------------------------------------------------------------
+
+// Lints the frames a lecturer could pause on: every `every` seconds and the
+// last frame, at each size asked for (the scene's own when none is).
+int cmdLint(const std::string& scenePath, const std::vector<std::string>& sizes, double every, const FrameOptions& fo,
+            std::ostream& out, std::ostream& err) {
+    WarningPrinter warnings(err);
+    scene::Scene sc = loadScene(scenePath, warnings);
+    applyFrameOptions(fo, sc.settings);
+    if (!(every > 0)) throw InputError("--every: expected a positive number of seconds, got " + exact(every));
+    const text::Typesetter typesetter(text::Typesetter::defaultFonts());
+    const long long frames = scene::frameCount(sc.settings);
+    const long long stride = std::max(1LL, static_cast<long long>(std::llround(every * sc.settings.fps)));
+    std::size_t problems = 0;
+    for (const std::string& size : sizes.empty() ? std::vector<std::string>{""} : sizes) {
+        scene::Settings s = sc.settings;
+        FrameOptions sized;
+        sized.size = size;
+        applyFrameOptions(sized, s);
+        lint::LintSettings ls;
+        ls.width = s.width;
+        ls.height = s.height;
+        lint::Report report;
+        std::vector<long long> sampled;
+        for (long long i = 0; i < frames; i += stride) sampled.push_back(i);
+        if (sampled.back() != frames - 1) sampled.push_back(frames - 1);  // the end hold, always
+        for (long long i : sampled) {
+            const double t = static_cast<double>(i) / s.fps;
+            const DrawList frame = scene::evaluate(sc, t, warnings.sink());
+            report.add(lint::lintFrame(frame, ls, typesetter), t, i == 0, i == frames - 1);
+        }
+        for (const std::string& line : report.lines())
+            out << terminalSafe(line) << " [" << s.width << "x" << s.height << "]\n";
+        problems += report.lines().size();
+    }
+    warnings.flush();
+    err << scenePath << ": " << (problems ? std::to_string(problems) + " layout problem" + (problems == 1 ? "" : "s") : "lint clean")
+        << "\n";
+    return problems ? 1 : 0;
+}
+
 // ---- eval -----------------------------------------------------------------
 
 int cmdEval(const std::string& scenePath, std::optional<double> time, bool json, std::ostream& out,
@@ -420,6 +462,15 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     check->add_option("scene", scenePath, "Scene file (YAML)")->required();
     addFrameOptions(check, fo, true);  // the work budget depends on them, as render's does
 
+    std::vector<std::string> lintSizes;
+    double lintEvery = 0.1;
+    auto* lintCmd = app.add_subcommand("lint", "Find what a paused frame would show wrong: text over text or shapes, "
+                                               "text or shapes cut off, text too small, arrows end-on, shapes on top "
+                                               "of each other (no GL needed); exit 1 when it finds any");
+    lintCmd->add_option("scene", scenePath, "Scene file (YAML)")->required();
+    lintCmd->add_option("--size", lintSizes, "Frame size WxH to lint at; give it again for more (default: the scene's)");
+    lintCmd->add_option("--every", lintEvery, "Seconds between the frames looked at (default 0.1; the last frame always)");
+
     auto* eval = app.add_subcommand("eval", "Print every named value of a scene at a time, as the file lists them (no GL needed)");
     eval->add_option("scene", scenePath, "Scene file (YAML)")->required();
     eval->add_option("-t,--time", timeSec, "Time in seconds, within 0..the scene's duration (default: 0)");
@@ -452,6 +503,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         if (*still) return cmdStill(scenePath, timeSec, stillOut, fo, err);
         if (*check) return cmdCheck(scenePath, fo, out, err);
         if (*eval) return cmdEval(scenePath, timeSec, json, out, err);
+        if (*lintCmd) return cmdLint(scenePath, lintSizes, lintEvery, fo, out, err);
         if (*matrix) return cmdMatrix(axisText, angleText, json, out, err);
     } catch (const InputError& e) {
         const std::string msg = e.what();

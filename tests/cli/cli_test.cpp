@@ -927,3 +927,28 @@ TEST(CliBinary, ASignalMidFrameOrMidGifStopsAtOnceLeavingNothing) {
     EXPECT_FALSE(fs::exists(sh.dir / "clip.gif"));
     EXPECT_EQ(sh.hidden(), std::vector<std::string>{});
 }
+
+// ---- lint -------------------------------------------------------------------
+
+TEST_F(CliTest, LintExitsOneListingEachProblemWithItsTimesAndSizes) {
+    const std::string bad = write("bad.yaml", "settings: {duration: 1, fps: 10}\n"
+                                              "objects:\n"
+                                              "  - text: {text: Hello, position: [100, 100]}\n"
+                                              "  - text: {text: World, position: [110, 104], show: [0.5, end]}\n");
+    const Result r = run({"lint", bad, "--size", "1280x720", "--size", "640x480"});
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_NE(r.out.find(bad + ":3:5: lint: text over text: the text overlaps the text drawn at " + bad + ":4:5"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("(t = 0.5–0.9 s, in the end hold) [1280x720]"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("[640x480]"), std::string::npos) << r.out;
+    EXPECT_NE(r.err.find("2 layout problems"), std::string::npos) << r.err;
+
+    const std::string clean = write("clean.yaml", "settings: {duration: 1}\nobjects:\n"
+                                                  "  - text: {text: Hello, position: [100, 100]}\n");
+    const Result ok = run({"lint", clean});
+    EXPECT_EQ(ok.code, 0) << ok.out;
+    EXPECT_EQ(ok.out, "");
+    EXPECT_NE(ok.err.find("lint clean"), std::string::npos);
+    EXPECT_EQ(run({"lint", clean, "--every", "0"}).code, 2);
+}

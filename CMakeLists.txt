@@ -87,11 +87,14 @@ target_link_libraries(cgem_encode PUBLIC cgem_core PRIVATE PkgConfig::FFMPEG)
 cgem_module(imageio)
 target_link_libraries(cgem_imageio PUBLIC cgem_core PRIVATE PkgConfig::OIIO)
 
+cgem_module(sheet)
+target_link_libraries(cgem_sheet PUBLIC cgem_core cgem_text cgem_imageio)
+
 cgem_module(lint)
 target_link_libraries(cgem_lint PUBLIC cgem_core cgem_render cgem_text)
 
 cgem_module(cli)
-target_link_libraries(cgem_cli PUBLIC cgem_core cgem_math cgem_scene cgem_render cgem_encode cgem_imageio cgem_lint)
+target_link_libraries(cgem_cli PUBLIC cgem_core cgem_math cgem_scene cgem_render cgem_encode cgem_imageio cgem_lint cgem_sheet)
 
 if(CGEM_FUZZ)
   add_executable(fuzz_scene tests/fuzz/scene_fuzzer.cpp)
@@ -131,6 +134,7 @@ if(CGEM_BUILD_TESTS)
   cgem_tests(render cgem_render cgem_scene cgem_imageio)
   cgem_tests(encode cgem_encode PkgConfig::FFMPEG)
   cgem_tests(lint cgem_lint cgem_scene)
+  cgem_tests(sheet cgem_sheet)
   cgem_tests(cli cgem_cli PkgConfig::FFMPEG)
   # The CLI tests decode what a render wrote with the encode tests' decoder.
   target_sources(test_cli PRIVATE tests/encode/video_test_support.cpp)

@@ -5,7 +5,7 @@
 cgem: 1
 
 settings:
-  size: [1280, 960]
+  size: [2400, 1800]          # print: 2400 px wide (type and lines scale with the frame)
   duration: 1
   theme: light
 

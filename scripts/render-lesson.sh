@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up a fresh machine, builds, and renders the lesson into out/:
 #   every animation scene  scenes/NAME.yaml        -> out/NAME.mp4
-#   every figure scene     scenes/figure-NAME.yaml -> out/figures/figure-NAME.png
+#   every figure scene     scenes/figure-NAME.yaml -> out/figures/figure-NAME.png (2400 px wide, for print)
+#   out/contact-sheet.png  every animation's middle frame and every figure, captioned
 # at each scene's own size and frame rate. Extra arguments go to every
 # `cgem render` (e.g. -q l for a quick pass).
 set -euo pipefail
@@ -12,16 +13,21 @@ cgem="${CGEM_BUILD_DIR:-$root/build}/cgem"
 mkdir -p "$root/out/figures"
 shopt -s nullglob
 animations=0 figures=0
+sheet=() figure_pngs=()
 for scene in "$root"/scenes/*.yaml; do
   name="$(basename "$scene" .yaml)"
   case "$name" in
     figure-*)
       "$cgem" still "$scene" -o "$root/out/figures/$name.png"
+      figure_pngs+=("$root/out/figures/$name.png")
       figures=$((figures + 1)) ;;
     *)
       "$cgem" render "$scene" -o "$root/out/$name.mp4" "$@"
+      sheet+=("$scene")
       animations=$((animations + 1)) ;;
   esac
 done
 [ $((animations + figures)) -gt 0 ] || { echo "render-lesson: no scenes in $root/scenes" >&2; exit 1; }
-echo "render-lesson: $animations animation(s) in $root/out/, $figures figure(s) in $root/out/figures/"
+# Animations first (their middle frames), then the figures as rendered.
+"$cgem" sheet "${sheet[@]}" "${figure_pngs[@]}" -o "$root/out/contact-sheet.png" --columns 4
+echo "render-lesson: $animations animation(s) in $root/out/, $figures figure(s) in $root/out/figures/, out/contact-sheet.png"

@@ -8,6 +8,7 @@
 #include "encode/frame_sink.hpp"
 #include "imageio/still_writer.hpp"
 #include "lint/layout_lint.hpp"
+#include "sheet/contact_sheet.hpp"
 #include "math/rotation.hpp"
 #include "render/overlay.hpp"
 #include "render/renderer.hpp"
@@ -20,6 +21,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <csignal>
 #include <iomanip>
 #include <iostream>
@@ -325,6 +327,56 @@ int cmdLint(const std::string& scenePath, const std::vector<std::string>& sizes,
     return problems ? 1 : 0;
 }
 
+// ---- sheet ----------------------------------------------------------------
+
+// One picture of a contact sheet: an image file as it is, or a scene's frame
+// (SCENE.yaml: its middle; SCENE.yaml@T or @end: that time) rendered at twice
+// the cell width, so the sheet's downscale keeps edges smooth.
+sheet::SheetItem sheetItem(const std::string& input, int cellWidth, std::unique_ptr<render::GlContext>& context,
+                           WarningPrinter& warnings) {
+    const std::size_t at = input.rfind('@');
+    const std::string path = at == std::string::npos ? input : input.substr(0, at);
+    const std::string ext = std::filesystem::path(path).extension().string();
+    const std::string stem = std::filesystem::path(path).stem().string();
+    if (ext != ".yaml" && ext != ".yml") return {imageio::readImage(input), stem};
+    scene::Scene sc = loadScene(path, warnings);
+    double t = sc.settings.durationSec / 2;
+    if (at != std::string::npos) {
+        const std::string when = input.substr(at + 1);
+        if (when == "end") t = sc.settings.durationSec;
+        else if (!scene::parseNumber(when, t)) throw InputError(input + ": expected SCENE@SECONDS or SCENE@end");
+        t = checkedTime(t, sc.settings);
+    }
+    const int w = std::min(sc.settings.width, 2 * cellWidth);
+    const int h = std::max(1, static_cast<int>(std::lround(double(sc.settings.height) * w / sc.settings.width)));
+    if (!context) context = render::createOffscreenContext();
+    const auto typesetter = typesetterFor(sc);
+    render::Renderer renderer(*context, {w, h, 4}, typesetter.get());
+    renderer.stopWhen([] { return gStopSignal != 0; });
+    const DrawList frame = scene::evaluate(sc, t, warnings.sink());
+    return {atTime(t, [&] { return renderer.render(frame); }), stem + " (t = " + exact(t) + " s)"};
+}
+
+int cmdSheet(const std::vector<std::string>& inputs, const std::string& output, const sheet::SheetLayout& layout,
+             std::ostream& err) {
+    WarningPrinter warnings(err);
+    SignalGuard signals;
+    std::unique_ptr<render::GlContext> context;
+    std::vector<sheet::SheetItem> items;
+    for (const std::string& input : inputs) {
+        if (gStopSignal) throw Interrupted{gStopSignal};
+        items.push_back(sheetItem(input, layout.cellWidth, context, warnings));
+    }
+    const text::Typesetter typesetter(text::Typesetter::defaultFonts());
+    const ImageRGBA8 sheetImage = sheet::composeSheet(items, layout, typesetter);
+    if (gStopSignal) throw Interrupted{gStopSignal};
+    imageio::writeStill(output, sheetImage);
+    warnings.flush();
+    err << "wrote " << output << " (" << sheetImage.width() << "x" << sheetImage.height() << ", " << items.size()
+        << " pictures)\n";
+    return 0;
+}
+
 // ---- eval -----------------------------------------------------------------
 
 int cmdEval(const std::string& scenePath, std::optional<double> time, bool json, std::ostream& out,
@@ -471,6 +523,16 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     lintCmd->add_option("--size", lintSizes, "Frame size WxH to lint at; give it again for more (default: the scene's)");
     lintCmd->add_option("--every", lintEvery, "Seconds between the frames looked at (default 0.1; the last frame always)");
 
+    std::vector<std::string> sheetInputs;
+    std::string sheetOut;
+    sheet::SheetLayout sheetLayout;
+    auto* sheetCmd = app.add_subcommand("sheet", "Put pictures in one grid, each captioned: image files, or scenes "
+                                                 "(SCENE.yaml: its middle frame; SCENE.yaml@T or @end)");
+    sheetCmd->add_option("inputs", sheetInputs, "Images (.png, .jpg, ...) and scenes")->required();
+    sheetCmd->add_option("-o,--output", sheetOut, "The sheet image (.png, .jpg, .tif)")->required();
+    sheetCmd->add_option("--columns", sheetLayout.columns, "Pictures per row")->capture_default_str();
+    sheetCmd->add_option("--cell-width", sheetLayout.cellWidth, "Width of every picture, pixels")->capture_default_str();
+
     auto* eval = app.add_subcommand("eval", "Print every named value of a scene at a time, as the file lists them (no GL needed)");
     eval->add_option("scene", scenePath, "Scene file (YAML)")->required();
     eval->add_option("-t,--time", timeSec, "Time in seconds, within 0..the scene's duration (default: 0)");
@@ -504,6 +566,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         if (*check) return cmdCheck(scenePath, fo, out, err);
         if (*eval) return cmdEval(scenePath, timeSec, json, out, err);
         if (*lintCmd) return cmdLint(scenePath, lintSizes, lintEvery, fo, out, err);
+        if (*sheetCmd) return cmdSheet(sheetInputs, sheetOut, sheetLayout, err);
         if (*matrix) return cmdMatrix(axisText, angleText, json, out, err);
     } catch (const InputError& e) {
         const std::string msg = e.what();

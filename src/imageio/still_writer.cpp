@@ -2,8 +2,11 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/limits.hpp"
 
 #include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
 namespace cgem::imageio {
@@ -39,6 +42,11 @@ ImageRGBA8 readImage(const std::string& path) {
     auto reader = OIIO::ImageInput::open(path);
     if (!reader) throw RuntimeError("OpenImageIO could not open " + path + ": " + OIIO::geterror());
     const OIIO::ImageSpec& spec = reader->spec();
+    if (spec.width < 1 || spec.height < 1 || spec.width > kMaxFrameSide || spec.height > kMaxFrameSide ||
+        spec.nchannels < 1 || spec.nchannels > 16)
+        throw InputError(path + ": a " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " image with " +
+                         std::to_string(spec.nchannels) + " channels; images of 1.." + std::to_string(kMaxFrameSide) +
+                         " a side are read");
     ImageRGBA8 image(spec.width, spec.height);
     // Ask for 4 channels; OIIO fills missing alpha... it does not, so read what exists and expand.
     std::vector<unsigned char> raw(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
@@ -57,6 +65,21 @@ ImageRGBA8 readImage(const std::string& path) {
             image.set(x, y, c);
         }
     return image;
+}
+
+ImageRGBA8 resizeImage(const ImageRGBA8& image, int width, int height) {
+    const OIIO::ImageSpec from(image.width(), image.height(), 4, OIIO::TypeDesc::UINT8);
+    // OIIO wraps the caller's pixels read-only when given a const pointer's copy; copy to stay safe.
+    ImageRGBA8 source = image;
+    const OIIO::ImageBuf src(from, source.data());
+    OIIO::ImageBuf dst(OIIO::ImageSpec(width, height, 4, OIIO::TypeDesc::UINT8));
+    if (!OIIO::ImageBufAlgo::resize(dst, src))
+        throw RuntimeError("OpenImageIO could not resize an image to " + std::to_string(width) + "x" +
+                           std::to_string(height) + ": " + dst.geterror());
+    ImageRGBA8 out(width, height);
+    if (!dst.get_pixels(OIIO::ROI(0, width, 0, height, 0, 1, 0, 4), OIIO::TypeDesc::UINT8, out.data()))
+        throw RuntimeError("OpenImageIO could not read back a resized image: " + dst.geterror());
+    return out;
 }
 
 }  // namespace cgem::imageio

@@ -14,6 +14,11 @@ void writeStill(const std::string& path, const ImageRGBA8& image);
 
 // Reads an image file into RGBA8 (alpha 255 when the file has none). Throws
 // RuntimeError when OpenImageIO fails.
+// Refuses (InputError) an image larger than a frame may be.
 ImageRGBA8 readImage(const std::string& path);
+
+// The image scaled to width x height with OpenImageIO's filtered resize
+// (Lanczos when shrinking). Throws RuntimeError when OpenImageIO fails.
+ImageRGBA8 resizeImage(const ImageRGBA8& image, int width, int height);
 
 }  // namespace cgem::imageio

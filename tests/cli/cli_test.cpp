@@ -952,3 +952,28 @@ TEST_F(CliTest, LintExitsOneListingEachProblemWithItsTimesAndSizes) {
     EXPECT_NE(ok.err.find("lint clean"), std::string::npos);
     EXPECT_EQ(run({"lint", clean, "--every", "0"}).code, 2);
 }
+
+// ---- sheet ------------------------------------------------------------------
+
+TEST_F(CliTest, SheetPutsImagesAndScenesInOneCaptionedGrid) {
+    const std::string scene = write("tiny.yaml", kTinyScene);  // 64x48, 0.5 s
+    ASSERT_EQ(run({"still", scene, "--time", "0", "-o", path("a.png")}).code, 0);
+    const Result r = run({"sheet", path("a.png"), scene, scene + "@end", "-o", path("sheet.png"), "--columns", "2",
+                          "--cell-width", "64"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("3 pictures"), std::string::npos) << r.err;
+    const cgem::ImageRGBA8 sheet = cgem::imageio::readImage(path("sheet.png"));
+    EXPECT_EQ(sheet.width(), 24 + 2 * (64 + 24));
+    // The first cell is the still, scaled 1:1 (64 wide already): the same pixels.
+    const cgem::ImageRGBA8 still = cgem::imageio::readImage(path("a.png"));
+    int differing = 0;
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 64; ++x) differing += !(sheet.at(24 + x, 24 + y) == still.at(x, y));
+    EXPECT_LT(differing, 64 * 48 / 20) << "the first cell should be the still itself";
+    EXPECT_EQ(listDir(), (std::vector<std::string>{"a.png", "sheet.png", "tiny.yaml"}));
+
+    const Result missing = run({"sheet", path("nope.png"), "-o", path("s2.png")});
+    EXPECT_NE(missing.code, 0);
+    EXPECT_FALSE(fs::exists(path("s2.png")));
+    EXPECT_EQ(run({"sheet", scene + "@9", "-o", path("s3.png")}).code, 2);  // past the end
+}

@@ -317,9 +317,9 @@ int cmdLint(const std::string& scenePath, const std::vector<std::string>& sizes,
             const DrawList frame = scene::evaluate(sc, t, warnings.sink());
             report.add(lint::lintFrame(frame, ls, typesetter), t, i == 0, i == frames - 1);
         }
-        for (const std::string& line : report.lines())
-            out << terminalSafe(line) << " [" << s.width << "x" << s.height << "]\n";
-        problems += report.lines().size();
+        const std::vector<std::string> lines = report.lines();
+        for (const std::string& line : lines) out << terminalSafe(line) << " [" << s.width << "x" << s.height << "]\n";
+        problems += lines.size();
     }
     warnings.flush();
     err << scenePath << ": " << (problems ? std::to_string(problems) + " layout problem" + (problems == 1 ? "" : "s") : "lint clean")

@@ -16,23 +16,19 @@ SegmentPrim placed(const Placement& placement, const SegmentPrim& segment) {
     return out;
 }
 
-ConeSurfacePrim placed(const Placement& placement, const ConeSurfacePrim& cone) {
-    ConeSurfacePrim out = cone;
-    out.placement = placement.after(cone.placement);
+namespace {
+// Surfaces a linear map does not keep in their own form carry the map to the tessellator.
+template <class Surface>
+Surface carrying(const Placement& placement, const Surface& surface) {
+    Surface out = surface;
+    out.placement = placement.after(surface.placement);
     return out;
 }
+}  // namespace
 
-ArcPrim placed(const Placement& placement, const ArcPrim& arc) {
-    ArcPrim out = arc;
-    out.placement = placement.after(arc.placement);
-    return out;
-}
-
-DiskPrim placed(const Placement& placement, const DiskPrim& disk) {
-    DiskPrim out = disk;
-    out.placement = placement.after(disk.placement);
-    return out;
-}
+ConeSurfacePrim placed(const Placement& placement, const ConeSurfacePrim& cone) { return carrying(placement, cone); }
+ArcPrim placed(const Placement& placement, const ArcPrim& arc) { return carrying(placement, arc); }
+DiskPrim placed(const Placement& placement, const DiskPrim& disk) { return carrying(placement, disk); }
 
 PointPrim placed(const Placement& placement, const PointPrim& point) {
     PointPrim out = point;

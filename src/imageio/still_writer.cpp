@@ -69,7 +69,7 @@ ImageRGBA8 readImage(const std::string& path) {
 
 ImageRGBA8 resizeImage(const ImageRGBA8& image, int width, int height) {
     const OIIO::ImageSpec from(image.width(), image.height(), 4, OIIO::TypeDesc::UINT8);
-    // OIIO wraps the caller's pixels read-only when given a const pointer's copy; copy to stay safe.
+    // An ImageBuf wraps only writable memory, so it wraps a copy of the caller's pixels.
     ImageRGBA8 source = image;
     const OIIO::ImageBuf src(from, source.data());
     OIIO::ImageBuf dst(OIIO::ImageSpec(width, height, 4, OIIO::TypeDesc::UINT8));

@@ -42,15 +42,14 @@ struct Stroke {
     double radius;
     double opacity;
     std::size_t index;
-    const ArrowPrim* arrow = nullptr;
-    const SegmentPrim* segment = nullptr;
+    const ArrowPrim* arrow = nullptr;  // for the end-on check
 };
 
 std::optional<Stroke> strokeOf(const Primitive& p, std::size_t index) {
     if (const auto* a = std::get_if<ArrowPrim>(&p))
-        return Stroke{"arrow", {a->from, a->to}, a->shaftRadius, a->material.opacity, index, a, nullptr};
+        return Stroke{"arrow", {a->from, a->to}, a->shaftRadius, a->material.opacity, index, a};
     if (const auto* s = std::get_if<SegmentPrim>(&p))
-        return Stroke{"line", {s->from, s->to}, s->radius, s->material.opacity, index, nullptr, s};
+        return Stroke{"line", {s->from, s->to}, s->radius, s->material.opacity, index};
     if (const auto* pt = std::get_if<PointPrim>(&p))
         return Stroke{"point", {pt->position}, pt->radius, pt->material.opacity, index};
     if (const auto* arc = std::get_if<ArcPrim>(&p)) {

@@ -255,10 +255,10 @@ struct Renderer::Impl {
     }
 
     ImageRGBA8 render(const DrawList& frame) {
-        checkFrameBudget(frame, settings, typesetter);  // before anything is built
+        const std::size_t triangles = checkFrameBudget(frame, settings, typesetter);  // before anything is built
         context.makeCurrent();
         std::vector<DrawItem> opaque, translucent;
-        tessellateFrame(frame, opaque, translucent);
+        tessellateFrame(frame, triangles, opaque, translucent);
         drawScene(frame, opaque, translucent);
         stopIfAsked();
         ImageRGBA8 image = readBack();
@@ -272,12 +272,11 @@ struct Renderer::Impl {
 
     // Every visible primitive into one buffer, remembering slices; translucent
     // ones sorted back to front, to be blended over the opaque scene.
-    void tessellateFrame(const DrawList& frame, std::vector<DrawItem>& opaque, std::vector<DrawItem>& translucent) {
+    void tessellateFrame(const DrawList& frame, std::size_t triangles, std::vector<DrawItem>& opaque,
+                         std::vector<DrawItem>& translucent) {
         mesh.clear();
-        // One allocation, sized by the same bound the work budget used: growing
+        // One allocation, sized by the bound the work budget checked: growing
         // the buffer by copies mid-frame would cost time no stop request can cut.
-        std::size_t triangles = 0;
-        for (const Primitive& p : frame.primitives) triangles += MeshBuilder::maxTriangles(p);
         mesh.reserveTriangles(triangles);
         for (const Primitive& p : frame.primitives) {
             stopIfAsked();

@@ -54,7 +54,7 @@ void checkPieces(const DrawList& frame) {
     }
 }
 
-void checkTriangles(const DrawList& frame) {
+double checkTriangles(const DrawList& frame) {
     double total = 0, largest = 0;
     std::size_t largestAt = 0;
     for (std::size_t i = 0; i < frame.primitives.size(); ++i) {
@@ -67,6 +67,7 @@ void checkTriangles(const DrawList& frame) {
              "the frame's shapes need " + count(total) + " triangles, the limit is " +
                  count(WorkLimits::kTrianglesPerFrame) + " per frame; the largest share (" + count(largest) +
                  ") is this object's");
+    return total;
 }
 
 // Every text item of the frame as the overlay will set it: its markup, its
@@ -110,20 +111,17 @@ void checkText(const DrawList& frame, int width, int height, const text::Typeset
         // The halo is worked out for the part inside the frame only.
         const double visibleW = std::min(e.width, double(width)), visibleH = std::min(e.height, double(height));
         haloWork += (visibleW + 2.0 * t.haloPx) * visibleH * (2.0 * t.haloPx + 1);
-        const std::string limit = pixels > WorkLimits::kTextPixelsPerFrame ? "pixels"
-                                  : haloWork > WorkLimits::kHaloWorkPerFrame ? "halo"
-                                                                              : "";
-        if (limit.empty()) continue;
-        const std::string what = "the text at `size` " + num(t.sizePx * 720.0 / height) + " (" + num(t.sizePx) +
-                                 " px in a frame " + std::to_string(height) + " rows tall) is up to " + count(e.width) +
-                                 " x " + count(e.height) + " px";
-        if (limit == "pixels")
-            over(frame.whereDrawn(t.item, t.index), what + "; the frame's texts come to " + count(pixels) +
-                                                        " px, the limit is " +
-                                                        count(WorkLimits::kTextPixelsPerFrame) +
-                                                        " per frame (make the text smaller or shorter)");
-        over(frame.whereDrawn(t.item, t.index),
-             what + "; the halos around the frame's texts take " + count(haloWork) + " pixel visits, the limit is " +
+        auto fail = [&](const std::string& why) {
+            over(frame.whereDrawn(t.item, t.index), "the text at `size` " + num(t.sizePx * 720.0 / height) + " (" +
+                                                        num(t.sizePx) + " px in a frame " + std::to_string(height) +
+                                                        " rows tall) is up to " + count(e.width) + " x " +
+                                                        count(e.height) + " px; " + why);
+        };
+        if (pixels > WorkLimits::kTextPixelsPerFrame)
+            fail("the frame's texts come to " + count(pixels) + " px, the limit is " +
+                 count(WorkLimits::kTextPixelsPerFrame) + " per frame (make the text smaller or shorter)");
+        if (haloWork > WorkLimits::kHaloWorkPerFrame)
+            fail("the halos around the frame's texts take " + count(haloWork) + " pixel visits, the limit is " +
                  count(WorkLimits::kHaloWorkPerFrame) + " per frame (make the text smaller or the frame lower)");
     }
 }
@@ -141,10 +139,11 @@ void checkBufferBudget(const RenderSettings& s) {
                          " MiB (use a smaller --size or fewer --samples)");
 }
 
-void checkFrameBudget(const DrawList& frame, const RenderSettings& settings, const text::Typesetter* typesetter) {
+std::size_t checkFrameBudget(const DrawList& frame, const RenderSettings& settings, const text::Typesetter* typesetter) {
     checkPieces(frame);
-    checkTriangles(frame);
+    const double triangles = checkTriangles(frame);
     checkText(frame, settings.width, settings.height, typesetter);
+    return static_cast<std::size_t>(triangles);
 }
 
 }  // namespace cgem::render

@@ -28,7 +28,8 @@ void checkBufferBudget(const RenderSettings& settings);
 
 // Throws InputError naming the object (DrawList::whereDrawn), the property
 // and the limit when the frame asks for more than a limit. The typesetter may
-// be null for a frame without text.
-void checkFrameBudget(const DrawList& frame, const RenderSettings& settings, const text::Typesetter* typesetter);
+// be null for a frame without text. Returns the bound on the frame's
+// triangles it checked (MeshBuilder::maxTriangles summed), to size buffers by.
+std::size_t checkFrameBudget(const DrawList& frame, const RenderSettings& settings, const text::Typesetter* typesetter);
 
 }  // namespace cgem::render

@@ -30,7 +30,10 @@ if(NOT TARGET glm::glm)
 endif()
 
 function(cgem_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  # Draw-list primitives are plain aggregates whose trailing members have
+  # defaults on purpose (an arrow's end-on mark, a label's placement), so a
+  # brace list that stops early is intended, not a slip.
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
     # GCC 12's -Wrestrict misfires inside libstdc++'s std::string operator+ at -O2
     # (GCC bug 105329); it flags correct code, so it is off for GCC 12 and later.

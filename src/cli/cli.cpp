@@ -13,6 +13,7 @@
 #include "render/overlay.hpp"
 #include "render/renderer.hpp"
 #include "render/work_budget.hpp"
+#include "cli/frame_source.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/load_yaml.hpp"
 
@@ -209,11 +210,12 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     render::Renderer renderer(*context, {s.width, s.height, fo.samples}, typesetter.get());
     renderer.stopWhen(vs.stopRequested);
     Progress progress(scenePath, frames);
+    FrameSource source(sc, s.width, s.height, typesetter.get(), warnings.sink());
     for (long long i = 0; i < frames; ++i) {
         if (gStopSignal) throw Interrupted{gStopSignal};
-        // Time is an argument: frame i is at i / fps, nothing accumulates.
+        // Time is an argument: frame i is at i / fps, and is the still at that time.
         const double t = static_cast<double>(i) / s.fps;
-        const DrawList frame = scene::evaluate(sc, t, warnings.sink());
+        const DrawList frame = source.at(t);
         const ImageRGBA8 image = atTime(t, [&] { return renderer.render(frame); });
         for (auto& sink : sinks) sink->write(image);
         progress.update(i + 1);
@@ -247,7 +249,8 @@ int cmdStill(const std::string& scenePath, std::optional<double> time, const std
     const auto typesetter = typesetterFor(sc);
     render::Renderer renderer(*context, {sc.settings.width, sc.settings.height, fo.samples}, typesetter.get());
     renderer.stopWhen([] { return gStopSignal != 0; });
-    const DrawList frame = scene::evaluate(sc, timeSec, warnings.sink());
+    const DrawList frame = FrameSource(sc, sc.settings.width, sc.settings.height, typesetter.get(), warnings.sink())
+                               .at(timeSec);
     const ImageRGBA8 image = atTime(timeSec, [&] { return renderer.render(frame); });
     if (gStopSignal) throw Interrupted{gStopSignal};  // asked to stop: write nothing
     imageio::writeStill(output, image);
@@ -273,12 +276,14 @@ int cmdCheck(const std::string& scenePath, const FrameOptions& fo, std::ostream&
     const auto typesetter = typesetterFor(sc);
     const long long stride = std::max(1, s.fps / 10);
     std::set<std::string> clippedReported;
+    FrameSource placed(sc, s.width, s.height, typesetter.get(), warnings.sink());
     for (long long i = 0; i < frames; ++i) {
         const double t = static_cast<double>(i) / s.fps;
         const DrawList frame = scene::evaluate(sc, t, warnings.sink());
         atTime(t, [&] { render::checkFrameBudget(frame, rs, typesetter.get()); });
+        // Where text lands depends on label placement: look at the frame as drawn.
         if (typesetter && (i % stride == 0 || i == frames - 1))
-            warnClippedText(frame, s, t, *typesetter, clippedReported, warnings.sink());
+            warnClippedText(placed.at(t), s, t, *typesetter, clippedReported, warnings.sink());
     }
     warnings.flush();
     out << scenePath << ": ok (" << s.width << "x" << s.height << ", " << s.fps << " fps, " << frames << " frames, "
@@ -312,9 +317,10 @@ int cmdLint(const std::string& scenePath, const std::vector<std::string>& sizes,
         std::vector<long long> sampled;
         for (long long i = 0; i < frames; i += stride) sampled.push_back(i);
         if (sampled.back() != frames - 1) sampled.push_back(frames - 1);  // the end hold, always
+        FrameSource source(sc, s.width, s.height, &typesetter, warnings.sink());
         for (long long i : sampled) {
             const double t = static_cast<double>(i) / s.fps;
-            const DrawList frame = scene::evaluate(sc, t, warnings.sink());
+            const DrawList frame = source.at(t);
             report.add(lint::lintFrame(frame, ls, typesetter), t, i == 0, i == frames - 1);
         }
         const std::vector<std::string> lines = report.lines();
@@ -353,7 +359,7 @@ sheet::SheetItem sheetItem(const std::string& input, int cellWidth, std::unique_
     const auto typesetter = typesetterFor(sc);
     render::Renderer renderer(*context, {w, h, 4}, typesetter.get());
     renderer.stopWhen([] { return gStopSignal != 0; });
-    const DrawList frame = scene::evaluate(sc, t, warnings.sink());
+    const DrawList frame = FrameSource(sc, w, h, typesetter.get(), warnings.sink()).at(t);
     return {atTime(t, [&] { return renderer.render(frame); }), stem + " (t = " + exact(t) + " s)"};
 }
 

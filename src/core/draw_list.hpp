@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -60,6 +61,10 @@ struct ArrowPrim {
     glm::dvec3 from{0}, to{0};
     double shaftRadius = 0.02;  // world units; the head scales with it
     Material material;
+    // Seen within a few degrees of the line of sight an arrow reads as a
+    // ball; marked, the overlay draws the textbook sign over it there
+    // (a circled dot pointing at the viewer, a circled cross pointing away).
+    bool markEndOn = false;
 };
 
 // A cylinder between two points (guide lines); dashLength > 0 makes it dashed.
@@ -140,6 +145,12 @@ struct LabelPrim {
     glm::dvec2 offsetPx{0, 0};      // x right, y down, in pixels at 720 rows
     double sizePx = 30;             // em size in pixels at 720 rows; scales with the frame
     Material material;
+    // An automatic label may be moved around its anchor by label placement
+    // (render/label_placement.hpp), which writes where its centre goes,
+    // relative to the anchor on the screen, in pixels at 720 rows. Unplaced,
+    // the overlay uses the rule above.
+    bool autoPlace = false;
+    std::optional<glm::dvec2> placedPx;
 };
 
 // Text fixed to the screen (titles, live formulas, matrix entries). Position in

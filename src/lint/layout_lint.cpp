@@ -2,6 +2,7 @@
 
 #include "render/overlay.hpp"
 #include "render/projection.hpp"
+#include "render/screen_strokes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -33,55 +34,7 @@ double opacityOf(const DrawList& f, const render::OverlayBox& b) {
     return 0;
 }
 
-// A shape as the lint sees it: a polyline of world points (its centre line),
-// what it is called, and who drew it. Surfaces (cones, disks, planes, boxes)
-// are translucent backdrops that text may sit on, so they are not judged.
-struct Stroke {
-    const char* name;
-    std::vector<glm::dvec3> points;
-    double radius;
-    double opacity;
-    std::size_t index;
-    const ArrowPrim* arrow = nullptr;  // for the end-on check
-};
-
-std::optional<Stroke> strokeOf(const Primitive& p, std::size_t index) {
-    if (const auto* a = std::get_if<ArrowPrim>(&p))
-        return Stroke{"arrow", {a->from, a->to}, a->shaftRadius, a->material.opacity, index, a};
-    if (const auto* s = std::get_if<SegmentPrim>(&p))
-        return Stroke{"line", {s->from, s->to}, s->radius, s->material.opacity, index};
-    if (const auto* pt = std::get_if<PointPrim>(&p))
-        return Stroke{"point", {pt->position}, pt->radius, pt->material.opacity, index};
-    if (const auto* arc = std::get_if<ArcPrim>(&p)) {
-        Stroke s{"arc", {}, arc->tubeRadius, arc->material.opacity, index};
-        const glm::dvec3 n = arc->unitNormal, r0 = arc->startRadial;
-        const int steps = 48;
-        for (int i = 0; i <= steps; ++i) {
-            const double t = arc->sweepRad * i / steps;
-            // Rodrigues' formula about the unit normal (r0 is perpendicular to it).
-            const glm::dvec3 r = std::cos(t) * r0 + std::sin(t) * glm::cross(n, r0);
-            s.points.push_back(arc->placement.point(arc->center + r));
-        }
-        return s;
-    }
-    return std::nullopt;
-}
-
-// Screen samples along a stroke, about every 2 pixels.
-std::vector<glm::dvec2> samplesOf(const Stroke& s, const DrawList& f, int w, int h) {
-    std::vector<glm::dvec2> out;
-    for (std::size_t i = 0; i < s.points.size(); ++i) {
-        const render::ScreenPoint a = render::projectToScreen(f.camera, s.points[i], w, h);
-        if (!a.visible) continue;
-        out.push_back(a.px);
-        if (i + 1 == s.points.size()) break;
-        const render::ScreenPoint b = render::projectToScreen(f.camera, s.points[i + 1], w, h);
-        if (!b.visible) continue;
-        const int n = std::clamp(static_cast<int>(glm::length(b.px - a.px) / 2), 1, 2000);
-        for (int k = 1; k < n; ++k) out.push_back(a.px + (b.px - a.px) * (double(k) / n));
-    }
-    return out;
-}
+using render::ScreenStroke;
 
 bool inside(const render::OverlayBox& b, glm::dvec2 p, double inset) {
     return p.x > b.x0 + inset && p.x < b.x1 - inset && p.y > b.y0 + inset && p.y < b.y1 - inset;
@@ -93,15 +46,12 @@ double overlapArea(const render::OverlayBox& a, const render::OverlayBox& b) {
 }
 
 // Does the label name this stroke? Its anchor is the stroke's tip.
-bool labels(const DrawList& f, const render::OverlayBox& box, const Stroke& s) {
-    if (box.of != render::OverlayBox::Of::Label) return false;
-    const LabelPrim& l = f.labels[box.index];
-    const double scale = std::max(1.0, glm::length(s.points.back() - s.points.front()));
-    return glm::length(l.anchor - s.points.back()) < 1e-6 * scale || glm::length(l.anchor - s.points.front()) < 1e-6 * scale;
+bool labels(const DrawList& f, const render::OverlayBox& box, const ScreenStroke& s) {
+    return box.of == render::OverlayBox::Of::Label && render::labelNames(f.labels[box.index], s);
 }
 
 // Two straight strokes along one line, overlapping by more than their width.
-bool coincident(const Stroke& a, const Stroke& b) {
+bool coincident(const ScreenStroke& a, const ScreenStroke& b) {
     if (a.points.size() != 2 || b.points.size() != 2) return false;
     const glm::dvec3 da = a.points[1] - a.points[0], db = b.points[1] - b.points[0];
     const double la = glm::length(da), lb = glm::length(db);
@@ -122,9 +72,8 @@ bool coincident(const Stroke& a, const Stroke& b) {
 class Linter {
 public:
     Linter(const DrawList& f, const LintSettings& s, const text::Typesetter& t)
-        : f_(f), s_(s), boxes_(render::overlayBoxes(f, s.width, s.height, t)) {
-        for (std::size_t i = 0; i < f.primitives.size(); ++i)
-            if (auto st = strokeOf(f.primitives[i], i); st && st->opacity >= s.minOpacity) strokes_.push_back(*st);
+        : f_(f), s_(s), boxes_(render::overlayBoxes(f, s.width, s.height, t)),
+          strokes_(render::screenStrokes(f, s.width, s.height, s.minOpacity)) {
         boxes_.erase(std::remove_if(boxes_.begin(), boxes_.end(),
                                     [&](const render::OverlayBox& b) { return opacityOf(f, b) < s.minOpacity; }),
                      boxes_.end());
@@ -142,7 +91,7 @@ public:
 
 private:
     std::string whereBox(const render::OverlayBox& b) const { return render::drawnBy(f_, b); }
-    std::string whereStroke(const Stroke& s) const { return f_.whereDrawn(DrawnItem::Primitive, s.index); }
+    std::string whereStroke(const ScreenStroke& s) const { return f_.whereDrawn(DrawnItem::Primitive, s.index); }
     void add(FindingKind k, std::string where, std::string other, std::string what) {
         out_.push_back({k, std::move(where), std::move(other), std::move(what)});
     }
@@ -159,8 +108,8 @@ private:
     }
 
     void textOverShapes() {
-        for (const Stroke& s : strokes_) {
-            const std::vector<glm::dvec2> samples = samplesOf(s, f_, s_.width, s_.height);
+        for (const ScreenStroke& s : strokes_) {
+            const std::vector<glm::dvec2>& samples = s.samples;
             for (const render::OverlayBox& b : boxes_) {
                 if (labels(f_, b, s) || whereBox(b) == whereStroke(s)) continue;  // its own shape
                 const auto hit = std::count_if(samples.begin(), samples.end(),
@@ -182,9 +131,9 @@ private:
                         num(100 * s_.safeMargin) + "% of the frame)" +
                         (b.x0 < 0 || b.y0 < 0 || b.x1 > s_.width || b.y1 > s_.height ? ", off the frame" : ""));
         }
-        for (const Stroke& s : strokes_) {
+        for (const ScreenStroke& s : strokes_) {
             double out = 0;
-            for (glm::dvec2 p : samplesOf(s, f_, s_.width, s_.height))
+            for (glm::dvec2 p : s.samples)
                 out = std::max({out, -p.x, -p.y, p.x - s_.width, p.y - s_.height});
             if (out > 1)
                 add(FindingKind::ShapeClipped, whereStroke(s), "",
@@ -210,8 +159,8 @@ private:
     }
 
     void endOnArrows() {
-        for (const Stroke& s : strokes_) {
-            if (!s.arrow) continue;
+        for (const ScreenStroke& s : strokes_) {
+            if (!s.arrow || s.arrow->markEndOn) continue;  // marked: the overlay draws ⊙ or ⊗ over it
             const glm::dvec3 d = s.arrow->to - s.arrow->from;
             if (glm::length(d) < 1e-6) continue;  // not grown yet
             const glm::dvec3 sight = 0.5 * (s.arrow->from + s.arrow->to) - f_.camera.eye;
@@ -236,7 +185,7 @@ private:
     const DrawList& f_;
     const LintSettings& s_;
     std::vector<render::OverlayBox> boxes_;
-    std::vector<Stroke> strokes_;
+    std::vector<ScreenStroke> strokes_;
     std::vector<Finding> out_;
 };
 

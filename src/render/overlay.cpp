@@ -1,6 +1,7 @@
 #include "render/overlay.hpp"
 
 #include "core/error.hpp"
+#include "render/end_on_marks.hpp"
 #include "render/projection.hpp"
 #include "render/renderer.hpp"  // Stopped
 
@@ -18,10 +19,10 @@ double scaleOf(const ImageRGBA8& image) { return image.height() / 720.0; }
 // One screen coordinate in this image's pixels; negative counts from the far edge.
 double placeOnAxis(double v, int extent, double scale) { return v < 0 ? extent + v * scale : v * scale; }
 
-// Where a label's bitmap centre goes: beside its projected anchor, beyond it
-// along awayFrom -> anchor when the two differ.
-glm::dvec2 labelCenter(const LabelPrim& label, const ScreenPoint& anchor, const ScreenPoint& away,
-                       const text::TextBitmap& bitmap, double scale) {
+}  // namespace
+
+glm::dvec2 labelRuleCenter(const LabelPrim& label, const ScreenPoint& anchor, const ScreenPoint& away, double boxW,
+                           double boxH, double scale) {
     glm::dvec2 center = anchor.px + label.offsetPx * scale;
     if (!away.visible || glm::length(label.anchor - label.awayFrom) <= 1e-12) return center;
     // An arrow seen nearly end-on gives no direction worth following:
@@ -30,12 +31,14 @@ glm::dvec2 labelCenter(const LabelPrim& label, const ScreenPoint& anchor, const 
     // Continue the on-screen direction of the arrow past its tip, far
     // enough that the label's box clears the tip.
     const glm::dvec2 dir = endOn ? glm::normalize(glm::dvec2(1, -1)) : glm::normalize(anchor.px - away.px);
-    const double halfW = bitmap.width / 2.0, halfH = bitmap.height / 2.0;
+    const double halfW = boxW / 2.0, halfH = boxH / 2.0;
     const double reach = std::min(std::abs(dir.x) > 1e-9 ? halfW / std::abs(dir.x) : 1e9,
                                   std::abs(dir.y) > 1e-9 ? halfH / std::abs(dir.y) : 1e9);
     // End-on, the arrow's head is a disc around the tip: clear it too.
     return center + dir * (reach + (endOn ? 0.5 * label.sizePx : 6.0) * scale);
 }
+
+namespace {
 
 // A label's bitmap and where its top-left corner goes; nothing when it is not drawn.
 struct PlacedText {
@@ -52,8 +55,13 @@ std::optional<PlacedText> placeLabel(const LabelPrim& label, const DrawList& fra
     PlacedText out;
     out.halo = labelHaloPx(height);
     out.bitmap = typesetter.layout(text::parseMarkup(label.markup), label.sizePx * scale, out.halo);
-    const ScreenPoint away = projectToScreen(frame.camera, label.awayFrom, width, height);
-    const glm::dvec2 center = labelCenter(label, anchor, away, out.bitmap, scale);
+    glm::dvec2 center;
+    if (label.placedPx) {
+        center = anchor.px + *label.placedPx * scale;
+    } else {
+        const ScreenPoint away = projectToScreen(frame.camera, label.awayFrom, width, height);
+        center = labelRuleCenter(label, anchor, away, out.bitmap.width, out.bitmap.height, scale);
+    }
     out.x = static_cast<int>(std::lround(center.x - out.bitmap.width / 2.0));
     out.y = static_cast<int>(std::lround(center.y - out.bitmap.height / 2.0));
     return out;
@@ -192,6 +200,8 @@ void drawOverlays(ImageRGBA8& image, const DrawList& frame, const text::Typesett
     auto stopIfAsked = [&] {
         if (stopRequested && stopRequested()) throw Stopped();
     };
+    for (const EndOnMark& mark : endOnMarks(frame, image.width(), image.height()))
+        drawEndOnMark(image, mark, frame.background);
     for (const LabelPrim& label : frame.labels) {
         stopIfAsked();
         drawLabel(image, label, frame, *typesetter);

@@ -5,6 +5,7 @@
 // frame; negative screen coordinates count from the right or bottom edge.
 #include "core/draw_list.hpp"
 #include "core/image.hpp"
+#include "render/projection.hpp"
 #include "text/typesetter.hpp"
 
 #include <functional>
@@ -19,6 +20,13 @@ struct MatrixLayout {
     std::vector<ScreenText> texts;     // entries column by column, top to bottom; then the label, if any
 };
 MatrixLayout layoutMatrix(const ScreenMatrix& matrix);
+
+// Where a label's centre goes when placement has not moved it (placedPx
+// unset): beside its projected anchor plus offsetPx, or beyond the anchor
+// along awayFrom -> anchor when the two differ, far enough that a box of
+// boxW x boxH pixels clears it. `scale` is the frame's rows / 720.
+glm::dvec2 labelRuleCenter(const LabelPrim& label, const ScreenPoint& anchor, const ScreenPoint& away, double boxW,
+                           double boxH, double scale);
 
 // Where each piece of text lands in a width x height frame: its ink box in
 // pixels (without the halo), so a layout check can see what is cut off by the

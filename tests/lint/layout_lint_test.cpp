@@ -107,9 +107,11 @@ TEST(Lint, TextTooSmallForTheFrameSaysTheSizeToUse) {
 
 TEST(Lint, AnArrowAlongTheLineOfSightReadsAsABall) {
     const std::string above = "camera: {orbit: {azimuth: 0deg, elevation: 80deg, distance: 7}}\n";
-    const auto found = ofKind(lintAt(above + "objects:\n  - arrow: {to: [0, 0, 1]}\n  - arrow: {to: [1, 0, 0]}\n"),
+    // The third is end-on too, but marked with ⊙ (the default), so it does not read as a ball.
+    const auto found = ofKind(lintAt(above + "objects:\n  - arrow: {to: [0, 0, 1], mark_end_on: false}\n"
+                                             "  - arrow: {to: [1, 0, 0]}\n  - arrow: {to: [0, 0, 1]}\n"),
                               FindingKind::EndOnArrow);
-    ASSERT_EQ(found.size(), 1u);
+    ASSERT_EQ(found.size(), 1u) << listed(found);
     EXPECT_EQ(found[0].where, "lint.yaml:4:5");
     // Seen from 80° up, an arrow along z is about 10° off the line of sight (from its middle, a little more).
     double deg = 0;

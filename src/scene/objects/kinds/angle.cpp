@@ -67,7 +67,7 @@ void build(const Props& p, Builder& b) {
         // Centred on a point outside the arc's middle, in 3D: pushing outward on
         // the screen would slide along the arc when the circle is seen at a slant.
         const glm::dvec3 outside = c + 1.45 * math::rotateAbout(radial, turnAxis, sweep / 2);
-        b.out.labels.push_back(LabelPrim{p[label], outside, outside, p[offset], p[labelSize], m});
+        b.out.labels.push_back(LabelPrim{p[label], outside, outside, p[offset], p[labelSize], m, !p.has(offset)});
     }
 }
 

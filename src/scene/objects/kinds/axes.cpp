@@ -21,9 +21,10 @@ void build(const Props& p, Builder& b) {
     const glm::dvec3 unit[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     for (size_t i = 0; i < 3; ++i) {
         if (shown.find("xyz"[i]) == std::string::npos) continue;
-        b.out.primitives.push_back(ArrowPrim{glm::dvec3(0), len * unit[i], r, m});
+        b.out.primitives.push_back(ArrowPrim{glm::dvec3(0), len * unit[i], r, m, true});
         if (!tips.empty())
-            b.out.labels.push_back(LabelPrim{tips[i], len * unit[i], glm::dvec3(0), glm::dvec2(0), p[labelSize], m});
+            b.out.labels.push_back(
+                LabelPrim{tips[i], len * unit[i], glm::dvec3(0), glm::dvec2(0), p[labelSize], m, true});
     }
 }
 

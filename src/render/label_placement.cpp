@@ -1,0 +1,228 @@
+#include "render/label_placement.hpp"
+
+#include "render/end_on_marks.hpp"
+#include "render/overlay.hpp"
+#include "render/projection.hpp"
+#include "render/screen_strokes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <vector>
+
+namespace cgem::render {
+
+namespace {
+
+// The weights of what a position costs. Covering text or leaving the safe
+// area is all but forbidden; crossing a shape costs per 2-pixel sample it
+// covers; straying from the usual spot costs per em; leaving the position a
+// label had costs a fixed amount, the hysteresis (PlacementSettings).
+constexpr double kTextOverlapPerEm2 = 60;
+constexpr double kOutsidePerEm = 60;
+constexpr double kForeignSample = 1.0;
+constexpr double kOwnSample = 0.3;
+constexpr double kStrayPerEm = 1.0;
+constexpr double kMinObstacleOpacity = 0.15;  // as the lint: fainter shapes are not judged
+
+struct Box {
+    double x0, y0, x1, y1;
+};
+
+Box boxAround(glm::dvec2 c, double w, double h) { return {c.x - w / 2, c.y - h / 2, c.x + w / 2, c.y + h / 2}; }
+
+double overlapArea(const Box& a, const Box& b) {
+    const double w = std::min(a.x1, b.x1) - std::max(a.x0, b.x0), h = std::min(a.y1, b.y1) - std::max(a.y0, b.y0);
+    return w > 0 && h > 0 ? w * h : 0;
+}
+
+// Stroke samples binned by screen cell, so counting those under a box reads
+// only the cells it covers.
+class SampleGrid {
+public:
+    SampleGrid(int width, int height, double cell) : cell_(cell) {
+        cols_ = std::max(1, static_cast<int>(std::ceil(width / cell)));
+        rows_ = std::max(1, static_cast<int>(std::ceil(height / cell)));
+        cells_.resize(static_cast<std::size_t>(cols_) * rows_);
+    }
+    void add(glm::dvec2 p, int stroke) {
+        if (!(p.x >= 0 && p.y >= 0 && p.x < cols_ * cell_ && p.y < rows_ * cell_)) return;  // off screen covers nothing
+        cells_[index(p.x, p.y)].push_back({p, stroke});
+    }
+    template <class Weight>
+    double weigh(const Box& b, Weight&& weight) const {
+        const int c0 = std::clamp(static_cast<int>(std::floor(b.x0 / cell_)), 0, cols_ - 1);
+        const int c1 = std::clamp(static_cast<int>(std::floor(b.x1 / cell_)), 0, cols_ - 1);
+        const int r0 = std::clamp(static_cast<int>(std::floor(b.y0 / cell_)), 0, rows_ - 1);
+        const int r1 = std::clamp(static_cast<int>(std::floor(b.y1 / cell_)), 0, rows_ - 1);
+        double sum = 0;
+        for (int r = r0; r <= r1; ++r)
+            for (int c = c0; c <= c1; ++c)
+                for (const Sample& s : cells_[static_cast<std::size_t>(r) * cols_ + c])
+                    if (s.p.x > b.x0 && s.p.x < b.x1 && s.p.y > b.y0 && s.p.y < b.y1) sum += weight(s.stroke);
+        return sum;
+    }
+
+private:
+    struct Sample {
+        glm::dvec2 p;
+        int stroke;
+    };
+    std::size_t index(double x, double y) const {
+        return static_cast<std::size_t>(static_cast<int>(y / cell_)) * cols_ + static_cast<std::size_t>(x / cell_);
+    }
+    double cell_;
+    int cols_, rows_;
+    std::vector<std::vector<Sample>> cells_;
+};
+
+// One automatic label being placed.
+struct Candidate {
+    glm::dvec2 center;
+    double stray;  // in em
+};
+
+struct Placing {
+    std::size_t label;
+    std::string key;
+    std::string where;
+    glm::dvec2 anchor;
+    double width, height, em;
+    std::vector<Candidate> candidates;
+    int previous = -1;
+    int chosen = 0;
+};
+
+// How far from a box's centre its edge is along the unit direction u.
+double reach(glm::dvec2 u, double w, double h) {
+    return std::min(std::abs(u.x) > 1e-9 ? w / 2 / std::abs(u.x) : 1e9, std::abs(u.y) > 1e-9 ? h / 2 / std::abs(u.y) : 1e9);
+}
+
+std::vector<Candidate> candidatesFor(const LabelPrim& label, const ScreenPoint& anchor, const ScreenPoint& away,
+                                     double w, double h, double scale) {
+    const double em = label.sizePx * scale;
+    const glm::dvec2 usual = labelRuleCenter(label, anchor, away, w, h, scale);
+    const bool pointsAway = away.visible && glm::length(label.anchor - label.awayFrom) > 1e-12;
+    const bool endOn = pointsAway && glm::length(anchor.px - away.px) < 1.2 * em;
+    // Clear an arrow's tip by a few pixels, its end-on head disc by half an
+    // em, and a point by a third of an em.
+    const double gap = endOn ? 0.5 * em : pointsAway ? 6.0 * scale : em / 3;
+    std::vector<Candidate> out;
+    out.push_back({usual, 0.0});
+    for (int ring = 0; ring < 2; ++ring)
+        for (int k = 0; k < 16; ++k) {
+            const double angle = k * (3.14159265358979323846 / 8);
+            const glm::dvec2 u{std::cos(angle), std::sin(angle)};
+            const glm::dvec2 c = anchor.px + u * (reach(u, w, h) + gap + ring * 0.6 * em);
+            out.push_back({c, glm::length(c - usual) / em});
+        }
+    return out;
+}
+
+}  // namespace
+
+LabelPlacer::LabelPlacer(int width, int height, const text::Typesetter& typesetter, PlacementSettings settings)
+    : width_(width), height_(height), typesetter_(typesetter), settings_(settings) {}
+
+LabelPlacer::Extent LabelPlacer::boxOf(const LabelPrim& label) {
+    const double px = label.sizePx * height_ / 720.0;
+    std::string key = label.markup;
+    key += '\x1f';
+    key += std::to_string(px);
+    if (auto it = extents_.find(key); it != extents_.end()) return it->second;
+    if (extents_.size() > 4096) extents_.clear();  // live numbers make new texts every frame: stay bounded
+    const text::TextBitmap b = typesetter_.layout(text::parseMarkup(label.markup), px, 0);
+    return extents_[key] = Extent{double(b.width), double(b.height)};
+}
+
+void LabelPlacer::place(DrawList& frame, bool remember) {
+    const double scale = height_ / 720.0;
+    // Who drew each label, and its number among that object's labels: a key
+    // that stays the same from frame to frame.
+    std::vector<Placing> placing;
+    std::map<std::string, int> ordinal;
+    for (std::size_t i = 0; i < frame.labels.size(); ++i) {
+        LabelPrim& label = frame.labels[i];
+        label.placedPx.reset();
+        const std::string where = frame.whereDrawn(DrawnItem::Label, i);
+        const std::string key = where + "#" + std::to_string(ordinal[where]++);
+        if (!label.autoPlace || label.material.opacity <= 0 || label.markup.empty()) continue;
+        const ScreenPoint anchor = projectToScreen(frame.camera, label.anchor, width_, height_);
+        if (!anchor.visible) continue;
+        const Extent e = boxOf(label);
+        const ScreenPoint away = projectToScreen(frame.camera, label.awayFrom, width_, height_);
+        Placing p{i, key, where, anchor.px, e.width, e.height, label.sizePx * scale,
+                  candidatesFor(label, anchor, away, e.width, e.height, scale)};
+        if (auto it = chosen_.find(key); it != chosen_.end()) p.previous = it->second;
+        placing.push_back(std::move(p));
+    }
+    if (placing.empty() || placing.size() > settings_.maxLabels) return;
+
+    // What stays put: screen text, matrices, pinned labels.
+    std::vector<Box> fixed;
+    for (const OverlayBox& b : overlayBoxes(frame, width_, height_, typesetter_))
+        if (b.of != OverlayBox::Of::Label || !frame.labels[b.index].autoPlace) fixed.push_back({b.x0, b.y0, b.x1, b.y1});
+    // A ⊙ or ⊗ is read as a shape, so no text covers it, its own arrow's label included.
+    for (const EndOnMark& m : endOnMarks(frame, width_, height_))
+        if (m.opacity >= kMinObstacleOpacity)
+            fixed.push_back({m.center.x - m.radiusPx, m.center.y - m.radiusPx, m.center.x + m.radiusPx,
+                             m.center.y + m.radiusPx});
+
+    const std::vector<ScreenStroke> strokes = screenStrokes(frame, width_, height_, kMinObstacleOpacity, 1u << 20);
+    std::vector<std::string> strokeWhere;
+    SampleGrid grid(width_, height_, 24.0);
+    for (std::size_t s = 0; s < strokes.size(); ++s) {
+        strokeWhere.push_back(frame.whereDrawn(DrawnItem::Primitive, strokes[s].index));
+        for (glm::dvec2 p : strokes[s].samples) grid.add(p, static_cast<int>(s));
+    }
+
+    const double mx = settings_.safeMargin * width_, my = settings_.safeMargin * height_;
+    const double pad = 2.0 * scale;  // keep a hair of air between text and what it avoids
+    std::vector<Box> placedBoxes(placing.size());
+    std::vector<bool> isPlaced(placing.size(), false);
+    auto cost = [&](std::size_t n, int c) {
+        const Placing& p = placing[n];
+        const LabelPrim& label = frame.labels[p.label];
+        const Candidate& cand = p.candidates[static_cast<std::size_t>(c)];
+        const Box b = boxAround(cand.center, p.width + 2 * pad, p.height + 2 * pad);
+        const double em2 = p.em * p.em;
+        double sum = kStrayPerEm * cand.stray;
+        if (p.previous >= 0 && c != p.previous) sum += settings_.hysteresis;
+        for (const Box& f : fixed) sum += kTextOverlapPerEm2 * overlapArea(b, f) / em2;
+        for (std::size_t o = 0; o < placing.size(); ++o)
+            if (o != n && isPlaced[o] && frame.labels[placing[o].label].material.opacity >= kMinObstacleOpacity)
+                sum += kTextOverlapPerEm2 * overlapArea(b, placedBoxes[o]) / em2;
+        const double outside = std::max(0.0, mx - b.x0) + std::max(0.0, my - b.y0) +
+                               std::max(0.0, b.x1 - (width_ - mx)) + std::max(0.0, b.y1 - (height_ - my));
+        sum += kOutsidePerEm * outside / p.em;
+        sum += grid.weigh(b, [&](int s) {
+            const bool own = labelNames(label, strokes[static_cast<std::size_t>(s)]) ||
+                             (!p.where.empty() && strokeWhere[static_cast<std::size_t>(s)] == p.where);
+            return own ? kOwnSample : kForeignSample;
+        });
+        return sum;
+    };
+    auto choose = [&](std::size_t n) {
+        int best = 0;
+        double bestCost = std::numeric_limits<double>::infinity();
+        for (int c = 0; c < kCandidates; ++c)
+            if (const double k = cost(n, c); k < bestCost) bestCost = k, best = c;  // ties: the earlier, so deterministic
+        Placing& p = placing[n];
+        p.chosen = best;
+        const Candidate& cand = p.candidates[static_cast<std::size_t>(best)];
+        placedBoxes[n] = boxAround(cand.center, p.width, p.height);
+        isPlaced[n] = true;
+    };
+    // Greedy in drawing order, then once more with every other label in place.
+    for (std::size_t n = 0; n < placing.size(); ++n) choose(n);
+    for (std::size_t n = 0; n < placing.size(); ++n) choose(n);
+
+    for (const Placing& p : placing) {
+        const glm::dvec2 center = p.candidates[static_cast<std::size_t>(p.chosen)].center;
+        frame.labels[p.label].placedPx = (center - p.anchor) / scale;
+        if (remember) chosen_[p.key] = p.chosen;
+    }
+}
+
+}  // namespace cgem::render

@@ -1,0 +1,170 @@
+// Label placement as frames are drawn: labels crowded at one point stay apart
+// while the camera orbits, a still equals the video's frame at its time,
+// hysteresis keeps labels from jumping, an offset pins a label, and text
+// stays inside the frame.
+#include "cli/frame_source.hpp"
+#include "render/label_placement.hpp"
+#include "render/overlay.hpp"
+#include "scene/evaluate.hpp"
+#include "scene/load_yaml.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+using namespace cgem;
+
+namespace {
+
+const text::Typesetter& typesetter() {
+    static const text::Typesetter t(text::Typesetter::defaultFonts());
+    return t;
+}
+
+const WarningSink kQuiet = [](const std::string&) {};
+
+scene::Scene load(const std::string& yaml) { return scene::loadSceneString(yaml, "place.yaml", kQuiet); }
+
+// Seven labels within a few tenths of one point, a camera going half way round.
+const char* kCrowd = R"yaml(cgem: 1
+settings: {size: [640, 360], fps: 30, duration: 4}
+camera:
+  keys:
+    - {time: 0, orbit: {azimuth: 10deg, elevation: 25deg, distance: 6}}
+    - {time: 4, orbit: {azimuth: 190deg, elevation: 40deg, distance: 6}, easing: ease-in-out}
+objects:
+  - axes: {length: 1.2}
+  - arrow: {to: [1, 0, 0], color: red, label: "**a**"}
+  - arrow: {to: [0.9, 0.3, 0], color: blue, label: "**v**"}
+  - arrow: {to: [0.9, 0, 0.3], color: teal, label: "**a** × **v**"}
+  - arrow: {to: [1, 0.2, 0.2], color: orange, label: "R(**v**)"}
+  - label: {at: [1, 0, 0], text: "the tip"}
+  - label: {at: [0.95, 0.1, 0.1], text: "*θ*"}
+  - arrow: {to: [0.8, -0.3, 0.1], color: magenta, label: "**v**_⊥"}
+)yaml";
+
+struct Overlaps {
+    int pairs = 0;
+    double worst = 0;
+};
+
+double overlapArea(const render::OverlayBox& a, const render::OverlayBox& b) {
+    const double w = std::min(a.x1, b.x1) - std::max(a.x0, b.x0), h = std::min(a.y1, b.y1) - std::max(a.y0, b.y0);
+    return w > 0 && h > 0 ? w * h : 0;
+}
+
+Overlaps labelOverlaps(const DrawList& f, int w, int h) {
+    std::vector<render::OverlayBox> labels;
+    for (const auto& b : render::overlayBoxes(f, w, h, typesetter()))
+        if (b.of == render::OverlayBox::Of::Label) labels.push_back(b);
+    Overlaps o;
+    for (std::size_t i = 0; i < labels.size(); ++i)
+        for (std::size_t j = i + 1; j < labels.size(); ++j)
+            if (const double a = overlapArea(labels[i], labels[j]); a >= 4) ++o.pairs, o.worst = std::max(o.worst, a);
+    return o;
+}
+
+TEST(LabelPlacement, CrowdedLabelsNeverOverlapAsTheCameraOrbits) {
+    const scene::Scene sc = load(kCrowd);
+    cli::FrameSource source(sc, 640, 360, &typesetter(), kQuiet);
+    int crowdedFrames = 0;
+    for (int i = 0; i <= 120; i += 3) {
+        const double t = i / 30.0;
+        const DrawList placed = source.at(t);
+        const Overlaps o = labelOverlaps(placed, 640, 360);
+        EXPECT_EQ(o.pairs, 0) << "t = " << t << ": worst overlap " << o.worst << " px²";
+        for (const auto& b : render::overlayBoxes(placed, 640, 360, typesetter())) {
+            EXPECT_GE(b.x0, 0) << "t = " << t;
+            EXPECT_GE(b.y0, 0) << "t = " << t;
+            EXPECT_LE(b.x1, 640) << "t = " << t;
+            EXPECT_LE(b.y1, 360) << "t = " << t;
+        }
+        // The scene is a real test: left where the rule puts them, labels collide.
+        if (labelOverlaps(scene::evaluate(sc, t, kQuiet), 640, 360).pairs > 0) ++crowdedFrames;
+    }
+    EXPECT_GT(crowdedFrames, 20);
+}
+
+TEST(LabelPlacement, AStillIsTheVideoFrameAtItsTime) {
+    const scene::Scene sc = load(kCrowd);
+    cli::FrameSource video(sc, 640, 360, &typesetter(), kQuiet);
+    for (int k = 0; k <= 120; ++k) {
+        const double t = k / 24.0 > 4 ? 4 : k / 24.0;  // a frame rate off the placement grid
+        const DrawList inVideo = video.at(t);
+        if (k % 7 != 0) continue;
+        const DrawList still = cli::FrameSource(sc, 640, 360, &typesetter(), kQuiet).at(t);
+        ASSERT_EQ(inVideo.labels.size(), still.labels.size());
+        for (std::size_t i = 0; i < still.labels.size(); ++i) {
+            ASSERT_EQ(inVideo.labels[i].placedPx.has_value(), still.labels[i].placedPx.has_value());
+            if (still.labels[i].placedPx) {
+                EXPECT_EQ(*inVideo.labels[i].placedPx, *still.labels[i].placedPx) << "t = " << t;
+            }
+        }
+    }
+}
+
+// How often some label moves more than 4 pixels between frames while its
+// anchor moves less than 2: a jump, not a label riding along with its arrow.
+int jumps(double hysteresis) {
+    const scene::Scene sc = load(kCrowd);
+    render::PlacementSettings settings;
+    settings.hysteresis = hysteresis;
+    render::LabelPlacer placer(640, 360, typesetter(), settings);
+    std::vector<glm::dvec2> last;
+    int count = 0;
+    for (int i = 0; i <= 240; ++i) {
+        DrawList f = scene::evaluate(sc, i / 60.0, kQuiet);
+        placer.place(f, true);
+        std::vector<glm::dvec2> now;
+        for (const LabelPrim& l : f.labels) now.push_back(l.placedPx.value_or(glm::dvec2(1e9)));
+        if (last.size() == now.size())
+            for (std::size_t j = 0; j < now.size(); ++j)
+                if (glm::length(now[j] - last[j]) > 4 * 720.0 / 360) ++count;
+        last = now;
+    }
+    return count;
+}
+
+TEST(LabelPlacement, HysteresisKeepsLabelsFromJumping) {
+    const int without = jumps(0.0), with = jumps(render::PlacementSettings{}.hysteresis);
+    // Ten labels in a crowd, half way round: some moves are forced, most
+    // that a placer without memory makes are not.
+    EXPECT_LT(3 * with, without) << "with hysteresis " << with << " jumps, without " << without;
+}
+
+TEST(LabelPlacement, AnOffsetPinsALabelAndTheOthersMoveAroundIt) {
+    const scene::Scene sc = load(R"(cgem: 1
+settings: {size: [640, 360], duration: 1}
+camera: {orbit: {azimuth: 0deg, elevation: 0deg, distance: 5}}
+objects:
+  - label: {at: [0, 0, 0], text: "pinned", offset: [0, 0]}
+  - label: {at: [0, 0, 0], text: "free"}
+)");
+    const DrawList f = cli::FrameSource(sc, 640, 360, &typesetter(), kQuiet).at(0);
+    ASSERT_EQ(f.labels.size(), 2u);
+    EXPECT_FALSE(f.labels[0].autoPlace);
+    EXPECT_FALSE(f.labels[0].placedPx.has_value());
+    ASSERT_TRUE(f.labels[1].placedPx.has_value());
+    EXPECT_GT(glm::length(*f.labels[1].placedPx), 10.0) << "the free label left the pinned one's spot";
+    EXPECT_EQ(labelOverlaps(f, 640, 360).pairs, 0);
+}
+
+TEST(LabelPlacement, ALabelBeyondTheFrameEdgeComesBackInside) {
+    // The arrow ends 10 px from the right edge: beyond its tip there is no room.
+    const scene::Scene sc = load(R"(cgem: 1
+settings: {size: [640, 360], duration: 1}
+camera: {look_along: {axis: [0, 0, 1], right: [1, 0, 0], distance: 5}}
+objects:
+  - arrow: {to: [2.35, 0, 0], label: "**long label**"}
+)");
+    const DrawList unplaced = scene::evaluate(sc, 0, kQuiet);
+    const DrawList placed = cli::FrameSource(sc, 640, 360, &typesetter(), kQuiet).at(0);
+    auto rightEdge = [](const DrawList& f) {
+        const auto boxes = render::overlayBoxes(f, 640, 360, typesetter());
+        return boxes.empty() ? 1e9 : boxes[0].x1;
+    };
+    EXPECT_GT(rightEdge(unplaced), 640) << "the rule alone would cut it off";
+    EXPECT_LE(rightEdge(placed), 640 * 0.98);
+}
+
+}  // namespace

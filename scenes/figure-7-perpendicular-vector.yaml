@@ -21,13 +21,16 @@ values:
   # towards the empty lower left of the picture.
   lean: {normalize: {add: [vhat, what]}}
   view: {normalize: {add: [{scale: a, by: {cos: 35deg}}, {scale: lean, by: {sin: 35deg}}]}}
-  # right-angle marks: v_perp with a x v_perp, and a with a x v_perp
-  k: 0.2
+  # right-angle marks, of two sizes so they nest instead of crowding the origin:
+  # v_perp with a x v_perp (the larger, in the circle's plane), a with a x v_perp
+  k: 0.38
+  ks: 0.22
   m1: {scale: vhat, by: k}
   m2: {scale: what, by: k}
   m12: {add: [m1, m2]}
-  m3: {scale: a, by: k}
-  m23: {add: [m3, m2]}
+  m3: {scale: a, by: ks}
+  m2s: {scale: what, by: ks}
+  m23: {add: [m3, m2s]}
 
 camera:
   look_along: {axis: view, right: vperp, distance: 7.6, target: [0.0, 0.0, 0.0]}
@@ -36,10 +39,10 @@ camera:
 objects:
   # the circle v_perp turns on, in the plane perpendicular to a
   - arc: {axis: a, start: vperp, angle: 2pi, color: gold, radius: 0.008, opacity: 0.5}
-  - line: {from: m1, to: m12, radius: 0.006}
-  - line: {from: m12, to: m2, radius: 0.006}
-  - line: {from: m3, to: m23, radius: 0.006}
-  - line: {from: m23, to: m2, radius: 0.006}
+  - line: {from: m1, to: m12, radius: 0.008}
+  - line: {from: m12, to: m2, radius: 0.008}
+  - line: {from: m3, to: m23, radius: 0.008}
+  - line: {from: m23, to: m2s, radius: 0.008}
   - arrow: {to: vperp, color: orange, radius: 0.032, label: "**v**_⊥", label_size: 34}
   - arrow: {to: axvperp, color: teal, radius: 0.032, label: "**a** × **v**_⊥", label_size: 34}
-  - arrow: {to: axis_tip, color: red, radius: 0.034, label: "**a**", label_size: 34, offset: [-22, -8]}
+  - arrow: {to: axis_tip, color: red, radius: 0.034, label: "**a**", label_size: 34}

@@ -6,6 +6,7 @@
 #include "render/screen_strokes.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -16,18 +17,29 @@ namespace cgem::render {
 namespace {
 
 // The weights of what a position costs. Covering text or leaving the safe
-// area is all but forbidden; crossing a shape costs per 2-pixel sample it
-// covers; straying from the usual spot costs per em; leaving the position a
-// label had costs a fixed amount, the hysteresis (PlacementSettings).
-constexpr double kTextOverlapPerEm2 = 60;
-constexpr double kOutsidePerEm = 60;
-constexpr double kForeignSample = 1.0;
-constexpr double kOwnSample = 0.3;
+// area is all but forbidden (a fixed price for doing it at all, and more the
+// more it does); crossing a shape costs per 2-pixel sample it covers;
+// straying from the usual spot costs per em; leaving the position a label
+// had costs the hysteresis (PlacementSettings) when that spot is clear, and
+// kLeavingBlocked when it is not.
+constexpr double kForbidden = 100;
+constexpr double kTextOverlapPerEm2 = 100;
+constexpr double kOutsidePerEm = 100;
+constexpr double kForeignSample = 4.0;
+constexpr double kOwnSample = 1.5;
 constexpr double kStrayPerEm = 1.0;
 constexpr double kMinObstacleOpacity = 0.15;  // as the lint: fainter shapes are not judged
 
+constexpr double kLeavingBlocked = 2;  // or the hysteresis, when that is smaller
+
 struct Box {
     double x0, y0, x1, y1;
+};
+
+// What a candidate costs: straying from the usual spot, and what it covers.
+struct Cost {
+    double stray = 0, blocked = 0;
+    double total() const { return stray + blocked; }
 };
 
 Box boxAround(glm::dvec2 c, double w, double h) { return {c.x - w / 2, c.y - h / 2, c.x + w / 2, c.y + h / 2}; }
@@ -187,28 +199,41 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
         const Candidate& cand = p.candidates[static_cast<std::size_t>(c)];
         const Box b = boxAround(cand.center, p.width + 2 * pad, p.height + 2 * pad);
         const double em2 = p.em * p.em;
-        double sum = kStrayPerEm * cand.stray;
-        if (p.previous >= 0 && c != p.previous) sum += settings_.hysteresis;
-        for (const Box& f : fixed) sum += kTextOverlapPerEm2 * overlapArea(b, f) / em2;
+        double sum = 0;
+        auto overText = [&](const Box& other) {
+            const double area = overlapArea(b, other);
+            if (area > 0) sum += kForbidden + kTextOverlapPerEm2 * area / em2;
+        };
+        for (const Box& f : fixed) overText(f);
         for (std::size_t o = 0; o < placing.size(); ++o)
             if (o != n && isPlaced[o] && frame.labels[placing[o].label].material.opacity >= kMinObstacleOpacity)
-                sum += kTextOverlapPerEm2 * overlapArea(b, placedBoxes[o]) / em2;
+                overText(placedBoxes[o]);
         const double outside = std::max(0.0, mx - b.x0) + std::max(0.0, my - b.y0) +
                                std::max(0.0, b.x1 - (width_ - mx)) + std::max(0.0, b.y1 - (height_ - my));
-        sum += kOutsidePerEm * outside / p.em;
+        if (outside > 0) sum += kForbidden + kOutsidePerEm * outside / p.em;
         sum += grid.weigh(b, [&](int s) {
             const bool own = labelNames(label, strokes[static_cast<std::size_t>(s)]) ||
                              (!p.where.empty() && strokeWhere[static_cast<std::size_t>(s)] == p.where);
             return own ? kOwnSample : kForeignSample;
         });
-        return sum;
+        return Cost{kStrayPerEm * cand.stray, sum};
     };
     auto choose = [&](std::size_t n) {
+        Placing& p = placing[n];
+        std::array<Cost, kCandidates> costs;
+        for (int c = 0; c < kCandidates; ++c) costs[static_cast<std::size_t>(c)] = cost(n, c);
+        // Hysteresis: leaving a clear spot costs the full amount, so a label
+        // stays put while it can; leaving a spot that has become blocked costs
+        // little, so it does not stay over what it should avoid.
+        const double leaving = p.previous < 0                                             ? 0
+                               : costs[static_cast<std::size_t>(p.previous)].blocked <= 0 ? settings_.hysteresis
+                                                                                         : std::min(kLeavingBlocked, settings_.hysteresis);
         int best = 0;
         double bestCost = std::numeric_limits<double>::infinity();
-        for (int c = 0; c < kCandidates; ++c)
-            if (const double k = cost(n, c); k < bestCost) bestCost = k, best = c;  // ties: the earlier, so deterministic
-        Placing& p = placing[n];
+        for (int c = 0; c < kCandidates; ++c) {
+            const double k = costs[static_cast<std::size_t>(c)].total() + (c == p.previous ? 0 : leaving);
+            if (k < bestCost) bestCost = k, best = c;  // ties: the earlier, so deterministic
+        }
         p.chosen = best;
         const Candidate& cand = p.candidates[static_cast<std::size_t>(best)];
         placedBoxes[n] = boxAround(cand.center, p.width, p.height);

@@ -22,7 +22,7 @@ namespace cgem::render {
 struct PlacementSettings {
     double safeMargin = 0.02;  // of each side, as the layout lint's title-safe margin
     std::size_t maxLabels = 512;  // a frame with more automatic labels keeps them where the rule puts them
-    double hysteresis = 3;      // what leaving the position a label had costs (a crossed 2-px stroke sample costs 1)
+    double hysteresis = 8;      // what leaving the position a label had costs (a crossed 2-px stroke sample costs 4)
 };
 
 class LabelPlacer {

@@ -65,8 +65,17 @@ std::vector<ScreenStroke> screenStrokes(const DrawList& frame, int width, int he
 
 bool labelNames(const LabelPrim& label, const ScreenStroke& s) {
     const double scale = std::max(1.0, glm::length(s.points.back() - s.points.front()));
-    return glm::length(label.anchor - s.points.back()) < 1e-6 * scale ||
-           glm::length(label.anchor - s.points.front()) < 1e-6 * scale;
+    const double tolerance = 1e-6 * scale;
+    if (glm::length(label.anchor - s.points.back()) < tolerance || glm::length(label.anchor - s.points.front()) < tolerance)
+        return true;
+    // Anchored on a straight stroke (a side's midpoint, as a textbook names a
+    // parallelogram's sides), it names that stroke too.
+    if (s.points.size() != 2) return false;
+    const glm::dvec3 d = s.points[1] - s.points[0];
+    const double length2 = glm::dot(d, d);
+    if (!(length2 > 0)) return false;
+    const double u = glm::dot(label.anchor - s.points[0], d) / length2;
+    return u >= 0 && u <= 1 && glm::length(label.anchor - (s.points[0] + u * d)) < tolerance;
 }
 
 }  // namespace cgem::render

@@ -30,7 +30,7 @@ std::vector<ScreenStroke> screenStrokes(const DrawList& frame, int width, int he
                                         std::size_t maxSamples = std::size_t(1) << 21);
 
 // Does a label name this stroke? Its anchor is one of the stroke's ends (an
-// arrow's tip, an axis' end).
+// arrow's tip, an axis' end) or lies on a straight stroke (a side's middle).
 bool labelNames(const LabelPrim& label, const ScreenStroke& stroke);
 
 }  // namespace cgem::render

@@ -103,10 +103,23 @@ TEST(LabelPlacement, AStillIsTheVideoFrameAtItsTime) {
     }
 }
 
-// How often some label moves more than 4 pixels between frames while its
-// anchor moves less than 2: a jump, not a label riding along with its arrow.
-int jumps(double hysteresis) {
-    const scene::Scene sc = load(kCrowd);
+// An arrow whose tip wobbles a little left and right, its usual label spot
+// (straight above the tip) blocked by a rule: the spots left and right of the
+// tip are both clear, and which is nearer the usual spot flips with the wobble.
+const char* kWobble = R"yaml(cgem: 1
+settings: {size: [640, 360], fps: 30, duration: 4}
+values:
+  tip: {track: [[0, [-0.05, 0, 1]], [0.5, [0.05, 0, 1]], [1, [-0.05, 0, 1]], [1.5, [0.05, 0, 1]], [2, [-0.05, 0, 1]],
+                [2.5, [0.05, 0, 1]], [3, [-0.05, 0, 1]], [3.5, [0.05, 0, 1]], [4, [-0.05, 0, 1]]]}
+camera: {orbit: {azimuth: -90deg, elevation: 0deg, distance: 6, target: [0, 0, 0.6]}}
+objects:
+  - line: {from: [-1.2, 0, 1.12], to: [1.2, 0, 1.12], radius: 0.01}
+  - arrow: {to: tip, label: "**v**"}
+)yaml";
+
+// How often some label moves more than 4 pixels between frames 1/60 s apart.
+int jumps(const char* yaml, double hysteresis) {
+    const scene::Scene sc = load(yaml);
     render::PlacementSettings settings;
     settings.hysteresis = hysteresis;
     render::LabelPlacer placer(640, 360, typesetter(), settings);
@@ -125,11 +138,14 @@ int jumps(double hysteresis) {
     return count;
 }
 
-TEST(LabelPlacement, HysteresisKeepsLabelsFromJumping) {
-    const int without = jumps(0.0), with = jumps(render::PlacementSettings{}.hysteresis);
-    // Ten labels in a crowd, half way round: some moves are forced, most
-    // that a placer without memory makes are not.
-    EXPECT_LT(3 * with, without) << "with hysteresis " << with << " jumps, without " << without;
+TEST(LabelPlacement, HysteresisKeepsALabelFromJumpingBetweenEqualSpots) {
+    EXPECT_GT(jumps(kWobble, 0.0), 4) << "without memory the label hops as the wobble favours one side, then the other";
+    EXPECT_EQ(jumps(kWobble, render::PlacementSettings{}.hysteresis), 0);
+}
+
+TEST(LabelPlacement, HysteresisCutsJumpsInACrowd) {
+    const int without = jumps(kCrowd, 0.0), with = jumps(kCrowd, render::PlacementSettings{}.hysteresis);
+    EXPECT_LT(2 * with, without) << "with hysteresis " << with << " jumps, without " << without;
 }
 
 TEST(LabelPlacement, AnOffsetPinsALabelAndTheOthersMoveAroundIt) {

@@ -143,4 +143,11 @@ if(CGEM_BUILD_TESTS)
   target_sources(test_cli PRIVATE tests/encode/video_test_support.cpp)
   target_include_directories(test_cli PRIVATE tests/encode)
   add_dependencies(test_cli cgem)
+  # Every scene in scenes/ is projectable unedited: a clean layout lint at 16:9
+  # and at 4:3 (the AVI sets render at 640x480).
+  file(GLOB cgem_lesson_scenes CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.yaml)
+  foreach(scene ${cgem_lesson_scenes})
+    get_filename_component(scene_name ${scene} NAME_WE)
+    add_test(NAME lint.scene.${scene_name} COMMAND cgem lint ${scene} --size 1280x720 --size 640x480)
+  endforeach()
 endif()

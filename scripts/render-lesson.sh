@@ -3,15 +3,26 @@
 #   every animation scene  scenes/NAME.yaml        -> out/NAME.mp4
 #   every figure scene     scenes/figure-NAME.yaml -> out/figures/figure-NAME.png (2400 px wide, for print)
 #   out/contact-sheet.png  every animation's middle frame and every figure, captioned
-# at each scene's own size and frame rate. Extra arguments go to every
-# `cgem render` (e.g. -q l for a quick pass).
+# at each scene's own size and frame rate, after `cgem lint` finds every scene
+# clean at 1280x720 and 640x480. Extra arguments go to every `cgem render`
+# (e.g. -q l for a quick pass).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh"
 cgem="${CGEM_BUILD_DIR:-$root/build}/cgem"
-mkdir -p "$root/out/figures"
 shopt -s nullglob
+# Lint first, at 16:9 and 4:3: a frame a lecturer pauses on must not mislead.
+# CGEM_LINT=warn reports the problems and renders anyway (for drafts).
+lint_failed=0
+for scene in "$root"/scenes/*.yaml; do
+  "$cgem" lint "$scene" --size 1280x720 --size 640x480 || lint_failed=1
+done
+if [ "$lint_failed" = 1 ] && [ "${CGEM_LINT:-strict}" != warn ]; then
+  echo "render-lesson: layout problems above; fix them (or CGEM_LINT=warn to render anyway)" >&2
+  exit 1
+fi
+mkdir -p "$root/out/figures"
 animations=0 figures=0
 sheet=() figure_pngs=()
 for scene in "$root"/scenes/*.yaml; do

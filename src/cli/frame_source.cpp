@@ -3,6 +3,9 @@
 #include "core/error.hpp"
 #include "scene/evaluate.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace cgem::cli {
 
 FrameSource::FrameSource(const scene::Scene& scene, int width, int height, const text::Typesetter* typesetter,
@@ -13,16 +16,19 @@ FrameSource::FrameSource(const scene::Scene& scene, int width, int height, const
 
 DrawList FrameSource::at(double t) {
     if (placer_) {
-        if (t < lastTime_) {
+        const long long epoch = static_cast<long long>(std::floor(t / kEpochSec));
+        if (epoch != epoch_ || t < lastTime_) {
             placer_->forget();
-            nextStep_ = 0;
+            epoch_ = epoch;
+            nextStep_ = std::max(0LL, (epoch * kEpochSec - kLeadInSec) * kStepsPerSec);
         }
         lastTime_ = t;
         // Remember the grid's choices up to (not including) t. A grid time
         // the scene cannot be evaluated at (it may fail where no frame
         // falls) is passed over: only frames asked for report errors.
         const WarningSink quiet = [](const std::string&) {};
-        for (double g; (g = nextStep_ / kPlacementStepsPerSec) < t; ++nextStep_) {
+        for (double g; (g = static_cast<double>(nextStep_) / kStepsPerSec) < t; ++nextStep_) {
+            ++stepsTaken_;
             try {
                 DrawList step = scene::evaluate(scene_, g, quiet);
                 placer_->place(step, true);

@@ -1,9 +1,11 @@
 #pragma once
 // The frames of a scene as they are drawn: evaluated at a time, then their
 // automatic labels placed. Placement remembers its choices (hysteresis) on a
-// fixed grid, every 1/30 s from t = 0, and never on the frames asked for, so
-// the frame at t is the same whether it is one of a video's frames, a still,
-// or a lint sample: frame k of a render equals the still at k / fps.
+// fixed grid, every 1/30 s, and never on the frames asked for, so the frame at
+// t is the same whether it is one of a video's frames, a still, or a lint
+// sample: frame k of a render equals the still at k / fps. So that a still
+// late in a long scene costs no more than a few hundred grid steps, memory
+// starts afresh every kEpochSec, warmed up over the kLeadInSec before.
 #include "core/diagnostics.hpp"
 #include "core/draw_list.hpp"
 #include "render/label_placement.hpp"
@@ -16,22 +18,29 @@ namespace cgem::cli {
 
 class FrameSource {
 public:
-    static constexpr double kPlacementStepsPerSec = 30;
+    static constexpr long long kStepsPerSec = 30;
+    static constexpr long long kEpochSec = 10;
+    static constexpr long long kLeadInSec = 2;
 
     // Without a typesetter (a scene with no text) frames are only evaluated.
     FrameSource(const scene::Scene& scene, int width, int height, const text::Typesetter* typesetter,
                 WarningSink warn);
 
-    // Times asked for in increasing order cost one grid step per 1/30 s;
-    // an earlier time replays from t = 0.
+    // Times asked for in increasing order cost one grid step per 1/30 s
+    // (and a lead-in per epoch); an earlier time replays its epoch.
     DrawList at(double timeSec);
+
+    // Grid steps placed so far (what a late still costs).
+    long long stepsTaken() const { return stepsTaken_; }
 
 private:
     const scene::Scene& scene_;
     WarningSink warn_;
     std::optional<render::LabelPlacer> placer_;
-    long long nextStep_ = 0;  // the first grid time not yet remembered
+    long long epoch_ = -1;    // the epoch the placer's memory belongs to
+    long long nextStep_ = 0;  // the first grid time (in steps) not yet remembered
     double lastTime_ = 0;
+    long long stepsTaken_ = 0;
 };
 
 }  // namespace cgem::cli

@@ -117,6 +117,33 @@ objects:
   - arrow: {to: tip, label: "**v**"}
 )yaml";
 
+TEST(LabelPlacement, AcrossPlacementEpochsAStillIsStillTheVideoFrame) {
+    // The crowd, orbiting for an hour: placement memory starts afresh every
+    // 10 s (warmed up over the 2 s before), the same for a video and a still.
+    std::string yaml = kCrowd;
+    yaml.replace(yaml.find("duration: 4"), 11, "duration: 3600");
+    yaml.replace(yaml.find("time: 4, orbit"), 7, "time: 40");
+    const scene::Scene sc = load(yaml);
+    cli::FrameSource video(sc, 640, 360, &typesetter(), kQuiet);
+    for (int k = 7 * 30; k <= 22 * 30; ++k) {
+        const double t = k / 30.0;
+        const DrawList inVideo = video.at(t);
+        if (k % 29 != 0 && k != 300 && k != 301 && k != 600) continue;
+        const DrawList still = cli::FrameSource(sc, 640, 360, &typesetter(), kQuiet).at(t);
+        for (std::size_t i = 0; i < still.labels.size(); ++i) {
+            ASSERT_EQ(inVideo.labels[i].placedPx.has_value(), still.labels[i].placedPx.has_value()) << "t = " << t;
+            if (still.labels[i].placedPx) {
+                EXPECT_EQ(*inVideo.labels[i].placedPx, *still.labels[i].placedPx) << "t = " << t << ", label " << i;
+            }
+        }
+    }
+    // The last frame of the hour costs one epoch and its lead-in, not 108000 steps.
+    cli::FrameSource late(sc, 640, 360, &typesetter(), kQuiet);
+    late.at(3600);
+    EXPECT_LE(late.stepsTaken(), (cli::FrameSource::kEpochSec + cli::FrameSource::kLeadInSec) * 30 + 1);
+    EXPECT_GE(late.stepsTaken(), cli::FrameSource::kLeadInSec * 30) << "the lead-in is replayed";
+}
+
 // How often some label moves more than 4 pixels between frames 1/60 s apart.
 int jumps(const char* yaml, double hysteresis) {
     const scene::Scene sc = load(yaml);

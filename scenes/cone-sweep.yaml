@@ -25,13 +25,21 @@ values:
     track:
       - [0.6, 0]
       - [1.2, 1]
+  label_in:                                     # the centre's label steps out while v sweeps over it
+    track: [[0.6, 0], [1.2, 1], [3.4, 1], [3.6, 0], [4.2, 0], [4.5, 1]]
 
+# The camera orbits about a (a points up the picture), 46deg above the plane of
+# the circle, so the cone looks round, and about 45deg round from v's side, so
+# v stands clearly apart from a in the start and end holds, and no coordinate
+# axis is seen end-on. (Mid-sweep v passes once behind a and once along its
+# dashed tail, quickly: no fixed view of a full turn avoids that.)
 camera:
   orbit:
-    azimuth: {track: [[0, -8deg], [8, 22deg, ease-in-out]]}
-    elevation: 22deg
-    distance: 7.0
-    target: [0.3, 0.55, 0.3]
+    about: a
+    azimuth: {track: [[0, -45deg], [1, -45deg], [7, -32deg, ease-in-out]]}
+    elevation: 46deg
+    distance: 6.2
+    target: {scale: a, by: 0.7}
   fov: 30deg
 
 objects:
@@ -46,7 +54,7 @@ objects:
   - arc: {center: center, axis: a, start: radial, angle: theta, color: gold, radius: 0.016, opacity: fade_in}
   # the circle's centre on a, and its radius to the tip of v
   - point: {at: center, color: black, radius: 0.045, opacity: fade_in}
-  - label: {text: "(**a**·**v**) **a**", at: center, offset: [62, 20], size: 24, color: black, opacity: fade_in}
+  - label: {text: "(**a**·**v**) **a**", at: center, size: 24, color: black, opacity: label_in}
   - line: {from: center, to: Rv, color: gold, dashed: true, radius: 0.007, opacity: fade_in}
   # v itself, turning about a: at angle theta it is R(v) = M_R(a, theta) v
   - arrow: {to: Rv, color: blue, radius: 0.03, label: "**v**"}

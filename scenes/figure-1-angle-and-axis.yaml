@@ -1,7 +1,7 @@
 # Figure 1 of the handout: the angle and axis of rotation for R.
 # The unit axis a, and a curved arrow turning about it by theta: R is the
-# rotation about a by theta. Faintly, a vector v and its image R(v): the tip of
-# v moves by theta along a circle about a, centred on a.
+# rotation about a by theta. Beside it, a vector v and its image R(v): the tip
+# of v moves by theta along a circle about a, centred on a.
 cgem: 1
 
 settings:
@@ -31,13 +31,11 @@ camera:
 
 objects:
   - arrow: {to: axis_tip, color: red, radius: 0.034, label: "**a**", label_size: 36}
-  # faintly: v, the circle its tip moves on, and R(v)
-  - arc: {center: center, axis: a, start: radial, angle: 2pi, color: gold, radius: 0.006, opacity: 0.45}
-  - line: {from: center, to: v, color: gray, dashed: true, radius: 0.005, opacity: 0.5}
-  - line: {from: center, to: Rv, color: gray, dashed: true, radius: 0.005, opacity: 0.5}
-  - arrow: {to: v, color: blue, radius: 0.024, opacity: 0.5}
-  - arrow: {to: Rv, color: purple, radius: 0.024, opacity: 0.5}
-  - label: {at: v, text: "**v**", color: blue, offset: [-30, -6], size: 32}
-  - label: {at: Rv, text: "R(**v**)", color: purple, offset: [-40, 18], size: 32}
+  # v, the circle its tip moves on, and R(v): solid, so they print well
+  - arc: {center: center, axis: a, start: radial, angle: 2pi, color: gold, radius: 0.008, opacity: 0.8}
+  - line: {from: center, to: v, color: gray, dashed: true, radius: 0.005, opacity: 0.7}
+  - line: {from: center, to: Rv, color: gray, dashed: true, radius: 0.005, opacity: 0.7}
+  - arrow: {to: v, color: blue, radius: 0.026, label: "**v**", label_size: 32}
+  - arrow: {to: Rv, color: purple, radius: 0.026, label: "R(**v**)", label_size: 32}
   # the curved arrow for theta, around the axis
-  - angle: {center: turn_center, axis: a, start: v, angle: theta, radius: 0.4, tube: 0.016, color: black, label: "*θ*", label_size: 36, offset: [92, -22]}
+  - angle: {center: turn_center, axis: a, start: v, angle: theta, radius: 0.4, tube: 0.016, color: black, label: "*θ*", label_size: 36, offset: [92, -22]}   # pinned beside the head: auto-placement tucks it against the shaft of a

@@ -29,4 +29,4 @@ objects:
   - angle: {center: center, axis: a, start: v, angle: theta, radius: 0.45, tube: 0.014, color: black, label: "*θ*", label_size: 34}
   - arrow: {to: v, color: blue, radius: 0.032, label: "**v**", label_size: 34}
   - arrow: {to: Rv, color: purple, radius: 0.032, label: "R(**v**)", label_size: 34}
-  - arrow: {to: axis_tip, color: red, radius: 0.034, label: "**a**", label_size: 34, offset: [-52, 48]}
+  - arrow: {to: axis_tip, color: red, radius: 0.034, label: "**a**", label_size: 34, offset: [-52, 48]}   # pinned below-left of the ⊙: auto-placement sets it on the shaft of v

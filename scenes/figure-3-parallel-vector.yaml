@@ -30,11 +30,13 @@ camera:
 
 objects:
   - arrow: {to: axis_tip, color: red, radius: 0.03, label: "**a**", label_size: 36}
-  # v; R(v) lands on it (the purple label sits at the computed R(v))
+  # v; R(v) lands on it (the purple label sits at the computed R(v)). The two
+  # labels are pinned side by side to the right of the tip, so that they read
+  # as one, "v = R(v)", and the shaft of a does not run between them.
   - arrow: {to: v, color: blue, radius: 0.046}
-  - label: {at: v, text: "**v**", color: blue, offset: [-42, 4], size: 36}
-  - label: {at: Rv, text: "= R(**v**)", color: purple, offset: [62, 4], size: 36}
+  - label: {at: v, text: "**v**", color: blue, offset: [36, 4], size: 36}
+  - label: {at: Rv, text: "= R(**v**)", color: purple, offset: [104, 4], size: 36}
   # the turn about a, which does nothing to v
-  - angle: {center: turn_center, axis: a, start: ref, angle: theta, radius: 0.36, tube: 0.016, color: black, label: "*θ*", label_size: 36, offset: [103, -21]}
-  - text: {text: "R(**v**) = **v** when **v** ∥ **a**", position: [480, 50], anchor: top, size: 36}
-  - text: {text: "|R(**v**) − **v**| = ${gap:.3}", position: [480, -50], anchor: bottom, size: 26, color: gray}
+  - angle: {center: turn_center, axis: a, start: ref, angle: theta, radius: 0.36, tube: 0.016, color: black, label: "*θ*", label_size: 36, offset: [103, -21]}   # pinned beside the head, clear of v
+  - text: {text: "R(**v**) = **v** when **v** ∥ **a**", position: [48, 44], size: 36}
+  - text: {text: "|R(**v**) − **v**| = ${gap:.3}", position: [48, -44], anchor: bottom-left, size: 28, color: [0.3, 0.3, 0.3]}

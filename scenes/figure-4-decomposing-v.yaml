@@ -30,7 +30,8 @@ camera:
   fov: 30deg
 
 objects:
-  - arrow: {to: axis_tip, color: red, radius: 0.026, label: "**a**", label_size: 34}
+  # a is drawn thin, so that v_par, thick, reads along it (no two shafts of one size on one line)
+  - arrow: {to: axis_tip, color: red, radius: 0.02, label: "**a**", label_size: 34}
   # dashed guides completing the parallelogram
   - line: {from: [0, 0, 0], to: vperp, color: orange, dashed: true, radius: 0.008, opacity: 0.8}
   - line: {from: vperp, to: v, color: green, dashed: true, radius: 0.008, opacity: 0.8}
@@ -38,10 +39,12 @@ objects:
   - line: {from: mark_par, to: mark_corner, radius: 0.006}
   - line: {from: mark_corner, to: mark_perp, radius: 0.006}
   # v and its two parts
-  - arrow: {to: vpar, color: green, radius: 0.034}
+  - arrow: {to: vpar, color: green, radius: 0.04}
   - arrow: {from: vpar, to: v, color: orange, radius: 0.032}
   - arrow: {to: v, color: blue, radius: 0.032, label: "**v**", label_size: 34}
-  - label: {at: vpar_mid, text: "**v**_∥", color: green, offset: [-40, 0], size: 34}
+  # pinned: the automatic spots touch v_par's head, or put v_perp's name inside the
+  # triangle, between v_perp and v
+  - label: {at: vpar_mid, text: "**v**_∥", color: green, offset: [-44, 0], size: 34}
   - label: {at: vperp_mid, text: "**v**_⊥", color: orange, offset: [30, -24], size: 34}
   - text: {text: "**v** = **v**_∥ + **v**_⊥", position: [48, 40], size: 34}
-  - text: {text: "**v**_∥ = (**a**·**v**) **a**,   **v**_⊥ = **v** − (**a**·**v**) **a**", position: [48, 92], size: 26, color: gray}
+  - text: {text: "**v**_∥ = (**a**·**v**) **a**,   **v**_⊥ = **v** − (**a**·**v**) **a**", position: [48, 92], size: 28, color: [0.3, 0.3, 0.3]}

@@ -36,10 +36,11 @@ objects:
   - arrow: {to: v, color: blue, radius: 0.03, label: "**v**", label_size: 34}
   # the drop from the tip of v to the axis: v_perp
   - arrow: {from: vpar, to: v, color: orange, radius: 0.026}
+  # pinned outside the triangle: the automatic spot lies inside it, between v_perp and v
   - label: {at: vperp_mid, text: "**v**_⊥", color: orange, offset: [30, -24], size: 34}
   - line: {from: mark_par, to: mark_corner, radius: 0.006}
   - line: {from: mark_corner, to: mark_perp, radius: 0.006}
   # phi, from a to v
   - angle: {from: a, to: v, radius: 0.3, tube: 0.01, color: black, label: "*φ*", label_size: 34}
   - text: {text: "|**v**_⊥| = |**v**| sin *φ*", position: [48, 40], size: 36}
-  - text: {text: "|**v**_⊥| = ${len_vperp:.3},   |**v**| sin *φ* = ${v_sin_phi:.3},   |**a** × **v**| = ${len_axv:.3},   *φ* = ${phi:deg}", position: [480, -44], anchor: bottom, size: 24, color: gray}
+  - text: {text: "|**v**_⊥| = ${len_vperp:.3},   |**v**| sin *φ* = ${v_sin_phi:.3},   |**a** × **v**| = ${len_axv:.3},   *φ* = ${phi:deg}", position: [48, -44], anchor: bottom-left, size: 26, color: [0.3, 0.3, 0.3]}

@@ -31,10 +31,10 @@ values:
                                                  # closes on R(v_perp), computed separately
   cos_mid: {scale: cos_part, by: 0.62}            # past the middle: clear of the angle mark
   sin_mid: {add: [cos_part, {scale: sin_part, by: 0.5}]}
-  # 0 when the side is short (cos: under 0.58, by the crowded centre; sin: under 0.45),
+  # 0 when the side is short (cos: under 0.58, by the crowded centre; sin: under 0.55),
   # 1 once it is long enough (opacities are clamped to 0..1)
   cos_named: {scale: {subtract: [{scale: {length: cos_part}, by: 6}, 3.5]}, by: sweep}
-  sin_named: {scale: {subtract: [{scale: {length: sin_part}, by: 4}, 1.8]}, by: sweep}
+  sin_named: {scale: {subtract: [{scale: {length: sin_part}, by: 5}, 2.75]}, by: sweep}
   axis_tip: {scale: a, by: 1.2}
   fact2: {track: [[0.3, 0], [0.9, 1], [2.4, 1], [3.0, 0]]}     # v and a x v_perp, then gone
   fact2_grow: {track: [[0.6, 0], [1.6, 1]]}

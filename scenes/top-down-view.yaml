@@ -1,7 +1,8 @@
 # Animation 3 of the handout: the "top-down" view.
 # From the oblique view the camera turns until it looks straight down a (a seen
-# end-on, pointing at the viewer) with v pointing to the right. Then v turns by
-# theta, and the rotation looks like a rotation in 2D.
+# end-on, pointing at the viewer, marked ⊙) with v pointing to the right. Then
+# R(v) turns off v by theta (fading in as it leaves v, which stays where it was),
+# and the rotation looks like a rotation in 2D.
 cgem: 1
 
 settings:
@@ -23,22 +24,22 @@ values:
   axis_tip: {scale: a, by: 2.0}
   axis_tail: {scale: a, by: -0.9}
   trace_in: {track: [[4.4, 0], [5, 1]]}  # the circle appears once the view is top-down
+  turned_in: {track: [[5.25, 0], [5.9, 1]]}  # R(v) fades in as it turns off v
 
 camera:
   keys:
-    - {time: 0, orbit: {azimuth: 5deg, elevation: 22deg, distance: 6.2, target: center}}
-    - {time: 1, orbit: {azimuth: 5deg, elevation: 22deg, distance: 6.2, target: center}}
+    - {time: 0, orbit: {azimuth: -50deg, elevation: 20deg, distance: 7.2, target: center}}
+    - {time: 1, orbit: {azimuth: -50deg, elevation: 20deg, distance: 7.2, target: center}}
     - {time: 4, look_along: {axis: a, right: v, distance: 7.4, target: center}, easing: ease-in-out}
 
 objects:
-  - axes: {length: 1.6, color: gray, radius: 0.009, opacity: 0.55}
+  - axes: {length: 1.95, color: gray, radius: 0.009, opacity: 0.55}   # x reaches past v = 1.6 x
   - line: {from: axis_tail, to: axis_tip, color: red, dashed: true, radius: 0.006, opacity: 0.6}
-  - arrow: {to: axis_tip, color: red, radius: 0.03, label: "**a**"}
+  - arrow: {to: axis_tip, color: red, radius: 0.03, label: "**a**", offset: [-66, 12]}   # pinned: left of the ⊙, clear of v and R(v)
   # the circle the tip of v moves on, and the turn so far
   - arc: {center: center, axis: a, start: radial, angle: 2pi, color: gold, radius: 0.008, opacity: {scale: trace_in, by: 0.45}}
   - arc: {center: center, axis: a, start: radial, angle: theta, color: gold, radius: 0.016, opacity: trace_in}
   - angle: {center: center, axis: a, start: v, angle: theta, radius: 0.45, tube: 0.012, color: black, label: "*θ*", opacity: trace_in}
-  - ghost: {of: v, time: 0, opacity: 0.3}
-  - arrow: {id: Rv, to: Rv, color: purple, radius: 0.03, label: "R(**v**)", opacity: trace_in}
-  - arrow: {id: v, to: v, color: blue, radius: 0.03, label: "**v**", opacity: {subtract: [1, {scale: trace_in, by: 0.7}]}}
-  - text: {text: "looking straight down **a**", position: [48, 44], size: 30, color: gray, opacity: trace_in}
+  - arrow: {id: Rv, to: Rv, color: purple, radius: 0.03, label: "R(**v**)", opacity: turned_in}
+  - arrow: {id: v, to: v, color: blue, radius: 0.03, label: "**v**"}
+  - text: {text: "looking straight down **a**", position: [48, 44], size: 30, color: [0.3, 0.3, 0.3], opacity: trace_in}

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes with libFuzzer under ASan + UBSan (float-cast-overflow included):
 #   fuzz_scene  - scene bytes through the reader, value graph, templates,
-#                 evaluator and work budget; seeded from scenes/ and the kept
+#                 evaluator, work budget and label placement; seeded from scenes/ and the kept
 #                 regression inputs in tests/fuzz/corpus/;
 #   fuzz_markup - label text through the ${...} templates, markup, size bound
 #                 and typesetter; seeded from the lesson's label texts.

@@ -1,9 +1,12 @@
 // libFuzzer target: any bytes as a scene file, through the reader, the value
-// graph check, the label markup and ${...} templates, the evaluator and the
-// renderer's work budget (no GL: the budget is arithmetic). A bad scene may
+// graph check, the label markup and ${...} templates, the evaluator, the
+// renderer's work budget and label placement with its ⊙/⊗ marks (no GL: both
+// are arithmetic). A bad scene may
 // only ever be an InputError; anything else (a crash, a sanitizer report,
 // another exception) is a bug. Built by scripts/fuzz.sh.
 #include "core/diagnostics.hpp"
+#include "render/end_on_marks.hpp"
+#include "render/label_placement.hpp"
 #include "render/renderer.hpp"
 #include "render/work_budget.hpp"
 #include "scene/evaluate.hpp"
@@ -22,8 +25,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const double end = scene.settings.durationSec;
         static const cgem::text::Typesetter typesetter(cgem::text::Typesetter::defaultFonts());
         const cgem::render::RenderSettings small{320, 180, 1};
-        for (double t : {end * 0.37, end * 0.5})
-            cgem::render::checkFrameBudget(cgem::scene::evaluate(scene, t, ignore), small, &typesetter);
+        cgem::render::LabelPlacer placer(small.width, small.height, typesetter);
+        for (double t : {end * 0.37, end * 0.5}) {
+            cgem::DrawList frame = cgem::scene::evaluate(scene, t, ignore);
+            cgem::render::checkFrameBudget(frame, small, &typesetter);  // what the renderer refuses is never placed
+            placer.place(frame, true);
+            cgem::render::endOnMarks(frame, small.width, small.height);
+        }
     } catch (const cgem::InputError&) {
         // Bad input, reported as such: the expected outcome for most inputs.
     }

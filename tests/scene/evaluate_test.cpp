@@ -143,14 +143,16 @@ TEST(Evaluate, ConeSweepFramesShowTheConstruction) {
         EXPECT_LT(ghost->material.opacity, 1.0);
         EXPECT_EQ(rArrow.material.opacity, 1.0);
 
-        // The camera orbits from -8 to 22 degrees of azimuth.
-        const double az = deg(-8) + (deg(22) - deg(-8)) * (t / 8) * (t / 8) * (3 - 2 * (t / 8));
-        const double el = deg(22);
-        const glm::dvec3 target(0.3, 0.55, 0.3);
-        EXPECT_TRUE(near(d.camera.target, target, 0));
-        EXPECT_TRUE(near(d.camera.eye,
-                         target + 7.0 * glm::dvec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)),
-                         kTol));
+        // The view reads: the line of sight is well off a, so the cone looks
+        // round, not flat; and in the holds (v where it started) the eye is well
+        // out of the plane of a and v, so v does not look collinear with a.
+        const glm::dvec3 sight = glm::normalize(d.camera.target - d.camera.eye);
+        const double offAxisDeg = std::acos(std::abs(glm::dot(sight, a))) * 180 / kPi;
+        EXPECT_GT(offAxisDeg, 30.0);
+        if (t == 0.0 || t == 8.0) {
+            const double outOfPlaneDeg = std::asin(std::abs(glm::dot(sight, glm::normalize(glm::cross(a, v))))) * 180 / kPi;
+            EXPECT_GT(outOfPlaneDeg, 15.0);
+        }
         EXPECT_NEAR(d.camera.fovYDeg, 30.0, 1e-12);
     }
     EXPECT_TRUE(log.messages.empty());

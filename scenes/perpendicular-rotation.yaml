@@ -30,11 +30,11 @@ values:
   sin_part: {scale: axv, by: sin_t}              # sin(theta) (a x v); the parallelogram
                                                  # closes on R(v_perp), computed separately
   cos_mid: {scale: cos_part, by: 0.62}            # past the middle: clear of the angle mark
-  sin_mid: {add: [cos_part, {scale: sin_part, by: 0.5}]}
-  # 0 when the side is short (cos: under 0.58, by the crowded centre; sin: under 0.55),
+  sin_mid: {scale: sin_part, by: 0.5}               # on the side along a x v, the parallelogram's far side
+  # 0 when the side is short (cos: under 0.58, by the crowded centre; sin: under 0.75),
   # 1 once it is long enough (opacities are clamped to 0..1)
   cos_named: {scale: {subtract: [{scale: {length: cos_part}, by: 6}, 3.5]}, by: sweep}
-  sin_named: {scale: {subtract: [{scale: {length: sin_part}, by: 5}, 2.75]}, by: sweep}
+  sin_named: {scale: {subtract: [{scale: {length: sin_part}, by: 6}, 4.5]}, by: sweep}
   axis_tip: {scale: a, by: 1.2}
   fact2: {track: [[0.3, 0], [0.9, 1], [2.4, 1], [3.0, 0]]}     # v and a x v_perp, then gone
   fact2_grow: {track: [[0.6, 0], [1.6, 1]]}
@@ -68,8 +68,8 @@ objects:
   - arrow: {to: cos_part, color: orange, radius: 0.014, opacity: {scale: sweep, by: 0.85}}
   - arrow: {from: cos_part, to: Rvperp, color: teal, radius: 0.014, opacity: {scale: sweep, by: 0.85}}
   # A side too short to name loses its name (near 90 and 270 degrees for cos, 0 and 180 for sin).
-  - label: {at: cos_mid, text: "cos *θ* **v**_⊥", size: 24, color: orange, opacity: cos_named}
-  - label: {at: sin_mid, text: "sin *θ* (**a** × **v**)", size: 24, color: teal, opacity: sin_named}
+  - label: {at: cos_mid, text: "cos *θ* **v**_⊥", size: 22, color: orange, opacity: cos_named}
+  - label: {at: sin_mid, text: "sin *θ* (**a** × **v**)", size: 22, color: teal, opacity: sin_named}
   - line: {from: [0, 0, 0], to: sin_part, color: teal, dashed: true, radius: 0.007, opacity: {scale: sweep, by: 0.7}}
   - line: {from: sin_part, to: Rvperp, color: orange, dashed: true, radius: 0.007, opacity: {scale: sweep, by: 0.7}}
   - angle: {axis: a, start: vperp, angle: theta, radius: 0.3, tube: 0.011, color: black, label: "*θ*", opacity: sweep}

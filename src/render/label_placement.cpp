@@ -26,7 +26,7 @@ constexpr double kForbidden = 100;
 constexpr double kTextOverlapPerEm2 = 100;
 constexpr double kOutsidePerEm = 100;
 constexpr double kForeignSample = 4.0;
-constexpr double kOwnSample = 1.5;
+constexpr double kOwnSample = 3.0;
 constexpr double kStrayPerEm = 1.0;
 constexpr double kMinObstacleOpacity = 0.15;  // as the lint: fainter shapes are not judged
 
@@ -111,8 +111,25 @@ double reach(glm::dvec2 u, double w, double h) {
     return std::min(std::abs(u.x) > 1e-9 ? w / 2 / std::abs(u.x) : 1e9, std::abs(u.y) > 1e-9 ? h / 2 / std::abs(u.y) : 1e9);
 }
 
+// The screen segment of the straight stroke a label sits on the middle of
+// (a parallelogram's side), if any: such a label may also slide along it.
+struct Side {
+    glm::dvec2 from, to;
+};
+
+std::optional<Side> sideOf(const LabelPrim& label, const std::vector<ScreenStroke>& strokes) {
+    if (glm::length(label.anchor - label.awayFrom) > 1e-12) return std::nullopt;  // an arrow's tip label
+    for (const ScreenStroke& s : strokes) {
+        if (s.points.size() != 2 || s.samples.size() < 2 || !labelNames(label, s)) continue;
+        const glm::dvec3 d = s.points[1] - s.points[0];
+        const double u = glm::dot(label.anchor - s.points[0], d) / glm::dot(d, d);
+        if (u > 0.05 && u < 0.95) return Side{s.samples.front(), s.samples.back()};
+    }
+    return std::nullopt;
+}
+
 std::vector<Candidate> candidatesFor(const LabelPrim& label, const ScreenPoint& anchor, const ScreenPoint& away,
-                                     double w, double h, double scale) {
+                                     double w, double h, double scale, const std::optional<Side>& side) {
     const double em = label.sizePx * scale;
     const glm::dvec2 usual = labelRuleCenter(label, anchor, away, w, h, scale);
     const bool pointsAway = away.visible && glm::length(label.anchor - label.awayFrom) > 1e-12;
@@ -122,13 +139,25 @@ std::vector<Candidate> candidatesFor(const LabelPrim& label, const ScreenPoint& 
     const double gap = endOn ? 0.5 * em : pointsAway ? 6.0 * scale : em / 3;
     std::vector<Candidate> out;
     out.push_back({usual, 0.0});
-    for (int ring = 0; ring < 2; ++ring)
+    constexpr double kRingStepEm[3] = {0, 0.6, 1.4};  // how much farther out each ring is
+    for (int ring = 0; ring < 3; ++ring)
         for (int k = 0; k < 16; ++k) {
             const double angle = k * (3.14159265358979323846 / 8);
             const glm::dvec2 u{std::cos(angle), std::sin(angle)};
-            const glm::dvec2 c = anchor.px + u * (reach(u, w, h) + gap + ring * 0.6 * em);
+            const glm::dvec2 c = anchor.px + u * (reach(u, w, h) + gap + kRingStepEm[ring] * em);
             out.push_back({c, glm::length(c - usual) / em});
         }
+    // Beside its side, on either hand, a third, half and two thirds along it.
+    if (side && glm::length(side->to - side->from) > 1e-9) {
+        const glm::dvec2 along = glm::normalize(side->to - side->from);
+        const glm::dvec2 normal{-along.y, along.x};
+        for (double f : {1.0 / 3, 0.5, 2.0 / 3})
+            for (double hand : {1.0, -1.0}) {
+                const glm::dvec2 u = hand * normal;
+                const glm::dvec2 c = side->from + f * (side->to - side->from) + u * (reach(u, w, h) + gap);
+                out.push_back({c, glm::length(c - usual) / em});
+            }
+    }
     return out;
 }
 
@@ -152,6 +181,7 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
     const double scale = height_ / 720.0;
     // Who drew each label, and its number among that object's labels: a key
     // that stays the same from frame to frame.
+    const std::vector<ScreenStroke> strokes = screenStrokes(frame, width_, height_, kMinObstacleOpacity, 1u << 20);
     std::vector<Placing> placing;
     std::map<std::string, int> ordinal;
     for (std::size_t i = 0; i < frame.labels.size(); ++i) {
@@ -165,8 +195,9 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
         const Extent e = boxOf(label);
         const ScreenPoint away = projectToScreen(frame.camera, label.awayFrom, width_, height_);
         Placing p{i, key, where, anchor.px, e.width, e.height, label.sizePx * scale,
-                  candidatesFor(label, anchor, away, e.width, e.height, scale)};
-        if (auto it = chosen_.find(key); it != chosen_.end()) p.previous = it->second;
+                  candidatesFor(label, anchor, away, e.width, e.height, scale, sideOf(label, strokes))};
+        if (auto it = chosen_.find(key); it != chosen_.end() && it->second < static_cast<int>(p.candidates.size()))
+            p.previous = it->second;
         placing.push_back(std::move(p));
     }
     if (placing.empty() || placing.size() > settings_.maxLabels) return;
@@ -181,7 +212,6 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
             fixed.push_back({m.center.x - m.radiusPx, m.center.y - m.radiusPx, m.center.x + m.radiusPx,
                              m.center.y + m.radiusPx});
 
-    const std::vector<ScreenStroke> strokes = screenStrokes(frame, width_, height_, kMinObstacleOpacity, 1u << 20);
     std::vector<std::string> strokeWhere;
     SampleGrid grid(width_, height_, 24.0);
     for (std::size_t s = 0; s < strokes.size(); ++s) {
@@ -220,8 +250,9 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
     };
     auto choose = [&](std::size_t n) {
         Placing& p = placing[n];
-        std::array<Cost, kCandidates> costs;
-        for (int c = 0; c < kCandidates; ++c) costs[static_cast<std::size_t>(c)] = cost(n, c);
+        const int count = static_cast<int>(p.candidates.size());
+        std::vector<Cost> costs(p.candidates.size());
+        for (int c = 0; c < count; ++c) costs[static_cast<std::size_t>(c)] = cost(n, c);
         // Hysteresis: leaving a clear spot costs the full amount, so a label
         // stays put while it can; leaving a spot that has become blocked costs
         // little, so it does not stay over what it should avoid.
@@ -230,7 +261,7 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
                                                                                          : std::min(kLeavingBlocked, settings_.hysteresis);
         int best = 0;
         double bestCost = std::numeric_limits<double>::infinity();
-        for (int c = 0; c < kCandidates; ++c) {
+        for (int c = 0; c < count; ++c) {
             const double k = costs[static_cast<std::size_t>(c)].total() + (c == p.previous ? 0 : leaving);
             if (k < bestCost) bestCost = k, best = c;  // ties: the earlier, so deterministic
         }

@@ -36,9 +36,11 @@ public:
     // Drops what was remembered (a new scene, or time going backwards).
     void forget() { chosen_.clear(); }
 
-    // How many candidate positions a label has: the usual one, then two
-    // rings of 16 directions around the anchor.
-    static constexpr int kCandidates = 33;
+    // How many candidate positions every label has: the usual one, then
+    // three rings of 16 directions around the anchor. A label on the middle
+    // of a straight stroke (a side it names) has six more, beside the side at
+    // a third, a half and two thirds along it, on either hand.
+    static constexpr int kCandidates = 49;
 
 private:
     struct Extent {

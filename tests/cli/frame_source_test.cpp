@@ -192,6 +192,31 @@ objects:
     EXPECT_EQ(labelOverlaps(f, 640, 360).pairs, 0);
 }
 
+TEST(LabelPlacement, ALabelOnASideSlidesAlongItWhenItsMiddleIsTaken) {
+    // A long line, seen side-on; a tall pinned letter covers its middle and
+    // every spot of the rings around it, so "side" goes beside the line, a
+    // third of the way along.
+    const scene::Scene sc = load(R"yaml(cgem: 1
+settings: {size: [640, 360], duration: 1}
+camera: {look_along: {axis: [0, 0, 1], right: [1, 0, 0], distance: 6}}
+objects:
+  - line: {from: [-2, 0, 0], to: [2, 0, 0], radius: 0.01}
+  - label: {at: [0, 0, 0], text: "X", size: 150, offset: [0, 0]}
+  - label: {at: [0, 0, 0], text: "side", size: 24}
+)yaml");
+    const DrawList f = cli::FrameSource(sc, 640, 360, &typesetter(), kQuiet).at(0);
+    ASSERT_TRUE(f.labels[1].placedPx.has_value());
+    EXPECT_EQ(labelOverlaps(f, 640, 360).pairs, 0);
+    const glm::dvec2 moved = *f.labels[1].placedPx;
+    // The line is 4 units long: a sixth of it off the middle is 2/3 of a
+    // unit; at distance 6 with a 30° field of view, half the frame's height
+    // (360 px at 720 rows) is 6 tan 15° units.
+    const double third = (2.0 / 3) * 360 / (6 * std::tan(15 * 3.14159265358979 / 180));
+    EXPECT_NEAR(std::abs(moved.x), third, 1.0) << moved.x;
+    EXPECT_GT(std::abs(moved.y), 10) << "beside the line, not on it";
+    EXPECT_LT(std::abs(moved.y), 40) << "close beside it";
+}
+
 TEST(LabelPlacement, ALabelBeyondTheFrameEdgeComesBackInside) {
     // The arrow ends 10 px from the right edge: beyond its tip there is no room.
     const scene::Scene sc = load(R"(cgem: 1

@@ -16,6 +16,10 @@ void build(const Props& p, Builder& b) {
     const double len = p[length];
     const double r = p[radius];
     const Material m = p.material();
+    // The letters a shade darker than the shafts: thin gray text fades into a
+    // light background at small sizes, where a gray shaft still reads.
+    Material letters = m;
+    letters.color = {m.color.r * 0.7f, m.color.g * 0.7f, m.color.b * 0.7f};
     const std::string shown = p[which];
     const std::vector<std::string> tips = p[labels];
     const glm::dvec3 unit[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
@@ -24,7 +28,7 @@ void build(const Props& p, Builder& b) {
         b.out.primitives.push_back(ArrowPrim{glm::dvec3(0), len * unit[i], r, m, true});
         if (!tips.empty())
             b.out.labels.push_back(
-                LabelPrim{tips[i], len * unit[i], glm::dvec3(0), glm::dvec2(0), p[labelSize], m, true});
+                LabelPrim{tips[i], len * unit[i], glm::dvec3(0), glm::dvec2(0), p[labelSize], letters, true});
     }
 }
 

@@ -211,12 +211,20 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     renderer.stopWhen(vs.stopRequested);
     Progress progress(scenePath, frames);
     FrameSource source(sc, s.width, s.height, typesetter.get(), warnings.sink());
+    DrawList drawnFrame;  // the frame `image` shows
+    ImageRGBA8 image;
+    long long drawn = 0;
     for (long long i = 0; i < frames; ++i) {
         if (gStopSignal) throw Interrupted{gStopSignal};
         // Time is an argument: frame i is at i / fps, and is the still at that time.
         const double t = static_cast<double>(i) / s.fps;
-        const DrawList frame = source.at(t);
-        const ImageRGBA8 image = atTime(t, [&] { return renderer.render(frame); });
+        DrawList frame = source.at(t);
+        // In a hold the frame equals the one before: the same pixels, sent again.
+        if (drawn == 0 || !(frame == drawnFrame)) {
+            image = atTime(t, [&] { return renderer.render(frame); });
+            drawnFrame = std::move(frame);
+            ++drawn;
+        }
         for (auto& sink : sinks) sink->write(image);
         progress.update(i + 1);
     }
@@ -230,7 +238,7 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     for (const auto& r : requests)
         if (r.path != "-")
             err << "wrote " << r.path << " (" << s.width << "x" << s.height << ", " << s.fps << " fps, " << frames
-                << " frames)\n";
+                << " frames, " << drawn << " drawn)\n";
     return 0;
 }
 

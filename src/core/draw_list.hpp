@@ -35,6 +35,7 @@ struct CameraView {
     glm::dvec3 target{0, 0, 0};
     glm::dvec3 upHint{0, 0, 1};  // need not be perpendicular to the view direction
     double fovYDeg = 30.0;
+    friend bool operator==(const CameraView&, const CameraView&) = default;
 };
 
 // An affine map x -> linear x + shift: how a transformed copy of a group
@@ -48,12 +49,14 @@ struct Placement {
     glm::dvec3 direction(const glm::dvec3& d) const { return linear * d; }
     // This map after `first`: x -> this(first(x)).
     Placement after(const Placement& first) const { return {linear * first.linear, linear * first.shift + shift}; }
+    friend bool operator==(const Placement&, const Placement&) = default;
 };
 
 // Common look of every primitive.
 struct Material {
     Color color;
     double opacity = 1.0;  // 1 opaque, 0 invisible
+    friend bool operator==(const Material&, const Material&) = default;
 };
 
 // A shaded 3D arrow: a cylinder shaft and a cone head ending exactly at `to`.
@@ -65,6 +68,7 @@ struct ArrowPrim {
     // ball; marked, the overlay draws the textbook sign over it there
     // (a circled dot pointing at the viewer, a circled cross pointing away).
     bool markEndOn = false;
+    friend bool operator==(const ArrowPrim&, const ArrowPrim&) = default;
 };
 
 // A cylinder between two points (guide lines); dashLength > 0 makes it dashed.
@@ -73,6 +77,7 @@ struct SegmentPrim {
     double radius = 0.01;
     double dashLength = 0.0;
     Material material;
+    friend bool operator==(const SegmentPrim&, const SegmentPrim&) = default;
 };
 
 // The surface swept by the segment apex->apex+startEdge when it turns about
@@ -84,6 +89,7 @@ struct ConeSurfacePrim {
     double sweepRad = 0.0;
     Material material;
     Placement placement;  // applied to the tessellated surface (identity unless a copy)
+    friend bool operator==(const ConeSurfacePrim&, const ConeSurfacePrim&) = default;
 };
 
 // A circular arc drawn as a tube: from center+startRadial, turning about
@@ -96,6 +102,7 @@ struct ArcPrim {
     double tubeRadius = 0.01;
     Material material;
     Placement placement;  // applied to the tessellated surface (identity unless a copy)
+    friend bool operator==(const ArcPrim&, const ArcPrim&) = default;
 };
 
 // A flat disk (two-sided), e.g. the plane perpendicular to the axis.
@@ -105,6 +112,7 @@ struct DiskPrim {
     double radius = 1.0;
     Material material;
     Placement placement;  // applied to the tessellated surface (identity unless a copy)
+    friend bool operator==(const DiskPrim&, const DiskPrim&) = default;
 };
 
 // A small sphere marking a point.
@@ -112,6 +120,7 @@ struct PointPrim {
     glm::dvec3 position{0};
     double radius = 0.04;
     Material material;
+    friend bool operator==(const PointPrim&, const PointPrim&) = default;
 };
 
 // A parallelepiped: the corner `origin` plus every combination of the three
@@ -121,6 +130,7 @@ struct BoxPrim {
     glm::dvec3 origin{0};
     glm::dvec3 edges[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     Material material;
+    friend bool operator==(const BoxPrim&, const BoxPrim&) = default;
 };
 
 // A flat parallelogram patch center +- halfU +- halfV (a plane seen in part),
@@ -129,6 +139,7 @@ struct PlanePrim {
     glm::dvec3 center{0};
     glm::dvec3 halfU{1, 0, 0}, halfV{0, 1, 0};
     Material material;
+    friend bool operator==(const PlanePrim&, const PlanePrim&) = default;
 };
 
 using Primitive =
@@ -151,6 +162,7 @@ struct LabelPrim {
     // the overlay uses the rule above.
     bool autoPlace = false;
     std::optional<glm::dvec2> placedPx;
+    friend bool operator==(const LabelPrim&, const LabelPrim&) = default;
 };
 
 // Text fixed to the screen (titles, live formulas, matrix entries). Position in
@@ -166,6 +178,7 @@ struct ScreenText {
     VAlign valign = VAlign::Top;
     double sizePx = 30;
     Material material;
+    friend bool operator==(const ScreenText&, const ScreenText&) = default;
 };
 
 // A filled rectangle on the screen (matrix brackets, rules), same units.
@@ -173,6 +186,7 @@ struct ScreenRect {
     glm::dvec2 topLeftPx{0, 0};
     glm::dvec2 sizePx{0, 0};
     Material material;
+    friend bool operator==(const ScreenRect&, const ScreenRect&) = default;
 };
 
 // A bracketed 3x3 matrix on the screen: entries already formatted, one colour
@@ -189,6 +203,7 @@ struct ScreenMatrix {
     double sizePx = 28;
     int decimals = 3;
     Material material;
+    friend bool operator==(const ScreenMatrix&, const ScreenMatrix&) = default;
 };
 
 // Which object drew what, for messages: each entry covers the primitives,
@@ -198,10 +213,13 @@ struct ScreenMatrix {
 struct DrawnBy {
     std::string where;  // file:line:column of the object
     std::size_t primitivesEnd = 0, labelsEnd = 0, textsEnd = 0, matricesEnd = 0;
+    friend bool operator==(const DrawnBy&, const DrawnBy&) = default;
 };
 
 enum class DrawnItem { Primitive, Label, Text, Matrix };
 
+// Two frames that compare equal draw the same pixels (the renderer is
+// deterministic), so a hold need not be drawn again.
 struct DrawList {
     Color background{1, 1, 1};
     CameraView camera;
@@ -223,6 +241,7 @@ struct DrawList {
         }
         return "";
     }
+    friend bool operator==(const DrawList&, const DrawList&) = default;
 };
 
 }  // namespace cgem

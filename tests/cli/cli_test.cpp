@@ -613,6 +613,32 @@ TEST_F(CliTest, FrameKOfARenderIsTheStillAtKOverFps) {
                  cgem::imageio::readImage(path("frames") + "/frame_00003.png"));
 }
 
+// A hold is drawn once: its frames equal the previous one, so the render
+// repeats the pixels instead of drawing them again, and every frame is still
+// the still at its time.
+TEST_F(CliTest, AHoldIsDrawnOnceAndEveryFrameIsStillTheStillAtItsTime) {
+    const std::string scene = write("hold.yaml", R"(cgem: 1
+settings: {size: [64, 48], fps: 10, duration: 1}
+values:
+  turn: {track: [[0, 0], [0.4, 0], [0.7, 90deg], [1, 90deg]]}
+objects:
+  - arrow: {to: {rotate: [1, 0, 0], axis: z, angle: turn}, label: "**v**"}
+)");
+    Result r = run({"render", scene, "-o", path("frames") + "/"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    // 10 frames, t = 0..0.9: 0..0.4 and 0.7..0.9 are holds, each drawn once, plus 0.5 and 0.6.
+    EXPECT_NE(r.err.find("10 frames, 4 drawn"), std::string::npos) << r.err;
+    for (int k = 0; k < 10; ++k) {
+        const std::string still = path("still.png");
+        char t[16];
+        std::snprintf(t, sizeof t, "%g", k / 10.0);
+        ASSERT_EQ(run({"still", scene, "--time", t, "-o", still}).code, 0);
+        char frame[32];
+        std::snprintf(frame, sizeof frame, "/frame_%05d.png", k);
+        EXPECT_TRUE(cgem::imageio::readImage(still) == cgem::imageio::readImage(path("frames") + frame)) << "k=" << k;
+    }
+}
+
 // --fps and --size reach the file: its header and its number of frames.
 TEST_F(CliTest, FpsAndSizeOverridesReachTheFilesHeaderAndFrameCount) {
     const std::string scene = write("tiny.yaml", kTinyScene);  // 64x48, 10 fps, 0.5 s

@@ -49,7 +49,12 @@ endfunction()
 # of files, the encoder nothing of scenes.
 function(cgem_module name)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
-  add_library(cgem_${name} STATIC ${sources})
+  cgem_library(${name} ${sources})
+endfunction()
+
+# A layer's library from the files given (a folder split in two by what it links).
+function(cgem_library name)
+  add_library(cgem_${name} STATIC ${ARGN})
   target_include_directories(cgem_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(cgem_${name} PUBLIC GLM_FORCE_XYZW_ONLY)
   cgem_warnings(cgem_${name})
@@ -81,8 +86,16 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/scene/registered_kin
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/scene/registered_kinds_list.inc CONTENT "${cgem_kind_list}")
 target_include_directories(cgem_scene PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
-cgem_module(render)
-target_link_libraries(cgem_render PUBLIC cgem_core cgem_math cgem_text PRIVATE PkgConfig::OSMESA)
+# src/render/ is two libraries: the 2D layer and the CPU geometry (overlays,
+# label placement, marks, projection, tessellation, the work budget), which
+# check and lint use, and the GL renderer, the only one that links OSMesa.
+set(cgem_gl_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/render/renderer.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/render/osmesa_context.cpp)
+file(GLOB cgem_render2d_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp)
+list(REMOVE_ITEM cgem_render2d_sources ${cgem_gl_sources})
+cgem_library(render2d ${cgem_render2d_sources})
+target_link_libraries(cgem_render2d PUBLIC cgem_core cgem_math cgem_text)
+cgem_library(render ${cgem_gl_sources})
+target_link_libraries(cgem_render PUBLIC cgem_render2d PRIVATE PkgConfig::OSMESA)
 
 cgem_module(encode)
 target_link_libraries(cgem_encode PUBLIC cgem_core PRIVATE PkgConfig::FFMPEG)
@@ -94,23 +107,37 @@ cgem_module(sheet)
 target_link_libraries(cgem_sheet PUBLIC cgem_core cgem_text cgem_imageio)
 
 cgem_module(lint)
-target_link_libraries(cgem_lint PUBLIC cgem_core cgem_render cgem_text)
+target_link_libraries(cgem_lint PUBLIC cgem_core cgem_render2d cgem_text)
 
-cgem_module(cli)
-target_link_libraries(cgem_cli PUBLIC cgem_core cgem_math cgem_scene cgem_render cgem_encode cgem_imageio cgem_lint cgem_sheet)
+# src/cli/ likewise: the light commands (check, lint, eval, matrix), and the
+# media ones (render, still, sheet) that need GL, FFmpeg and OpenImageIO.
+set(cgem_media_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/media_commands.cpp)
+file(GLOB cgem_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
+list(REMOVE_ITEM cgem_cli_sources ${cgem_media_sources})
+cgem_library(cli ${cgem_cli_sources})
+target_link_libraries(cgem_cli PUBLIC cgem_core cgem_math cgem_scene cgem_render2d cgem_lint)
+cgem_library(cli_media ${cgem_media_sources})
+target_link_libraries(cgem_cli_media PUBLIC cgem_cli cgem_render cgem_encode cgem_imageio cgem_sheet)
 
 if(CGEM_FUZZ)
   add_executable(fuzz_scene tests/fuzz/scene_fuzzer.cpp)
-  target_link_libraries(fuzz_scene PRIVATE cgem_scene cgem_render)
+  target_link_libraries(fuzz_scene PRIVATE cgem_scene cgem_render2d)
   target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)
   add_executable(fuzz_markup tests/fuzz/markup_fuzzer.cpp)
   target_link_libraries(fuzz_markup PRIVATE cgem_scene cgem_text)
   target_link_options(fuzz_markup PRIVATE -fsanitize=fuzzer)
 endif()
 
+# `cgem` is light: it runs check, lint, eval and matrix itself, loading no
+# GL, codec or image library, and hands render, still, sheet and the full
+# help to `cgem-media` beside it (the same command line, exec'd).
 add_executable(cgem src/main.cpp)
 target_link_libraries(cgem PRIVATE cgem_cli)
 cgem_warnings(cgem)
+add_executable(cgem-media src/media_main.cpp)
+target_link_libraries(cgem-media PRIVATE cgem_cli_media)
+cgem_warnings(cgem-media)
+add_dependencies(cgem cgem-media)  # one is no use without the other
 
 if(CGEM_BUILD_TESTS)
   enable_testing()
@@ -138,7 +165,7 @@ if(CGEM_BUILD_TESTS)
   cgem_tests(encode cgem_encode PkgConfig::FFMPEG)
   cgem_tests(lint cgem_lint cgem_scene)
   cgem_tests(sheet cgem_sheet)
-  cgem_tests(cli cgem_cli PkgConfig::FFMPEG)
+  cgem_tests(cli cgem_cli_media PkgConfig::FFMPEG)
   # The CLI tests decode what a render wrote with the encode tests' decoder.
   target_sources(test_cli PRIVATE tests/encode/video_test_support.cpp)
   target_include_directories(test_cli PRIVATE tests/encode)

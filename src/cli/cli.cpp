@@ -1,32 +1,26 @@
 #include "cli/cli.hpp"
 
-#include "cli/progress.hpp"
+#include "cli/command_support.hpp"
+#include "cli/frame_source.hpp"
 #include "cli/value_text.hpp"
 #include "cli/warnings.hpp"
 #include "core/error.hpp"
-#include "core/limits.hpp"
-#include "encode/frame_sink.hpp"
-#include "imageio/still_writer.hpp"
 #include "lint/layout_lint.hpp"
-#include "sheet/contact_sheet.hpp"
 #include "math/rotation.hpp"
 #include "render/overlay.hpp"
-#include "render/renderer.hpp"
+#include "render/renderer.hpp"  // Stopped: a header-only type, no GL
 #include "render/work_budget.hpp"
-#include "cli/frame_source.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/load_yaml.hpp"
+#include "scene/numbers.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <filesystem>
-#include <csignal>
 #include <iomanip>
-#include <iostream>
 #include <optional>
+#include <set>
 #include <sstream>
 
 namespace cgem::cli {
@@ -34,109 +28,6 @@ namespace cgem::cli {
 namespace {
 
 constexpr const char* kVersion = "0.1.0";
-
-// Set by SIGINT/SIGTERM; the render loop stops at the next frame and the
-// outputs' destructors remove their temporary files.
-std::atomic<int> gStopSignal{0};
-
-extern "C" void onStopSignal(int sig) { gStopSignal = sig; }
-
-// Installed before any output is opened. Without SA_RESTART, so a write
-// blocked on a full pipe returns (EINTR) instead of ignoring the signal until
-// the reader goes away.
-struct SignalGuard {
-    struct sigaction oldInt {}, oldTerm {}, oldPipe {};
-    SignalGuard() {
-        gStopSignal = 0;
-        struct sigaction stop {};
-        stop.sa_handler = onStopSignal;
-        sigemptyset(&stop.sa_mask);
-        stop.sa_flags = 0;
-        sigaction(SIGINT, &stop, &oldInt);
-        sigaction(SIGTERM, &stop, &oldTerm);
-        struct sigaction ignore {};
-        ignore.sa_handler = SIG_IGN;
-        sigemptyset(&ignore.sa_mask);
-        sigaction(SIGPIPE, &ignore, &oldPipe);
-    }
-    ~SignalGuard() {
-        sigaction(SIGINT, &oldInt, nullptr);
-        sigaction(SIGTERM, &oldTerm, nullptr);
-        sigaction(SIGPIPE, &oldPipe, nullptr);
-    }
-};
-
-struct Interrupted {
-    int signal;
-};
-
-int reportInterrupted(std::ostream& err, int signal) {
-    err << "\ncgem: interrupted by signal " << signal << "; no output was left behind\n";
-    return 128 + signal;
-}
-
-struct FrameOptions {
-    std::string size;  // "WxH"
-    int fps = 0;
-    std::string codec;
-    std::optional<int> crf;
-    std::string bitrate;
-    std::string quality;
-    int samples = 4;
-};
-
-void addFrameOptions(CLI::App* cmd, FrameOptions& o, bool withFps) {
-    cmd->add_option("-q,--quality", o.quality, "Preset: l 854x480@15, m 1280x720@30, h 1920x1080@60, k 3840x2160@60")
-        ->check(CLI::IsMember({"l", "m", "h", "k"}));
-    cmd->add_option("--size", o.size, "Frame size WxH (overrides the scene and -q)");
-    if (withFps) cmd->add_option("--fps", o.fps, "Frames per second (overrides the scene and -q)")->check(CLI::Range(1, kMaxFps));
-    cmd->add_option("--samples", o.samples, "MSAA samples per pixel (1 = off)")->capture_default_str()->check(CLI::Range(1, 16));
-}
-
-void applyFrameOptions(const FrameOptions& o, scene::Settings& s) {
-    if (o.quality == "l") s.width = 854, s.height = 480, s.fps = 15;
-    if (o.quality == "m") s.width = 1280, s.height = 720, s.fps = 30;
-    if (o.quality == "h") s.width = 1920, s.height = 1080, s.fps = 60;
-    if (o.quality == "k") s.width = 3840, s.height = 2160, s.fps = 60;
-    if (!o.size.empty()) {
-        int w = 0, h = 0;
-        char x = 0, extra = 0;
-        std::istringstream in(o.size);
-        if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w <= 0 || h <= 0 || w > kMaxFrameSide ||
-            h > kMaxFrameSide)
-            throw InputError("--size: expected WxH with each side in 1.." + std::to_string(kMaxFrameSide) +
-                             ", e.g. 1280x720; got '" + o.size + "'");
-        s.width = w, s.height = h;
-    }
-    if (o.fps > 0) s.fps = o.fps;
-}
-
-// Loads a scene and prints the warnings loading gave, grouped; also when it
-// fails, before the error.
-scene::Scene loadScene(const std::string& path, WarningPrinter& warnings) {
-    try {
-        scene::Scene sc = scene::loadSceneFile(path, warnings.sink());
-        warnings.flush();
-        return sc;
-    } catch (...) {
-        warnings.flush();
-        throw;
-    }
-}
-
-// Fonts are loaded only for scenes that have text.
-std::unique_ptr<text::Typesetter> typesetterFor(const scene::Scene& sc) {
-    if (!scene::usesLabels(sc)) return nullptr;
-    return std::make_unique<text::Typesetter>(text::Typesetter::defaultFonts());
-}
-
-// A --time must lie within the scene, 0..duration (NaN does not).
-double checkedTime(double timeSec, const scene::Settings& s) {
-    if (!(timeSec >= 0) || timeSec > s.durationSec)
-        throw InputError("--time " + exact(timeSec) + ": must be within the scene's duration, 0.." +
-                         exact(s.durationSec) + " s");
-    return timeSec;
-}
 
 // Text that runs off the frame is a mistake nobody sees until the video plays:
 // say so, once per object, with the first time it happens.
@@ -153,119 +44,6 @@ void warnClippedText(const DrawList& frame, const scene::Settings& s, double t, 
         warn(where + ": warning: " + what + " is cut off by the frame's edge at t = " + exact(t) + " s (" +
              std::to_string(s.width) + "x" + std::to_string(s.height) + "); move it inside or give it an offset");
     }
-}
-
-// Runs `work` for the frame at t; an InputError it throws (a frame over the
-// work budget) says when, as the evaluator's own errors do.
-template <class Work>
-auto atTime(double t, Work&& work) {
-    try {
-        return work();
-    } catch (const InputError& e) {
-        throw InputError(std::string(e.what()) + " (at t = " + exact(t) + " s)");
-    }
-}
-
-// ---- render ---------------------------------------------------------------
-
-int cmdRender(const std::string& scenePath, const std::vector<std::string>& outputs, const FrameOptions& fo,
-              std::ostream& err) {
-    WarningPrinter warnings(err);
-    scene::Scene sc = loadScene(scenePath, warnings);
-    applyFrameOptions(fo, sc.settings);
-    const scene::Settings& s = sc.settings;
-
-    // "-o CODEC:PATH" picks the codec of one output; --codec is for the rest.
-    // Without -o, the scene's own settings.output say where.
-    const std::vector<std::string>& chosen = outputs.empty() ? s.outputs : outputs;
-    if (chosen.empty())
-        throw InputError("no output: give -o FILE (e.g. -o out/clip.mp4), or settings: {output: ...} in " + scenePath);
-    std::vector<encode::OutputRequest> requests;
-    for (const auto& o : chosen) requests.push_back(encode::parseOutputArgument(o));
-    if (std::count_if(requests.begin(), requests.end(), [](const auto& r) { return r.path == "-"; }) > 1)
-        throw InputError("-o -: standard output can be given only once");
-
-    const long long frames = scene::frameCount(s);
-    render::checkBufferBudget({s.width, s.height, fo.samples});  // a size too large is bad input, before any output opens
-    SignalGuard signals;  // before anything is opened; also ignores SIGPIPE (a closed pipe is a write error)
-    encode::VideoSettings vs;
-    vs.stopRequested = [] { return gStopSignal != 0; };
-    vs.width = s.width;
-    vs.height = s.height;
-    vs.fps = s.fps;
-    vs.codec = fo.codec;
-    vs.crf = fo.crf;
-    if (!fo.bitrate.empty()) vs.bitRate = encode::parseBitRate(fo.bitrate);
-    vs.frameCount = frames;  // lets GIF refuse a clip too long to buffer before rendering it
-    // Open every output before rendering, so a bad path fails in milliseconds.
-    std::vector<std::unique_ptr<encode::FrameSink>> sinks;
-    for (const auto& r : requests) {
-        encode::VideoSettings each = vs;
-        if (!r.codec.empty()) each.codec = r.codec;
-        sinks.push_back(encode::openVideoOutput(r.path, each));
-    }
-
-    auto context = render::createOffscreenContext();
-    const auto typesetter = typesetterFor(sc);
-    render::Renderer renderer(*context, {s.width, s.height, fo.samples}, typesetter.get());
-    renderer.stopWhen(vs.stopRequested);
-    Progress progress(scenePath, frames);
-    FrameSource source(sc, s.width, s.height, typesetter.get(), warnings.sink());
-    DrawList drawnFrame;  // the frame `image` shows
-    ImageRGBA8 image;
-    long long drawn = 0;
-    for (long long i = 0; i < frames; ++i) {
-        if (gStopSignal) throw Interrupted{gStopSignal};
-        // Time is an argument: frame i is at i / fps, and is the still at that time.
-        const double t = static_cast<double>(i) / s.fps;
-        DrawList frame = source.at(t);
-        // In a hold the frame equals the one before: the same pixels, sent again.
-        if (drawn == 0 || !(frame == drawnFrame)) {
-            image = atTime(t, [&] { return renderer.render(frame); });
-            drawnFrame = std::move(frame);
-            ++drawn;
-        }
-        for (auto& sink : sinks) sink->write(image);
-        progress.update(i + 1);
-    }
-    try {
-        for (auto& sink : sinks) sink->finish();
-    } catch (const encode::Stopped&) {
-        throw Interrupted{gStopSignal};
-    }
-    progress.finish();
-    warnings.flush();  // any a frame gave that loading did not
-    for (const auto& r : requests)
-        if (r.path != "-")
-            err << "wrote " << r.path << " (" << s.width << "x" << s.height << ", " << s.fps << " fps, " << frames
-                << " frames, " << drawn << " drawn)\n";
-    return 0;
-}
-
-// ---- still ----------------------------------------------------------------
-
-int cmdStill(const std::string& scenePath, std::optional<double> time, const std::string& output, const FrameOptions& fo,
-             std::ostream& err) {
-    WarningPrinter warnings(err);
-    scene::Scene sc = loadScene(scenePath, warnings);
-    applyFrameOptions(fo, sc.settings);
-    // Without --time: the end of the scene, where a figure settles.
-    const double timeSec = checkedTime(time.value_or(sc.settings.durationSec), sc.settings);
-    render::checkBufferBudget({sc.settings.width, sc.settings.height, fo.samples});
-    SignalGuard signals;
-    auto context = render::createOffscreenContext();
-    const auto typesetter = typesetterFor(sc);
-    render::Renderer renderer(*context, {sc.settings.width, sc.settings.height, fo.samples}, typesetter.get());
-    renderer.stopWhen([] { return gStopSignal != 0; });
-    const DrawList frame = FrameSource(sc, sc.settings.width, sc.settings.height, typesetter.get(), warnings.sink())
-                               .at(timeSec);
-    const ImageRGBA8 image = atTime(timeSec, [&] { return renderer.render(frame); });
-    if (gStopSignal) throw Interrupted{gStopSignal};  // asked to stop: write nothing
-    imageio::writeStill(output, image);
-    warnings.flush();
-    err << "wrote " << output << " (" << sc.settings.width << "x" << sc.settings.height << ", t = " << timeSec
-        << " s)\n";
-    return 0;
 }
 
 // ---- check ----------------------------------------------------------------
@@ -339,56 +117,6 @@ int cmdLint(const std::string& scenePath, const std::vector<std::string>& sizes,
     err << scenePath << ": " << (problems ? std::to_string(problems) + " layout problem" + (problems == 1 ? "" : "s") : "lint clean")
         << "\n";
     return problems ? 1 : 0;
-}
-
-// ---- sheet ----------------------------------------------------------------
-
-// One picture of a contact sheet: an image file as it is, or a scene's frame
-// (SCENE.yaml: its middle; SCENE.yaml@T or @end: that time) rendered at twice
-// the cell width, so the sheet's downscale keeps edges smooth.
-sheet::SheetItem sheetItem(const std::string& input, int cellWidth, std::unique_ptr<render::GlContext>& context,
-                           WarningPrinter& warnings) {
-    const std::size_t at = input.rfind('@');
-    const std::string path = at == std::string::npos ? input : input.substr(0, at);
-    const std::string ext = std::filesystem::path(path).extension().string();
-    const std::string stem = std::filesystem::path(path).stem().string();
-    if (ext != ".yaml" && ext != ".yml") return {imageio::readImage(input), stem};
-    scene::Scene sc = loadScene(path, warnings);
-    double t = sc.settings.durationSec / 2;
-    if (at != std::string::npos) {
-        const std::string when = input.substr(at + 1);
-        if (when == "end") t = sc.settings.durationSec;
-        else if (!scene::parseNumber(when, t)) throw InputError(input + ": expected SCENE@SECONDS or SCENE@end");
-        t = checkedTime(t, sc.settings);
-    }
-    const int w = std::min(sc.settings.width, 2 * cellWidth);
-    const int h = std::max(1, static_cast<int>(std::lround(double(sc.settings.height) * w / sc.settings.width)));
-    if (!context) context = render::createOffscreenContext();
-    const auto typesetter = typesetterFor(sc);
-    render::Renderer renderer(*context, {w, h, 4}, typesetter.get());
-    renderer.stopWhen([] { return gStopSignal != 0; });
-    const DrawList frame = FrameSource(sc, w, h, typesetter.get(), warnings.sink()).at(t);
-    return {atTime(t, [&] { return renderer.render(frame); }), stem + " (t = " + exact(t) + " s)"};
-}
-
-int cmdSheet(const std::vector<std::string>& inputs, const std::string& output, const sheet::SheetLayout& layout,
-             std::ostream& err) {
-    WarningPrinter warnings(err);
-    SignalGuard signals;
-    std::unique_ptr<render::GlContext> context;
-    std::vector<sheet::SheetItem> items;
-    for (const std::string& input : inputs) {
-        if (gStopSignal) throw Interrupted{gStopSignal};
-        items.push_back(sheetItem(input, layout.cellWidth, context, warnings));
-    }
-    const text::Typesetter typesetter(text::Typesetter::defaultFonts());
-    const ImageRGBA8 sheetImage = sheet::composeSheet(items, layout, typesetter);
-    if (gStopSignal) throw Interrupted{gStopSignal};
-    imageio::writeStill(output, sheetImage);
-    warnings.flush();
-    err << "wrote " << output << " (" << sheetImage.width() << "x" << sheetImage.height() << ", " << items.size()
-        << " pictures)\n";
-    return 0;
 }
 
 // ---- eval -----------------------------------------------------------------
@@ -480,49 +208,19 @@ int cmdMatrix(const std::string& axisText, const std::string& angleText, bool js
 
 }  // namespace
 
-int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, MediaCommands* media) {
     CLI::App app{"cgem: renders the media of \"Rotation About an Arbitrary Axis\" from scene files, headless.", "cgem"};
     app.set_version_flag("--version", kVersion);
     app.require_subcommand(1);
     app.fallthrough(false);
 
-    std::string scenePath, axisText, angleText, stillOut;
-    std::vector<std::string> outputs;
-    std::optional<double> timeSec;  // unset: still, the end of the scene; eval, 0
-    bool json = false;
-    FrameOptions fo;
-
-    auto* render = app.add_subcommand(
-        "render", "Render a scene to video (.mp4, .webm, .avi, .gif, DIR/ for PNGs, .y4m, or - for y4m on stdout)");
-    render->add_option("scene", scenePath, "Scene file (YAML)")->required();
-    render->add_option("-o,--output", outputs,
-                       "Output: FILE.mp4|.webm|.avi|.gif|.y4m, DIR/ (PNG sequence) or - (y4m on stdout); "
-                       "CODEC:OUTPUT picks that output's codec (e.g. divx:out.avi); repeat for several outputs "
-                       "from one render (default: the scene's settings.output)");
-    addFrameOptions(render, fo, true);
-    // The names come from src/encode's format table, so a codec added there shows up here.
-    render
-        ->add_option("--codec", fo.codec,
-                     "Codec for outputs without a CODEC: prefix (default: the container's first): " +
-                         encode::codecChoicesText())
-        ->check(CLI::Validator(
-            [](std::string& name) {
-                return encode::isCodecName(name) ? std::string()
-                                                 : "unknown codec '" + name + "'; codecs: " + encode::codecChoicesText();
-            },
-            "CODEC"));
-    render->add_option("--crf", fo.crf,
-                       "Constant quality where the codec has one: h264 0..51 (default 18), hevc 0..51 (22), "
-                       "vp9 0..63 (31), av1 1..63 (32), msmpeg4v3 and divx quantizer 1..31 (3)");
-    render->add_option("--bitrate", fo.bitrate,
-                       "Average bit rate instead of constant quality, e.g. 2500k or 2.5M (h264, hevc, vp9, av1, "
-                       "msmpeg4v3, divx)");
-
-    auto* still = app.add_subcommand("still", "Render one frame of a scene to an image (.png; .tif, .jpg and .exr work too)");
-    still->add_option("scene", scenePath, "Scene file (YAML)")->required();
-    still->add_option("-t,--time", timeSec, "Time in seconds (default: the end of the scene, where figures settle)");
-    still->add_option("-o,--output", stillOut, "Output image")->required();
-    addFrameOptions(still, fo, false);
+    ParsedArgs parsed;
+    std::string& scenePath = parsed.scenePath;
+    std::optional<double>& timeSec = parsed.timeSec;
+    bool& json = parsed.json;
+    FrameOptions& fo = parsed.fo;
+    std::string axisText, angleText;
+    if (media) media->add(app, parsed);  // render, still, sheet
 
     auto* check = app.add_subcommand("check", "Validate a scene without rendering (no GL needed)");
     check->add_option("scene", scenePath, "Scene file (YAML)")->required();
@@ -536,16 +234,6 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     lintCmd->add_option("scene", scenePath, "Scene file (YAML)")->required();
     lintCmd->add_option("--size", lintSizes, "Frame size WxH to lint at; give it again for more (default: the scene's)");
     lintCmd->add_option("--every", lintEvery, "Seconds between the frames looked at (default 0.1; the last frame always)");
-
-    std::vector<std::string> sheetInputs;
-    std::string sheetOut;
-    sheet::SheetLayout sheetLayout;
-    auto* sheetCmd = app.add_subcommand("sheet", "Put pictures in one grid, each captioned: image files, or scenes "
-                                                 "(SCENE.yaml: its middle frame; SCENE.yaml@T or @end)");
-    sheetCmd->add_option("inputs", sheetInputs, "Images (.png, .jpg, ...) and scenes")->required();
-    sheetCmd->add_option("-o,--output", sheetOut, "The sheet image (.png, .jpg, .tif)")->required();
-    sheetCmd->add_option("--columns", sheetLayout.columns, "Pictures per row")->capture_default_str();
-    sheetCmd->add_option("--cell-width", sheetLayout.cellWidth, "Width of every picture, pixels")->capture_default_str();
 
     auto* eval = app.add_subcommand("eval", "Print every named value of a scene at a time, as the file lists them (no GL needed)");
     eval->add_option("scene", scenePath, "Scene file (YAML)")->required();
@@ -575,12 +263,11 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     }
 
     try {
-        if (*render) return cmdRender(scenePath, outputs, fo, err);
-        if (*still) return cmdStill(scenePath, timeSec, stillOut, fo, err);
+        if (media)
+            if (const std::optional<int> code = media->runChosen(parsed, out, err)) return *code;
         if (*check) return cmdCheck(scenePath, fo, out, err);
         if (*eval) return cmdEval(scenePath, timeSec, json, out, err);
         if (*lintCmd) return cmdLint(scenePath, lintSizes, lintEvery, fo, out, err);
-        if (*sheetCmd) return cmdSheet(sheetInputs, sheetOut, sheetLayout, err);
         if (*matrix) return cmdMatrix(axisText, angleText, json, out, err);
     } catch (const InputError& e) {
         const std::string msg = e.what();
@@ -599,6 +286,14 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         return 1;
     }
     return 2;
+}
+
+bool needsMediaCommands(const std::vector<std::string>& args) {
+    if (args.empty()) return false;
+    // The full help lists every command; render, still and sheet are media commands.
+    for (const char* name : {"render", "still", "sheet", "--help", "-h"})
+        if (args[0] == name) return true;
+    return false;
 }
 
 }  // namespace cgem::cli

@@ -1,6 +1,7 @@
 // Drives the CLI in-process through cli::run (same code path as the binary),
 // asserting exit codes, messages and outputs.
 #include "cli/cli.hpp"
+#include "cli/media_commands.hpp"
 #include "cli/warnings.hpp"
 #include "core/limits.hpp"
 #include "encode/frame_sink.hpp"
@@ -29,7 +30,7 @@ struct Result {
 
 Result run(std::vector<std::string> args) {
     std::ostringstream out, err;
-    int code = cgem::cli::run(args, out, err);
+    int code = cgem::cli::run(args, out, err, cgem::cli::makeMediaCommands().get());
     return {code, out.str(), err.str()};
 }
 
@@ -534,6 +535,48 @@ TEST(CliBinary, LostStandardOutputExitsOneNotZero) {
     EXPECT_EQ(status(cgem + " matrix --axis 1,0,0 --angle 90deg --json > /dev/full 2>/dev/null"), 1);
     EXPECT_EQ(status(cgem + " --version > /dev/full 2>/dev/null"), 1);
     EXPECT_EQ(status(cgem + " matrix --axis 1,0,0 --angle 90deg >&- 2>/dev/null"), 1);
+}
+
+// The light binary starts fast because it loads none of the heavy libraries:
+// its dynamic dependencies name no GL, codec or image library, while
+// cgem-media's do; and what cgem hands over still works, through cgem-media.
+TEST(CliBinary, TheLightBinaryLoadsNoGlCodecOrImageLibrary) {
+    const std::string cgem = CGEM_BINARY;
+    auto libraries = [](const std::string& binary) {
+        std::string all;
+        FILE* pipe = ::popen(("ldd '" + binary + "' 2>&1").c_str(), "r");
+        if (!pipe) return all;
+        char buf[512];
+        while (std::fgets(buf, sizeof buf, pipe)) all += buf;
+        ::pclose(pipe);
+        return all;
+    };
+    const std::string light = libraries(cgem);
+    const std::string media = libraries((fs::path(cgem).parent_path() / "cgem-media").string());
+    ASSERT_NE(light.find("libc.so"), std::string::npos) << light;
+    for (const char* heavy : {"libOSMesa", "libavcodec", "libavformat", "libswscale", "libOpenImageIO", "libLLVM"}) {
+        EXPECT_EQ(light.find(heavy), std::string::npos) << "cgem loads " << heavy;
+        if (std::string(heavy) != "libLLVM") {
+            EXPECT_NE(media.find(heavy), std::string::npos) << "cgem-media should load " << heavy;
+        }
+    }
+}
+
+TEST(CliBinary, WithoutCgemMediaBesideItRenderSaysWhatIsMissing) {
+    const fs::path dir = fs::temp_directory_path() / ("cgem_alone_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    fs::copy_file(CGEM_BINARY, dir / "cgem");
+    const std::string out = (dir / "out.txt").string();
+    const int raw = std::system(("'" + (dir / "cgem").string() + "' render x.yaml -o x.mp4 2>'" + out + "'").c_str());
+    EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 1);
+    std::ifstream in(out);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("cgem-media"), std::string::npos) << text;
+    EXPECT_NE(text.find((dir / "cgem-media").string()), std::string::npos) << "names where it looked: " << text;
+    // The light commands still work alone.
+    EXPECT_EQ(std::system(("'" + (dir / "cgem").string() + "' matrix --axis 0,0,1 --angle 90deg >/dev/null").c_str()), 0);
+    fs::remove_all(dir);
 }
 
 }  // namespace

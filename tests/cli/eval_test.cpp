@@ -2,6 +2,7 @@
 // checked against an independent computation (GLM's own rotation) and against
 // the evaluator's doubles exactly (what is printed reads back as the same double).
 #include "cli/cli.hpp"
+#include "cli/media_commands.hpp"
 #include "cli/value_text.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/load_yaml.hpp"
@@ -31,7 +32,7 @@ struct Result {
 
 Result run(std::vector<std::string> args) {
     std::ostringstream out, err;
-    const int code = cgem::cli::run(args, out, err);
+    const int code = cgem::cli::run(args, out, err, cgem::cli::makeMediaCommands().get());
     return {code, out.str(), err.str()};
 }
 

@@ -1,0 +1,71 @@
+#include "cli/command_support.hpp"
+
+#include "core/limits.hpp"
+#include "scene/load_yaml.hpp"
+
+#include <sstream>
+
+namespace cgem::cli {
+
+std::atomic<int> gStopSignal{0};
+
+int reportInterrupted(std::ostream& err, int signal) {
+    err << "\ncgem: interrupted by signal " << signal << "; no output was left behind\n";
+    return 128 + signal;
+}
+
+
+void addFrameOptions(CLI::App* cmd, FrameOptions& o, bool withFps) {
+    cmd->add_option("-q,--quality", o.quality, "Preset: l 854x480@15, m 1280x720@30, h 1920x1080@60, k 3840x2160@60")
+        ->check(CLI::IsMember({"l", "m", "h", "k"}));
+    cmd->add_option("--size", o.size, "Frame size WxH (overrides the scene and -q)");
+    if (withFps) cmd->add_option("--fps", o.fps, "Frames per second (overrides the scene and -q)")->check(CLI::Range(1, kMaxFps));
+    cmd->add_option("--samples", o.samples, "MSAA samples per pixel (1 = off)")->capture_default_str()->check(CLI::Range(1, 16));
+}
+
+void applyFrameOptions(const FrameOptions& o, scene::Settings& s) {
+    if (o.quality == "l") s.width = 854, s.height = 480, s.fps = 15;
+    if (o.quality == "m") s.width = 1280, s.height = 720, s.fps = 30;
+    if (o.quality == "h") s.width = 1920, s.height = 1080, s.fps = 60;
+    if (o.quality == "k") s.width = 3840, s.height = 2160, s.fps = 60;
+    if (!o.size.empty()) {
+        int w = 0, h = 0;
+        char x = 0, extra = 0;
+        std::istringstream in(o.size);
+        if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w <= 0 || h <= 0 || w > kMaxFrameSide ||
+            h > kMaxFrameSide)
+            throw InputError("--size: expected WxH with each side in 1.." + std::to_string(kMaxFrameSide) +
+                             ", e.g. 1280x720; got '" + o.size + "'");
+        s.width = w, s.height = h;
+    }
+    if (o.fps > 0) s.fps = o.fps;
+}
+
+// Loads a scene and prints the warnings loading gave, grouped; also when it
+// fails, before the error.
+scene::Scene loadScene(const std::string& path, WarningPrinter& warnings) {
+    try {
+        scene::Scene sc = scene::loadSceneFile(path, warnings.sink());
+        warnings.flush();
+        return sc;
+    } catch (...) {
+        warnings.flush();
+        throw;
+    }
+}
+
+// Fonts are loaded only for scenes that have text.
+std::unique_ptr<text::Typesetter> typesetterFor(const scene::Scene& sc) {
+    if (!scene::usesLabels(sc)) return nullptr;
+    return std::make_unique<text::Typesetter>(text::Typesetter::defaultFonts());
+}
+
+// A --time must lie within the scene, 0..duration (NaN does not).
+double checkedTime(double timeSec, const scene::Settings& s) {
+    if (!(timeSec >= 0) || timeSec > s.durationSec)
+        throw InputError("--time " + exact(timeSec) + ": must be within the scene's duration, 0.." +
+                         exact(s.durationSec) + " s");
+    return timeSec;
+}
+
+}  // namespace cgem::cli

@@ -1,0 +1,269 @@
+#include "cli/media_commands.hpp"
+
+#include "cli/command_support.hpp"
+#include "cli/frame_source.hpp"
+#include "cli/progress.hpp"
+#include "encode/frame_sink.hpp"
+#include "encode/video_formats.hpp"
+#include "imageio/still_writer.hpp"
+#include "render/renderer.hpp"
+#include "render/work_budget.hpp"
+#include "scene/evaluate.hpp"
+#include "scene/numbers.hpp"
+#include "sheet/contact_sheet.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <csignal>
+#include <filesystem>
+
+namespace cgem::cli {
+
+namespace {
+
+extern "C" void onStopSignal(int sig) { gStopSignal = sig; }
+
+// Installed before any output is opened. Without SA_RESTART, so a write
+// blocked on a full pipe returns (EINTR) instead of ignoring the signal until
+// the reader goes away.
+struct SignalGuard {
+    struct sigaction oldInt {}, oldTerm {}, oldPipe {};
+    SignalGuard() {
+        gStopSignal = 0;
+        struct sigaction stop {};
+        stop.sa_handler = onStopSignal;
+        sigemptyset(&stop.sa_mask);
+        stop.sa_flags = 0;
+        sigaction(SIGINT, &stop, &oldInt);
+        sigaction(SIGTERM, &stop, &oldTerm);
+        struct sigaction ignore {};
+        ignore.sa_handler = SIG_IGN;
+        sigemptyset(&ignore.sa_mask);
+        sigaction(SIGPIPE, &ignore, &oldPipe);
+    }
+    ~SignalGuard() {
+        sigaction(SIGINT, &oldInt, nullptr);
+        sigaction(SIGTERM, &oldTerm, nullptr);
+        sigaction(SIGPIPE, &oldPipe, nullptr);
+    }
+};
+
+// ---- render ---------------------------------------------------------------
+
+int cmdRender(const std::string& scenePath, const std::vector<std::string>& outputs, const FrameOptions& fo,
+              std::ostream& err) {
+    WarningPrinter warnings(err);
+    scene::Scene sc = loadScene(scenePath, warnings);
+    applyFrameOptions(fo, sc.settings);
+    const scene::Settings& s = sc.settings;
+
+    // "-o CODEC:PATH" picks the codec of one output; --codec is for the rest.
+    // Without -o, the scene's own settings.output say where.
+    const std::vector<std::string>& chosen = outputs.empty() ? s.outputs : outputs;
+    if (chosen.empty())
+        throw InputError("no output: give -o FILE (e.g. -o out/clip.mp4), or settings: {output: ...} in " + scenePath);
+    std::vector<encode::OutputRequest> requests;
+    for (const auto& o : chosen) requests.push_back(encode::parseOutputArgument(o));
+    if (std::count_if(requests.begin(), requests.end(), [](const auto& r) { return r.path == "-"; }) > 1)
+        throw InputError("-o -: standard output can be given only once");
+
+    const long long frames = scene::frameCount(s);
+    render::checkBufferBudget({s.width, s.height, fo.samples});  // a size too large is bad input, before any output opens
+    SignalGuard signals;  // before anything is opened; also ignores SIGPIPE (a closed pipe is a write error)
+    encode::VideoSettings vs;
+    vs.stopRequested = [] { return gStopSignal != 0; };
+    vs.width = s.width;
+    vs.height = s.height;
+    vs.fps = s.fps;
+    vs.codec = fo.codec;
+    vs.crf = fo.crf;
+    if (!fo.bitrate.empty()) vs.bitRate = encode::parseBitRate(fo.bitrate);
+    vs.frameCount = frames;  // lets GIF refuse a clip too long to buffer before rendering it
+    // Open every output before rendering, so a bad path fails in milliseconds.
+    std::vector<std::unique_ptr<encode::FrameSink>> sinks;
+    for (const auto& r : requests) {
+        encode::VideoSettings each = vs;
+        if (!r.codec.empty()) each.codec = r.codec;
+        sinks.push_back(encode::openVideoOutput(r.path, each));
+    }
+
+    auto context = render::createOffscreenContext();
+    const auto typesetter = typesetterFor(sc);
+    render::Renderer renderer(*context, {s.width, s.height, fo.samples}, typesetter.get());
+    renderer.stopWhen(vs.stopRequested);
+    Progress progress(scenePath, frames);
+    FrameSource source(sc, s.width, s.height, typesetter.get(), warnings.sink());
+    DrawList drawnFrame;  // the frame `image` shows
+    ImageRGBA8 image;
+    long long drawn = 0;
+    for (long long i = 0; i < frames; ++i) {
+        if (gStopSignal) throw Interrupted{gStopSignal};
+        // Time is an argument: frame i is at i / fps, and is the still at that time.
+        const double t = static_cast<double>(i) / s.fps;
+        DrawList frame = source.at(t);
+        // In a hold the frame equals the one before: the same pixels, sent again.
+        if (drawn == 0 || !(frame == drawnFrame)) {
+            image = atTime(t, [&] { return renderer.render(frame); });
+            drawnFrame = std::move(frame);
+            ++drawn;
+        }
+        for (auto& sink : sinks) sink->write(image);
+        progress.update(i + 1);
+    }
+    try {
+        for (auto& sink : sinks) sink->finish();
+    } catch (const encode::Stopped&) {
+        throw Interrupted{gStopSignal};
+    }
+    progress.finish();
+    warnings.flush();  // any a frame gave that loading did not
+    for (const auto& r : requests)
+        if (r.path != "-")
+            err << "wrote " << r.path << " (" << s.width << "x" << s.height << ", " << s.fps << " fps, " << frames
+                << " frames, " << drawn << " drawn)\n";
+    return 0;
+}
+
+// ---- still ----------------------------------------------------------------
+
+int cmdStill(const std::string& scenePath, std::optional<double> time, const std::string& output, const FrameOptions& fo,
+             std::ostream& err) {
+    WarningPrinter warnings(err);
+    scene::Scene sc = loadScene(scenePath, warnings);
+    applyFrameOptions(fo, sc.settings);
+    // Without --time: the end of the scene, where a figure settles.
+    const double timeSec = checkedTime(time.value_or(sc.settings.durationSec), sc.settings);
+    render::checkBufferBudget({sc.settings.width, sc.settings.height, fo.samples});
+    SignalGuard signals;
+    auto context = render::createOffscreenContext();
+    const auto typesetter = typesetterFor(sc);
+    render::Renderer renderer(*context, {sc.settings.width, sc.settings.height, fo.samples}, typesetter.get());
+    renderer.stopWhen([] { return gStopSignal != 0; });
+    const DrawList frame = FrameSource(sc, sc.settings.width, sc.settings.height, typesetter.get(), warnings.sink())
+                               .at(timeSec);
+    const ImageRGBA8 image = atTime(timeSec, [&] { return renderer.render(frame); });
+    if (gStopSignal) throw Interrupted{gStopSignal};  // asked to stop: write nothing
+    imageio::writeStill(output, image);
+    warnings.flush();
+    err << "wrote " << output << " (" << sc.settings.width << "x" << sc.settings.height << ", t = " << timeSec
+        << " s)\n";
+    return 0;
+}
+
+// ---- sheet ----------------------------------------------------------------
+
+// One picture of a contact sheet: an image file as it is, or a scene's frame
+// (SCENE.yaml: its middle; SCENE.yaml@T or @end: that time) rendered at twice
+// the cell width, so the sheet's downscale keeps edges smooth.
+sheet::SheetItem sheetItem(const std::string& input, int cellWidth, std::unique_ptr<render::GlContext>& context,
+                           WarningPrinter& warnings) {
+    const std::size_t at = input.rfind('@');
+    const std::string path = at == std::string::npos ? input : input.substr(0, at);
+    const std::string ext = std::filesystem::path(path).extension().string();
+    const std::string stem = std::filesystem::path(path).stem().string();
+    if (ext != ".yaml" && ext != ".yml") return {imageio::readImage(input), stem};
+    scene::Scene sc = loadScene(path, warnings);
+    double t = sc.settings.durationSec / 2;
+    if (at != std::string::npos) {
+        const std::string when = input.substr(at + 1);
+        if (when == "end") t = sc.settings.durationSec;
+        else if (!scene::parseNumber(when, t)) throw InputError(input + ": expected SCENE@SECONDS or SCENE@end");
+        t = checkedTime(t, sc.settings);
+    }
+    const int w = std::min(sc.settings.width, 2 * cellWidth);
+    const int h = std::max(1, static_cast<int>(std::lround(double(sc.settings.height) * w / sc.settings.width)));
+    if (!context) context = render::createOffscreenContext();
+    const auto typesetter = typesetterFor(sc);
+    render::Renderer renderer(*context, {w, h, 4}, typesetter.get());
+    renderer.stopWhen([] { return gStopSignal != 0; });
+    const DrawList frame = FrameSource(sc, w, h, typesetter.get(), warnings.sink()).at(t);
+    return {atTime(t, [&] { return renderer.render(frame); }), stem + " (t = " + exact(t) + " s)"};
+}
+
+int cmdSheet(const std::vector<std::string>& inputs, const std::string& output, const sheet::SheetLayout& layout,
+             std::ostream& err) {
+    WarningPrinter warnings(err);
+    SignalGuard signals;
+    std::unique_ptr<render::GlContext> context;
+    std::vector<sheet::SheetItem> items;
+    for (const std::string& input : inputs) {
+        if (gStopSignal) throw Interrupted{gStopSignal};
+        items.push_back(sheetItem(input, layout.cellWidth, context, warnings));
+    }
+    const text::Typesetter typesetter(text::Typesetter::defaultFonts());
+    const ImageRGBA8 sheetImage = sheet::composeSheet(items, layout, typesetter);
+    if (gStopSignal) throw Interrupted{gStopSignal};
+    imageio::writeStill(output, sheetImage);
+    warnings.flush();
+    err << "wrote " << output << " (" << sheetImage.width() << "x" << sheetImage.height() << ", " << items.size()
+        << " pictures)\n";
+    return 0;
+}
+
+class Media final : public MediaCommands {
+public:
+    void add(CLI::App& app, ParsedArgs& args) override {
+        render_ = app.add_subcommand(
+            "render", "Render a scene to video (.mp4, .webm, .avi, .gif, DIR/ for PNGs, .y4m, or - for y4m on stdout)");
+        render_->add_option("scene", args.scenePath, "Scene file (YAML)")->required();
+        render_->add_option("-o,--output", outputs_,
+                           "Output: FILE.mp4|.webm|.avi|.gif|.y4m, DIR/ (PNG sequence) or - (y4m on stdout); "
+                           "CODEC:OUTPUT picks that output's codec (e.g. divx:out.avi); repeat for several outputs "
+                           "from one render (default: the scene's settings.output)");
+        addFrameOptions(render_, args.fo, true);
+        // The names come from src/encode's format table, so a codec added there shows up here.
+        render_
+            ->add_option("--codec", args.fo.codec,
+                         "Codec for outputs without a CODEC: prefix (default: the container's first): " +
+                             encode::codecChoicesText())
+            ->check(CLI::Validator(
+                [](std::string& name) {
+                    return encode::isCodecName(name) ? std::string()
+                                                     : "unknown codec '" + name + "'; codecs: " + encode::codecChoicesText();
+                },
+                "CODEC"));
+        render_->add_option("--crf", args.fo.crf,
+                           "Constant quality where the codec has one: h264 0..51 (default 18), hevc 0..51 (22), "
+                           "vp9 0..63 (31), av1 1..63 (32), msmpeg4v3 and divx quantizer 1..31 (3)");
+        render_->add_option("--bitrate", args.fo.bitrate,
+                           "Average bit rate instead of constant quality, e.g. 2500k or 2.5M (h264, hevc, vp9, av1, "
+                           "msmpeg4v3, divx)");
+
+        still_ = app.add_subcommand("still", "Render one frame of a scene to an image (.png; .tif, .jpg and .exr work too)");
+        still_->add_option("scene", args.scenePath, "Scene file (YAML)")->required();
+        still_->add_option("-t,--time", args.timeSec, "Time in seconds (default: the end of the scene, where figures settle)");
+        still_->add_option("-o,--output", stillOut_, "Output image")->required();
+        addFrameOptions(still_, args.fo, false);
+
+        sheet_ = app.add_subcommand("sheet", "Put pictures in one grid, each captioned: image files, or scenes "
+                                                     "(SCENE.yaml: its middle frame; SCENE.yaml@T or @end)");
+        sheet_->add_option("inputs", sheetInputs_, "Images (.png, .jpg, ...) and scenes")->required();
+        sheet_->add_option("-o,--output", sheetOut_, "The sheet image (.png, .jpg, .tif)")->required();
+        sheet_->add_option("--columns", sheetLayout_.columns, "Pictures per row")->capture_default_str();
+        sheet_->add_option("--cell-width", sheetLayout_.cellWidth, "Width of every picture, pixels")->capture_default_str();
+    }
+
+    std::optional<int> runChosen(const ParsedArgs& args, std::ostream&, std::ostream& err) override {
+        if (*render_) return cmdRender(args.scenePath, outputs_, args.fo, err);
+        if (*still_) return cmdStill(args.scenePath, args.timeSec, stillOut_, args.fo, err);
+        if (*sheet_) return cmdSheet(sheetInputs_, sheetOut_, sheetLayout_, err);
+        return std::nullopt;
+    }
+
+private:
+    CLI::App* render_ = nullptr;
+    CLI::App* still_ = nullptr;
+    CLI::App* sheet_ = nullptr;
+    std::vector<std::string> outputs_;
+    std::string stillOut_;
+    std::vector<std::string> sheetInputs_;
+    std::string sheetOut_;
+    sheet::SheetLayout sheetLayout_;
+};
+
+}  // namespace
+
+std::unique_ptr<MediaCommands> makeMediaCommands() { return std::make_unique<Media>(); }
+
+}  // namespace cgem::cli

@@ -1,0 +1,57 @@
+#include "cli/process.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+
+namespace cgem::cli {
+
+int runProcess(const std::vector<std::string>& args, MediaCommands* media) {
+    // A file-size limit (ulimit -f) makes write() fail with EFBIG, reported like
+    // a full disk, instead of killing the process with nothing said.
+    std::signal(SIGXFSZ, SIG_IGN);
+    int code = run(args, std::cout, std::cerr, media);
+    // Output that never reached its file is a failure: a full disk or a
+    // closed pipe must not exit 0.
+    std::cout.flush();
+    errno = 0;
+    const bool flushed = std::fflush(stdout) == 0;
+    const int flushError = errno;
+    const bool lost = !flushed || !std::cout || std::ferror(stdout) || std::fclose(stdout) != 0;
+    if (lost) {
+        const int why = flushError ? flushError : errno;
+        std::cerr << "cgem: error: writing standard output: " << (why ? std::strerror(why) : "write failed") << "\n";
+        if (code == 0) code = 1;
+    }
+    return code;
+}
+
+int execMedia(char** argv) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    std::vector<fs::path> tried;
+    if (!ec) {
+        for (const fs::path& candidate : {self.parent_path() / "cgem-media",
+                                          self.parent_path().parent_path() / "libexec" / "cgem" / "cgem-media"}) {
+            tried.push_back(candidate);
+            if (::access(candidate.c_str(), X_OK) == 0) {
+                ::execv(candidate.c_str(), argv);
+                std::cerr << "cgem: error: could not start " << candidate.string() << ": " << std::strerror(errno)
+                          << "\n";
+                return 1;
+            }
+        }
+    }
+    std::cerr << "cgem: error: render, still and sheet need cgem-media, which is not installed beside cgem";
+    for (const fs::path& p : tried) std::cerr << (p == tried.front() ? " (looked for " : ", ") << p.string();
+    std::cerr << (tried.empty() ? "" : ")") << "\n";
+    return 1;
+}
+
+}  // namespace cgem::cli

@@ -1,0 +1,18 @@
+#pragma once
+// main() for both binaries: runs the command line and makes output that never
+// reached standard output a failure, as coreutils' close_stdout does.
+#include "cli/cli.hpp"
+
+#include <string>
+#include <vector>
+
+namespace cgem::cli {
+
+int runProcess(const std::vector<std::string>& args, MediaCommands* media);
+
+// Replaces this process with cgem-media (beside this binary, or in
+// ../libexec/cgem/), given the same command line. Returns only on failure,
+// with the exit code after saying why.
+int execMedia(char** argv);
+
+}  // namespace cgem::cli

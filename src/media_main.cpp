@@ -1,0 +1,9 @@
+// cgem-media: every command, render, still and sheet included (cgem hands
+// those here; it can be run directly too).
+#include "cli/media_commands.hpp"
+#include "cli/process.hpp"
+
+int main(int argc, char** argv) {
+    const auto media = cgem::cli::makeMediaCommands();
+    return cgem::cli::runProcess(std::vector<std::string>(argv + 1, argv + argc), media.get());
+}

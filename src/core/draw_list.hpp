@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -230,16 +231,32 @@ struct DrawList {
     std::vector<ScreenMatrix> matrices;
     std::vector<DrawnBy> drawnBy;  // may be empty (hand-built frames)
 
+    // Where the object that drew each of the first `count` items of that
+    // kind is ("" when unknown), in one pass: for every label or shape of a
+    // large frame, where whereDrawn for each would be quadratic.
+    std::vector<std::string> whereEach(DrawnItem item, std::size_t count) const {
+        std::vector<std::string> out(count);
+        std::size_t begin = 0;
+        for (const DrawnBy& d : drawnBy) {
+            const std::size_t end = std::min(count, endOf(d, item));
+            for (std::size_t i = begin; i < end; ++i) out[i] = d.where;
+            begin = std::max(begin, end);
+        }
+        return out;
+    }
+
     // Where the object that drew item `index` of that kind is; "" when unknown.
     std::string whereDrawn(DrawnItem item, std::size_t index) const {
-        for (const DrawnBy& d : drawnBy) {
-            const std::size_t end = item == DrawnItem::Primitive ? d.primitivesEnd
-                                    : item == DrawnItem::Label   ? d.labelsEnd
-                                    : item == DrawnItem::Text    ? d.textsEnd
-                                                                 : d.matricesEnd;
-            if (index < end) return d.where;
-        }
+        for (const DrawnBy& d : drawnBy)
+            if (index < endOf(d, item)) return d.where;
         return "";
+    }
+
+    static std::size_t endOf(const DrawnBy& d, DrawnItem item) {
+        return item == DrawnItem::Primitive ? d.primitivesEnd
+               : item == DrawnItem::Label   ? d.labelsEnd
+               : item == DrawnItem::Text    ? d.textsEnd
+                                            : d.matricesEnd;
     }
     friend bool operator==(const DrawList&, const DrawList&) = default;
 };

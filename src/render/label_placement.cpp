@@ -31,6 +31,7 @@ constexpr double kStrayPerEm = 1.0;
 constexpr double kMinObstacleOpacity = 0.15;  // as the lint: fainter shapes are not judged
 
 constexpr double kLeavingBlocked = 2;  // or the hysteresis, when that is smaller
+constexpr std::size_t kMaxStrokesForSides = 8192;
 
 struct Box {
     double x0, y0, x1, y1;
@@ -181,13 +182,26 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
     const double scale = height_ / 720.0;
     // Who drew each label, and its number among that object's labels: a key
     // that stays the same from frame to frame.
+    // A frame with more automatic labels than settings_.maxLabels keeps them
+    // where the rule puts them: placement's work stays bounded, and is
+    // nothing for a frame without automatic labels.
+    std::size_t automatic = 0;
+    for (LabelPrim& label : frame.labels) {
+        label.placedPx.reset();
+        if (label.autoPlace && label.material.opacity > 0 && !label.markup.empty()) ++automatic;
+    }
+    if (automatic == 0 || automatic > settings_.maxLabels) return;
+
     const std::vector<ScreenStroke> strokes = screenStrokes(frame, width_, height_, kMinObstacleOpacity, 1u << 20);
+    // Sides to slide along are looked for among this many strokes at most.
+    const std::vector<ScreenStroke> noSides;
+    const std::vector<ScreenStroke>& sideStrokes = strokes.size() <= kMaxStrokesForSides ? strokes : noSides;
+    const std::vector<std::string> labelWhere = frame.whereEach(DrawnItem::Label, frame.labels.size());
     std::vector<Placing> placing;
     std::map<std::string, int> ordinal;
     for (std::size_t i = 0; i < frame.labels.size(); ++i) {
         LabelPrim& label = frame.labels[i];
-        label.placedPx.reset();
-        const std::string where = frame.whereDrawn(DrawnItem::Label, i);
+        const std::string& where = labelWhere[i];
         const std::string key = where + "#" + std::to_string(ordinal[where]++);
         if (!label.autoPlace || label.material.opacity <= 0 || label.markup.empty()) continue;
         const ScreenPoint anchor = projectToScreen(frame.camera, label.anchor, width_, height_);
@@ -195,12 +209,12 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
         const Extent e = boxOf(label);
         const ScreenPoint away = projectToScreen(frame.camera, label.awayFrom, width_, height_);
         Placing p{i, key, where, anchor.px, e.width, e.height, label.sizePx * scale,
-                  candidatesFor(label, anchor, away, e.width, e.height, scale, sideOf(label, strokes))};
+                  candidatesFor(label, anchor, away, e.width, e.height, scale, sideOf(label, sideStrokes))};
         if (auto it = chosen_.find(key); it != chosen_.end() && it->second < static_cast<int>(p.candidates.size()))
             p.previous = it->second;
         placing.push_back(std::move(p));
     }
-    if (placing.empty() || placing.size() > settings_.maxLabels) return;
+    if (placing.empty()) return;
 
     // What stays put: screen text, matrices, pinned labels.
     std::vector<Box> fixed;
@@ -212,10 +226,11 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
             fixed.push_back({m.center.x - m.radiusPx, m.center.y - m.radiusPx, m.center.x + m.radiusPx,
                              m.center.y + m.radiusPx});
 
+    const std::vector<std::string> primitiveWhere = frame.whereEach(DrawnItem::Primitive, frame.primitives.size());
     std::vector<std::string> strokeWhere;
     SampleGrid grid(width_, height_, 24.0);
     for (std::size_t s = 0; s < strokes.size(); ++s) {
-        strokeWhere.push_back(frame.whereDrawn(DrawnItem::Primitive, strokes[s].index));
+        strokeWhere.push_back(primitiveWhere[strokes[s].index]);
         for (glm::dvec2 p : strokes[s].samples) grid.add(p, static_cast<int>(s));
     }
 

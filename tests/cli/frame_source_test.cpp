@@ -217,6 +217,20 @@ objects:
     EXPECT_LT(std::abs(moved.y), 40) << "close beside it";
 }
 
+TEST(LabelPlacement, MoreAutomaticLabelsThanTheLimitAreLeftWhereTheRulePutsThem) {
+    const scene::Scene sc = load(kCrowd);  // 10 automatic labels
+    render::PlacementSettings few;
+    few.maxLabels = 9;
+    render::LabelPlacer placer(640, 360, typesetter(), few);
+    DrawList f = scene::evaluate(sc, 1.0, kQuiet);
+    placer.place(f, true);
+    for (const LabelPrim& l : f.labels) EXPECT_FALSE(l.placedPx.has_value());
+    few.maxLabels = 10;
+    render::LabelPlacer enough(640, 360, typesetter(), few);
+    enough.place(f, true);
+    EXPECT_TRUE(std::all_of(f.labels.begin(), f.labels.end(), [](const LabelPrim& l) { return l.placedPx.has_value(); }));
+}
+
 TEST(LabelPlacement, ALabelBeyondTheFrameEdgeComesBackInside) {
     // The arrow ends 10 px from the right edge: beyond its tip there is no room.
     const scene::Scene sc = load(R"(cgem: 1

@@ -87,6 +87,18 @@ TEST(FanOut, EachShapeIsAttributedToTheInnermostObjectThatDrewIt) {
     EXPECT_EQ(frame.whereDrawn(DrawnItem::Primitive, 2), "");
 }
 
+// whereEach, the one-pass form placement uses, agrees with whereDrawn for
+// every item, past the end included.
+TEST(DrawnBy, WhereEachAgreesWithWhereDrawnForEveryItem) {
+    DrawList f;
+    f.drawnBy = {{"a:1:1", 2, 1, 0, 0}, {"b:2:1", 2, 3, 1, 0}, {"c:3:1", 5, 3, 1, 1}};
+    for (DrawnItem item : {DrawnItem::Primitive, DrawnItem::Label, DrawnItem::Text, DrawnItem::Matrix}) {
+        const std::vector<std::string> each = f.whereEach(item, 7);
+        ASSERT_EQ(each.size(), 7u);
+        for (std::size_t i = 0; i < each.size(); ++i) EXPECT_EQ(each[i], f.whereDrawn(item, i)) << i;
+    }
+}
+
 }  // namespace
 }  // namespace cgem::scene
 

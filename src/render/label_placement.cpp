@@ -6,7 +6,6 @@
 #include "render/screen_strokes.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -107,11 +106,6 @@ struct Placing {
     int chosen = 0;
 };
 
-// How far from a box's centre its edge is along the unit direction u.
-double reach(glm::dvec2 u, double w, double h) {
-    return std::min(std::abs(u.x) > 1e-9 ? w / 2 / std::abs(u.x) : 1e9, std::abs(u.y) > 1e-9 ? h / 2 / std::abs(u.y) : 1e9);
-}
-
 // The screen segment of the straight stroke a label sits on the middle of
 // (a parallelogram's side), if any: such a label may also slide along it.
 struct Side {
@@ -145,7 +139,7 @@ std::vector<Candidate> candidatesFor(const LabelPrim& label, const ScreenPoint& 
         for (int k = 0; k < 16; ++k) {
             const double angle = k * (3.14159265358979323846 / 8);
             const glm::dvec2 u{std::cos(angle), std::sin(angle)};
-            const glm::dvec2 c = anchor.px + u * (reach(u, w, h) + gap + kRingStepEm[ring] * em);
+            const glm::dvec2 c = anchor.px + u * (boxReach(u, w, h) + gap + kRingStepEm[ring] * em);
             out.push_back({c, glm::length(c - usual) / em});
         }
     // Beside its side, on either hand, a third, half and two thirds along it.
@@ -155,7 +149,7 @@ std::vector<Candidate> candidatesFor(const LabelPrim& label, const ScreenPoint& 
         for (double f : {1.0 / 3, 0.5, 2.0 / 3})
             for (double hand : {1.0, -1.0}) {
                 const glm::dvec2 u = hand * normal;
-                const glm::dvec2 c = side->from + f * (side->to - side->from) + u * (reach(u, w, h) + gap);
+                const glm::dvec2 c = side->from + f * (side->to - side->from) + u * (boxReach(u, w, h) + gap);
                 out.push_back({c, glm::length(c - usual) / em});
             }
     }
@@ -180,17 +174,16 @@ LabelPlacer::Extent LabelPlacer::boxOf(const LabelPrim& label) {
 
 void LabelPlacer::place(DrawList& frame, bool remember) {
     const double scale = height_ / 720.0;
-    // Who drew each label, and its number among that object's labels: a key
-    // that stays the same from frame to frame.
+    auto automatic = [](const LabelPrim& l) { return l.autoPlace && l.material.opacity > 0 && !l.markup.empty(); };
     // A frame with more automatic labels than settings_.maxLabels keeps them
     // where the rule puts them: placement's work stays bounded, and is
     // nothing for a frame without automatic labels.
-    std::size_t automatic = 0;
+    std::size_t automaticCount = 0;
     for (LabelPrim& label : frame.labels) {
         label.placedPx.reset();
-        if (label.autoPlace && label.material.opacity > 0 && !label.markup.empty()) ++automatic;
+        if (automatic(label)) ++automaticCount;
     }
-    if (automatic == 0 || automatic > settings_.maxLabels) return;
+    if (automaticCount == 0 || automaticCount > settings_.maxLabels) return;
 
     const std::vector<ScreenStroke> strokes = screenStrokes(frame, width_, height_, kMinObstacleOpacity, 1u << 20);
     // Sides to slide along are looked for among this many strokes at most.
@@ -201,9 +194,11 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
     std::map<std::string, int> ordinal;
     for (std::size_t i = 0; i < frame.labels.size(); ++i) {
         LabelPrim& label = frame.labels[i];
+        // Who drew the label, and its number among that object's labels: a
+        // key that stays the same from frame to frame.
         const std::string& where = labelWhere[i];
         const std::string key = where + "#" + std::to_string(ordinal[where]++);
-        if (!label.autoPlace || label.material.opacity <= 0 || label.markup.empty()) continue;
+        if (!automatic(label)) continue;
         const ScreenPoint anchor = projectToScreen(frame.camera, label.anchor, width_, height_);
         if (!anchor.visible) continue;
         const Extent e = boxOf(label);

@@ -21,6 +21,10 @@ double placeOnAxis(double v, int extent, double scale) { return v < 0 ? extent +
 
 }  // namespace
 
+double boxReach(glm::dvec2 u, double w, double h) {
+    return std::min(std::abs(u.x) > 1e-9 ? w / 2 / std::abs(u.x) : 1e9, std::abs(u.y) > 1e-9 ? h / 2 / std::abs(u.y) : 1e9);
+}
+
 glm::dvec2 labelRuleCenter(const LabelPrim& label, const ScreenPoint& anchor, const ScreenPoint& away, double boxW,
                            double boxH, double scale) {
     glm::dvec2 center = anchor.px + label.offsetPx * scale;
@@ -31,11 +35,8 @@ glm::dvec2 labelRuleCenter(const LabelPrim& label, const ScreenPoint& anchor, co
     // Continue the on-screen direction of the arrow past its tip, far
     // enough that the label's box clears the tip.
     const glm::dvec2 dir = endOn ? glm::normalize(glm::dvec2(1, -1)) : glm::normalize(anchor.px - away.px);
-    const double halfW = boxW / 2.0, halfH = boxH / 2.0;
-    const double reach = std::min(std::abs(dir.x) > 1e-9 ? halfW / std::abs(dir.x) : 1e9,
-                                  std::abs(dir.y) > 1e-9 ? halfH / std::abs(dir.y) : 1e9);
     // End-on, the arrow's head is a disc around the tip: clear it too.
-    return center + dir * (reach + (endOn ? 0.5 * label.sizePx : 6.0) * scale);
+    return center + dir * (boxReach(dir, boxW, boxH) + (endOn ? 0.5 * label.sizePx : 6.0) * scale);
 }
 
 namespace {

@@ -21,6 +21,9 @@ struct MatrixLayout {
 };
 MatrixLayout layoutMatrix(const ScreenMatrix& matrix);
 
+// How far from the centre of a w x h box its edge is along the unit direction u.
+double boxReach(glm::dvec2 u, double w, double h);
+
 // Where a label's centre goes when placement has not moved it (placedPx
 // unset): beside its projected anchor plus offsetPx, or beyond the anchor
 // along awayFrom -> anchor when the two differ, far enough that a box of

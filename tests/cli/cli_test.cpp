@@ -51,6 +51,16 @@ protected:
         return p.string();
     }
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    // Frame k of a render into path("frames")/ at 10 fps equals `still --time k/10`.
+    void expectFrameIsTheStill(const std::string& scene, int k) {
+        const std::string still = path("still.png");
+        char t[16];
+        std::snprintf(t, sizeof t, "%g", k / 10.0);
+        ASSERT_EQ(run({"still", scene, "--time", t, "-o", still}).code, 0);
+        char frame[32];
+        std::snprintf(frame, sizeof frame, "/frame_%05d.png", k);
+        EXPECT_TRUE(cgem::imageio::readImage(still) == cgem::imageio::readImage(path("frames") + frame)) << "k=" << k;
+    }
     std::vector<std::string> listDir() const {
         std::vector<std::string> names;
         for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename().string());
@@ -642,15 +652,7 @@ namespace {
 TEST_F(CliTest, FrameKOfARenderIsTheStillAtKOverFps) {
     const std::string scene = write("tiny.yaml", kTinyScene);
     ASSERT_EQ(run({"render", scene, "-o", path("frames") + "/"}).code, 0);
-    for (int k : {0, 2, 4}) {
-        const std::string still = path("still" + std::to_string(k) + ".png");
-        char t[16];
-        std::snprintf(t, sizeof t, "%g", k / 10.0);
-        ASSERT_EQ(run({"still", scene, "--time", t, "-o", still}).code, 0);
-        char frame[32];
-        std::snprintf(frame, sizeof frame, "/frame_%05d.png", k);
-        EXPECT_TRUE(cgem::imageio::readImage(still) == cgem::imageio::readImage(path("frames") + frame)) << "k=" << k;
-    }
+    for (int k : {0, 2, 4}) expectFrameIsTheStill(scene, k);
     // And neighbouring frames differ (the arrow turns), so the comparison means something.
     EXPECT_FALSE(cgem::imageio::readImage(path("frames") + "/frame_00002.png") ==
                  cgem::imageio::readImage(path("frames") + "/frame_00003.png"));
@@ -671,15 +673,7 @@ objects:
     ASSERT_EQ(r.code, 0) << r.err;
     // 10 frames, t = 0..0.9: 0..0.4 and 0.7..0.9 are holds, each drawn once, plus 0.5 and 0.6.
     EXPECT_NE(r.err.find("10 frames, 4 drawn"), std::string::npos) << r.err;
-    for (int k = 0; k < 10; ++k) {
-        const std::string still = path("still.png");
-        char t[16];
-        std::snprintf(t, sizeof t, "%g", k / 10.0);
-        ASSERT_EQ(run({"still", scene, "--time", t, "-o", still}).code, 0);
-        char frame[32];
-        std::snprintf(frame, sizeof frame, "/frame_%05d.png", k);
-        EXPECT_TRUE(cgem::imageio::readImage(still) == cgem::imageio::readImage(path("frames") + frame)) << "k=" << k;
-    }
+    for (int k = 0; k < 10; ++k) expectFrameIsTheStill(scene, k);
 }
 
 // --fps and --size reach the file: its header and its number of frames.

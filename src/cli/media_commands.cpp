@@ -3,6 +3,7 @@
 #include "cli/command_support.hpp"
 #include "cli/frame_source.hpp"
 #include "cli/progress.hpp"
+#include "encode/encode_pipeline.hpp"
 #include "encode/frame_sink.hpp"
 #include "encode/video_formats.hpp"
 #include "imageio/still_writer.hpp"
@@ -15,7 +16,10 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <csignal>
+#include <pthread.h>
+#include <cstdio>
 #include <filesystem>
 
 namespace cgem::cli {
@@ -49,10 +53,56 @@ struct SignalGuard {
     }
 };
 
+// While a render runs, SIGINT and SIGTERM are blocked on the drawing thread
+// and on every thread it starts (llvmpipe's, the codecs'), and taken by the
+// encoding thread alone (takeStopSignals): a signal must interrupt the write
+// that may be blocked on a full pipe there, which it does only when it
+// arrives on that thread.
+struct StopSignalsElsewhere {
+    sigset_t old{};
+    StopSignalsElsewhere() {
+        sigset_t stop = stopSignals();
+        pthread_sigmask(SIG_BLOCK, &stop, &old);
+    }
+    ~StopSignalsElsewhere() { pthread_sigmask(SIG_SETMASK, &old, nullptr); }
+    static sigset_t stopSignals() {
+        sigset_t set;
+        sigemptyset(&set);
+        sigaddset(&set, SIGINT);
+        sigaddset(&set, SIGTERM);
+        return set;
+    }
+    static void takeStopSignals() {
+        sigset_t stop = stopSignals();
+        pthread_sigmask(SIG_UNBLOCK, &stop, nullptr);
+    }
+};
+
 // ---- render ---------------------------------------------------------------
 
+// `render --timings`: where the time went, per stage, after the render.
+void printTimings(std::ostream& err, const StageTimes& times, long long frames, long long drawn, double wallSec) {
+    char line[160];
+    err << "timings (ms per frame; evaluate per frame, drawing stages per drawn frame):\n";
+    for (std::size_t i = 0; i < static_cast<std::size_t>(Stage::Count); ++i) {
+        const Stage stage = static_cast<Stage>(i);
+        const bool perDrawn = stage >= Stage::Tessellate && stage <= Stage::Overlay;
+        const long long n = std::max(1LL, perDrawn ? drawn : frames);
+        std::snprintf(line, sizeof line, "  %-10s %8.2f ms  (%.3f s)\n", stageName(stage),
+                      1e3 * times.seconds(stage) / static_cast<double>(n), times.seconds(stage));
+        err << line;
+    }
+    std::snprintf(line, sizeof line, "  wall       %8.2f ms  (%.3f s, %.1f frames/s)\n",
+                  1e3 * wallSec / static_cast<double>(std::max(1LL, frames)), wallSec,
+                  static_cast<double>(frames) / std::max(wallSec, 1e-9));
+    err << line;
+}
+
 int cmdRender(const std::string& scenePath, const std::vector<std::string>& outputs, const FrameOptions& fo,
-              std::ostream& err) {
+              bool timings, std::ostream& err) {
+    const auto started = std::chrono::steady_clock::now();
+    StageTimes times;
+    StageTimes* measured = timings ? &times : nullptr;
     WarningPrinter warnings(err);
     scene::Scene sc = loadScene(scenePath, warnings);
     applyFrameOptions(fo, sc.settings);
@@ -80,6 +130,8 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     vs.crf = fo.crf;
     if (!fo.bitrate.empty()) vs.bitRate = encode::parseBitRate(fo.bitrate);
     vs.frameCount = frames;  // lets GIF refuse a clip too long to buffer before rendering it
+    vs.times = measured;
+    StopSignalsElsewhere signalsToEncoder;  // before any thread starts, so they all inherit it
     // Open every output before rendering, so a bad path fails in milliseconds.
     std::vector<std::unique_ptr<encode::FrameSink>> sinks;
     for (const auto& r : requests) {
@@ -92,27 +144,36 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     const auto typesetter = typesetterFor(sc);
     render::Renderer renderer(*context, {s.width, s.height, fo.samples}, typesetter.get());
     renderer.stopWhen(vs.stopRequested);
+    renderer.measureInto(measured);
     Progress progress(scenePath, frames);
     FrameSource source(sc, s.width, s.height, typesetter.get(), warnings.sink());
-    DrawList drawnFrame;  // the frame `image` shows
-    ImageRGBA8 image;
+    // The outputs encode on their own thread while the next frame is drawn.
+    encode::EncodePipeline pipeline(std::move(sinks), s.width, s.height, 3, &StopSignalsElsewhere::takeStopSignals);
+    DrawList drawnFrame;  // the frame submitted last
     long long drawn = 0;
     for (long long i = 0; i < frames; ++i) {
         if (gStopSignal) throw Interrupted{gStopSignal};
         // Time is an argument: frame i is at i / fps, and is the still at that time.
         const double t = static_cast<double>(i) / s.fps;
-        DrawList frame = source.at(t);
+        DrawList frame;
+        {
+            StageClock clock(measured, Stage::Evaluate);
+            frame = source.at(t);
+        }
         // In a hold the frame equals the one before: the same pixels, sent again.
         if (drawn == 0 || !(frame == drawnFrame)) {
-            image = atTime(t, [&] { return renderer.render(frame); });
+            ImageRGBA8& image = pipeline.nextBuffer();
+            atTime(t, [&] { renderer.renderInto(frame, image); });
+            pipeline.submit();
             drawnFrame = std::move(frame);
             ++drawn;
+        } else {
+            pipeline.repeat();
         }
-        for (auto& sink : sinks) sink->write(image);
         progress.update(i + 1);
     }
     try {
-        for (auto& sink : sinks) sink->finish();
+        pipeline.finish();
     } catch (const encode::Stopped&) {
         throw Interrupted{gStopSignal};
     }
@@ -122,6 +183,9 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
         if (r.path != "-")
             err << "wrote " << r.path << " (" << s.width << "x" << s.height << ", " << s.fps << " fps, " << frames
                 << " frames, " << drawn << " drawn)\n";
+    if (timings)
+        printTimings(err, times, frames, drawn,
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
     return 0;
 }
 
@@ -212,6 +276,10 @@ public:
                            "CODEC:OUTPUT picks that output's codec (e.g. divx:out.avi); repeat for several outputs "
                            "from one render (default: the scene's settings.output)");
         addFrameOptions(render_, args.fo, true);
+        render_->add_flag("--timings", timings_,
+                          "After rendering, print where the time went: ms per frame for each stage (evaluate, "
+                          "tessellate, draw, resolve, readback, overlay, convert, encode); finishes GL after each "
+                          "stage, so a measured render runs a little slower");
         // The names come from src/encode's format table, so a codec added there shows up here.
         render_
             ->add_option("--codec", args.fo.codec,
@@ -245,7 +313,7 @@ public:
     }
 
     std::optional<int> runChosen(const ParsedArgs& args, std::ostream&, std::ostream& err) override {
-        if (*render_) return cmdRender(args.scenePath, outputs_, args.fo, err);
+        if (*render_) return cmdRender(args.scenePath, outputs_, args.fo, timings_, err);
         if (*still_) return cmdStill(args.scenePath, args.timeSec, stillOut_, args.fo, err);
         if (*sheet_) return cmdSheet(sheetInputs_, sheetOut_, sheetLayout_, err);
         return std::nullopt;
@@ -256,6 +324,7 @@ private:
     CLI::App* still_ = nullptr;
     CLI::App* sheet_ = nullptr;
     std::vector<std::string> outputs_;
+    bool timings_ = false;
     std::string stillOut_;
     std::vector<std::string> sheetInputs_;
     std::string sheetOut_;

@@ -238,14 +238,18 @@ void FfmpegVideoSink::write(const ImageRGBA8& image) {
     }
     // The encoder may still hold a reference to the previous frame's buffers
     // (wrapped_avframe always does); this copies them away if so.
-    check(av_frame_make_writable(frame_.get()), "av_frame_make_writable");
-    const std::uint8_t* srcPlanes[1] = {image.data()};
-    const int srcStrides[1] = {static_cast<int>(image.rowBytes())};
-    check(sws_scale(sws_.get(), srcPlanes, srcStrides, 0, image.height(), frame_->data, frame_->linesize),
-          "sws_scale");
+    {
+        StageClock clock(settings_.times, Stage::Convert);
+        check(av_frame_make_writable(frame_.get()), "av_frame_make_writable");
+        const std::uint8_t* srcPlanes[1] = {image.data()};
+        const int srcStrides[1] = {static_cast<int>(image.rowBytes())};
+        check(sws_scale(sws_.get(), srcPlanes, srcStrides, 0, image.height(), frame_->data, frame_->linesize),
+              "sws_scale");
+    }
     frame_->pts = framesWritten_;
     // Fixed-quantizer encoders (AV_CODEC_FLAG_QSCALE) take each frame's quantizer from here.
     frame_->quality = codec_->global_quality;
+    StageClock clock(settings_.times, Stage::Encode);
     encode(frame_.get());
     ++framesWritten_;
     state_ = State::Open;
@@ -274,9 +278,12 @@ void FfmpegVideoSink::finish() {
 
     state_ = State::Failed;
     stopIfAsked();
-    if (keepLimitBytes_ > 0) encodeKeptFrames();
-    encode(nullptr);  // flush the frames the encoder still holds (B-frames, lookahead)
-    check(av_write_trailer(format_.get()), "av_write_trailer");
+    {
+        StageClock clock(settings_.times, Stage::Encode);
+        if (keepLimitBytes_ > 0) encodeKeptFrames();
+        encode(nullptr);  // flush the frames the encoder still holds (B-frames, lookahead)
+        check(av_write_trailer(format_.get()), "av_write_trailer");
+    }
     if (!(format_->oformat->flags & AVFMT_NOFILE))
         check(settings_.closeOutput ? settings_.closeOutput(&format_->pb) : avio_closep(&format_->pb), "avio_closep");
     stopIfAsked();  // the last moment: after this the file is the user's

@@ -2,6 +2,7 @@
 // Video outputs. An encoder consumes finished RGBA images, one per frame, in
 // order; it knows nothing of scenes or rendering.
 #include "core/image.hpp"
+#include "core/stage_times.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -33,6 +34,8 @@ struct VideoSettings {
     // Closes the written file; empty means FFmpeg's avio_closep. Replaceable so
     // a test can make closing fail and see that nothing is moved into place.
     std::function<int(AVIOContext**)> closeOutput;
+    // When set, colour conversion and encoding add their time here.
+    StageTimes* times = nullptr;
 };
 
 // Finishing was stopped on request (stopRequested); nothing was committed.

@@ -163,6 +163,7 @@ struct Renderer::Impl {
     MeshBuilder mesh;
     std::vector<unsigned char> readback;
     std::function<bool()> stopRequested;
+    StageTimes* times = nullptr;
 
     Impl(GlContext& ctx, const RenderSettings& s, const text::Typesetter* t) : context(ctx), settings(s), typesetter(t) {
         context.makeCurrent();
@@ -254,16 +255,36 @@ struct Renderer::Impl {
         glDeleteProgram(program);
     }
 
-    ImageRGBA8 render(const DrawList& frame) {
-        const std::size_t triangles = checkFrameBudget(frame, settings, typesetter);  // before anything is built
-        context.makeCurrent();
+    void render(const DrawList& frame, ImageRGBA8& image) {
         std::vector<DrawItem> opaque, translucent;
-        tessellateFrame(frame, triangles, opaque, translucent);
-        drawScene(frame, opaque, translucent);
+        {
+            StageClock clock(times, Stage::Tessellate);
+            const std::size_t triangles = checkFrameBudget(frame, settings, typesetter);  // before anything is built
+            context.makeCurrent();
+            tessellateFrame(frame, triangles, opaque, translucent);
+        }
+        {
+            StageClock clock(times, Stage::Draw);
+            drawScene(frame, opaque, translucent);
+            finishWhenMeasuring();
+        }
         stopIfAsked();
-        ImageRGBA8 image = readBack();
+        {
+            StageClock clock(times, Stage::Resolve);
+            resolve();
+            finishWhenMeasuring();
+        }
+        {
+            StageClock clock(times, Stage::Readback);
+            readBack(image);
+        }
+        StageClock clock(times, Stage::Overlay);
         drawOverlays(image, frame, typesetter, stopRequested);
-        return image;
+    }
+
+    // llvmpipe draws when it must; a stage is timed only once it has finished.
+    void finishWhenMeasuring() const {
+        if (times) glFinish();
     }
 
     void stopIfAsked() const {
@@ -356,12 +377,18 @@ struct Renderer::Impl {
     static constexpr GLsizei kVerticesPerFinish = 3 * 65536;
     GLsizei verticesSinceFinish = 0;
 
-    // Resolves the samples and reads the picture back, rows top to bottom.
-    ImageRGBA8 readBack() {
+    // Averages the samples into the single-sample buffer that is read back.
+    void resolve() {
         const int w = settings.width, h = settings.height;
         glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo);
         glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+
+    // Reads the resolved picture back into `image` (its storage reused when
+    // the size fits), rows top to bottom.
+    void readBack(ImageRGBA8& image) {
+        const int w = settings.width, h = settings.height;
         glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo);
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
         readback.resize(static_cast<size_t>(w) * h * 4);
@@ -369,12 +396,11 @@ struct Renderer::Impl {
         checkGl("reading back the frame");
 
         // Rows come bottom-up from glReadPixels; images are top-down.
-        ImageRGBA8 image(w, h);
+        if (image.width() != w || image.height() != h) image = ImageRGBA8(w, h);
         const size_t row = image.rowBytes();
         for (int y = 0; y < h; ++y)
             std::memcpy(image.data() + static_cast<size_t>(y) * row,
                         readback.data() + static_cast<size_t>(h - 1 - y) * row, row);
-        return image;
     }
 };
 
@@ -388,10 +414,18 @@ Renderer::Renderer(GlContext& context, const RenderSettings& settings, const tex
 
 Renderer::~Renderer() = default;
 
-ImageRGBA8 Renderer::render(const DrawList& frame) { return impl_->render(frame); }
+ImageRGBA8 Renderer::render(const DrawList& frame) {
+    ImageRGBA8 image;
+    impl_->render(frame, image);
+    return image;
+}
+
+void Renderer::renderInto(const DrawList& frame, ImageRGBA8& image) { impl_->render(frame, image); }
 
 int Renderer::samples() const { return impl_->samples; }
 
 void Renderer::stopWhen(std::function<bool()> stopRequested) { impl_->stopRequested = std::move(stopRequested); }
+
+void Renderer::measureInto(StageTimes* times) { impl_->times = times; }
 
 }  // namespace cgem::render

@@ -3,6 +3,7 @@
 // nothing of files, scenes or encoders.
 #include "core/draw_list.hpp"
 #include "core/image.hpp"
+#include "core/stage_times.hpp"
 #include "render/gl_context.hpp"
 #include "render/projection.hpp"  // clipFromWorld, projectToScreen: part of what callers see
 #include "text/typesetter.hpp"
@@ -37,6 +38,9 @@ public:
 
     // Draws the frame and reads it back, rows top to bottom, alpha 255.
     ImageRGBA8 render(const DrawList& frame);
+    // The same into `image`, whose storage is reused when it has the frame's
+    // size (a video's frames need no allocation each).
+    void renderInto(const DrawList& frame, ImageRGBA8& image);
 
     int samples() const;  // MSAA samples actually in use
 
@@ -44,6 +48,11 @@ public:
     // each large one, reading back, each overlay), so a signal is honoured
     // within a frame, not after it; when it says stop, render() throws Stopped.
     void stopWhen(std::function<bool()> stopRequested);
+
+    // Adds each frame's stage times (tessellate, draw, resolve, readback,
+    // overlay) to `times` (null: none), finishing GL after each stage so the
+    // time is its own; `times` must outlive the frames it measures.
+    void measureInto(StageTimes* times);
 
 private:
     struct Impl;

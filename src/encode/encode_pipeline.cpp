@@ -1,0 +1,130 @@
+#include "encode/encode_pipeline.hpp"
+
+#include "core/error.hpp"
+
+#include <algorithm>
+
+namespace cgem::encode {
+
+EncodePipeline::EncodePipeline(std::vector<std::unique_ptr<FrameSink>> sinks, int width, int height,
+                               std::size_t buffers, std::function<void()> onWorkerStart)
+    : sinks_(std::move(sinks)) {
+    // Two at least: repeat() keeps the last frame while the next is drawn.
+    const std::size_t count = std::max<std::size_t>(buffers, 2);
+    buffers_.reserve(count);
+    for (std::size_t i = 0; i < count; ++i) buffers_.emplace_back(width, height);
+    uses_.assign(count, 0);
+    worker_ = std::thread([this, start = std::move(onWorkerStart)] {
+        if (start) start();
+        run();
+    });
+}
+
+EncodePipeline::~EncodePipeline() {
+    if (!worker_.joinable()) return;
+    {
+        std::lock_guard lock(mutex_);
+        abandon_ = true;
+    }
+    changed_.notify_all();
+    worker_.join();
+}
+
+void EncodePipeline::rethrowFailure() {
+    if (failure_) std::rethrow_exception(failure_);
+}
+
+ImageRGBA8& EncodePipeline::nextBuffer() {
+    std::unique_lock lock(mutex_);
+    if (lent_ != SIZE_MAX) throw RuntimeError("EncodePipeline::nextBuffer called twice without submit");
+    std::size_t free = SIZE_MAX;
+    changed_.wait(lock, [&] {
+        if (failure_) return true;
+        for (std::size_t i = 0; i < buffers_.size(); ++i)
+            if (uses_[i] == 0 && i != last_) {
+                free = i;
+                return true;
+            }
+        return false;
+    });
+    rethrowFailure();
+    lent_ = free;
+    return buffers_[free];
+}
+
+void EncodePipeline::send(std::size_t buffer) {
+    {
+        std::lock_guard lock(mutex_);
+        rethrowFailure();
+        ++uses_[buffer];
+        queue_.push_back(buffer);
+    }
+    changed_.notify_all();
+}
+
+void EncodePipeline::submit() {
+    std::size_t buffer;
+    {
+        std::lock_guard lock(mutex_);
+        if (lent_ == SIZE_MAX) throw RuntimeError("EncodePipeline::submit without nextBuffer");
+        buffer = lent_;
+        lent_ = SIZE_MAX;
+        last_ = buffer;
+    }
+    send(buffer);
+}
+
+void EncodePipeline::repeat() {
+    if (last_ == SIZE_MAX) throw RuntimeError("EncodePipeline::repeat before any frame");
+    send(last_);
+}
+
+void EncodePipeline::run() {
+    for (;;) {
+        std::size_t buffer;
+        {
+            std::unique_lock lock(mutex_);
+            changed_.wait(lock, [&] { return abandon_ || closing_ || !queue_.empty(); });
+            if (abandon_ || queue_.empty()) return;  // abandoned, or closing with nothing left
+            buffer = queue_.front();
+        }
+        try {
+            // Only this thread reads a queued buffer; the drawing side waits
+            // for its use count to drop before lending it again.
+            for (auto& sink : sinks_) sink->write(buffers_[buffer]);
+        } catch (...) {
+            {
+                std::lock_guard lock(mutex_);
+                failure_ = std::current_exception();
+            }
+            changed_.notify_all();
+            return;
+        }
+        {
+            std::lock_guard lock(mutex_);
+            queue_.pop_front();
+            --uses_[buffer];
+        }
+        changed_.notify_all();
+    }
+}
+
+void EncodePipeline::finish() {
+    {
+        std::lock_guard lock(mutex_);
+        closing_ = true;
+    }
+    changed_.notify_all();
+    if (worker_.joinable()) worker_.join();
+    rethrowFailure();
+    for (auto& sink : sinks_) sink->finish();
+}
+
+std::size_t EncodePipeline::buffersInUse() const {
+    std::lock_guard lock(mutex_);
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < buffers_.size(); ++i) n += (uses_[i] > 0 || i == lent_ || i == last_) ? 1 : 0;
+    return n;
+}
+
+}  // namespace cgem::encode

@@ -1,0 +1,72 @@
+#pragma once
+// Runs the outputs (colour conversion and encoding) on their own thread, so
+// the next frame is drawn while the last one is encoded. The caller draws
+// into buffers the pipeline lends (a few, reused: no allocation per frame)
+// and hands them over in order; every sink sees the frames in that order, so
+// the bytes written are the same as writing each frame in turn.
+#include "core/image.hpp"
+#include "encode/frame_sink.hpp"
+
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <exception>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace cgem::encode {
+
+class EncodePipeline {
+public:
+    // Takes the sinks (opened by the caller); `buffers` frames of
+    // width x height, at least 2: one being drawn while the others wait or
+    // are encoded. More buffers let drawing run further ahead.
+    // `onWorkerStart`, when given, runs first on the encoding thread (the
+    // CLI routes stop signals there, so they interrupt a blocked write).
+    EncodePipeline(std::vector<std::unique_ptr<FrameSink>> sinks, int width, int height, std::size_t buffers = 3,
+                   std::function<void()> onWorkerStart = {});
+    // Without finish(): stops the thread and abandons the sinks (their
+    // temporary files go; nothing reaches a final name).
+    ~EncodePipeline();
+    EncodePipeline(const EncodePipeline&) = delete;
+    EncodePipeline& operator=(const EncodePipeline&) = delete;
+
+    // A buffer to draw the next frame into (its old contents are stale),
+    // waiting while every buffer is queued or being encoded. Rethrows the
+    // error an output met, if one did.
+    ImageRGBA8& nextBuffer();
+    // Hands the buffer nextBuffer() gave to the outputs.
+    void submit();
+    // Sends the frame submitted last once more (a held frame, not drawn again).
+    void repeat();
+    // Waits until every frame is written, then finishes each sink (flush,
+    // trailer, moving the file into place) on this thread. Rethrows the
+    // error an output met.
+    void finish();
+
+    std::size_t buffersInUse() const;  // for tests: never more than were made
+
+private:
+    void run();
+    void send(std::size_t buffer);
+    void rethrowFailure();  // with the lock held
+
+    std::vector<std::unique_ptr<FrameSink>> sinks_;
+    std::vector<ImageRGBA8> buffers_;
+    std::vector<int> uses_;            // per buffer: queued or being encoded
+    std::deque<std::size_t> queue_;    // buffer indices, in frame order
+    std::size_t lent_ = SIZE_MAX;      // given by nextBuffer(), not yet submitted
+    std::size_t last_ = SIZE_MAX;      // submitted last (kept for repeat())
+    bool closing_ = false;             // no more frames: the thread ends when the queue is empty
+    bool abandon_ = false;             // the thread ends now
+    std::exception_ptr failure_;
+    mutable std::mutex mutex_;
+    std::condition_variable changed_;
+    std::thread worker_;
+};
+
+}  // namespace cgem::encode

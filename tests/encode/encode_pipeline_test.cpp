@@ -1,0 +1,136 @@
+#include "core/error.hpp"
+#include "encode/encode_pipeline.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+namespace cgem::encode {
+namespace {
+
+// A sink that remembers the first pixel of every frame it is given, and can
+// be slow, fail at a frame, or count finish() calls.
+struct Log {
+    std::vector<int> firstPixels;
+    std::atomic<int> finished{0};
+};
+
+class RecordingSink final : public FrameSink {
+public:
+    RecordingSink(Log& log, int failAt = -1, std::chrono::milliseconds delay = {}) : log_(log), failAt_(failAt), delay_(delay) {}
+    void write(const ImageRGBA8& frame) override {
+        std::this_thread::sleep_for(delay_);
+        if (written_ == failAt_) throw RuntimeError("disk full at frame " + std::to_string(written_));
+        log_.firstPixels.push_back(frame.at(0, 0).r);
+        ++written_;
+    }
+    void finish() override { ++log_.finished; }
+    std::int64_t framesWritten() const override { return written_; }
+
+private:
+    Log& log_;
+    int failAt_;
+    std::chrono::milliseconds delay_;
+    int written_ = 0;
+};
+
+std::vector<std::unique_ptr<FrameSink>> sinks(Log& log, int failAt = -1, std::chrono::milliseconds delay = {}) {
+    std::vector<std::unique_ptr<FrameSink>> v;
+    v.push_back(std::make_unique<RecordingSink>(log, failAt, delay));
+    return v;
+}
+
+void drawFrame(ImageRGBA8& image, int value) {
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) image.set(x, y, {static_cast<std::uint8_t>(value), 0, 0, 255});
+}
+
+TEST(EncodePipeline, FramesReachEverySinkInOrderWithRepeats) {
+    Log a, b;
+    auto both = sinks(a, -1, std::chrono::milliseconds(1));  // slow: drawing runs ahead and must wait for buffers
+    both.push_back(std::make_unique<RecordingSink>(b));
+    EncodePipeline pipeline(std::move(both), 8, 4, 3);
+    std::vector<int> expected;
+    for (int i = 0; i < 40; ++i) {
+        if (i % 5 == 4) {  // a held frame: sent again, not drawn
+            pipeline.repeat();
+            expected.push_back(expected.back());
+        } else {
+            ImageRGBA8& image = pipeline.nextBuffer();
+            drawFrame(image, i);
+            pipeline.submit();
+            expected.push_back(i);
+        }
+        EXPECT_LE(pipeline.buffersInUse(), 3u);
+    }
+    pipeline.finish();
+    EXPECT_EQ(a.firstPixels, expected);
+    EXPECT_EQ(b.firstPixels, expected);
+    EXPECT_EQ(a.finished.load(), 1);
+    EXPECT_EQ(b.finished.load(), 1);
+}
+
+TEST(EncodePipeline, ABufferIsNotLentWhileItsFrameWaits) {
+    // Two buffers, a slow sink: if drawing reused a queued buffer, a later
+    // frame's pixels would be written in an earlier frame's place.
+    Log log;
+    EncodePipeline pipeline(sinks(log, -1, std::chrono::milliseconds(2)), 4, 4, 2);
+    std::vector<int> expected;
+    for (int i = 0; i < 20; ++i) {
+        drawFrame(pipeline.nextBuffer(), 10 + i);
+        pipeline.submit();
+        pipeline.repeat();  // keeps the last buffer busy twice over
+        expected.insert(expected.end(), {10 + i, 10 + i});
+    }
+    pipeline.finish();
+    EXPECT_EQ(log.firstPixels, expected);
+}
+
+TEST(EncodePipeline, AnOutputsErrorReachesTheDrawingSideAndNothingIsFinished) {
+    Log log;
+    EncodePipeline pipeline(sinks(log, 3), 4, 4, 2);
+    bool thrown = false;
+    try {
+        for (int i = 0; i < 100; ++i) {
+            drawFrame(pipeline.nextBuffer(), i);
+            pipeline.submit();
+        }
+        pipeline.finish();
+    } catch (const RuntimeError& e) {
+        thrown = true;
+        EXPECT_NE(std::string(e.what()).find("disk full at frame 3"), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(thrown);
+    EXPECT_EQ(log.firstPixels, (std::vector<int>{0, 1, 2}));
+    EXPECT_EQ(log.finished.load(), 0);
+}
+
+TEST(EncodePipeline, AbandonedWithoutFinishTheSinksAreNotFinished) {
+    Log log;
+    {
+        EncodePipeline pipeline(sinks(log, -1, std::chrono::milliseconds(1)), 4, 4, 3);
+        for (int i = 0; i < 5; ++i) {
+            drawFrame(pipeline.nextBuffer(), i);
+            pipeline.submit();
+        }
+    }  // e.g. a stop request: the destructor ends the thread
+    EXPECT_EQ(log.finished.load(), 0);
+    EXPECT_LE(log.firstPixels.size(), 5u);
+}
+
+TEST(EncodePipeline, MisuseIsAnError) {
+    Log log;
+    EncodePipeline pipeline(sinks(log), 4, 4);
+    EXPECT_THROW(pipeline.repeat(), RuntimeError);
+    EXPECT_THROW(pipeline.submit(), RuntimeError);
+    pipeline.nextBuffer();
+    EXPECT_THROW(pipeline.nextBuffer(), RuntimeError);
+}
+
+}  // namespace
+}  // namespace cgem::encode

@@ -89,7 +89,10 @@ target_include_directories(cgem_scene PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/genera
 # src/render/ is two libraries: the 2D layer and the CPU geometry (overlays,
 # label placement, marks, projection, tessellation, the work budget), which
 # check and lint use, and the GL renderer, the only one that links OSMesa.
-set(cgem_gl_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/render/renderer.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/render/osmesa_context.cpp)
+set(cgem_gl_sources
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/render/renderer.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/render/osmesa_context.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/render/gl_program.cpp)
 file(GLOB cgem_render2d_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp)
 list(REMOVE_ITEM cgem_render2d_sources ${cgem_gl_sources})
 cgem_library(render2d ${cgem_render2d_sources})

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sets up a fresh machine, builds, and renders the lesson into out/:
 #   every animation scene  scenes/NAME.yaml        -> out/NAME.mp4
-#   every figure scene     scenes/figure-NAME.yaml -> out/figures/figure-NAME.png (2400 px wide, for print)
+#   every figure scene     scenes/figure-NAME.yaml -> out/figures/figure-NAME.png (2400 px wide, for print, MSAA)
 #   out/contact-sheet.png  every animation's middle frame and every figure, captioned
 # at each scene's own size and frame rate, after `cgem lint` finds every scene
 # clean at 1280x720 and 640x480. Extra arguments go to every `cgem render`
@@ -29,7 +29,8 @@ for scene in "$root"/scenes/*.yaml; do
   name="$(basename "$scene" .yaml)"
   case "$name" in
     figure-*)
-      "$cgem" still "$scene" -o "$root/out/figures/$name.png"
+      # Print figures are single frames: MSAA's finer edges cost nothing that matters here.
+      "$cgem" still "$scene" --aa msaa -o "$root/out/figures/$name.png"
       figure_pngs+=("$root/out/figures/$name.png")
       figures=$((figures + 1)) ;;
     *)

@@ -53,7 +53,7 @@ int cmdCheck(const std::string& scenePath, const FrameOptions& fo, std::ostream&
     scene::Scene sc = loadScene(scenePath, warnings);
     applyFrameOptions(fo, sc.settings);
     const scene::Settings& s = sc.settings;
-    const render::RenderSettings rs{s.width, s.height, fo.samples};
+    const render::RenderSettings rs = renderSettingsFor(fo, s.width, s.height);
     render::checkBufferBudget(rs);
     const long long frames = scene::frameCount(s);
     // Evaluate every frame and hold it to the renderer's work budget: catches

@@ -20,7 +20,26 @@ void addFrameOptions(CLI::App* cmd, FrameOptions& o, bool withFps) {
         ->check(CLI::IsMember({"l", "m", "h", "k"}));
     cmd->add_option("--size", o.size, "Frame size WxH (overrides the scene and -q)");
     if (withFps) cmd->add_option("--fps", o.fps, "Frames per second (overrides the scene and -q)")->check(CLI::Range(1, kMaxFps));
-    cmd->add_option("--samples", o.samples, "MSAA samples per pixel (1 = off)")->capture_default_str()->check(CLI::Range(1, 16));
+    cmd->add_option("--aa", o.aa,
+                    "Edge smoothing: fxaa (one sample and a post pass; the default), msaa (several samples per "
+                    "pixel, see --samples), none")
+        ->check(CLI::IsMember({"fxaa", "msaa", "none"}));
+    cmd->add_option("--samples", o.samples, "MSAA samples per pixel (implies --aa msaa; default 4; 1 = none)")
+        ->check(CLI::Range(1, 16));
+}
+
+render::RenderSettings renderSettingsFor(const FrameOptions& o, int width, int height) {
+    render::RenderSettings rs{width, height};
+    const std::string aa = !o.aa.empty() ? o.aa : o.samples > 0 ? "msaa" : "fxaa";
+    if (o.samples > 0 && aa != "msaa")
+        throw InputError("--samples sets the samples of --aa msaa; it does not go with --aa " + aa);
+    if (aa == "fxaa") {
+        rs.antiAliasing = render::AntiAliasing::Fxaa;
+        rs.msaaSamples = 1;
+    } else {
+        rs.msaaSamples = aa == "none" ? 1 : o.samples > 0 ? o.samples : 4;
+    }
+    return rs;
 }
 
 void applyFrameOptions(const FrameOptions& o, scene::Settings& s) {

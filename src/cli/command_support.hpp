@@ -6,6 +6,7 @@
 #include "cli/value_text.hpp"
 #include "cli/warnings.hpp"
 #include "core/error.hpp"
+#include "render/renderer.hpp"  // RenderSettings: plain data, no GL
 #include "scene/scene.hpp"
 #include "text/typesetter.hpp"
 
@@ -37,11 +38,16 @@ struct FrameOptions {
     std::optional<int> crf;
     std::string bitrate;
     std::string quality;
-    int samples = 4;
+    std::string aa;    // --aa: "fxaa", "msaa" or "none"; empty: the default (fxaa, or msaa when --samples is given)
+    int samples = 0;   // --samples: MSAA samples per pixel; 0: not given (4 for msaa)
 };
 
 void addFrameOptions(CLI::App* cmd, FrameOptions& o, bool withFps);
 void applyFrameOptions(const FrameOptions& o, scene::Settings& s);
+
+// The renderer's settings for a width x height frame from --aa and --samples.
+// Throws InputError for --samples with --aa fxaa or none.
+render::RenderSettings renderSettingsFor(const FrameOptions& o, int width, int height);
 
 // Loads a scene and prints the warnings loading gave, grouped; also when it
 // fails, before the error.

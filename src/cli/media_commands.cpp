@@ -81,9 +81,11 @@ struct StopSignalsElsewhere {
 // ---- render ---------------------------------------------------------------
 
 // `render --timings`: where the time went, per stage, after the render.
-void printTimings(std::ostream& err, const StageTimes& times, long long frames, long long drawn, double wallSec) {
+void printTimings(std::ostream& err, const StageTimes& times, long long frames, long long drawn, double wallSec,
+                  const std::string& antiAliasing) {
     char line[160];
     err << "timings (ms per frame; evaluate per frame, drawing stages per drawn frame):\n";
+    err << "  anti-aliasing: " << antiAliasing << "\n";
     for (std::size_t i = 0; i < static_cast<std::size_t>(Stage::Count); ++i) {
         const Stage stage = static_cast<Stage>(i);
         const bool perDrawn = stage >= Stage::Tessellate && stage <= Stage::Overlay;
@@ -119,7 +121,8 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
         throw InputError("-o -: standard output can be given only once");
 
     const long long frames = scene::frameCount(s);
-    render::checkBufferBudget({s.width, s.height, fo.samples});  // a size too large is bad input, before any output opens
+    const render::RenderSettings rs = renderSettingsFor(fo, s.width, s.height);
+    render::checkBufferBudget(rs);  // a size too large is bad input, before any output opens
     SignalGuard signals;  // before anything is opened; also ignores SIGPIPE (a closed pipe is a write error)
     encode::VideoSettings vs;
     vs.stopRequested = [] { return gStopSignal != 0; };
@@ -142,7 +145,7 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
 
     auto context = render::createOffscreenContext();
     const auto typesetter = typesetterFor(sc);
-    render::Renderer renderer(*context, {s.width, s.height, fo.samples}, typesetter.get());
+    render::Renderer renderer(*context, rs, typesetter.get());
     renderer.stopWhen(vs.stopRequested);
     renderer.measureInto(measured);
     Progress progress(scenePath, frames);
@@ -185,7 +188,10 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
                 << " frames, " << drawn << " drawn)\n";
     if (timings)
         printTimings(err, times, frames, drawn,
-                     std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
+                     rs.antiAliasing == render::AntiAliasing::Fxaa ? std::string("fxaa (1 sample)")
+                     : renderer.samples() > 1 ? "msaa, " + std::to_string(renderer.samples()) + " samples"
+                                              : std::string("none (1 sample)"));
     return 0;
 }
 
@@ -198,11 +204,12 @@ int cmdStill(const std::string& scenePath, std::optional<double> time, const std
     applyFrameOptions(fo, sc.settings);
     // Without --time: the end of the scene, where a figure settles.
     const double timeSec = checkedTime(time.value_or(sc.settings.durationSec), sc.settings);
-    render::checkBufferBudget({sc.settings.width, sc.settings.height, fo.samples});
+    const render::RenderSettings rs = renderSettingsFor(fo, sc.settings.width, sc.settings.height);
+    render::checkBufferBudget(rs);
     SignalGuard signals;
     auto context = render::createOffscreenContext();
     const auto typesetter = typesetterFor(sc);
-    render::Renderer renderer(*context, {sc.settings.width, sc.settings.height, fo.samples}, typesetter.get());
+    render::Renderer renderer(*context, rs, typesetter.get());
     renderer.stopWhen([] { return gStopSignal != 0; });
     const DrawList frame = FrameSource(sc, sc.settings.width, sc.settings.height, typesetter.get(), warnings.sink())
                                .at(timeSec);
@@ -239,7 +246,7 @@ sheet::SheetItem sheetItem(const std::string& input, int cellWidth, std::unique_
     const int h = std::max(1, static_cast<int>(std::lround(double(sc.settings.height) * w / sc.settings.width)));
     if (!context) context = render::createOffscreenContext();
     const auto typesetter = typesetterFor(sc);
-    render::Renderer renderer(*context, {w, h, 4}, typesetter.get());
+    render::Renderer renderer(*context, renderSettingsFor(FrameOptions{}, w, h), typesetter.get());
     renderer.stopWhen([] { return gStopSignal != 0; });
     const DrawList frame = FrameSource(sc, w, h, typesetter.get(), warnings.sink()).at(t);
     return {atTime(t, [&] { return renderer.render(frame); }), stem + " (t = " + exact(t) + " s)"};
@@ -278,7 +285,7 @@ public:
         addFrameOptions(render_, args.fo, true);
         render_->add_flag("--timings", timings_,
                           "After rendering, print where the time went: ms per frame for each stage (evaluate, "
-                          "tessellate, draw, resolve, readback, overlay, convert, encode); finishes GL after each "
+                          "tessellate, draw, antialias, readback, overlay, convert, encode); finishes GL after each "
                           "stage, so a measured render runs a little slower");
         // The names come from src/encode's format table, so a codec added there shows up here.
         render_

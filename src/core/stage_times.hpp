@@ -14,7 +14,7 @@ enum class Stage : std::size_t {
     Evaluate,    // scene evaluation and label placement
     Tessellate,  // shapes into triangles, the frame's vertex upload
     Draw,        // GL drawing, finished
-    Resolve,     // the multisample resolve (or the anti-aliasing pass)
+    AntiAlias,   // the multisample resolve, or FXAA
     Readback,    // glReadPixels and the row flip
     Overlay,     // labels, screen text and matrices composited on the CPU
     Convert,     // RGBA to the codec's pixel format (swscale)
@@ -23,7 +23,7 @@ enum class Stage : std::size_t {
 };
 
 inline const char* stageName(Stage s) {
-    static constexpr const char* kNames[] = {"evaluate", "tessellate", "draw",    "resolve",
+    static constexpr const char* kNames[] = {"evaluate", "tessellate", "draw",    "antialias",
                                              "readback", "overlay",    "convert", "encode"};
     return kNames[static_cast<std::size_t>(s)];
 }

@@ -4,6 +4,8 @@
 #include "core/limits.hpp"
 #include "math/camera.hpp"
 #include "render/gl.hpp"
+#include "render/fxaa.hpp"
+#include "render/gl_program.hpp"
 #include "render/mesh_builder.hpp"
 #include "render/overlay.hpp"
 #include "render/work_budget.hpp"
@@ -60,64 +62,6 @@ void main() {
 }
 )";
 
-GLuint compileShader(GLenum type, const char* source) {
-    const GLuint shader = glCreateShader(type);
-    if (shader == 0) throw RuntimeError("glCreateShader failed");
-    glShaderSource(shader, 1, &source, nullptr);
-    glCompileShader(shader);
-    GLint ok = 0;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[4096] = {};
-        glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-        glDeleteShader(shader);
-        throw RuntimeError(std::string("GL shader compilation failed: ") + log);
-    }
-    return shader;
-}
-
-GLuint linkShaders(GLuint vs, GLuint fs) {
-    const GLuint program = glCreateProgram();
-    if (program == 0) throw RuntimeError("glCreateProgram failed");
-    glAttachShader(program, vs);
-    glAttachShader(program, fs);
-    glLinkProgram(program);
-    GLint ok = 0;
-    glGetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[4096] = {};
-        glGetProgramInfoLog(program, sizeof log, nullptr, log);
-        glDeleteProgram(program);
-        throw RuntimeError(std::string("GL program link failed: ") + log);
-    }
-    return program;
-}
-
-GLuint linkProgram() {
-    const GLuint vs = compileShader(GL_VERTEX_SHADER, kVertexShader);
-    GLuint fs = 0, program = 0;
-    try {
-        fs = compileShader(GL_FRAGMENT_SHADER, kFragmentShader);
-        program = linkShaders(vs, fs);
-    } catch (...) {
-        glDeleteShader(vs);
-        if (fs) glDeleteShader(fs);
-        throw;
-    }
-    // The program keeps what it needs; the shaders go when it does.
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    checkGl("shader set-up");
-    return program;
-}
-
-// Every uniform is used by the shaders, so a missing one is a broken program.
-GLint uniformLocation(GLuint program, const char* name) {
-    const GLint loc = glGetUniformLocation(program, name);
-    if (loc < 0) throw RuntimeError(std::string("the GL program has no uniform '") + name + "'");
-    return loc;
-}
-
 // One primitive's slice of the frame's vertex buffer and how to draw it.
 struct DrawItem {
     GLint first = 0;
@@ -159,9 +103,11 @@ struct Renderer::Impl {
     GLuint vao = 0, vbo = 0;
     GLuint msaaFbo = 0, msaaColor = 0, msaaDepth = 0;
     GLuint resolveFbo = 0, resolveColor = 0;
+
     GLint locClipFromWorld = -1, locViewFromWorld = -1, locBaseColor = -1, locOpacity = -1, locTwoSided = -1;
     MeshBuilder mesh;
     std::vector<unsigned char> readback;
+    FxaaScratch fxaaScratch;
     std::function<bool()> stopRequested;
     StageTimes* times = nullptr;
 
@@ -181,7 +127,7 @@ struct Renderer::Impl {
     }
 
     void createResources() {
-        program = linkProgram();
+        program = linkProgram(kVertexShader, kFragmentShader);
         locClipFromWorld = uniformLocation(program, "clipFromWorld");
         locViewFromWorld = uniformLocation(program, "viewFromWorld");
         locBaseColor = uniformLocation(program, "baseColor");
@@ -192,6 +138,7 @@ struct Renderer::Impl {
         glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
         checkGl("querying the sample count");
         samples = std::clamp(settings.msaaSamples, 1, std::max(1, static_cast<int>(maxSamples)));
+        if (settings.antiAliasing == AntiAliasing::Fxaa) samples = 1;  // smoothed after readback
         createFramebuffers();
     }
 
@@ -250,6 +197,7 @@ struct Renderer::Impl {
         glDeleteRenderbuffers(1, &msaaColor);
         glDeleteRenderbuffers(1, &msaaDepth);
         glDeleteRenderbuffers(1, &resolveColor);
+
         glDeleteBuffers(1, &vbo);
         glDeleteVertexArrays(1, &vao);
         glDeleteProgram(program);
@@ -269,14 +217,18 @@ struct Renderer::Impl {
             finishWhenMeasuring();
         }
         stopIfAsked();
-        {
-            StageClock clock(times, Stage::Resolve);
+        if (samples > 1) {
+            StageClock clock(times, Stage::AntiAlias);
             resolve();
             finishWhenMeasuring();
         }
         {
             StageClock clock(times, Stage::Readback);
             readBack(image);
+        }
+        if (settings.antiAliasing == AntiAliasing::Fxaa) {
+            StageClock clock(times, Stage::AntiAlias);
+            applyFxaa(image, fxaaScratch);  // before the overlays: text is smoothed already
         }
         StageClock clock(times, Stage::Overlay);
         drawOverlays(image, frame, typesetter, stopRequested);
@@ -389,7 +341,8 @@ struct Renderer::Impl {
     // the size fits), rows top to bottom.
     void readBack(ImageRGBA8& image) {
         const int w = settings.width, h = settings.height;
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo);
+        // One sample needs no resolve: read what was drawn.
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, samples > 1 ? resolveFbo : msaaFbo);
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
         readback.resize(static_cast<size_t>(w) * h * 4);
         glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, readback.data());

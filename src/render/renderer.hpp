@@ -14,10 +14,15 @@
 
 namespace cgem::render {
 
+// How edges are smoothed: several samples per pixel (MSAA), or one sample
+// and a post pass (FXAA, fxaa_pass.hpp).
+enum class AntiAliasing { Multisample, Fxaa };
+
 struct RenderSettings {
     int width = 1280;
     int height = 720;
     int msaaSamples = 4;  // clamped to what the driver offers; 1 disables MSAA
+    AntiAliasing antiAliasing = AntiAliasing::Multisample;  // Fxaa draws one sample (msaaSamples unused)
 };
 
 // A frame was abandoned because stopRequested said so.

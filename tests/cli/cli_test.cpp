@@ -126,6 +126,36 @@ TEST_F(CliTest, CodecHelpAndErrorListTheFormatTable) {
     EXPECT_EQ(run({"render", write("tiny2.yaml", kTinyScene), "-o", path("y.y4m"), "--codec", "RawVideo"}).code, 0);
 }
 
+TEST_F(CliTest, AntiAliasingModesDifferOnlyAtEdgesAndSamplesGoWithMsaaAlone) {
+    const std::string scene = write("tiny.yaml", kTinyScene);
+    for (const char* aa : {"fxaa", "msaa", "none"})
+        ASSERT_EQ(run({"still", scene, "--aa", aa, "-o", path(std::string(aa) + ".png")}).code, 0) << aa;
+    ASSERT_EQ(run({"still", scene, "-o", path("default.png")}).code, 0);
+    const auto fxaa = cgem::imageio::readImage(path("fxaa.png")), msaa = cgem::imageio::readImage(path("msaa.png"));
+    const auto none = cgem::imageio::readImage(path("none.png"));
+    EXPECT_TRUE(cgem::imageio::readImage(path("default.png")) == fxaa) << "FXAA is the default";
+    // Each smooths the edges its own way; both keep the background and the
+    // insides of the arrows as one sample draws them.
+    int fxaaChanged = 0, msaaChanged = 0;
+    for (int y = 0; y < none.height(); ++y)
+        for (int x = 0; x < none.width(); ++x) {
+            fxaaChanged += fxaa.at(x, y) != none.at(x, y);
+            msaaChanged += msaa.at(x, y) != none.at(x, y);
+        }
+    EXPECT_GT(fxaaChanged, 10);
+    EXPECT_GT(msaaChanged, 10);
+    EXPECT_LT(fxaaChanged, none.width() * none.height() / 6);
+    EXPECT_TRUE(fxaa.at(0, 0) == none.at(0, 0));
+
+    const Result both = run({"still", scene, "--aa", "fxaa", "--samples", "4", "-o", path("x.png")});
+    EXPECT_EQ(both.code, 2);
+    EXPECT_NE(both.err.find("--samples sets the samples of --aa msaa"), std::string::npos) << both.err;
+    EXPECT_EQ(run({"still", scene, "--aa", "smaa", "-o", path("x.png")}).code, 2);
+    // --samples alone means MSAA, as it always did.
+    ASSERT_EQ(run({"still", scene, "--samples", "4", "-o", path("s4.png")}).code, 0);
+    EXPECT_TRUE(cgem::imageio::readImage(path("s4.png")) == msaa);
+}
+
 TEST_F(CliTest, UnknownFlagIsUsageError) {
     Result r = run({"render", "x.yaml", "-o", "x.mp4", "--frobnicate"});
     EXPECT_EQ(r.code, 2);
@@ -980,12 +1010,13 @@ TEST(CliBinary, ASignalMidFrameOrMidGifStopsAtOnceLeavingNothing) {
 #endif
     EXPECT_FALSE(fs::exists(sh.dir / "x.png"));
 
-    std::ofstream(sh.dir / "long.yaml") << "settings: {size: [160, 120], fps: 20, duration: 60}\n"
-                                           "values:\n  theta: {track: [[0, 0], [60, 20pi]]}\n"
+    // About 3 s of rendering here (2000 frames, 900 MiB kept for the palette).
+    std::ofstream(sh.dir / "long.yaml") << "settings: {size: [480, 360], fps: 20, duration: 100}\n"
+                                           "values:\n  theta: {track: [[0, 0], [100, 20pi]]}\n"
                                            "objects:\n  - arrow: {to: {rotate: [1, 0, 0], axis: z, angle: theta}}\n";
     const std::string gif = sh.run("$cgem render long.yaml -o clip.gif 2>/dev/null & pid=$!\n"
                                    "for i in $(seq 200); do ls -a | grep -q '^\\.clip\\.tmp-' && break; sleep 0.05; done\n"
-                                   "sleep 0.5; kill -INT $pid; wait $pid; echo $?");
+                                   "sleep 0.2; kill -INT $pid; wait $pid; echo $?");
     EXPECT_EQ(gif, "130\n");
     EXPECT_FALSE(fs::exists(sh.dir / "clip.gif"));
     EXPECT_EQ(sh.hidden(), std::vector<std::string>{});

@@ -152,6 +152,31 @@ TEST(Renderer, MsaaGivesIntermediateValuesOnEdges) {
     EXPECT_GT(withMsaa, 4 * std::max(without, 1)) << "without MSAA: " << without;
 }
 
+TEST(Renderer, FxaaSmoothsEdgesOfOneSampleAndNothingElse) {
+    DrawList frame;
+    frame.background = kWhite;
+    frame.camera = frontCamera();
+    frame.primitives.push_back(DiskPrim{{0, 0, 0}, {0, -1, 0}, 0.8, {{0, 0, 0}, 1.0}, {}});
+    render::RenderSettings fxaa{kW, kH, 1, render::AntiAliasing::Fxaa};
+    render::Renderer smoothed(context(), fxaa);
+    render::Renderer plain(context(), {kW, kH, 1});
+    const ImageRGBA8 a = smoothed.render(frame), b = plain.render(frame);
+    EXPECT_EQ(smoothed.samples(), 1);
+    int intermediateA = 0, intermediateB = 0, changed = 0;
+    const int inside = b.at(kW / 2, kH / 2).g;
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+            intermediateA += a.at(x, y).g > inside + 25 && a.at(x, y).g < 230;
+            intermediateB += b.at(x, y).g > inside + 25 && b.at(x, y).g < 230;
+            changed += a.at(x, y) != b.at(x, y);
+        }
+    EXPECT_GT(intermediateA, 20);
+    EXPECT_GT(intermediateA, 3 * std::max(intermediateB, 1)) << "one sample: " << intermediateB;
+    EXPECT_LT(changed, kW * kH / 8) << "FXAA changes only the rim";
+    EXPECT_EQ(a.at(kW / 2, kH / 2), b.at(kW / 2, kH / 2));
+    EXPECT_EQ(a.at(1, 1), b.at(1, 1));
+}
+
 TEST(Renderer, DepthHidesFartherOpaqueObject) {
     render::Renderer r(context(), {kW, kH, 4});
     DrawList frame;

@@ -1,0 +1,119 @@
+// FXAA on the CPU: what it must leave alone, and that it brings a jagged
+// edge closer to the edge's true coverage.
+#include "render/fxaa.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <utility>
+
+using namespace cgem;
+
+namespace {
+
+constexpr int kW = 80, kH = 48;
+
+// A dark shape on white, drawn the way one sample per pixel draws it: a pixel
+// is dark when its centre is inside.
+ImageRGBA8 aliased(const std::function<bool(double, double)>& inside) {
+    ImageRGBA8 img(kW, kH);
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+            const std::uint8_t v = inside(x + 0.5, y + 0.5) ? 20 : 255;
+            img.set(x, y, {v, v, v, 255});
+        }
+    return img;
+}
+
+// The same with each pixel's true coverage (16 x 16 samples), as a perfectly
+// smoothed picture would have it.
+ImageRGBA8 covered(const std::function<bool(double, double)>& inside) {
+    ImageRGBA8 img(kW, kH);
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+            int in = 0;
+            for (int j = 0; j < 16; ++j)
+                for (int i = 0; i < 16; ++i) in += inside(x + (i + 0.5) / 16, y + (j + 0.5) / 16) ? 1 : 0;
+            const std::uint8_t v = static_cast<std::uint8_t>(std::lround(255 - (255 - 20) * in / 256.0));
+            img.set(x, y, {v, v, v, 255});
+        }
+    return img;
+}
+
+double meanError(const ImageRGBA8& a, const ImageRGBA8& b) {
+    double sum = 0;
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) sum += std::abs(int(a.at(x, y).r) - int(b.at(x, y).r));
+    return sum / (kW * kH);
+}
+
+TEST(Fxaa, FlatAndGentleAreasAreLeftAsTheyAre) {
+    ImageRGBA8 img(kW, kH);
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) img.set(x, y, {static_cast<std::uint8_t>(100 + x / 8), 120, 200, 255});
+    const ImageRGBA8 before = img;
+    render::FxaaScratch scratch;
+    render::applyFxaa(img, scratch);
+    EXPECT_EQ(img, before);
+}
+
+TEST(Fxaa, JaggedEdgesComeCloserToTheirTrueCoverage) {
+    // A shallow slope, a steep one and a circle: the stair steps one sample
+    // per pixel leaves, each way round.
+    // Long straight steps are where FXAA does best; a small circle's short
+    // ones it smooths less (measured: 57%, 59% and 26% less error).
+    const std::pair<std::function<bool(double, double)>, double> shapes[] = {
+        {[](double x, double y) { return y > 10 + 0.13 * x; }, 0.6},
+        {[](double x, double y) { return x > 20 + 0.31 * y; }, 0.6},
+        {[](double x, double y) { return std::hypot(x - 40, y - 24) < 17.3; }, 0.85},
+    };
+    for (const auto& [inside, atMost] : shapes) {
+        ImageRGBA8 img = aliased(inside);
+        const ImageRGBA8 truth = covered(inside);
+        const double before = meanError(img, truth);
+        render::FxaaScratch scratch;
+        render::applyFxaa(img, scratch);
+        const double after = meanError(img, truth);
+        EXPECT_GT(before, 0.5);
+        EXPECT_LT(after, atMost * before) << "before " << before << ", after " << after;
+        // Only pixels next to the edge change: anything two pixels away from
+        // a colour change is untouched.
+        const ImageRGBA8 original = aliased(inside);
+        for (int y = 2; y < kH - 2; ++y)
+            for (int x = 2; x < kW - 2; ++x) {
+                bool nearEdge = false;
+                for (int dy = -2; dy <= 2; ++dy)
+                    for (int dx = -2; dx <= 2; ++dx)
+                        nearEdge |= original.at(x + dx, y + dy) != original.at(x, y);
+                if (!nearEdge) {
+                    EXPECT_EQ(img.at(x, y), original.at(x, y)) << x << "," << y;
+                }
+            }
+    }
+}
+
+TEST(Fxaa, TheSamePictureGivesTheSameBytesAndAlphaStays) {
+    const auto inside = [](double x, double y) { return std::hypot(x - 40, y - 24) < 17.3; };
+    ImageRGBA8 a = aliased(inside), b = aliased(inside);
+    render::FxaaScratch s1, s2;
+    render::applyFxaa(a, s1);
+    render::applyFxaa(a, s1);  // scratch reused: no state carries over
+    render::applyFxaa(b, s2);
+    render::applyFxaa(b, s2);
+    EXPECT_EQ(a, b);
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) ASSERT_EQ(a.at(x, y).a, 255);
+}
+
+TEST(Fxaa, TinyPicturesAreFine) {
+    for (auto [w, h] : {std::pair{1, 1}, {1, 5}, {5, 1}, {2, 2}, {3, 2}}) {
+        ImageRGBA8 img(w, h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) img.set(x, y, {static_cast<std::uint8_t>((x + y) % 2 ? 255 : 0), 0, 0, 255});
+        render::FxaaScratch scratch;
+        render::applyFxaa(img, scratch);  // no read outside the picture (ASan)
+    }
+}
+
+}  // namespace

@@ -106,8 +106,19 @@ target_link_libraries(cgem_encode PUBLIC cgem_core PRIVATE PkgConfig::FFMPEG)
 cgem_module(imageio)
 target_link_libraries(cgem_imageio PUBLIC cgem_core PRIVATE PkgConfig::OIIO)
 
+# OpenImageIO brings ~120 shared libraries, whose loading was most of a
+# render's start (0.5 s): cgem-media reaches it through a plugin loaded when a
+# still or sheet is first written (src/imagefiles), never at start.
+add_library(cgem-imageio MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/imageio_plugin/plugin.cpp)
+set_target_properties(cgem-imageio PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_libraries(cgem-imageio PRIVATE cgem_imageio)
+set_target_properties(cgem_imageio cgem_core PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the plugin
+cgem_warnings(cgem-imageio)
+cgem_module(imagefiles)
+target_link_libraries(cgem_imagefiles PUBLIC cgem_core PRIVATE ${CMAKE_DL_LIBS})
+
 cgem_module(sheet)
-target_link_libraries(cgem_sheet PUBLIC cgem_core cgem_text cgem_imageio)
+target_link_libraries(cgem_sheet PUBLIC cgem_core cgem_text)
 
 cgem_module(lint)
 target_link_libraries(cgem_lint PUBLIC cgem_core cgem_render2d cgem_text)
@@ -120,7 +131,7 @@ list(REMOVE_ITEM cgem_cli_sources ${cgem_media_sources})
 cgem_library(cli ${cgem_cli_sources})
 target_link_libraries(cgem_cli PUBLIC cgem_core cgem_math cgem_scene cgem_render2d cgem_lint)
 cgem_library(cli_media ${cgem_media_sources})
-target_link_libraries(cgem_cli_media PUBLIC cgem_cli cgem_render cgem_encode cgem_imageio cgem_sheet)
+target_link_libraries(cgem_cli_media PUBLIC cgem_cli cgem_render cgem_encode cgem_imagefiles cgem_sheet)
 
 if(CGEM_FUZZ)
   add_executable(fuzz_scene tests/fuzz/scene_fuzzer.cpp)
@@ -141,6 +152,7 @@ add_executable(cgem-media src/media_main.cpp)
 target_link_libraries(cgem-media PRIVATE cgem_cli_media)
 cgem_warnings(cgem-media)
 add_dependencies(cgem cgem-media)  # one is no use without the other
+add_dependencies(cgem-media cgem-imageio)  # nor stills without their plugin
 
 if(CGEM_BUILD_TESTS)
   enable_testing()
@@ -167,8 +179,8 @@ if(CGEM_BUILD_TESTS)
   cgem_tests(render cgem_render cgem_scene cgem_imageio)
   cgem_tests(encode cgem_encode PkgConfig::FFMPEG)
   cgem_tests(lint cgem_lint cgem_scene)
-  cgem_tests(sheet cgem_sheet)
-  cgem_tests(cli cgem_cli_media PkgConfig::FFMPEG)
+  cgem_tests(sheet cgem_sheet cgem_imageio)
+  cgem_tests(cli cgem_cli_media cgem_imageio PkgConfig::FFMPEG)
   # The CLI tests decode what a render wrote with the encode tests' decoder.
   target_sources(test_cli PRIVATE tests/encode/video_test_support.cpp)
   target_include_directories(test_cli PRIVATE tests/encode)

@@ -6,7 +6,7 @@
 #include "encode/encode_pipeline.hpp"
 #include "encode/frame_sink.hpp"
 #include "encode/video_formats.hpp"
-#include "imageio/still_writer.hpp"
+#include "imagefiles/image_files.hpp"
 #include "render/renderer.hpp"
 #include "render/work_budget.hpp"
 #include "scene/evaluate.hpp"
@@ -206,6 +206,7 @@ int cmdStill(const std::string& scenePath, std::optional<double> time, const std
     const double timeSec = checkedTime(time.value_or(sc.settings.durationSec), sc.settings);
     const render::RenderSettings rs = renderSettingsFor(fo, sc.settings.width, sc.settings.height);
     render::checkBufferBudget(rs);
+    imagefiles::load();  // before the frame is drawn
     SignalGuard signals;
     auto context = render::createOffscreenContext();
     const auto typesetter = typesetterFor(sc);
@@ -215,7 +216,7 @@ int cmdStill(const std::string& scenePath, std::optional<double> time, const std
                                .at(timeSec);
     const ImageRGBA8 image = atTime(timeSec, [&] { return renderer.render(frame); });
     if (gStopSignal) throw Interrupted{gStopSignal};  // asked to stop: write nothing
-    imageio::writeStill(output, image);
+    imagefiles::writeStill(output, image);
     warnings.flush();
     err << "wrote " << output << " (" << sc.settings.width << "x" << sc.settings.height << ", t = " << timeSec
         << " s)\n";
@@ -233,7 +234,7 @@ sheet::SheetItem sheetItem(const std::string& input, int cellWidth, std::unique_
     const std::string path = at == std::string::npos ? input : input.substr(0, at);
     const std::string ext = std::filesystem::path(path).extension().string();
     const std::string stem = std::filesystem::path(path).stem().string();
-    if (ext != ".yaml" && ext != ".yml") return {imageio::readImage(input), stem};
+    if (ext != ".yaml" && ext != ".yml") return {imagefiles::readImage(input), stem};
     scene::Scene sc = loadScene(path, warnings);
     double t = sc.settings.durationSec / 2;
     if (at != std::string::npos) {
@@ -255,6 +256,7 @@ sheet::SheetItem sheetItem(const std::string& input, int cellWidth, std::unique_
 int cmdSheet(const std::vector<std::string>& inputs, const std::string& output, const sheet::SheetLayout& layout,
              std::ostream& err) {
     WarningPrinter warnings(err);
+    imagefiles::load();  // before any picture is drawn
     SignalGuard signals;
     std::unique_ptr<render::GlContext> context;
     std::vector<sheet::SheetItem> items;
@@ -263,9 +265,9 @@ int cmdSheet(const std::vector<std::string>& inputs, const std::string& output, 
         items.push_back(sheetItem(input, layout.cellWidth, context, warnings));
     }
     const text::Typesetter typesetter(text::Typesetter::defaultFonts());
-    const ImageRGBA8 sheetImage = sheet::composeSheet(items, layout, typesetter);
+    const ImageRGBA8 sheetImage = sheet::composeSheet(items, layout, typesetter, imagefiles::resizeImage);
     if (gStopSignal) throw Interrupted{gStopSignal};
-    imageio::writeStill(output, sheetImage);
+    imagefiles::writeStill(output, sheetImage);
     warnings.flush();
     err << "wrote " << output << " (" << sheetImage.width() << "x" << sheetImage.height() << ", " << items.size()
         << " pictures)\n";

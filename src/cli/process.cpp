@@ -1,5 +1,7 @@
 #include "cli/process.hpp"
 
+#include "core/helper_paths.hpp"
+
 #include <unistd.h>
 
 #include <cerrno>
@@ -32,25 +34,17 @@ int runProcess(const std::vector<std::string>& args, MediaCommands* media) {
 }
 
 int execMedia(char** argv) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-    std::vector<fs::path> tried;
-    if (!ec) {
-        for (const fs::path& candidate : {self.parent_path() / "cgem-media",
-                                          self.parent_path().parent_path() / "libexec" / "cgem" / "cgem-media"}) {
-            tried.push_back(candidate);
-            if (::access(candidate.c_str(), X_OK) == 0) {
-                ::execv(candidate.c_str(), argv);
-                std::cerr << "cgem: error: could not start " << candidate.string() << ": " << std::strerror(errno)
-                          << "\n";
-                return 1;
-            }
+    const std::vector<std::filesystem::path> tried = helperCandidates("cgem-media");
+    for (const std::filesystem::path& candidate : tried) {
+        if (::access(candidate.c_str(), X_OK) == 0) {
+            ::execv(candidate.c_str(), argv);
+            std::cerr << "cgem: error: could not start " << candidate.string() << ": " << std::strerror(errno) << "\n";
+            return 1;
         }
     }
     std::cerr << "cgem: error: render, still and sheet need cgem-media, which is not installed beside cgem";
-    for (const fs::path& p : tried) std::cerr << (p == tried.front() ? " (looked for " : ", ") << p.string();
-    std::cerr << (tried.empty() ? "" : ")") << "\n";
+    if (!tried.empty()) std::cerr << " " << lookedFor(tried);
+    std::cerr << "\n";
     return 1;
 }
 

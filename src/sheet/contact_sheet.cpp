@@ -2,7 +2,6 @@
 
 #include "core/error.hpp"
 #include "core/limits.hpp"
-#include "imageio/still_writer.hpp"
 #include "text/markup.hpp"
 
 #include <algorithm>
@@ -22,7 +21,8 @@ void paste(ImageRGBA8& dst, const ImageRGBA8& src, int x0, int y0) {
 
 }  // namespace
 
-ImageRGBA8 composeSheet(const std::vector<SheetItem>& items, const SheetLayout& k, const text::Typesetter& typesetter) {
+ImageRGBA8 composeSheet(const std::vector<SheetItem>& items, const SheetLayout& k, const text::Typesetter& typesetter,
+                        const Resize& resize) {
     if (items.empty()) throw InputError("a contact sheet needs at least one picture");
     if (k.columns < 1 || k.columns > 16) throw InputError("a contact sheet has 1..16 columns, got " + std::to_string(k.columns));
     if (k.cellWidth < 16 || k.cellWidth > 4096)
@@ -57,7 +57,7 @@ ImageRGBA8 composeSheet(const std::vector<SheetItem>& items, const SheetLayout& 
         const int left = k.gap + column * (k.cellWidth + k.gap);
         const SheetItem& item = items[i];
         const int h = scaledHeight(item.image, k.cellWidth);
-        paste(out, imageio::resizeImage(item.image, k.cellWidth, h), left, top);
+        paste(out, resize(item.image, k.cellWidth, h), left, top);
         // The caption, centred under the picture on the row's common line, set as plain text.
         const int pictureRowH = rowHeights[static_cast<std::size_t>(row)] - captionH;
         const std::vector<text::Run> runs{{text::decodeUtf8(item.caption), text::Style::Regular, text::Shift::Baseline}};

@@ -593,13 +593,42 @@ TEST(CliBinary, TheLightBinaryLoadsNoGlCodecOrImageLibrary) {
     };
     const std::string light = libraries(cgem);
     const std::string media = libraries((fs::path(cgem).parent_path() / "cgem-media").string());
+    const std::string plugin = libraries((fs::path(cgem).parent_path() / "cgem-imageio.so").string());
     ASSERT_NE(light.find("libc.so"), std::string::npos) << light;
     for (const char* heavy : {"libOSMesa", "libavcodec", "libavformat", "libswscale", "libOpenImageIO", "libLLVM"}) {
         EXPECT_EQ(light.find(heavy), std::string::npos) << "cgem loads " << heavy;
-        if (std::string(heavy) != "libLLVM") {
+        if (std::string(heavy) != "libLLVM" && std::string(heavy) != "libOpenImageIO") {
             EXPECT_NE(media.find(heavy), std::string::npos) << "cgem-media should load " << heavy;
         }
     }
+    // OpenImageIO (and its ~120 libraries) only through the plugin, loaded
+    // when an image file is first read or written.
+    EXPECT_EQ(media.find("libOpenImageIO"), std::string::npos) << "cgem-media loads OpenImageIO at start";
+    EXPECT_NE(plugin.find("libOpenImageIO"), std::string::npos) << plugin;
+}
+
+// Without its image plugin cgem-media still renders video, and a still says
+// what is missing and where it looked, leaving no file.
+TEST(CliBinary, WithoutTheImagePluginVideoWorksAndStillsSayWhatIsMissing) {
+    const fs::path dir = fs::temp_directory_path() / ("cgem_noplugin_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    fs::copy_file(fs::path(CGEM_BINARY).parent_path() / "cgem-media", dir / "cgem-media");
+    std::ofstream(dir / "tiny.yaml") << kTinyScene;
+    auto sh = [&](const std::string& args) {
+        const std::string command = "cd '" + dir.string() + "' && ./cgem-media " + args + " 2>err.txt";
+        const int raw = std::system(command.c_str());
+        return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    };
+    EXPECT_EQ(sh("render tiny.yaml -o clip.mp4"), 0);
+    EXPECT_TRUE(fs::exists(dir / "clip.mp4"));
+    EXPECT_EQ(sh("still tiny.yaml -o x.png"), 1);
+    std::ifstream in(dir / "err.txt");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("cgem-imageio.so, which could not be loaded"), std::string::npos) << text;
+    EXPECT_NE(text.find((dir / "cgem-imageio.so").string()), std::string::npos) << "names where it looked: " << text;
+    EXPECT_FALSE(fs::exists(dir / "x.png"));
+    fs::remove_all(dir);
 }
 
 TEST(CliBinary, WithoutCgemMediaBesideItRenderSaysWhatIsMissing) {

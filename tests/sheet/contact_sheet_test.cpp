@@ -36,7 +36,7 @@ TEST(ContactSheet, PicturesLandInTheirCellsScaledToTheCellWidth) {
     // 200x100 and 400x400 pictures: scaled to 100x50 and 100x100; the third starts row two.
     const std::vector<sheet::SheetItem> items = {
         {solid(200, 100, red), "one"}, {solid(400, 400, green), "two"}, {solid(100, 100, blue), "three"}};
-    const ImageRGBA8 s = sheet::composeSheet(items, k, typesetter());
+    const ImageRGBA8 s = sheet::composeSheet(items, k, typesetter(), imageio::resizeImage);
     const int captionH = 19;  // 1.6 em
     EXPECT_EQ(s.width(), 10 + 2 * (100 + 10));
     EXPECT_EQ(s.height(), 10 + (100 + captionH) + 10 + (100 + captionH) + 10);
@@ -61,15 +61,15 @@ TEST(ContactSheet, PicturesLandInTheirCellsScaledToTheCellWidth) {
 TEST(ContactSheet, BadLayoutsAreInputErrors) {
     const std::vector<sheet::SheetItem> one = {{solid(10, 10, {0, 0, 0, 255}), "x"}};
     sheet::SheetLayout k;
-    EXPECT_THROW(sheet::composeSheet({}, k, typesetter()), InputError);
+    EXPECT_THROW(sheet::composeSheet({}, k, typesetter(), imageio::resizeImage), InputError);
     k.columns = 0;
-    EXPECT_THROW(sheet::composeSheet(one, k, typesetter()), InputError);
+    EXPECT_THROW(sheet::composeSheet(one, k, typesetter(), imageio::resizeImage), InputError);
     k.columns = 4;
     k.cellWidth = 8;
-    EXPECT_THROW(sheet::composeSheet(one, k, typesetter()), InputError);
+    EXPECT_THROW(sheet::composeSheet(one, k, typesetter(), imageio::resizeImage), InputError);
     k.cellWidth = 4096;
     const std::vector<sheet::SheetItem> tall = {{solid(10, 100, {0, 0, 0, 255}), "x"}};  // 4096 x 40960
-    EXPECT_THROW(sheet::composeSheet(tall, k, typesetter()), InputError);
+    EXPECT_THROW(sheet::composeSheet(tall, k, typesetter(), imageio::resizeImage), InputError);
 }
 
 TEST(Resize, KeepsSolidColoursAndAveragesFineDetail) {

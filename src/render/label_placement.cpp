@@ -31,6 +31,8 @@ constexpr double kMinObstacleOpacity = 0.15;  // as the lint: fainter shapes are
 
 constexpr double kLeavingBlocked = 2;  // or the hysteresis, when that is smaller
 constexpr std::size_t kMaxStrokesForSides = 8192;
+// Labels x strokes of the per-frame table of what each label may cross cheaply.
+constexpr std::size_t kMaxOwnTable = std::size_t{1} << 22;
 
 struct Box {
     double x0, y0, x1, y1;
@@ -50,17 +52,25 @@ double overlapArea(const Box& a, const Box& b) {
 }
 
 // Stroke samples binned by screen cell, so counting those under a box reads
-// only the cells it covers.
+// only the cells it covers. One array sorted by cell (no vector per cell:
+// the grid is rebuilt every frame).
 class SampleGrid {
 public:
-    SampleGrid(int width, int height, double cell) : cell_(cell) {
+    SampleGrid(int width, int height, double cell, const std::vector<ScreenStroke>& strokes) : cell_(cell) {
         cols_ = std::max(1, static_cast<int>(std::ceil(width / cell)));
         rows_ = std::max(1, static_cast<int>(std::ceil(height / cell)));
-        cells_.resize(static_cast<std::size_t>(cols_) * rows_);
-    }
-    void add(glm::dvec2 p, int stroke) {
-        if (!(p.x >= 0 && p.y >= 0 && p.x < cols_ * cell_ && p.y < rows_ * cell_)) return;  // off screen covers nothing
-        cells_[index(p.x, p.y)].push_back({p, stroke});
+        const std::size_t cells = static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_);
+        std::vector<std::uint32_t> count(cells + 1, 0);
+        auto inside = [&](glm::dvec2 p) { return p.x >= 0 && p.y >= 0 && p.x < cols_ * cell_ && p.y < rows_ * cell_; };
+        for (const ScreenStroke& st : strokes)
+            for (glm::dvec2 p : st.samples)
+                if (inside(p)) ++count[index(p.x, p.y) + 1];  // off screen covers nothing
+        for (std::size_t i = 1; i <= cells; ++i) count[i] += count[i - 1];
+        start_ = count;
+        samples_.resize(count[cells]);
+        for (std::size_t s = 0; s < strokes.size(); ++s)
+            for (glm::dvec2 p : strokes[s].samples)
+                if (inside(p)) samples_[count[index(p.x, p.y)]++] = {p, static_cast<int>(s)};
     }
     template <class Weight>
     double weigh(const Box& b, Weight&& weight) const {
@@ -69,10 +79,15 @@ public:
         const int r0 = std::clamp(static_cast<int>(std::floor(b.y0 / cell_)), 0, rows_ - 1);
         const int r1 = std::clamp(static_cast<int>(std::floor(b.y1 / cell_)), 0, rows_ - 1);
         double sum = 0;
-        for (int r = r0; r <= r1; ++r)
-            for (int c = c0; c <= c1; ++c)
-                for (const Sample& s : cells_[static_cast<std::size_t>(r) * cols_ + c])
-                    if (s.p.x > b.x0 && s.p.x < b.x1 && s.p.y > b.y0 && s.p.y < b.y1) sum += weight(s.stroke);
+        for (int r = r0; r <= r1; ++r) {
+            // The cells of a row are contiguous in the array.
+            const std::size_t first = static_cast<std::size_t>(r) * static_cast<std::size_t>(cols_);
+            for (std::uint32_t i = start_[first + static_cast<std::size_t>(c0)];
+                 i < start_[first + static_cast<std::size_t>(c1) + 1]; ++i) {
+                const Sample& s = samples_[i];
+                if (s.p.x > b.x0 && s.p.x < b.x1 && s.p.y > b.y0 && s.p.y < b.y1) sum += weight(s.stroke);
+            }
+        }
         return sum;
     }
 
@@ -82,11 +97,13 @@ private:
         int stroke;
     };
     std::size_t index(double x, double y) const {
-        return static_cast<std::size_t>(static_cast<int>(y / cell_)) * cols_ + static_cast<std::size_t>(x / cell_);
+        return static_cast<std::size_t>(static_cast<int>(y / cell_)) * static_cast<std::size_t>(cols_) +
+               static_cast<std::size_t>(x / cell_);
     }
     double cell_;
     int cols_, rows_;
-    std::vector<std::vector<Sample>> cells_;
+    std::vector<std::uint32_t> start_;  // per cell, its first sample; one more at the end
+    std::vector<Sample> samples_;
 };
 
 // One automatic label being placed.
@@ -104,6 +121,12 @@ struct Placing {
     std::vector<Candidate> candidates;
     int previous = -1;
     int chosen = 0;
+    // Per candidate, the parts of its cost that do not depend on where the
+    // other labels are: worked out on the first pass, reused on the second.
+    struct Settled {
+        double overFixed = -1, outside = 0, strokes = 0;  // overFixed < 0: not yet
+    };
+    std::vector<Settled> settled;
 };
 
 // The screen segment of the straight stroke a label sits on the middle of
@@ -213,8 +236,8 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
 
     // What stays put: screen text, matrices, pinned labels.
     std::vector<Box> fixed;
-    for (const OverlayBox& b : overlayBoxes(frame, width_, height_, typesetter_))
-        if (b.of != OverlayBox::Of::Label || !frame.labels[b.index].autoPlace) fixed.push_back({b.x0, b.y0, b.x1, b.y1});
+    for (const OverlayBox& b : overlayBoxes(frame, width_, height_, typesetter_, OverlayLabels::PinnedOnly))
+        fixed.push_back({b.x0, b.y0, b.x1, b.y1});
     // A ⊙ or ⊗ is read as a shape, so no text covers it, its own arrow's label included.
     for (const EndOnMark& m : endOnMarks(frame, width_, height_))
         if (m.opacity >= kMinObstacleOpacity)
@@ -223,10 +246,21 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
 
     const std::vector<std::string> primitiveWhere = frame.whereEach(DrawnItem::Primitive, frame.primitives.size());
     std::vector<std::string> strokeWhere;
-    SampleGrid grid(width_, height_, 24.0);
-    for (std::size_t s = 0; s < strokes.size(); ++s) {
-        strokeWhere.push_back(primitiveWhere[strokes[s].index]);
-        for (glm::dvec2 p : strokes[s].samples) grid.add(p, static_cast<int>(s));
+    for (const ScreenStroke& stroke : strokes) strokeWhere.push_back(primitiveWhere[stroke.index]);
+    const SampleGrid grid(width_, height_, 24.0, strokes);
+
+    // Which strokes each label may cross at the lower price (those it names
+    // or its own object drew): decided once a frame into a table, not per
+    // sample, unless the table would be large (a hostile frame).
+    auto ownOf = [&](std::size_t n, std::size_t s) {
+        return labelNames(frame.labels[placing[n].label], strokes[s]) ||
+               (!placing[n].where.empty() && strokeWhere[s] == placing[n].where);
+    };
+    const bool tabled = placing.size() * strokes.size() <= kMaxOwnTable;
+    std::vector<std::vector<char>> ownStroke(tabled ? placing.size() : 0);
+    for (std::size_t n = 0; n < ownStroke.size(); ++n) {
+        ownStroke[n].resize(strokes.size());
+        for (std::size_t s = 0; s < strokes.size(); ++s) ownStroke[n][s] = ownOf(n, s);
     }
 
     const double mx = settings_.safeMargin * width_, my = settings_.safeMargin * height_;
@@ -234,28 +268,35 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
     std::vector<Box> placedBoxes(placing.size());
     std::vector<bool> isPlaced(placing.size(), false);
     auto cost = [&](std::size_t n, int c) {
-        const Placing& p = placing[n];
-        const LabelPrim& label = frame.labels[p.label];
+        Placing& p = placing[n];
         const Candidate& cand = p.candidates[static_cast<std::size_t>(c)];
         const Box b = boxAround(cand.center, p.width + 2 * pad, p.height + 2 * pad);
         const double em2 = p.em * p.em;
-        double sum = 0;
-        auto overText = [&](const Box& other) {
+        auto overText = [&](double& sum, const Box& other) {
             const double area = overlapArea(b, other);
             if (area > 0) sum += kForbidden + kTextOverlapPerEm2 * area / em2;
         };
-        for (const Box& f : fixed) overText(f);
+        if (p.settled.empty()) p.settled.resize(p.candidates.size());
+        Placing::Settled& settled = p.settled[static_cast<std::size_t>(c)];
+        if (settled.overFixed < 0) {
+            settled.overFixed = 0;
+            for (const Box& f : fixed) overText(settled.overFixed, f);
+            const double outside = std::max(0.0, mx - b.x0) + std::max(0.0, my - b.y0) +
+                                   std::max(0.0, b.x1 - (width_ - mx)) + std::max(0.0, b.y1 - (height_ - my));
+            settled.outside = outside > 0 ? kForbidden + kOutsidePerEm * outside / p.em : 0;
+            settled.strokes = grid.weigh(b, [&](int s) {
+                const auto stroke = static_cast<std::size_t>(s);
+                return (tabled ? ownStroke[n][stroke] != 0 : ownOf(n, stroke)) ? kOwnSample : kForeignSample;
+            });
+        }
+        // Summed in the same order as when nothing was kept, so the same
+        // frame costs the same to the last bit.
+        double sum = settled.overFixed;
         for (std::size_t o = 0; o < placing.size(); ++o)
             if (o != n && isPlaced[o] && frame.labels[placing[o].label].material.opacity >= kMinObstacleOpacity)
-                overText(placedBoxes[o]);
-        const double outside = std::max(0.0, mx - b.x0) + std::max(0.0, my - b.y0) +
-                               std::max(0.0, b.x1 - (width_ - mx)) + std::max(0.0, b.y1 - (height_ - my));
-        if (outside > 0) sum += kForbidden + kOutsidePerEm * outside / p.em;
-        sum += grid.weigh(b, [&](int s) {
-            const bool own = labelNames(label, strokes[static_cast<std::size_t>(s)]) ||
-                             (!p.where.empty() && strokeWhere[static_cast<std::size_t>(s)] == p.where);
-            return own ? kOwnSample : kForeignSample;
-        });
+                overText(sum, placedBoxes[o]);
+        sum += settled.outside;
+        sum += settled.strokes;
         return Cost{kStrayPerEm * cand.stray, sum};
     };
     auto choose = [&](std::size_t n) {

@@ -231,10 +231,12 @@ OverlayBox inkBox(OverlayBox::Of of, std::size_t index, const PlacedText& p) {
 }
 }  // namespace
 
-std::vector<OverlayBox> overlayBoxes(const DrawList& frame, int width, int height, const text::Typesetter& typesetter) {
+std::vector<OverlayBox> overlayBoxes(const DrawList& frame, int width, int height, const text::Typesetter& typesetter,
+                                     OverlayLabels labels) {
     std::vector<OverlayBox> out;
     for (std::size_t i = 0; i < frame.labels.size(); ++i)
-        if (auto p = placeLabel(frame.labels[i], frame, width, height, typesetter))
+        if (labels == OverlayLabels::All || !frame.labels[i].autoPlace)
+            if (auto p = placeLabel(frame.labels[i], frame, width, height, typesetter))
             out.push_back(inkBox(OverlayBox::Of::Label, i, *p));
     for (std::size_t i = 0; i < frame.texts.size(); ++i)
         if (auto p = placeText(frame.texts[i], width, height, typesetter)) out.push_back(inkBox(OverlayBox::Of::Text, i, *p));

@@ -40,7 +40,11 @@ struct OverlayBox {
     std::size_t index;  // into frame.labels, frame.texts or frame.matrices
     double x0, y0, x1, y1;
 };
-std::vector<OverlayBox> overlayBoxes(const DrawList& frame, int width, int height, const text::Typesetter& typesetter);
+// PinnedOnly leaves out the labels placement moves (autoPlace), which it
+// lays out itself: they are not typeset for nothing.
+enum class OverlayLabels { All, PinnedOnly };
+std::vector<OverlayBox> overlayBoxes(const DrawList& frame, int width, int height, const text::Typesetter& typesetter,
+                                     OverlayLabels labels = OverlayLabels::All);
 
 // The object that drew a box, "file:line:column", or "" when the frame does not say.
 std::string drawnBy(const DrawList& frame, const OverlayBox& box);

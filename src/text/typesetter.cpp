@@ -8,7 +8,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <map>
+#include <mutex>
 
 namespace cgem::text {
 
@@ -35,6 +38,13 @@ struct PlacedGlyph {
 struct Typesetter::Impl {
     FT_Library library = nullptr;
     std::array<FT_Face, 4> faces{};
+    // Texts set before: a frame's labels and texts are laid out several
+    // times (placement, the layout checks, drawing) and most recur from frame
+    // to frame. Bounded by bytes; cleared when full.
+    std::mutex memoMutex;
+    std::map<std::u32string, TextBitmap> memo;
+    std::size_t memoBytes = 0;
+    static constexpr std::size_t kMemoBytes = std::size_t{32} << 20;
 
     ~Impl() {
         for (FT_Face f : faces)
@@ -63,7 +73,44 @@ FontPaths Typesetter::defaultFonts() {
     return p;
 }
 
+namespace {
+
+// The memo's key: every run's style, shift and text, then size and margin.
+std::u32string memoKey(const std::vector<Run>& runs, double sizePx, int marginPx) {
+    std::u32string key;
+    for (const Run& run : runs) {
+        key += static_cast<char32_t>(0x110000 + static_cast<int>(run.style) * 4 + static_cast<int>(run.shift));
+        key += run.text;
+    }
+    std::uint64_t bits = 0;
+    static_assert(sizeof bits == sizeof sizePx);
+    std::memcpy(&bits, &sizePx, sizeof bits);
+    key += static_cast<char32_t>(0x120000);
+    for (int i = 0; i < 4; ++i) key += static_cast<char32_t>((bits >> (16 * i)) & 0xFFFF);
+    key += static_cast<char32_t>(static_cast<std::uint32_t>(marginPx));
+    return key;
+}
+
+}  // namespace
+
 TextBitmap Typesetter::layout(const std::vector<Run>& runs, double sizePx, int marginPx) const {
+    const std::u32string key = memoKey(runs, sizePx, marginPx);
+    {
+        std::lock_guard lock(impl_->memoMutex);
+        if (auto it = impl_->memo.find(key); it != impl_->memo.end()) return it->second;
+    }
+    TextBitmap set = layoutUncached(runs, sizePx, marginPx);
+    std::lock_guard lock(impl_->memoMutex);
+    if (impl_->memoBytes + set.coverage.size() > Impl::kMemoBytes) {
+        impl_->memo.clear();
+        impl_->memoBytes = 0;
+    }
+    impl_->memoBytes += set.coverage.size() + key.size() * sizeof(char32_t);
+    impl_->memo.emplace(key, set);
+    return set;
+}
+
+TextBitmap Typesetter::layoutUncached(const std::vector<Run>& runs, double sizePx, int marginPx) const {
     std::vector<PlacedGlyph> glyphs;
     double pen = 0;
     FT_UInt previous = 0;

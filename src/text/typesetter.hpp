@@ -42,7 +42,8 @@ public:
     static FontPaths defaultFonts();
 
     // Sets the runs at sizePx pixels per em. The bitmap has a margin of
-    // `marginPx` on every side (room for a halo).
+    // `marginPx` on every side (room for a halo). Remembers what it set
+    // (up to 32 MiB), so the same text at the same size is set once.
     TextBitmap layout(const std::vector<Run>& runs, double sizePx, int marginPx = 0) const;
 
     // An upper bound on the size of layout()'s bitmap, from the glyphs'
@@ -54,6 +55,7 @@ public:
     Extent bound(const std::vector<Run>& runs, double sizePx, int marginPx = 0) const;
 
 private:
+    TextBitmap layoutUncached(const std::vector<Run>& runs, double sizePx, int marginPx) const;
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -209,3 +209,25 @@ TEST(TextBound, IsNeverSmallerThanTheBitmapLayoutSets) {
             EXPECT_LE(e.width, b.width + 8 * size + 40) << markup << " at " << size;
         }
 }
+
+// The typesetter remembers what it set: asking again gives the same bitmap,
+// and anything that changes the result (style, shift, size, margin, text)
+// is part of what it remembers by.
+TEST_F(TypesetterTest, RememberedTextsAreTheSameAndEveryInputCounts) {
+    auto same = [](const text::TextBitmap& a, const text::TextBitmap& b) {
+        return a.width == b.width && a.height == b.height && a.originX == b.originX && a.baselineY == b.baselineY &&
+               a.coverage == b.coverage;
+    };
+    const auto first = ts_->layout(text::parseMarkup("R(**v**)"), 31, 2);
+    EXPECT_TRUE(same(first, ts_->layout(text::parseMarkup("R(**v**)"), 31, 2)));
+    // Set by a fresh typesetter (nothing remembered), it is the same too.
+    const text::Typesetter fresh(text::Typesetter::defaultFonts());
+    EXPECT_TRUE(same(first, fresh.layout(text::parseMarkup("R(**v**)"), 31, 2)));
+    const std::pair<const char*, double> others[] = {{"R(v)", 31}, {"R(**v**)", 31.5}, {"R_(**v**)", 31}, {"R(**w**)", 31}};
+    for (const auto& [markup, size] : others)
+        EXPECT_FALSE(same(first, ts_->layout(text::parseMarkup(markup), size, 2))) << markup << " at " << size;
+    EXPECT_FALSE(same(first, ts_->layout(text::parseMarkup("R(**v**)"), 31, 3))) << "margin";
+    // Many distinct texts (live numbers) are fine: the memory is bounded.
+    for (int i = 0; i < 3000; ++i) ts_->layout(text::parseMarkup("θ = " + std::to_string(i) + "°"), 120, 4);
+    EXPECT_TRUE(same(first, ts_->layout(text::parseMarkup("R(**v**)"), 31, 2)));
+}

@@ -179,6 +179,13 @@ void FfmpegVideoSink::openEncoder(const CodecSpec& codec) {
 
 void FfmpegVideoSink::openConverter(AVChromaLocation chromaLocation) {
     const AVPixelFormat dst = codec_->pix_fmt;
+    const bool leftOrCentre = chromaLocation == AVCHROMA_LOC_LEFT || chromaLocation == AVCHROMA_LOC_CENTER;
+    if (dst == AV_PIX_FMT_YUV420P && colour_.range == AVCOL_RANGE_MPEG && leftOrCentre &&
+        (colour_.matrix == AVCOL_SPC_BT709 || colour_.matrix == AVCOL_SPC_SMPTE170M)) {
+        yuv420_ = std::pair{colour_.matrix == AVCOL_SPC_BT709 ? YuvMatrix::Bt709 : YuvMatrix::Bt601,
+                            chromaLocation == AVCHROMA_LOC_LEFT ? ChromaSiting::Left : ChromaSiting::Center};
+        return;
+    }
     sws_.reset(sws_alloc_context());
     if (!sws_) throwAvError("sws_alloc_context", AVERROR(ENOMEM), displayName_);
     SwsContext* s = sws_.get();
@@ -241,10 +248,14 @@ void FfmpegVideoSink::write(const ImageRGBA8& image) {
     {
         StageClock clock(settings_.times, Stage::Convert);
         check(av_frame_make_writable(frame_.get()), "av_frame_make_writable");
-        const std::uint8_t* srcPlanes[1] = {image.data()};
-        const int srcStrides[1] = {static_cast<int>(image.rowBytes())};
-        check(sws_scale(sws_.get(), srcPlanes, srcStrides, 0, image.height(), frame_->data, frame_->linesize),
-              "sws_scale");
+        if (yuv420_) {
+            rgbaToYuv420(image, yuv420_->first, yuv420_->second, frame_->data, frame_->linesize);
+        } else {
+            const std::uint8_t* srcPlanes[1] = {image.data()};
+            const int srcStrides[1] = {static_cast<int>(image.rowBytes())};
+            check(sws_scale(sws_.get(), srcPlanes, srcStrides, 0, image.height(), frame_->data, frame_->linesize),
+                  "sws_scale");
+        }
     }
     frame_->pts = framesWritten_;
     // Fixed-quantizer encoders (AV_CODEC_FLAG_QSCALE) take each frame's quantizer from here.

@@ -8,11 +8,14 @@
 #include "core/atomic_file.hpp"
 #include "encode/atomic_dir.hpp"
 #include "encode/ffmpeg_support.hpp"
+#include "encode/rgb_to_yuv.hpp"
 #include "encode/frame_sink.hpp"
 #include "encode/video_formats.hpp"
 
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -78,7 +81,10 @@ private:
     CodecContextPtr codec_;
     FramePtr frame_;
     PacketPtr packet_;
-    SwsContextPtr sws_;  // null for paletted output
+    SwsContextPtr sws_;  // null for paletted output and where yuv420_ converts
+    // 8-bit limited-range 4:2:0 (every YUV codec here) is converted by
+    // rgb_to_yuv, not swscale; unset for other formats.
+    std::optional<std::pair<YuvMatrix, ChromaSiting>> yuv420_;
 
     // Paletted output: the frames as RGB24 until finish(), within this many bytes.
     std::int64_t keepLimitBytes_ = 0;

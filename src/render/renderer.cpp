@@ -106,7 +106,7 @@ struct Renderer::Impl {
 
     GLint locClipFromWorld = -1, locViewFromWorld = -1, locBaseColor = -1, locOpacity = -1, locTwoSided = -1;
     MeshBuilder mesh;
-    std::vector<unsigned char> readback;
+    std::vector<std::uint8_t> rowScratch;
     FxaaScratch fxaaScratch;
     std::function<bool()> stopRequested;
     StageTimes* times = nullptr;
@@ -178,7 +178,12 @@ struct Renderer::Impl {
         if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
             throw RuntimeError("multisampled framebuffer is incomplete (" + std::to_string(samples) + " samples, " +
                                std::to_string(w) + "x" + std::to_string(h) + ")");
-        // ...resolved into a single-sample colour buffer that is read back.
+        // ...resolved into a single-sample colour buffer that is read back
+        // (with one sample, what was drawn is read back as it is).
+        if (samples == 1) {
+            checkGl("framebuffer set-up");
+            return;
+        }
         glGenRenderbuffers(1, &resolveColor);
         glBindRenderbuffer(GL_RENDERBUFFER, resolveColor);
         glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
@@ -344,16 +349,21 @@ struct Renderer::Impl {
         // One sample needs no resolve: read what was drawn.
         glBindFramebuffer(GL_READ_FRAMEBUFFER, samples > 1 ? resolveFbo : msaaFbo);
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        readback.resize(static_cast<size_t>(w) * h * 4);
-        glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, readback.data());
+        if (image.width() != w || image.height() != h) image = ImageRGBA8(w, h);
+        glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, image.data());
         checkGl("reading back the frame");
 
-        // Rows come bottom-up from glReadPixels; images are top-down.
-        if (image.width() != w || image.height() != h) image = ImageRGBA8(w, h);
+        // Rows come bottom-up from glReadPixels; images are top-down: swapped
+        // in place, through one row of scratch (no second frame in memory).
         const size_t row = image.rowBytes();
-        for (int y = 0; y < h; ++y)
-            std::memcpy(image.data() + static_cast<size_t>(y) * row,
-                        readback.data() + static_cast<size_t>(h - 1 - y) * row, row);
+        rowScratch.resize(row);
+        for (int y = 0; y < h / 2; ++y) {
+            std::uint8_t* top = image.data() + static_cast<size_t>(y) * row;
+            std::uint8_t* bottom = image.data() + static_cast<size_t>(h - 1 - y) * row;
+            std::memcpy(rowScratch.data(), top, row);
+            std::memcpy(top, bottom, row);
+            std::memcpy(bottom, rowScratch.data(), row);
+        }
     }
 };
 

@@ -37,10 +37,14 @@ command -v ffmpeg >/dev/null || { echo "bench: needs the ffmpeg program for the 
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
-# "WALL CPU RSS_MB" of a command (GNU time; output discarded).
+# "WALL CPU RSS_MB" of a command (CPU and RSS from GNU time, wall from the
+# nanosecond clock: GNU time's wall has 10 ms steps; output discarded).
 measure() {
-  /usr/bin/time -f "%e %U %S %M" -o "$tmp/time" "$@" >/dev/null 2>"$tmp/stderr" || { cat "$tmp/stderr" >&2; exit 1; }
-  awk '{printf "%s %.2f %.0f\n", $1, $2 + $3, $4 / 1024}' "$tmp/time"
+  local t0 t1
+  t0=$(date +%s%N)
+  /usr/bin/time -f "%U %S %M" -o "$tmp/time" "$@" >/dev/null 2>"$tmp/stderr" || { cat "$tmp/stderr" >&2; exit 1; }
+  t1=$(date +%s%N)
+  awk -v ns=$((t1 - t0)) '{printf "%.4f %.2f %.0f\n", ns / 1e9, $1 + $2, $3 / 1024}' "$tmp/time"
 }
 median() { sort -n | awk '{v[NR] = $1} END {print v[int((NR + 1) / 2)]}'; }
 field() { awk -v f="$1" '{print $f}'; }

@@ -25,20 +25,42 @@ fi
 mkdir -p "$root/out/figures"
 animations=0 figures=0
 sheet=() figure_pngs=()
+jobs=()  # "FRAMES KIND SCENE", rendered below longest first
 for scene in "$root"/scenes/*.yaml; do
   name="$(basename "$scene" .yaml)"
   case "$name" in
     figure-*)
-      # Print figures are single frames: MSAA's finer edges cost nothing that matters here.
-      "$cgem" still "$scene" --aa msaa -o "$root/out/figures/$name.png"
       figure_pngs+=("$root/out/figures/$name.png")
+      jobs+=("1 figure $scene")
       figures=$((figures + 1)) ;;
     *)
-      "$cgem" render "$scene" -o "$root/out/$name.mp4" "$@"
       sheet+=("$scene")
+      jobs+=("$("$cgem" check "$scene" "$@" 2>/dev/null | sed -n 's/.* \([0-9]*\) frames.*/\1/p') video $scene")
       animations=$((animations + 1)) ;;
   esac
 done
+render_one() {  # KIND SCENE
+  local name
+  name="$(basename "$2" .yaml)"
+  if [ "$1" = figure ]; then
+    # Print figures are single frames: MSAA's finer edges cost nothing that matters here.
+    "$cgem" still "$2" --aa msaa -o "$root/out/figures/$name.png"
+  else
+    "$cgem" render "$2" -o "$root/out/$name.mp4" "${render_args[@]}"
+  fi
+}
+render_args=("$@")
+# One render uses most of a core and llvmpipe and x264 the rest of the time,
+# so scenes render side by side, one per core (CGEM_JOBS to choose), the
+# longest first; each writes its own file.
+jobs_max="${CGEM_JOBS:-$(nproc)}"
+failed=0
+while read -r _ kind scene; do
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs_max" ]; do wait -n || failed=1; done
+  render_one "$kind" "$scene" &
+done < <(printf '%s\n' "${jobs[@]}" | sort -k1,1nr -k3)
+while [ "$(jobs -rp | wc -l)" -gt 0 ]; do wait -n || failed=1; done
+[ "$failed" = 0 ] || { echo "render-lesson: a render failed (see above)" >&2; exit 1; }
 [ $((animations + figures)) -gt 0 ] || { echo "render-lesson: no scenes in $root/scenes" >&2; exit 1; }
 # Animations first (their middle frames), then the figures as rendered.
 "$cgem" sheet "${sheet[@]}" "${figure_pngs[@]}" -o "$root/out/contact-sheet.png" --columns 4

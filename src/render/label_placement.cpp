@@ -4,6 +4,10 @@
 #include "render/overlay.hpp"
 #include "render/projection.hpp"
 #include "render/screen_strokes.hpp"
+#include "render/renderer.hpp"  // RenderSettings, plain data
+#include "render/work_budget.hpp"
+
+#include "core/error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -207,6 +211,14 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
         if (automatic(label)) ++automaticCount;
     }
     if (automaticCount == 0 || automaticCount > settings_.maxLabels) return;
+    // A frame over the work budget (a label a million pixels tall) is not
+    // laid out: typesetting it is what the budget forbids. The renderer
+    // refuses the frame with the reason.
+    try {
+        checkFrameBudget(frame, RenderSettings{width_, height_, 1}, &typesetter_);
+    } catch (const InputError&) {
+        return;
+    }
 
     const std::vector<ScreenStroke> strokes = screenStrokes(frame, width_, height_, kMinObstacleOpacity, 1u << 20);
     // Sides to slide along are looked for among this many strokes at most.

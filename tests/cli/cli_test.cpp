@@ -854,7 +854,7 @@ std::vector<fs::path> acceptanceInputs() {
 }
 }  // namespace
 
-TEST_F(CliTest, CheckAcceptsOnlyWhatRenderAndStillCanDo) {
+TEST_F(CliTest, CheckAcceptsOnlyWhatRenderAndStillCanDoAndRenderRefusesTheRest) {
     const std::vector<fs::path> inputs = acceptanceInputs();
     ASSERT_GE(inputs.size(), 20u);
     int accepted = 0, refused = 0;
@@ -876,6 +876,12 @@ TEST_F(CliTest, CheckAcceptsOnlyWhatRenderAndStillCanDo) {
             ++refused;
             // Refused with a position in the file, never a bare failure.
             EXPECT_EQ(check.err.rfind(scene.string() + ":", 0), 0u) << check.err;
+            // And render refuses it too, as bad input, at once and without
+            // running out of memory first (a label a million pixels tall
+            // once reached label placement before the work budget).
+            const Result render = with({"render", scene.string(), "-o", path("out.y4m")});
+            EXPECT_EQ(render.code, 2) << render.err;
+            EXPECT_FALSE(fs::exists(path("out.y4m")));
             continue;
         }
         ++accepted;

@@ -48,6 +48,9 @@ row() {
   local kept="yes"
   eval "$check" || kept="**NO**"
   printf '| %s | %s | %s | %s | %s | %s |\n' "$name" "$code" "$secs" "$((kb / 1024))" "${msg//|/\\|}" "$kept"
+  # A temporary one probe left (a process the kernel killed cannot remove
+  # it) is reported on that probe's row only, not on every row after it.
+  find . -maxdepth 1 -name '.*.tmp-*' -exec rm -rf {} + 2>/dev/null || true
 }
 no_temps() { ! ls -A . | grep -q '^\.'; }          # no hidden temporaries left here
 intact() { cmp -s "$1" old.txt; }                  # the user's file is unchanged

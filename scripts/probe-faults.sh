@@ -92,8 +92,10 @@ if [ "$(id -u)" -eq 0 ]; then
   done
   for ext in mp4 webm avi gif y4m; do
     cp old.txt "full/keep.$ext"; fill
+    # long.yaml at 10 fps: 200 frames, far more than the 8 KiB left (tiny.yaml's 20
+    # frames now fit in it as WebM).
     row "render to a full disk (.$ext)" "intact full/keep.$ext && [ \$(ls -A full | wc -l) -eq 2 ]" -- \
-      "$cgem" render tiny.yaml -o "full/keep.$ext" --size 640x480
+      "$cgem" render long.yaml -o "full/keep.$ext" --size 320x240 --fps 10
     rm -f "full/keep.$ext" full/filler
   done
   fill
@@ -133,11 +135,13 @@ for phase in "0.02 before the first frame" "0.6 mid-render" ; do
 done
 # A GIF keeps its frames, then builds one palette and encodes at the end:
 # timed once whole, then signalled in the last tenth of that time.
-start=$(date +%s%N); "$cgem" render long.yaml -o whole.gif --size 320x240 2>/dev/null; rm -f whole.gif
-late=$(( ($(date +%s%N) - start) * 9 / 10 / 1000000 ))
+# (480x360: renders are fast now, and the palette's share of the time grows
+# with the frame, so the signal lands in it and not after the end.)
+start=$(date +%s%N); "$cgem" render long.yaml -o whole.gif --size 480x360 2>/dev/null; rm -f whole.gif
+late=$(( ($(date +%s%N) - start) * 85 / 100 / 1000000 ))
 fresh keep.gif
 row "SIGINT while a GIF's palette is built ($late ms in)" "intact keep.gif && no_temps" -- \
-  bash -c "$(declare -f signal_run); cgem='$cgem' signal_run $(printf '%d.%03d' $((late / 1000)) $((late % 1000))) INT keep.gif --size 320x240"
+  bash -c "$(declare -f signal_run); cgem='$cgem' signal_run $(printf '%d.%03d' $((late / 1000)) $((late % 1000))) INT keep.gif --size 480x360"
 fresh keep.y4m
 row "SIGTERM while writing a blocked pipe" "intact keep.y4m && no_temps" -- bash -c "
   mkfifo pipe; ( exec 3<pipe; sleep 5 ) & '$cgem' render long.yaml -o - > pipe & pid=\$!

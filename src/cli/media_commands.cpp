@@ -60,11 +60,17 @@ struct SignalGuard {
 // arrives on that thread.
 struct StopSignalsElsewhere {
     sigset_t old{};
+    bool blocked = true;
     StopSignalsElsewhere() {
         sigset_t stop = stopSignals();
         pthread_sigmask(SIG_BLOCK, &stop, &old);
     }
-    ~StopSignalsElsewhere() { pthread_sigmask(SIG_SETMASK, &old, nullptr); }
+    ~StopSignalsElsewhere() { restore(); }
+    // This thread takes them again (one that arrived meanwhile is delivered now).
+    void restore() {
+        if (blocked) pthread_sigmask(SIG_SETMASK, &old, nullptr);
+        blocked = false;
+    }
     static sigset_t stopSignals() {
         sigset_t set;
         sigemptyset(&set);
@@ -176,6 +182,10 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
         progress.update(i + 1);
     }
     try {
+        pipeline.drain();
+        // The outputs finish on this thread (a GIF's palette and encoding take
+        // a while): it must see a stop signal again.
+        signalsToEncoder.restore();
         pipeline.finish();
     } catch (const encode::Stopped&) {
         throw Interrupted{gStopSignal};

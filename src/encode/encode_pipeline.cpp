@@ -109,7 +109,7 @@ void EncodePipeline::run() {
     }
 }
 
-void EncodePipeline::finish() {
+void EncodePipeline::drain() {
     {
         std::lock_guard lock(mutex_);
         closing_ = true;
@@ -117,6 +117,10 @@ void EncodePipeline::finish() {
     changed_.notify_all();
     if (worker_.joinable()) worker_.join();
     rethrowFailure();
+}
+
+void EncodePipeline::finish() {
+    drain();
     for (auto& sink : sinks_) sink->finish();
 }
 

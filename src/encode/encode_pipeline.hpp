@@ -43,9 +43,12 @@ public:
     void submit();
     // Sends the frame submitted last once more (a held frame, not drawn again).
     void repeat();
-    // Waits until every frame is written, then finishes each sink (flush,
-    // trailer, moving the file into place) on this thread. Rethrows the
-    // error an output met.
+    // Waits until every frame is written and the encoding thread has ended.
+    // Rethrows the error an output met. Idempotent.
+    void drain();
+    // drain(), then finishes each sink (flush, trailer, moving the file into
+    // place) on this thread: a caller that routed signals to the encoding
+    // thread takes them back between the two (a GIF builds its palette here).
     void finish();
 
     std::size_t buffersInUse() const;  // for tests: never more than were made

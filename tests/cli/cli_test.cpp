@@ -1057,6 +1057,25 @@ TEST(CliBinary, ASignalMidFrameOrMidGifStopsAtOnceLeavingNothing) {
     EXPECT_EQ(sh.hidden(), std::vector<std::string>{});
 }
 
+// A GIF builds its palette and encodes after the last frame, on the drawing
+// thread, once the encoding thread (which takes stop signals while frames
+// flow) has ended: a signal then must still stop it. A still scene, so the
+// frames are held (not drawn) and most of the time is that finishing; the
+// signal is sent at 75% of a whole run's time.
+TEST(CliBinary, ASignalWhileAGifFinishesStopsItLeavingNothing) {
+    Shell sh;
+    std::ofstream(sh.dir / "still.yaml") << "settings: {size: [480, 360], fps: 30, duration: 20}\n"
+                                            "objects:\n  - arrow: {to: [1, 0.5, 0], color: blue}\n";
+    const std::string got = sh.run(
+        "s=$(date +%s%N); $cgem render still.yaml -o whole.gif 2>/dev/null; e=$(date +%s%N); rm -f whole.gif\n"
+        "late=$(( (e - s) * 3 / 4 / 1000000 ))\n"
+        "$cgem render still.yaml -o clip.gif 2>/dev/null & pid=$!\n"
+        "sleep $(printf '%d.%03d' $((late / 1000)) $((late % 1000))); kill -INT $pid; wait $pid; echo $?");
+    EXPECT_EQ(got, "130\n");
+    EXPECT_FALSE(fs::exists(sh.dir / "clip.gif"));
+    EXPECT_EQ(sh.hidden(), std::vector<std::string>{});
+}
+
 // ---- lint -------------------------------------------------------------------
 
 TEST_F(CliTest, LintExitsOneListingEachProblemWithItsTimesAndSizes) {

@@ -103,7 +103,6 @@ struct Renderer::Impl {
     GLuint vao = 0, vbo = 0;
     GLuint msaaFbo = 0, msaaColor = 0, msaaDepth = 0;
     GLuint resolveFbo = 0, resolveColor = 0;
-
     GLint locClipFromWorld = -1, locViewFromWorld = -1, locBaseColor = -1, locOpacity = -1, locTwoSided = -1;
     MeshBuilder mesh;
     std::vector<std::uint8_t> rowScratch;
@@ -202,7 +201,6 @@ struct Renderer::Impl {
         glDeleteRenderbuffers(1, &msaaColor);
         glDeleteRenderbuffers(1, &msaaDepth);
         glDeleteRenderbuffers(1, &resolveColor);
-
         glDeleteBuffers(1, &vbo);
         glDeleteVertexArrays(1, &vao);
         glDeleteProgram(program);

@@ -100,13 +100,16 @@ TextBitmap Typesetter::layout(const std::vector<Run>& runs, double sizePx, int m
         if (auto it = impl_->memo.find(key); it != impl_->memo.end()) return it->second;
     }
     TextBitmap set = layoutUncached(runs, sizePx, marginPx);
+    // What an entry costs, counted the same way when making room and adding;
+    // one larger than the whole memory is not kept.
+    const std::size_t entryBytes = set.coverage.size() + key.size() * sizeof(char32_t);
+    if (entryBytes > Impl::kMemoBytes) return set;
     std::lock_guard lock(impl_->memoMutex);
-    if (impl_->memoBytes + set.coverage.size() > Impl::kMemoBytes) {
+    if (impl_->memoBytes + entryBytes > Impl::kMemoBytes) {
         impl_->memo.clear();
         impl_->memoBytes = 0;
     }
-    impl_->memoBytes += set.coverage.size() + key.size() * sizeof(char32_t);
-    impl_->memo.emplace(key, set);
+    if (impl_->memo.emplace(key, set).second) impl_->memoBytes += entryBytes;
     return set;
 }
 

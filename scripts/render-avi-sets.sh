@@ -48,17 +48,11 @@ render_args=("$@")
 # side by side, one per core (CGEM_JOBS to choose), longest first so the last
 # to finish is a short one. Each scene's files are its own, so the bytes are
 # the same as one at a time.
-jobs_max="${CGEM_JOBS:-$(nproc)}"
-mapfile -t by_length < <(for scene in "${scenes[@]}"; do
-  echo "$("$cgem" check "$scene" "${size[@]}" 2>/dev/null | sed -n 's/.* \([0-9]*\) frames.*/\1/p') $scene"
-done | sort -k1,1nr -k2 | cut -d' ' -f2-)
-failed=0
-for scene in "${by_length[@]}"; do
-  while [ "$(jobs -rp | wc -l)" -ge "$jobs_max" ]; do wait -n || failed=1; done
-  render_sets "$scene" &
-done
-while [ "$(jobs -rp | wc -l)" -gt 0 ]; do wait -n || failed=1; done
-[ "$failed" = 0 ] || { echo "render-avi-sets: a render failed (see above); the sets are incomplete" >&2; exit 1; }
+. "$root/scripts/job-pool.sh"
+mapfile -t by_length < <(for scene in "${scenes[@]}"; do echo "$(frames_of "$scene") $scene"; done |
+  sort -k1,1nr -k2 | cut -d' ' -f2-)
+for scene in "${by_length[@]}"; do pool_run render_sets "$scene"; done
+pool_wait || { echo "render-avi-sets: a render failed (see above); the sets are incomplete" >&2; exit 1; }
 
 # Deterministic archives: entries in a fixed (C locale) order, no extra file
 # attributes (-X: no uid/gid or extended times), no directory entries (-D),

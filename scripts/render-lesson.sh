@@ -11,6 +11,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh"
 cgem="${CGEM_BUILD_DIR:-$root/build}/cgem"
+. "$root/scripts/job-pool.sh"
 shopt -s nullglob
 # Lint first, at 16:9 and 4:3: a frame a lecturer pauses on must not mislead.
 # CGEM_LINT=warn reports the problems and renders anyway (for drafts).
@@ -35,7 +36,7 @@ for scene in "$root"/scenes/*.yaml; do
       figures=$((figures + 1)) ;;
     *)
       sheet+=("$scene")
-      jobs+=("$("$cgem" check "$scene" "$@" 2>/dev/null | sed -n 's/.* \([0-9]*\) frames.*/\1/p') video $scene")
+      jobs+=("$(frames_of "$scene") video $scene")
       animations=$((animations + 1)) ;;
   esac
 done
@@ -53,14 +54,8 @@ render_args=("$@")
 # One render uses most of a core and llvmpipe and x264 the rest of the time,
 # so scenes render side by side, one per core (CGEM_JOBS to choose), the
 # longest first; each writes its own file.
-jobs_max="${CGEM_JOBS:-$(nproc)}"
-failed=0
-while read -r _ kind scene; do
-  while [ "$(jobs -rp | wc -l)" -ge "$jobs_max" ]; do wait -n || failed=1; done
-  render_one "$kind" "$scene" &
-done < <(printf '%s\n' "${jobs[@]}" | sort -k1,1nr -k3)
-while [ "$(jobs -rp | wc -l)" -gt 0 ]; do wait -n || failed=1; done
-[ "$failed" = 0 ] || { echo "render-lesson: a render failed (see above)" >&2; exit 1; }
+while read -r _ kind scene; do pool_run render_one "$kind" "$scene"; done < <(printf '%s\n' "${jobs[@]}" | sort -k1,1nr -k3)
+pool_wait || { echo "render-lesson: a render failed (see above)" >&2; exit 1; }
 [ $((animations + figures)) -gt 0 ] || { echo "render-lesson: no scenes in $root/scenes" >&2; exit 1; }
 # Animations first (their middle frames), then the figures as rendered.
 "$cgem" sheet "${sheet[@]}" "${figure_pngs[@]}" -o "$root/out/contact-sheet.png" --columns 4

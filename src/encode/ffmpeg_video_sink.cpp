@@ -94,8 +94,22 @@ FfmpegVideoSink::FfmpegVideoSink(const std::string& path, const ContainerSpec& c
     stream_->avg_frame_rate = AVRational{settings_.fps, 1};
     stream_->sample_aspect_ratio = AVRational{1, 1};
 
-    openEncoder(codec);
-    check(avcodec_parameters_from_context(stream_->codecpar, codec_.get()), "avcodec_parameters_from_context");
+    if (codec.ownEncoder) {
+        own_ = codec.ownEncoder(settings_);
+        AVCodecParameters& par = *stream_->codecpar;
+        par.codec_type = AVMEDIA_TYPE_VIDEO;
+        par.codec_id = codec.ownCodecId;
+        par.format = codec.pixFmt;
+        par.width = settings_.width;
+        par.height = settings_.height;
+        par.sample_aspect_ratio = AVRational{1, 1};
+        // What the decoder makes of it (BITMAPINFOHEADER's biBitCount in AVI):
+        // 24 is true colour, where 8 would mean paletted.
+        par.bits_per_coded_sample = 24;
+    } else {
+        openEncoder(codec);
+        check(avcodec_parameters_from_context(stream_->codecpar, codec_.get()), "avcodec_parameters_from_context");
+    }
     if (codec.codecTag != 0) stream_->codecpar->codec_tag = codec.codecTag;
 
     // FFmpeg retries a write that a signal interrupted; its interrupt callback
@@ -110,6 +124,13 @@ FfmpegVideoSink::FfmpegVideoSink(const std::string& path, const ContainerSpec& c
     check(avformat_write_header(format_.get(), &muxOpts.d), "avformat_write_header");
     rejectUnused(muxOpts.d, "avformat_write_header", displayName_);
 
+    packet_.reset(av_packet_alloc());
+    if (!packet_) throwAvError("av_packet_alloc", AVERROR(ENOMEM), displayName_);
+    if (own_) {
+        state_ = State::Open;
+        return;
+    }
+
     frame_.reset(av_frame_alloc());
     if (!frame_) throwAvError("av_frame_alloc", AVERROR(ENOMEM), displayName_);
     frame_->format = codec_->pix_fmt;
@@ -122,9 +143,6 @@ FfmpegVideoSink::FfmpegVideoSink(const std::string& path, const ContainerSpec& c
     frame_->color_range = codec_->color_range;
     frame_->chroma_location = codec_->chroma_sample_location;
     check(av_frame_get_buffer(frame_.get(), 0), "av_frame_get_buffer");
-
-    packet_.reset(av_packet_alloc());
-    if (!packet_) throwAvError("av_packet_alloc", AVERROR(ENOMEM), displayName_);
 
     if (codec.buffersFrames())
         keepLimitBytes_ = codec.bufferLimitBytes;
@@ -243,6 +261,12 @@ void FfmpegVideoSink::write(const ImageRGBA8& image) {
         state_ = State::Open;
         return;
     }
+    if (own_) {
+        writeOwnPacket(image);
+        ++framesWritten_;
+        state_ = State::Open;
+        return;
+    }
     // The encoder may still hold a reference to the previous frame's buffers
     // (wrapped_avframe always does); this copies them away if so.
     {
@@ -282,6 +306,19 @@ void FfmpegVideoSink::encode(const AVFrame* frame) {
     }
 }
 
+void FfmpegVideoSink::writeOwnPacket(const ImageRGBA8& image) {
+    StageClock clock(settings_.times, Stage::Encode);
+    const PacketEncoder::Packet p = own_->encode(image);
+    check(av_new_packet(packet_.get(), static_cast<int>(p.size)), "av_new_packet");
+    std::memcpy(packet_->data, p.data, p.size);
+    packet_->pts = packet_->dts = framesWritten_;
+    packet_->duration = 1;
+    if (p.keyframe) packet_->flags |= AV_PKT_FLAG_KEY;
+    av_packet_rescale_ts(packet_.get(), AVRational{1, settings_.fps}, stream_->time_base);
+    packet_->stream_index = stream_->index;
+    check(av_interleaved_write_frame(format_.get(), packet_.get()), "av_interleaved_write_frame");
+}
+
 void FfmpegVideoSink::finish() {
     if (state_ == State::Finished) return;
     if (state_ == State::Failed) throw RuntimeError(displayName_ + ": the video output already failed");
@@ -292,7 +329,7 @@ void FfmpegVideoSink::finish() {
     {
         StageClock clock(settings_.times, Stage::Encode);
         if (keepLimitBytes_ > 0) encodeKeptFrames();
-        encode(nullptr);  // flush the frames the encoder still holds (B-frames, lookahead)
+        if (!own_) encode(nullptr);  // flush the frames the encoder still holds (B-frames, lookahead)
         check(av_write_trailer(format_.get()), "av_write_trailer");
     }
     if (!(format_->oformat->flags & AVFMT_NOFILE))

@@ -58,6 +58,8 @@ private:
     void encodeKeptFrames();
     void stopIfAsked() const;  // throws Stopped when settings_.stopRequested says so
     static int interrupted(void* self);  // FFmpeg's interrupt callback: 1 to give up a blocked write
+    // Our own encoder's packet for the frame, muxed.
+    void writeOwnPacket(const ImageRGBA8& image);
     // Sends a frame (null: flush) and muxes every packet the encoder has ready.
     void encode(const AVFrame* frame);
     // A call that gave up because a stop was asked (the interrupt callback) is
@@ -78,7 +80,8 @@ private:
     std::unique_ptr<AtomicOutputDir> atomicDir_;  // image sequences only
     OutputFormatContextPtr format_;
     AVStream* stream_ = nullptr;  // owned by format_
-    CodecContextPtr codec_;
+    CodecContextPtr codec_;                 // FFmpeg's encoder, or
+    std::unique_ptr<PacketEncoder> own_;  // ours (CodecSpec::ownEncoder)
     FramePtr frame_;
     PacketPtr packet_;
     SwsContextPtr sws_;  // null for paletted output and where yuv420_ converts

@@ -134,7 +134,7 @@ std::unique_ptr<FrameSink> openVideoOutput(const std::string& path, const VideoS
     }
     checkCodecLikePrefix(path, *container);
     validate(*container, *codec, settings);
-    if (!avcodec_find_encoder_by_name(codec->encoder))
+    if (!codec->ownEncoder && !avcodec_find_encoder_by_name(codec->encoder))
         throw RuntimeError("cannot write " + path + ": " + missingEncoderText(*codec));
     if (path == kStdoutPath && ::isatty(STDOUT_FILENO))
         throw InputError("refusing to write video to a terminal: redirect standard output or pipe it (e.g. | ffplay -)");

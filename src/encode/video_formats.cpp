@@ -1,5 +1,6 @@
 #include "encode/video_formats.hpp"
 
+#include "encode/cinepak/cinepak_encoder.hpp"
 #include "encode/ffmpeg_support.hpp"
 
 extern "C" {
@@ -131,6 +132,14 @@ void configurePng(AVCodecContext& ctx, AVDictionary*& opts, const VideoSettings&
     ctx.thread_count = 4;
 }
 
+// ---- Cinepak (encode/cinepak) ---------------------------------------------
+
+std::unique_ptr<PacketEncoder> makeCinepakEncoder(const VideoSettings& s) {
+    cinepak::EncoderOptions options;
+    options.keyframeInterval = 2 * s.fps;  // like gop_size for FFmpeg's encoders
+    return std::make_unique<cinepak::CinepakEncoder>(s.width, s.height, options);
+}
+
 constexpr std::uint32_t fourcc(const char (&s)[5]) {
     return static_cast<std::uint32_t>(static_cast<unsigned char>(s[0])) |
            static_cast<std::uint32_t>(static_cast<unsigned char>(s[1])) << 8 |
@@ -204,13 +213,17 @@ const std::vector<ContainerSpec>& table() {
             .muxer = "avi",
             .codecs =
                 {
-                    // Cinepak codes RGB; FFmpeg's encoder wants sides that are
-                    // multiples of 4. Its defaults (3 strips, "vintage
-                    // compatible") stay: the point is the original format.
+                    // Cinepak codes RGB in 4x4 blocks. Our own encoder
+                    // (encode/cinepak): FFmpeg's takes about a second a
+                    // 640x480 frame; ours is some hundred times faster at
+                    // the same quality (scripts/cinepak-study.sh).
                     {.names = {"cinepak", "cvid"},
-                     .encoder = "cinepak",
+                     .ownEncoder = &makeCinepakEncoder,
+                     .ownCodecId = AV_CODEC_ID_CINEPAK,
                      .pixFmt = AV_PIX_FMT_RGB24,
-                     .sizeMultiple = 4},
+                     .codecTag = fourcc("cvid"),
+                     .sizeMultiple = 4,
+                     .maxSide = cinepak::kSideLimit},
                     // "Microsoft MPEG-4" v3; FFmpeg's AVI muxer tags it MP43.
                     // H.263-derived, so chroma sits between luma samples.
                     {.names = {"msmpeg4v3", "msmpeg4", "mp43"},

@@ -4,6 +4,7 @@
 // meant to be one ContainerSpec/CodecSpec row plus, where a codec needs private
 // options, one configure hook.
 #include "encode/frame_sink.hpp"
+#include "encode/packet_encoder.hpp"
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -31,7 +32,11 @@ struct CrfRange {
 struct CodecSpec {
     // What VideoSettings::codec accepts; names[0] is the one shown in messages.
     std::vector<std::string_view> names;
-    const char* encoder = nullptr;  // avcodec_find_encoder_by_name
+    const char* encoder = nullptr;  // avcodec_find_encoder_by_name; null with ownEncoder
+    // Our own encoder instead of FFmpeg's, and the codec the stream then says
+    // it holds (FFmpeg's decoders read it).
+    PacketEncoderFactory ownEncoder = nullptr;
+    AVCodecID ownCodecId = AV_CODEC_ID_NONE;
     // Who provides the encoder, for the message when this FFmpeg lacks it:
     // the external library FFmpeg links ("libx265"), or null for FFmpeg's own.
     const char* library = nullptr;

@@ -494,10 +494,17 @@ TEST(Formats, MissingEncoderNamesThePackage) {
     builtIn.encoder = "cinepak";
     msg = missingEncoderText(builtIn);
     EXPECT_NE(msg.find("part of FFmpeg itself"), std::string::npos) << msg;
-    // And every encoder of the table is there in the FFmpeg the tests run with.
+    // And every encoder of the table is there in the FFmpeg the tests run with
+    // (or is our own, with a codec FFmpeg can decode).
     for (const char* path : {"x.mp4", "x.webm", "x.avi", "x.gif", "x/", "x.y4m"})
-        for (const CodecSpec& c : findContainer(path)->codecs)
+        for (const CodecSpec& c : findContainer(path)->codecs) {
+            if (c.ownEncoder) {
+                EXPECT_EQ(c.encoder, nullptr) << c.names.front();
+                EXPECT_NE(avcodec_find_decoder(c.ownCodecId), nullptr) << c.names.front();
+                continue;
+            }
             EXPECT_NE(avcodec_find_encoder_by_name(c.encoder), nullptr) << c.encoder;
+        }
 }
 
 TEST(Formats, OutputArgumentsMayNameTheirCodec) {

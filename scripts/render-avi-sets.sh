@@ -44,10 +44,10 @@ render_sets() {
     -o "divx:$out/divx/$name.avi"
 }
 render_args=("$@")
-# Cinepak's encoder is one thread, and the slowest part by far: scenes render
-# side by side, one per core (CGEM_JOBS to choose), longest first so the last
-# to finish is a short one. Each scene's files are its own, so the bytes are
-# the same as one at a time.
+# Each render is mostly one thread (three one-thread encoders after llvmpipe):
+# scenes render side by side, one per core (CGEM_JOBS to choose), longest
+# first so the last to finish is a short one. Each scene's files are its own,
+# so the bytes are the same as one at a time.
 . "$root/scripts/job-pool.sh"
 mapfile -t by_length < <(for scene in "${scenes[@]}"; do echo "$(frames_of "$scene") $scene"; done |
   sort -k1,1nr -k2 | cut -d' ' -f2-)

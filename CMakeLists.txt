@@ -21,6 +21,8 @@ pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavut
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(YAMLCPP REQUIRED IMPORTED_TARGET yaml-cpp)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(glm CONFIG QUIET)
 if(NOT TARGET glm::glm)
   # Debian's libglm-dev ships glmConfig.cmake under share/; fall back to the header path.
@@ -117,6 +119,11 @@ cgem_warnings(cgem-imageio)
 cgem_module(imagefiles)
 target_link_libraries(cgem_imagefiles PUBLIC cgem_core PRIVATE ${CMAKE_DL_LIBS})
 
+# cgem build's parts: SHA-256 (Nettle), the manifest (nlohmann/json, which
+# reports where a malformed file goes wrong), fingerprints, child processes.
+cgem_module(build)
+target_link_libraries(cgem_build PUBLIC cgem_core PRIVATE PkgConfig::NETTLE nlohmann_json::nlohmann_json)
+
 cgem_module(sheet)
 target_link_libraries(cgem_sheet PUBLIC cgem_core cgem_text)
 
@@ -125,13 +132,14 @@ target_link_libraries(cgem_lint PUBLIC cgem_core cgem_render2d cgem_text)
 
 # src/cli/ likewise: the light commands (check, lint, eval, matrix), and the
 # media ones (render, still, sheet) that need GL, FFmpeg and OpenImageIO.
-set(cgem_media_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/media_commands.cpp)
+set(cgem_media_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/media_commands.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/build_command.cpp)
 file(GLOB cgem_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 list(REMOVE_ITEM cgem_cli_sources ${cgem_media_sources})
 cgem_library(cli ${cgem_cli_sources})
 target_link_libraries(cgem_cli PUBLIC cgem_core cgem_math cgem_scene cgem_render2d cgem_lint)
 cgem_library(cli_media ${cgem_media_sources})
-target_link_libraries(cgem_cli_media PUBLIC cgem_cli cgem_render cgem_encode cgem_imagefiles cgem_sheet)
+target_link_libraries(cgem_cli_media PUBLIC cgem_cli cgem_render cgem_encode cgem_imagefiles cgem_sheet cgem_build)
 
 if(CGEM_FUZZ)
   add_executable(fuzz_scene tests/fuzz/scene_fuzzer.cpp)

@@ -12,6 +12,8 @@ packages=(
   libyaml-cpp-dev                # scene files
   libfreetype-dev fonts-stix     # label text: FreeType and the STIX math fonts
   libcli11-dev                   # command-line parsing (header-only)
+  nettle-dev                     # SHA-256 for cgem build's manifest and content keys
+  nlohmann-json3-dev             # cgem build's manifest (JSON; header-only)
   libgtest-dev                   # unit tests
   ffmpeg                         # ffprobe, used by tests/scripts to check what we wrote
   zip                            # render-avi-sets.sh packs the MPEG-4 sets

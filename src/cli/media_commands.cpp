@@ -1,5 +1,6 @@
 #include "cli/media_commands.hpp"
 
+#include "cli/build_command.hpp"
 #include "cli/command_support.hpp"
 #include "cli/frame_source.hpp"
 #include "cli/progress.hpp"
@@ -329,12 +330,28 @@ public:
         sheet_->add_option("-o,--output", sheetOut_, "The sheet image (.png, .jpg, .tif)")->required();
         sheet_->add_option("--columns", sheetLayout_.columns, "Pictures per row")->capture_default_str();
         sheet_->add_option("--cell-width", sheetLayout_.cellWidth, "Width of every picture, pixels")->capture_default_str();
+
+        build_ = app.add_subcommand("build", "Render every scene's outputs that changed (content keys, no mtimes) "
+                                             "and record them in OUT/manifest.json");
+        build_->add_option("inputs", buildOptions_.inputs, "Scene files and directories of them (default: scenes/)");
+        build_->add_option("--out", buildOptions_.outDir, "Where the outputs and manifest.json go")->capture_default_str();
+        build_->add_option("-j,--jobs", buildOptions_.jobs, "Renders side by side (default: one per core)")
+            ->check(CLI::Range(1, 256));
+        build_->add_flag("--force", buildOptions_.force, "Render everything, whatever the manifest says");
+        build_->add_flag("--check", buildOptions_.check,
+                         "Render nothing: verify OUT's files against OUT/manifest.json (exit 1 listing any that "
+                         "differ or are missing)");
+        build_->add_option("-q,--quality", buildOptions_.fo.quality, "Animations: -q l, m, h or k as for render")
+            ->check(CLI::IsMember({"l", "m", "h", "k"}));
+        build_->add_option("--size", buildOptions_.fo.size, "Animations: frame size WxH");
+        build_->add_option("--fps", buildOptions_.fo.fps, "Animations: frames per second")->check(CLI::Range(1, 240));
     }
 
-    std::optional<int> runChosen(const ParsedArgs& args, std::ostream&, std::ostream& err) override {
+    std::optional<int> runChosen(const ParsedArgs& args, std::ostream& out, std::ostream& err) override {
         if (*render_) return cmdRender(args.scenePath, outputs_, args.fo, timings_, err);
         if (*still_) return cmdStill(args.scenePath, args.timeSec, stillOut_, args.fo, err);
         if (*sheet_) return cmdSheet(sheetInputs_, sheetOut_, sheetLayout_, err);
+        if (*build_) return cmdBuild(buildOptions_, out, err);
         return std::nullopt;
     }
 
@@ -348,6 +365,8 @@ private:
     std::vector<std::string> sheetInputs_;
     std::string sheetOut_;
     sheet::SheetLayout sheetLayout_;
+    CLI::App* build_ = nullptr;
+    BuildOptions buildOptions_;
 };
 
 }  // namespace

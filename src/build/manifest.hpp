@@ -1,0 +1,41 @@
+#pragma once
+// out/manifest.json: every output of a build with what it is, its bytes'
+// SHA-256 and the content key it was made for, so a later build can skip what
+// is unchanged and CI can verify the files (`cgem build --check`).
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cgem::build {
+
+struct ManifestEntry {
+    std::string path;   // relative to the manifest's directory, '/'-separated
+    std::string scene;  // the scene file, relative to the manifest's directory ("" for none)
+    std::string kind;   // "video", "figure", "sheet"
+    std::string codec;  // "h264", "png", ...
+    int width = 0, height = 0, fps = 0;
+    std::int64_t frames = 0;
+    double durationSec = 0;
+    std::int64_t bytes = 0;
+    std::string sha256;
+    std::string key;  // the content key (hex SHA-256 of everything that determines the file)
+    // The parts of the key by name ("scene", "command", "cgem", ...), to say
+    // what changed when the key does.
+    std::map<std::string, std::string> keyParts;
+};
+
+struct Manifest {
+    std::vector<ManifestEntry> outputs;  // sorted by path
+    const ManifestEntry* find(const std::string& path) const;
+};
+
+// An absent file is an empty manifest; a malformed one is an InputError
+// naming the file (and line and column where the JSON parser says).
+Manifest readManifest(const std::filesystem::path& file);
+// Sorted by path, written through a temporary file and renamed into place.
+void writeManifest(const std::filesystem::path& file, Manifest manifest);
+
+}  // namespace cgem::build

@@ -1,0 +1,369 @@
+#include "cli/build_command.hpp"
+
+#include "build/fingerprint.hpp"
+#include "build/job_runner.hpp"
+#include "build/manifest.hpp"
+#include "build/sha256.hpp"
+#include "core/error.hpp"
+#include "core/helper_paths.hpp"
+#include "encode/frame_sink.hpp"
+#include "encode/video_formats.hpp"
+#include "scene/load_yaml.hpp"
+#include "scene/scene.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <ostream>
+#include <set>
+#include <sstream>
+#include <thread>
+
+namespace cgem::cli {
+
+namespace fs = std::filesystem;
+using build::ManifestEntry;
+
+namespace {
+
+constexpr const char* kVersionTag = "cgem build 1";  // bump when what keys cover changes
+constexpr const char* kManifestName = "manifest.json";
+constexpr const char* kSheetName = "contact-sheet.png";
+
+struct Output {
+    fs::path file;  // where the child writes it
+    ManifestEntry entry;  // what the manifest will say (sha256 and bytes once made)
+    std::size_t job = 0;  // which render makes it
+    std::string reason;   // why it is rendered; empty: skipped
+};
+
+std::string readFile(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    if (!in) throw InputError("cannot read scene " + p.string());
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::string relativeTo(const fs::path& p, const fs::path& dir) {
+    return fs::absolute(p).lexically_normal().lexically_relative(fs::absolute(dir).lexically_normal()).generic_string();
+}
+
+// Scene files in command-line order, a directory's *.yaml sorted by name.
+std::vector<fs::path> sceneFiles(const std::vector<std::string>& inputs) {
+    std::vector<fs::path> out;
+    for (const std::string& in : inputs.empty() ? std::vector<std::string>{"scenes"} : inputs) {
+        std::error_code ec;
+        if (fs::is_directory(in, ec)) {
+            std::vector<fs::path> found;
+            for (const auto& e : fs::directory_iterator(in))
+                if (e.path().extension() == ".yaml" && e.is_regular_file()) found.push_back(e.path());
+            std::sort(found.begin(), found.end());
+            if (found.empty()) throw InputError("build: no scenes (*.yaml) in " + in);
+            out.insert(out.end(), found.begin(), found.end());
+        } else if (fs::is_regular_file(in, ec)) {
+            out.emplace_back(in);
+        } else {
+            throw InputError("build: no such scene or directory: " + in);
+        }
+    }
+    return out;
+}
+
+std::string codecOf(const std::string& path, const std::string& codec) {
+    const encode::ContainerSpec* container = encode::findContainer(path);
+    if (!container) throw InputError("build: cannot tell the format of output " + path);
+    const encode::CodecSpec* spec = encode::findCodec(*container, codec);
+    if (!spec) throw InputError("build: codec \"" + codec + "\" cannot go into " + path);
+    return std::string(spec->names.front());
+}
+
+std::vector<std::string> frameArgs(const FrameOptions& fo) {
+    std::vector<std::string> a;
+    if (!fo.quality.empty()) a.insert(a.end(), {"-q", fo.quality});
+    if (!fo.size.empty()) a.insert(a.end(), {"--size", fo.size});
+    if (fo.fps > 0) a.insert(a.end(), {"--fps", std::to_string(fo.fps)});
+    return a;
+}
+
+// A PNG's size from its IHDR (the sheet's size is known only once it is made).
+std::pair<int, int> pngSize(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    unsigned char h[24] = {};
+    if (!in.read(reinterpret_cast<char*>(h), sizeof h)) return {0, 0};
+    auto be32 = [&](int at) { return int(h[at]) << 24 | int(h[at + 1]) << 16 | int(h[at + 2]) << 8 | int(h[at + 3]); };
+    return {be32(16), be32(20)};
+}
+
+std::string joinedKey(const std::map<std::string, std::string>& parts) {
+    build::Sha256 h;
+    h.addField(kVersionTag);
+    for (const auto& [name, value] : parts) h.addField(name).addField(value);  // std::map: a fixed order
+    return h.hex();
+}
+
+// Why an output must be made again, or "" when its file is the one its key asks for.
+std::string whyRender(const Output& o, const ManifestEntry* before, bool force) {
+    if (force) return "--force";
+    if (!before) return "new";
+    if (before->key != o.entry.key) {
+        std::string changed;
+        for (const auto& [name, value] : o.entry.keyParts) {
+            const auto it = before->keyParts.find(name);
+            if (it == before->keyParts.end() || it->second != value) changed += (changed.empty() ? "" : ", ") + name;
+        }
+        return (changed.empty() ? std::string("key") : changed) + " changed";
+    }
+    std::error_code ec;
+    if (!fs::exists(o.file, ec)) return "file missing";
+    if (static_cast<std::int64_t>(fs::file_size(o.file, ec)) != before->bytes || build::sha256OfFile(o.file) != before->sha256)
+        return "file differs from the manifest";
+    return "";
+}
+
+int checkAgainstManifest(const fs::path& outDir, std::ostream& out, std::ostream& err) {
+    const fs::path manifestFile = outDir / kManifestName;
+    std::error_code ec;
+    if (!fs::exists(manifestFile, ec)) {
+        err << "build --check: no " << manifestFile.string() << " (run cgem build first)\n";
+        return 1;
+    }
+    const build::Manifest m = build::readManifest(manifestFile);
+    int bad = 0;
+    for (const ManifestEntry& e : m.outputs) {
+        const fs::path f = outDir / e.path;
+        if (!fs::exists(f, ec)) {
+            err << "missing: " << e.path << "\n";
+            ++bad;
+            continue;
+        }
+        const auto bytes = static_cast<std::int64_t>(fs::file_size(f, ec));
+        const std::string sha = build::sha256OfFile(f);
+        if (bytes != e.bytes || sha != e.sha256) {
+            err << "differs: " << e.path << " (" << bytes << " bytes, sha256 " << sha << "; the manifest says "
+                << e.bytes << " bytes, " << e.sha256 << ")\n";
+            ++bad;
+        }
+    }
+    if (bad > 0) {
+        err << "build --check: " << bad << " of " << m.outputs.size() << " files do not match "
+            << manifestFile.string() << "\n";
+        return 1;
+    }
+    out << "build --check: " << m.outputs.size() << " files match " << manifestFile.string() << "\n";
+    return 0;
+}
+
+}  // namespace
+
+int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) {
+    const fs::path outDir = options.outDir;
+    if (options.check) return checkAgainstManifest(outDir, out, err);
+
+    const std::vector<fs::path> scenes = sceneFiles(options.inputs);
+    const fs::path self = fs::read_symlink("/proc/self/exe");
+    std::error_code ec;
+    fs::create_directories(outDir / "figures", ec);
+    if (ec) throw RuntimeError("build: cannot create " + (outDir / "figures").string() + ": " + ec.message());
+
+    // What every output's key shares: the program, its libraries, the fonts,
+    // the image plugin (stills and the sheet only).
+    std::map<std::string, std::string> shared;
+    shared["cgem"] = build::selfFingerprint();
+    shared["libraries"] = build::loadedLibrariesFingerprint();
+    try {
+        std::vector<fs::path> fonts;
+        for (const std::string& f : text::Typesetter::defaultFonts().byStyle) fonts.emplace_back(f);
+        shared["fonts"] = build::filesFingerprint(fonts);
+    } catch (const RuntimeError&) {
+        shared["fonts"] = "missing";  // scenes with labels will say so when they render
+    }
+    std::vector<fs::path> plugin;
+    for (const fs::path& p : helperCandidates("cgem-imageio.so"))
+        if (fs::exists(p, ec)) {
+            plugin.push_back(p);
+            break;
+        }
+    const std::string pluginPrint = build::filesFingerprint(plugin);
+
+    std::vector<Output> outputs;
+    std::vector<build::Job> jobs;
+    std::vector<long long> jobFrames;  // for the order: longest first
+    std::vector<fs::path> sheetScenes, sheetFigures;
+    std::string sheetInputsKey;
+    for (const fs::path& scenePath : scenes) {
+        const std::string bytes = readFile(scenePath);
+        scene::Scene sc = scene::loadSceneString(bytes, scenePath.string(), [](const std::string&) {});
+        const std::string name = scenePath.stem().string();
+        const std::string sceneKey = build::sha256Hex(bytes);
+        const bool figure = name.rfind("figure-", 0) == 0;
+        auto addOutput = [&](const fs::path& file, const std::string& codec, const std::string& kind,
+                             const std::vector<std::string>& how, const scene::Settings& s, long long frames) {
+            Output o;
+            o.file = file;
+            ManifestEntry& e = o.entry;
+            e.path = relativeTo(file, outDir);
+            e.scene = relativeTo(scenePath, outDir);
+            e.kind = kind;
+            e.codec = codec;
+            e.width = s.width;
+            e.height = s.height;
+            e.fps = s.fps;
+            e.frames = frames;
+            e.durationSec = kind == "figure" ? 0.0 : static_cast<double>(frames) / s.fps;
+            e.keyParts = shared;
+            if (kind == "figure") e.keyParts["plugin"] = pluginPrint;
+            e.keyParts["scene"] = sceneKey;
+            build::Sha256 command;
+            command.addField(e.path);
+            for (const std::string& a : how) command.addField(a);
+            e.keyParts["command"] = command.hex();
+            e.key = joinedKey(e.keyParts);
+            outputs.push_back(std::move(o));
+        };
+        if (figure) {
+            const fs::path file = outDir / "figures" / (name + ".png");
+            // Print figures are single frames: MSAA's finer edges cost nothing that matters.
+            const std::vector<std::string> how = {"still", "--aa", "msaa"};
+            addOutput(file, "png", "figure", how, sc.settings, 1);
+            outputs.back().job = jobs.size();
+            jobs.push_back({{self.string(), "still", scenePath.string(), "--aa", "msaa", "-o", file.string()}});
+            jobFrames.push_back(1);
+            sheetFigures.push_back(file);
+            sheetInputsKey += outputs.back().entry.key;
+            continue;
+        }
+        applyFrameOptions(options.fo, sc.settings);
+        const long long frames = scene::frameCount(sc.settings);
+        std::vector<encode::OutputRequest> requests;
+        for (const std::string& o : sc.settings.outputs) requests.push_back(encode::parseOutputArgument(o));
+        if (requests.empty()) requests.push_back({(outDir / (name + ".mp4")).string(), ""});
+        build::Job job{{self.string(), "render", scenePath.string()}};
+        for (const std::string& a : frameArgs(options.fo)) job.argv.push_back(a);
+        for (const encode::OutputRequest& r : requests) {
+            if (!r.path.empty() && (r.path.back() == '/' || r.path == "-"))
+                throw InputError(scenePath.string() + ": cgem build writes files; output " + r.path +
+                                 " is for cgem render");
+            const std::string codec = codecOf(r.path, r.codec);
+            std::vector<std::string> how = {"render", codec};
+            for (const std::string& a : frameArgs(options.fo)) how.push_back(a);
+            addOutput(r.path, codec, "video", how, sc.settings, frames);
+            outputs.back().job = jobs.size();
+            job.argv.insert(job.argv.end(), {"-o", codec + ":" + r.path});
+        }
+        jobs.push_back(job);
+        jobFrames.push_back(frames);
+        sheetScenes.push_back(scenePath);
+        sheetInputsKey += sceneKey;
+    }
+    // The contact sheet: every animation's middle frame and every figure.
+    const bool withSheet = !sheetScenes.empty() || !sheetFigures.empty();
+    std::size_t sheetJob = jobs.size();
+    if (withSheet) {
+        const fs::path file = outDir / kSheetName;
+        Output o;
+        o.file = file;
+        ManifestEntry& e = o.entry;
+        e.path = relativeTo(file, outDir);
+        e.kind = "sheet";
+        e.codec = "png";
+        e.frames = 1;
+        e.keyParts = shared;
+        e.keyParts["plugin"] = pluginPrint;
+        e.keyParts["scene"] = build::sha256Hex(sheetInputsKey);
+        e.keyParts["command"] = build::sha256Hex("sheet --columns 4");
+        e.key = joinedKey(e.keyParts);
+        o.job = sheetJob;
+        build::Job job{{self.string(), "sheet"}};
+        for (const fs::path& s : sheetScenes) job.argv.push_back(s.string());
+        for (const fs::path& f : sheetFigures) job.argv.push_back(f.string());
+        for (const char* a : {"-o", file.c_str(), "--columns", "4"}) job.argv.emplace_back(a);
+        jobs.push_back(job);
+        jobFrames.push_back(0);
+        outputs.push_back(std::move(o));
+    }
+
+    std::set<std::string> seen;
+    for (const Output& o : outputs)
+        if (!seen.insert(o.entry.path).second)
+            throw InputError("build: two outputs write " + o.entry.path + " (give the scenes different settings.output)");
+
+    // What to make: an output whose key, file and manifest agree is skipped;
+    // a render runs when any of its outputs is needed (it writes them all).
+    const fs::path manifestFile = outDir / kManifestName;
+    build::Manifest manifest = build::readManifest(manifestFile);
+    std::vector<bool> jobNeeded(jobs.size(), false);
+    for (Output& o : outputs) {
+        o.reason = whyRender(o, manifest.find(o.entry.path), options.force);
+        if (!o.reason.empty()) jobNeeded[o.job] = true;
+    }
+    // The sheet waits for the figures: it runs after everything else.
+    std::vector<std::size_t> order;
+    for (std::size_t j = 0; j < jobs.size(); ++j)
+        if (jobNeeded[j] && !(withSheet && j == sheetJob)) order.push_back(j);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return jobFrames[a] > jobFrames[b]; });
+    for (const Output& o : outputs)
+        if (o.reason.empty()) out << "unchanged " << o.entry.path << "\n";
+        else out << "render    " << o.entry.path << " (" << o.reason << ")\n";
+    out.flush();
+
+    std::vector<bool> jobOk(jobs.size(), false);
+    auto record = [&](std::size_t job) {
+        for (Output& o : outputs) {
+            if (o.job != job) continue;
+            o.entry.bytes = static_cast<std::int64_t>(fs::file_size(o.file));
+            o.entry.sha256 = build::sha256OfFile(o.file);
+            if (o.entry.kind == "sheet") std::tie(o.entry.width, o.entry.height) = pngSize(o.file);
+        }
+    };
+    const int parallel = options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    int stopSignal = 0;
+    auto run = [&](const std::vector<std::size_t>& which) {
+        std::vector<build::Job> batch;
+        for (std::size_t j : which) batch.push_back(jobs[j]);
+        build::runJobs(batch, parallel, [&](std::size_t i, const build::JobResult& r) {
+            jobOk[which[i]] = r.ok();
+            if (r.ok()) record(which[i]);
+        }, stopSignal);
+    };
+    run(order);
+    bool failed = false;
+    for (std::size_t j : order) failed = failed || !jobOk[j];
+    if (withSheet && jobNeeded[sheetJob] && !failed && stopSignal == 0) run({sheetJob});
+
+    // The manifest: what this build made, what it kept, and entries of other
+    // builds into this directory whose scenes still exist (a build of one
+    // scene keeps the rest); a failed render keeps its old entry, which still
+    // describes the file it left in place.
+    build::Manifest next;
+    std::set<std::string> planned;
+    int made = 0, kept = 0, lost = 0;
+    for (const Output& o : outputs) {
+        planned.insert(o.entry.path);
+        const ManifestEntry* before = manifest.find(o.entry.path);
+        if (o.reason.empty()) {
+            next.outputs.push_back(*before);
+            ++kept;
+        } else if (jobOk[o.job]) {
+            next.outputs.push_back(o.entry);
+            ++made;
+        } else {
+            if (before) next.outputs.push_back(*before);
+            ++lost;
+        }
+    }
+    for (const ManifestEntry& e : manifest.outputs)
+        if (!planned.count(e.path) && (e.scene.empty() || fs::exists(outDir / e.scene, ec))) next.outputs.push_back(e);
+    build::writeManifest(manifestFile, next);
+
+    out << "build: " << made << " rendered, " << kept << " unchanged, " << lost << " not made; " << manifestFile.string()
+        << "\n";
+    if (stopSignal != 0) return reportInterrupted(err, stopSignal);
+    if (lost > 0) {
+        err << "build: a render failed (see above)\n";
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace cgem::cli

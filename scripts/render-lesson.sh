@@ -3,15 +3,15 @@
 #   every animation scene  scenes/NAME.yaml        -> out/NAME.mp4
 #   every figure scene     scenes/figure-NAME.yaml -> out/figures/figure-NAME.png (2400 px wide, for print, MSAA)
 #   out/contact-sheet.png  every animation's middle frame and every figure, captioned
+#   out/manifest.json      every file with its SHA-256 and content key (cgem build)
 # at each scene's own size and frame rate, after `cgem lint` finds every scene
-# clean at 1280x720 and 640x480. Extra arguments go to every `cgem render`
-# (e.g. -q l for a quick pass).
+# clean at 1280x720 and 640x480. Extra arguments go to `cgem build` (e.g. -q l
+# for a quick pass of the animations, --force to render everything).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh"
 cgem="${CGEM_BUILD_DIR:-$root/build}/cgem"
-. "$root/scripts/job-pool.sh"
 shopt -s nullglob
 # Lint first, at 16:9 and 4:3: a frame a lecturer pauses on must not mislead.
 # CGEM_LINT=warn reports the problems and renders anyway (for drafts).
@@ -23,40 +23,12 @@ if [ "$lint_failed" = 1 ] && [ "${CGEM_LINT:-strict}" != warn ]; then
   echo "render-lesson: layout problems above; fix them (or CGEM_LINT=warn to render anyway)" >&2
   exit 1
 fi
-mkdir -p "$root/out/figures"
-animations=0 figures=0
-sheet=() figure_pngs=()
-jobs=()  # "FRAMES KIND SCENE", rendered below longest first
-for scene in "$root"/scenes/*.yaml; do
-  name="$(basename "$scene" .yaml)"
-  case "$name" in
-    figure-*)
-      figure_pngs+=("$root/out/figures/$name.png")
-      jobs+=("1 figure $scene")
-      figures=$((figures + 1)) ;;
-    *)
-      sheet+=("$scene")
-      jobs+=("$(frames_of "$scene") video $scene")
-      animations=$((animations + 1)) ;;
-  esac
-done
-render_one() {  # KIND SCENE
-  local name
-  name="$(basename "$2" .yaml)"
-  if [ "$1" = figure ]; then
-    # Print figures are single frames: MSAA's finer edges cost nothing that matters here.
-    "$cgem" still "$2" --aa msaa -o "$root/out/figures/$name.png"
-  else
-    "$cgem" render "$2" -o "$root/out/$name.mp4" "${render_args[@]}"
-  fi
-}
-render_args=("$@")
-# One render uses most of a core and llvmpipe and x264 the rest of the time,
-# so scenes render side by side, one per core (CGEM_JOBS to choose), the
-# longest first; each writes its own file.
-while read -r _ kind scene; do pool_run render_one "$kind" "$scene"; done < <(printf '%s\n' "${jobs[@]}" | sort -k1,1nr -k3)
-pool_wait || { echo "render-lesson: a render failed (see above)" >&2; exit 1; }
-[ $((animations + figures)) -gt 0 ] || { echo "render-lesson: no scenes in $root/scenes" >&2; exit 1; }
-# Animations first (their middle frames), then the figures as rendered.
-"$cgem" sheet "${sheet[@]}" "${figure_pngs[@]}" -o "$root/out/contact-sheet.png" --columns 4
-echo "render-lesson: $animations animation(s) in $root/out/, $figures figure(s) in $root/out/figures/, out/contact-sheet.png"
+# cgem build renders what changed since the last run (content keys, recorded
+# in out/manifest.json), scenes side by side, one per core (CGEM_JOBS to
+# choose): animations to out/NAME.mp4, figures to out/figures/ (MSAA, for
+# print), then the contact sheet. A second run with nothing changed renders
+# nothing.
+jobs=()
+[ -n "${CGEM_JOBS:-}" ] && jobs=(-j "$CGEM_JOBS")
+cd "$root"
+"$cgem" build scenes --out out "${jobs[@]}" "$@"

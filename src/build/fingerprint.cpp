@@ -11,8 +11,6 @@ namespace cgem::build {
 
 namespace fs = std::filesystem;
 
-std::string selfFingerprint() { return sha256OfFile("/proc/self/exe"); }
-
 std::string loadedLibrariesFingerprint() {
     std::vector<std::string> names;
     dl_iterate_phdr(

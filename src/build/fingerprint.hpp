@@ -9,9 +9,6 @@
 
 namespace cgem::build {
 
-// The executable running now (/proc/self/exe), by content.
-std::string selfFingerprint();
-
 // Every shared library this process has loaded, by file name (after
 // symlinks, so libx264.so.164 and its version) and size; sorted, so the load
 // order does not matter.

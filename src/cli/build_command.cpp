@@ -9,6 +9,7 @@
 #include "encode/frame_sink.hpp"
 #include "encode/video_formats.hpp"
 #include "scene/load_yaml.hpp"
+#include "scene/render_identity.hpp"
 #include "scene/scene.hpp"
 
 #include <algorithm>
@@ -32,6 +33,7 @@ constexpr const char* kSheetName = "contact-sheet.png";
 
 struct Output {
     fs::path file;  // where the child writes it
+    std::vector<std::string> arguments;  // what its render adds for it ("-o", "h264:PATH"); none for a still
     ManifestEntry entry;  // what the manifest will say (sha256 and bytes once made)
     std::size_t job = 0;  // which render makes it
     std::string reason;   // why it is rendered; empty: skipped
@@ -121,6 +123,18 @@ std::string whyRender(const Output& o, const ManifestEntry* before, bool force) 
     return "";
 }
 
+// What renders: this program when it is cgem-media, else the cgem-media it
+// would hand media commands to (a test binary runs builds too).
+fs::path mediaProgram() {
+    const fs::path self = fs::read_symlink("/proc/self/exe");
+    if (self.filename() == "cgem-media") return self;
+    const std::vector<fs::path> tried = helperCandidates("cgem-media");
+    std::error_code ec;
+    for (const fs::path& p : tried)
+        if (fs::exists(p, ec)) return p;
+    throw RuntimeError("build: cgem-media not found " + lookedFor(tried));
+}
+
 int checkAgainstManifest(const fs::path& outDir, std::ostream& out, std::ostream& err) {
     const fs::path manifestFile = outDir / kManifestName;
     std::error_code ec;
@@ -161,7 +175,7 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
     if (options.check) return checkAgainstManifest(outDir, out, err);
 
     const std::vector<fs::path> scenes = sceneFiles(options.inputs);
-    const fs::path self = fs::read_symlink("/proc/self/exe");
+    const fs::path self = mediaProgram();
     std::error_code ec;
     fs::create_directories(outDir / "figures", ec);
     if (ec) throw RuntimeError("build: cannot create " + (outDir / "figures").string() + ": " + ec.message());
@@ -169,7 +183,7 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
     // What every output's key shares: the program, its libraries, the fonts,
     // the image plugin (stills and the sheet only).
     std::map<std::string, std::string> shared;
-    shared["cgem"] = build::selfFingerprint();
+    shared["cgem"] = build::filesFingerprint({self});
     shared["libraries"] = build::loadedLibrariesFingerprint();
     try {
         std::vector<fs::path> fonts;
@@ -195,7 +209,7 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
         const std::string bytes = readFile(scenePath);
         scene::Scene sc = scene::loadSceneString(bytes, scenePath.string(), [](const std::string&) {});
         const std::string name = scenePath.stem().string();
-        const std::string sceneKey = build::sha256Hex(bytes);
+        const std::string sceneKey = build::sha256Hex(scene::renderIdentity(bytes));
         const bool figure = name.rfind("figure-", 0) == 0;
         auto addOutput = [&](const fs::path& file, const std::string& codec, const std::string& kind,
                              const std::vector<std::string>& how, const scene::Settings& s, long long frames) {
@@ -249,7 +263,7 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
             for (const std::string& a : frameArgs(options.fo)) how.push_back(a);
             addOutput(r.path, codec, "video", how, sc.settings, frames);
             outputs.back().job = jobs.size();
-            job.argv.insert(job.argv.end(), {"-o", codec + ":" + r.path});
+            outputs.back().arguments = {"-o", codec + ":" + r.path};
         }
         jobs.push_back(job);
         jobFrames.push_back(frames);
@@ -297,6 +311,9 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
         o.reason = whyRender(o, manifest.find(o.entry.path), options.force);
         if (!o.reason.empty()) jobNeeded[o.job] = true;
     }
+    // A render writes only the outputs that are needed.
+    for (const Output& o : outputs)
+        if (!o.reason.empty()) jobs[o.job].argv.insert(jobs[o.job].argv.end(), o.arguments.begin(), o.arguments.end());
     // The sheet waits for the figures: it runs after everything else.
     std::vector<std::size_t> order;
     for (std::size_t j = 0; j < jobs.size(); ++j)
@@ -310,7 +327,7 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
     std::vector<bool> jobOk(jobs.size(), false);
     auto record = [&](std::size_t job) {
         for (Output& o : outputs) {
-            if (o.job != job) continue;
+            if (o.job != job || o.reason.empty()) continue;
             o.entry.bytes = static_cast<std::int64_t>(fs::file_size(o.file));
             o.entry.sha256 = build::sha256OfFile(o.file);
             if (o.entry.kind == "sheet") std::tie(o.entry.width, o.entry.height) = pngSize(o.file);

@@ -1,0 +1,240 @@
+// cgem build, end to end through the installed-like binary: what it renders,
+// what it skips and why, the manifest, --check, and a restored cache.
+#include "build/manifest.hpp"
+#include "build/sha256.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BuildRun {
+    int code = -1;
+    std::string out;  // stdout and stderr together
+};
+
+std::string sceneText(const std::string& color, const std::string& output = "") {
+    return "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 0.5" +
+           (output.empty() ? std::string() : ", output: " + output) +
+           "}\n"
+           "values:\n"
+           "  theta: {track: [[0, 0], [0.5, 90deg]]}\n"
+           "  Rv: {rotate: [1, 0, 0], axis: [0, 0, 1], angle: theta}\n"
+           "camera: {orbit: {azimuth: 20deg, elevation: 20deg, distance: 5}}\n"
+           "objects:\n"
+           "  - arrow: {to: Rv, color: " +
+           color + ", radius: 0.06}\n";
+}
+
+class Build : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("cgem_build_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_ / "scenes");
+        write("scenes/spin.yaml", sceneText("red"));
+        write("scenes/turn.yaml", sceneText("blue"));
+        write("scenes/figure-still.yaml", sceneText("green"));
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
+    BuildRun build(const std::string& args = "", const fs::path& in = {}) {
+        const fs::path where = in.empty() ? dir_ : in;
+        const std::string command = "cd '" + where.string() + "' && " + CGEM_BINARY + " build -j 2 " + args + " 2>&1";
+        BuildRun r;
+        FILE* pipe = ::popen(command.c_str(), "r");
+        char buf[4096];
+        std::size_t n = 0;
+        while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
+        const int status = ::pclose(pipe);
+        r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        return r;
+    }
+    // "render" or "unchanged" for each output the build listed.
+    static std::map<std::string, std::string> verdicts(const std::string& log) {
+        std::map<std::string, std::string> v;
+        std::regex line(R"((render|unchanged) +(\S+))");
+        for (auto it = std::sregex_iterator(log.begin(), log.end(), line); it != std::sregex_iterator(); ++it)
+            v[(*it)[2]] = (*it)[1];
+        return v;
+    }
+    std::string bytesOf(const std::string& name) const {
+        std::ifstream in(dir_ / name, std::ios::binary);
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+    fs::path dir_;
+};
+
+const std::set<std::string> kAll = {"contact-sheet.png", "figures/figure-still.png", "spin.mp4", "turn.mp4"};
+
+TEST_F(Build, RendersEverythingOnceThenNothing) {
+    const BuildRun first = build();
+    ASSERT_EQ(first.code, 0) << first.out;
+    std::map<std::string, std::string> v = verdicts(first.out);
+    for (const std::string& name : kAll) EXPECT_EQ(v[name], "render") << name << "\n" << first.out;
+    const std::string manifestBefore = bytesOf("out/manifest.json");
+
+    const BuildRun second = build();
+    ASSERT_EQ(second.code, 0) << second.out;
+    v = verdicts(second.out);
+    EXPECT_EQ(v.size(), kAll.size()) << second.out;
+    for (const std::string& name : kAll) EXPECT_EQ(v[name], "unchanged") << name << "\n" << second.out;
+    EXPECT_NE(second.out.find("0 rendered, 4 unchanged"), std::string::npos) << second.out;
+    EXPECT_EQ(bytesOf("out/manifest.json"), manifestBefore);
+
+    // A comment or a change of layout is not a change of the pictures.
+    write("scenes/spin.yaml", "# the same scene, written out differently\n" + sceneText("red") + "\n\n");
+    const BuildRun third = build();
+    EXPECT_NE(third.out.find("0 rendered, 4 unchanged"), std::string::npos) << third.out;
+}
+
+TEST_F(Build, ManifestDescribesEveryFile) {
+    ASSERT_EQ(build().code, 0);
+    const cgem::build::Manifest m = cgem::build::readManifest(dir_ / "out/manifest.json");
+    std::set<std::string> paths;
+    for (const auto& e : m.outputs) {
+        paths.insert(e.path);
+        const fs::path file = dir_ / "out" / e.path;
+        ASSERT_TRUE(fs::exists(file)) << e.path;
+        EXPECT_EQ(e.bytes, static_cast<std::int64_t>(fs::file_size(file))) << e.path;
+        EXPECT_EQ(e.sha256, cgem::build::sha256OfFile(file)) << e.path;
+        EXPECT_EQ(e.key.size(), 64u);
+        EXPECT_FALSE(e.keyParts.empty());
+    }
+    EXPECT_EQ(paths, kAll);
+    // In path order, and the videos say what they are.
+    for (std::size_t i = 1; i < m.outputs.size(); ++i) EXPECT_LT(m.outputs[i - 1].path, m.outputs[i].path);
+    const cgem::build::ManifestEntry* spin = m.find("spin.mp4");
+    ASSERT_NE(spin, nullptr);
+    EXPECT_EQ(spin->kind, "video");
+    EXPECT_EQ(spin->codec, "h264");
+    EXPECT_EQ(spin->scene, "../scenes/spin.yaml");
+    EXPECT_EQ(spin->width, 64);
+    EXPECT_EQ(spin->fps, 10);
+    EXPECT_EQ(spin->frames, 5);
+    EXPECT_DOUBLE_EQ(spin->durationSec, 0.5);
+    EXPECT_EQ(m.find("figures/figure-still.png")->kind, "figure");
+    EXPECT_EQ(m.find("contact-sheet.png")->kind, "sheet");
+    EXPECT_GT(m.find("contact-sheet.png")->width, 0);
+}
+
+TEST_F(Build, EditingOneSceneRendersThatSceneAndTheSheet) {
+    ASSERT_EQ(build().code, 0);
+    const std::string turnBefore = bytesOf("out/turn.mp4");
+    write("scenes/spin.yaml", sceneText("orange"));
+    const BuildRun r = build();
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::map<std::string, std::string> v = verdicts(r.out);
+    EXPECT_EQ(v["spin.mp4"], "render");
+    EXPECT_NE(r.out.find("spin.mp4 (scene changed)"), std::string::npos) << r.out;
+    EXPECT_EQ(v["contact-sheet.png"], "render");  // it shows spin's middle frame
+    EXPECT_EQ(v["turn.mp4"], "unchanged");
+    EXPECT_EQ(v["figures/figure-still.png"], "unchanged");
+    EXPECT_EQ(bytesOf("out/turn.mp4"), turnBefore);
+}
+
+TEST_F(Build, ChangingOneOutputsCodecRendersOnlyThatOutput) {
+    write("scenes/spin.yaml", sceneText("red", "[out/spin.mp4, out/spin.avi]"));
+    ASSERT_EQ(build().code, 0);
+    const std::string mp4Before = bytesOf("out/spin.mp4");
+    const auto mp4Time = fs::last_write_time(dir_ / "out/spin.mp4");
+    write("scenes/spin.yaml", sceneText("red", "[out/spin.mp4, \"divx:out/spin.avi\"]"));
+    const BuildRun r = build();
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::map<std::string, std::string> v = verdicts(r.out);
+    EXPECT_EQ(v["spin.avi"], "render") << r.out;
+    EXPECT_EQ(v["spin.mp4"], "unchanged") << r.out;
+    EXPECT_EQ(v["turn.mp4"], "unchanged") << r.out;
+    EXPECT_EQ(fs::last_write_time(dir_ / "out/spin.mp4"), mp4Time);  // not even rewritten
+    EXPECT_EQ(bytesOf("out/spin.mp4"), mp4Before);
+    EXPECT_EQ(cgem::build::readManifest(dir_ / "out/manifest.json").find("spin.avi")->codec, "divx");
+}
+
+TEST_F(Build, CheckFindsChangedAndMissingFiles) {
+    ASSERT_EQ(build().code, 0);
+    BuildRun ok = build("--check");
+    EXPECT_EQ(ok.code, 0) << ok.out;
+    EXPECT_NE(ok.out.find("4 files match"), std::string::npos) << ok.out;
+    {
+        std::fstream f(dir_ / "out/turn.mp4", std::ios::in | std::ios::out | std::ios::binary);
+        f.seekg(100);
+        char c = 0;
+        f.read(&c, 1);
+        f.seekp(100);
+        c = static_cast<char>(c ^ 1);  // one bit
+        f.write(&c, 1);
+    }
+    fs::remove(dir_ / "out/figures/figure-still.png");
+    const BuildRun bad = build("--check");
+    EXPECT_EQ(bad.code, 1) << bad.out;
+    EXPECT_NE(bad.out.find("differs: turn.mp4"), std::string::npos) << bad.out;
+    EXPECT_NE(bad.out.find("missing: figures/figure-still.png"), std::string::npos) << bad.out;
+    EXPECT_EQ(bad.out.find("spin.mp4"), std::string::npos) << bad.out;
+    // And a build puts back exactly those two, saying why.
+    const BuildRun again = build();
+    EXPECT_NE(again.out.find("turn.mp4 (file differs from the manifest)"), std::string::npos) << again.out;
+    EXPECT_NE(again.out.find("figure-still.png (file missing)"), std::string::npos) << again.out;
+    EXPECT_EQ(verdicts(again.out)["spin.mp4"], "unchanged");
+    EXPECT_EQ(build("--check").code, 0);
+}
+
+TEST_F(Build, ARestoredCacheElsewhereIsUsed) {
+    ASSERT_EQ(build().code, 0);
+    // A fresh checkout somewhere else with out/ restored from a cache: new
+    // paths and new file times, the same contents.
+    const fs::path elsewhere = dir_ / "ci-checkout";
+    fs::create_directories(elsewhere);
+    fs::copy(dir_ / "scenes", elsewhere / "scenes", fs::copy_options::recursive);
+    fs::copy(dir_ / "out", elsewhere / "out", fs::copy_options::recursive);
+    for (const auto& e : fs::recursive_directory_iterator(elsewhere))
+        fs::last_write_time(e.path(), fs::file_time_type::clock::now());
+    const BuildRun r = build("", elsewhere);
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("0 rendered, 4 unchanged"), std::string::npos) << r.out;
+}
+
+TEST_F(Build, ForceRendersEverything) {
+    ASSERT_EQ(build().code, 0);
+    const BuildRun r = build("--force");
+    EXPECT_NE(r.out.find("4 rendered, 0 unchanged"), std::string::npos) << r.out;
+}
+
+TEST_F(Build, ABrokenSceneStopsTheBuildBeforeAnyRender) {
+    write("scenes/turn.yaml", "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 0.5}\nobjects:\n  - arow: {}\n");
+    const BuildRun r = build();
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find("turn.yaml:4:"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir_ / "out/spin.mp4"));
+    EXPECT_FALSE(fs::exists(dir_ / "out/manifest.json"));
+}
+
+TEST_F(Build, AFailedRenderKeepsTheRestAndSaysSo) {
+    ASSERT_EQ(build().code, 0);
+    // Loads fine, fails to render: a size the codec refuses.
+    write("scenes/turn.yaml", sceneText("blue", "[out/turn.avi]").replace(sceneText("blue", "[out/turn.avi]").find("[64, 48]"), 8, "[66, 48]"));
+    write("scenes/spin.yaml", sceneText("orange"));
+    const BuildRun r = build();
+    EXPECT_EQ(r.code, 1) << r.out;
+    EXPECT_NE(r.out.find("multiples of 4"), std::string::npos) << r.out;
+    const cgem::build::Manifest m = cgem::build::readManifest(dir_ / "out/manifest.json");
+    ASSERT_NE(m.find("spin.mp4"), nullptr);
+    EXPECT_EQ(m.find("spin.mp4")->sha256, cgem::build::sha256OfFile(dir_ / "out/spin.mp4"));  // the new one
+    EXPECT_EQ(m.find("turn.avi"), nullptr);
+    EXPECT_EQ(build("--check").code, 0);  // what the manifest lists is what is there
+}
+
+}  // namespace

@@ -108,7 +108,7 @@ void printTimings(std::ostream& err, const StageTimes& times, long long frames, 
 }
 
 int cmdRender(const std::string& scenePath, const std::vector<std::string>& outputs, const FrameOptions& fo,
-              bool timings, std::ostream& err) {
+              bool timings, bool progressJson, std::ostream& err) {
     const auto started = std::chrono::steady_clock::now();
     StageTimes times;
     StageTimes* measured = timings ? &times : nullptr;
@@ -155,7 +155,9 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     render::Renderer renderer(*context, rs, typesetter.get());
     renderer.stopWhen(vs.stopRequested);
     renderer.measureInto(measured);
-    Progress progress(scenePath, frames);
+    std::vector<std::string> outputPaths;
+    for (const auto& r : requests) outputPaths.push_back(r.path);
+    Progress progress(scenePath, frames, progressJson ? Progress::Mode::Json : Progress::Mode::Auto, outputPaths);
     FrameSource source(sc, s.width, s.height, typesetter.get(), warnings.sink());
     // The outputs encode on their own thread while the next frame is drawn.
     encode::EncodePipeline pipeline(std::move(sinks), s.width, s.height, 3, &StopSignalsElsewhere::takeStopSignals);
@@ -300,6 +302,11 @@ public:
                           "After rendering, print where the time went: ms per frame for each stage (evaluate, "
                           "tessellate, draw, antialias, readback, overlay, convert, encode); finishes GL after each "
                           "stage, so a measured render runs a little slower");
+        render_->add_option("--progress", progress_,
+                            "auto: a live bar on a terminal, one summary line otherwise; json: one JSON line a "
+                            "second on stderr (frame, frames, fps, eta_s, output) and a last one with \"done\": true")
+            ->check(CLI::IsMember({"auto", "json"}))
+            ->capture_default_str();
         // The names come from src/encode's format table, so a codec added there shows up here.
         render_
             ->add_option("--codec", args.fo.codec,
@@ -348,7 +355,7 @@ public:
     }
 
     std::optional<int> runChosen(const ParsedArgs& args, std::ostream& out, std::ostream& err) override {
-        if (*render_) return cmdRender(args.scenePath, outputs_, args.fo, timings_, err);
+        if (*render_) return cmdRender(args.scenePath, outputs_, args.fo, timings_, progress_ == "json", err);
         if (*still_) return cmdStill(args.scenePath, args.timeSec, stillOut_, args.fo, err);
         if (*sheet_) return cmdSheet(sheetInputs_, sheetOut_, sheetLayout_, err);
         if (*build_) return cmdBuild(buildOptions_, out, err);
@@ -361,6 +368,7 @@ private:
     CLI::App* sheet_ = nullptr;
     std::vector<std::string> outputs_;
     bool timings_ = false;
+    std::string progress_ = "auto";
     std::string stillOut_;
     std::vector<std::string> sheetInputs_;
     std::string sheetOut_;

@@ -1,5 +1,7 @@
 #include "cli/progress.hpp"
 
+#include "cli/value_text.hpp"
+
 #include <cstdlib>
 #include <unistd.h>
 
@@ -8,6 +10,30 @@ namespace cgem::cli {
 Progress::Progress(std::string label, long long total, std::FILE* out)
     : label_(std::move(label)), total_(total), out_(out), live_(interactive(out)),
       start_(std::chrono::steady_clock::now()), lastDraw_(start_) {}
+
+Progress::Progress(std::string label, long long total, Mode mode, std::vector<std::string> outputs, std::FILE* out)
+    : Progress(std::move(label), total, out) {
+    mode_ = mode;
+    outputs_ = std::move(outputs);
+    if (mode_ == Mode::Json) live_ = false;
+}
+
+void Progress::printJson(long long done, bool finished) {
+    const double elapsed = elapsedSec();
+    const double fps = elapsed > 0 ? done / elapsed : 0;
+    const double eta = fps > 0 ? (total_ - done) / fps : 0;
+    std::string line = "{\"frame\": " + std::to_string(done) + ", \"frames\": " + std::to_string(total_);
+    char numbers[96];
+    std::snprintf(numbers, sizeof numbers, ", \"fps\": %.2f, \"eta_s\": %.2f, \"elapsed_s\": %.2f", fps, eta, elapsed);
+    line += numbers;
+    line += ", \"output\": " + jsonString(outputs_.empty() ? std::string() : outputs_.front()) + ", \"outputs\": [";
+    for (std::size_t i = 0; i < outputs_.size(); ++i) line += (i ? ", " : "") + jsonString(outputs_[i]);
+    line += "]";
+    if (finished) line += ", \"done\": true";
+    line += "}\n";
+    std::fputs(line.c_str(), out_);
+    std::fflush(out_);
+}
 
 bool Progress::interactive(std::FILE* out) {
     const char* ci = std::getenv("CI");
@@ -20,8 +46,16 @@ double Progress::elapsedSec() const {
 }
 
 void Progress::update(long long done) {
-    if (!live_) return;
     const auto now = std::chrono::steady_clock::now();
+    if (mode_ == Mode::Json) {
+        // Once a second; the last line comes from finish().
+        if (now - lastDraw_ >= std::chrono::seconds(1) && done < total_) {
+            lastDraw_ = now;
+            printJson(done, false);
+        }
+        return;
+    }
+    if (!live_) return;
     // Redraw at most 10 times a second, and always at the end.
     if (done < total_ && now - lastDraw_ < std::chrono::milliseconds(100)) return;
     lastDraw_ = now;
@@ -38,6 +72,10 @@ void Progress::update(long long done) {
 }
 
 void Progress::finish() {
+    if (mode_ == Mode::Json) {
+        printJson(total_, true);
+        return;
+    }
     const double elapsed = elapsedSec();
     if (live_) std::fputc('\n', out_);
     std::fprintf(out_, "%s: %lld frames in %.2f s (%.1f fps)\n", label_.c_str(), total_, elapsed,

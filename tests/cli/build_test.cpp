@@ -4,6 +4,7 @@
 #include "build/sha256.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -235,6 +236,47 @@ TEST_F(Build, AFailedRenderKeepsTheRestAndSaysSo) {
     EXPECT_EQ(m.find("spin.mp4")->sha256, cgem::build::sha256OfFile(dir_ / "out/spin.mp4"));  // the new one
     EXPECT_EQ(m.find("turn.avi"), nullptr);
     EXPECT_EQ(build("--check").code, 0);  // what the manifest lists is what is there
+}
+
+}  // namespace
+
+namespace {
+
+// render --progress json: every stderr line that starts with '{' is one JSON
+// object; the last says done, with frame == frames.
+TEST(ProgressJson, LinesParseAndTheLastSaysDone) {
+    const fs::path dir = fs::temp_directory_path() / "cgem_progress_json";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::ofstream(dir / "s.yaml") << sceneText("red");
+    const std::string command = "cd '" + dir.string() + "' && " + CGEM_BINARY +
+                                " render s.yaml -o a.mp4 -o b.webm --progress json 2>&1 >/dev/null";
+    FILE* pipe = ::popen(command.c_str(), "r");
+    std::string text;
+    char buf[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) text.append(buf, n);
+    EXPECT_EQ(::pclose(pipe), 0) << text;
+    std::istringstream lines(text);
+    std::string line;
+    std::vector<nlohmann::json> objects;
+    while (std::getline(lines, line))
+        if (!line.empty() && line[0] == '{') objects.push_back(nlohmann::json::parse(line));
+    ASSERT_FALSE(objects.empty()) << text;
+    long long last = -1;
+    for (const auto& o : objects) {
+        EXPECT_EQ(o.at("frames").get<long long>(), 5);
+        EXPECT_GE(o.at("frame").get<long long>(), last);
+        last = o.at("frame").get<long long>();
+        EXPECT_GE(o.at("fps").get<double>(), 0.0);
+        EXPECT_GE(o.at("eta_s").get<double>(), 0.0);
+        EXPECT_EQ(o.at("output").get<std::string>(), "a.mp4");
+        EXPECT_EQ(o.at("outputs").size(), 2u);
+    }
+    EXPECT_TRUE(objects.back().value("done", false)) << text;
+    EXPECT_EQ(objects.back().at("frame").get<long long>(), 5);
+    EXPECT_EQ(text.find("frames in"), std::string::npos) << "the summary line is for people: " << text;
+    fs::remove_all(dir);
 }
 
 }  // namespace

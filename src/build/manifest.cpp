@@ -26,6 +26,7 @@ nlohmann::ordered_json toJson(const ManifestEntry& e) {
     j["scene"] = e.scene;
     j["kind"] = e.kind;
     j["codec"] = e.codec;
+    if (!e.alt.empty()) j["alt"] = e.alt;
     j["width"] = e.width;
     j["height"] = e.height;
     j["fps"] = e.fps;
@@ -86,6 +87,7 @@ Manifest readManifest(const std::filesystem::path& file) {
         e.scene = field<std::string>(o, "scene", at);
         e.kind = field<std::string>(o, "kind", at);
         e.codec = field<std::string>(o, "codec", at);
+        if (o.contains("alt")) e.alt = field<std::string>(o, "alt", at);
         e.width = field<int>(o, "width", at);
         e.height = field<int>(o, "height", at);
         e.fps = field<int>(o, "fps", at);

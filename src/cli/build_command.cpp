@@ -225,6 +225,7 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
             e.fps = s.fps;
             e.frames = frames;
             e.durationSec = kind == "figure" ? 0.0 : static_cast<double>(frames) / s.fps;
+            e.alt = sc.alt;
             e.keyParts = shared;
             if (kind == "figure") e.keyParts["plugin"] = pluginPrint;
             e.keyParts["scene"] = sceneKey;
@@ -254,6 +255,7 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
         if (requests.empty()) requests.push_back({(outDir / (name + ".mp4")).string(), ""});
         build::Job job{{self.string(), "render", scenePath.string()}};
         for (const std::string& a : frameArgs(options.fo)) job.argv.push_back(a);
+        std::set<std::string> captionFiles;
         for (const encode::OutputRequest& r : requests) {
             if (!r.path.empty() && (r.path.back() == '/' || r.path == "-"))
                 throw InputError(scenePath.string() + ": cgem build writes files; output " + r.path +
@@ -264,6 +266,16 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
             addOutput(r.path, codec, "video", how, sc.settings, frames);
             outputs.back().job = jobs.size();
             outputs.back().arguments = {"-o", codec + ":" + r.path};
+            // Its captions, written by the same render beside it (one file
+            // for a.mp4 and a.webm): remade by rendering this video again.
+            const std::string vtt = fs::path(r.path).replace_extension(".vtt").string();
+            if (!sc.captions.empty() && encode::captionsBesideVideo(r.path) && captionFiles.insert(vtt).second) {
+                const std::vector<std::string> videoArguments = outputs.back().arguments;
+                addOutput(vtt, "webvtt", "captions", {"captions"}, sc.settings, static_cast<long long>(sc.captions.size()));
+                outputs.back().entry.durationSec = sc.settings.durationSec;
+                outputs.back().arguments = videoArguments;
+                outputs.back().job = jobs.size();
+            }
         }
         jobs.push_back(job);
         jobFrames.push_back(frames);
@@ -311,9 +323,15 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
         o.reason = whyRender(o, manifest.find(o.entry.path), options.force);
         if (!o.reason.empty()) jobNeeded[o.job] = true;
     }
-    // A render writes only the outputs that are needed.
-    for (const Output& o : outputs)
-        if (!o.reason.empty()) jobs[o.job].argv.insert(jobs[o.job].argv.end(), o.arguments.begin(), o.arguments.end());
+    // A render writes only the outputs that are needed (a video and its
+    // captions ask for the same -o once).
+    for (const Output& o : outputs) {
+        if (o.reason.empty() || o.arguments.empty()) continue;
+        std::vector<std::string>& argv = jobs[o.job].argv;
+        bool present = false;
+        for (std::size_t i = 0; i + 1 < argv.size(); ++i) present = present || (argv[i] == "-o" && argv[i + 1] == o.arguments[1]);
+        if (!present) argv.insert(argv.end(), o.arguments.begin(), o.arguments.end());
+    }
     // The sheet waits for the figures: it runs after everything else.
     std::vector<std::size_t> order;
     for (std::size_t j = 0; j < jobs.size(); ++j)

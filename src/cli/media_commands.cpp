@@ -7,6 +7,9 @@
 #include "encode/encode_pipeline.hpp"
 #include "encode/frame_sink.hpp"
 #include "encode/video_formats.hpp"
+#include "encode/webvtt.hpp"
+#include "core/atomic_file.hpp"
+#include "scene/captions.hpp"
 #include "imagefiles/image_files.hpp"
 #include "render/renderer.hpp"
 #include "render/work_budget.hpp"
@@ -22,6 +25,7 @@
 #include <pthread.h>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 
 namespace cgem::cli {
 
@@ -138,6 +142,7 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     vs.fps = s.fps;
     vs.codec = fo.codec;
     vs.crf = fo.crf;
+    vs.captions = scene::timedCaptions(sc, warnings.sink());
     if (!fo.bitrate.empty()) vs.bitRate = encode::parseBitRate(fo.bitrate);
     vs.frameCount = frames;  // lets GIF refuse a clip too long to buffer before rendering it
     vs.times = measured;
@@ -199,6 +204,18 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
         if (r.path != "-")
             err << "wrote " << r.path << " (" << s.width << "x" << s.height << ", " << s.fps << " fps, " << frames
                 << " frames, " << drawn << " drawn)\n";
+    // The captions file beside each video (one for a.mp4 and a.webm), after
+    // the videos are in place.
+    std::set<std::string> captionFiles;
+    if (!vs.captions.empty())
+        for (const auto& r : requests)
+            if (encode::captionsBesideVideo(r.path))
+                captionFiles.insert(std::filesystem::path(r.path).replace_extension(".vtt").string());
+    const std::string vtt = encode::webvttText(vs.captions);
+    for (const std::string& file : captionFiles) {
+        writeFileAtomically(file, reinterpret_cast<const unsigned char*>(vtt.data()), vtt.size(), "captions");
+        err << "wrote " << file << " (" << vs.captions.size() << " captions)\n";
+    }
     if (timings)
         printTimings(err, times, frames, drawn,
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),

@@ -112,6 +112,8 @@ FfmpegVideoSink::FfmpegVideoSink(const std::string& path, const ContainerSpec& c
     }
     if (codec.codecTag != 0) stream_->codecpar->codec_tag = codec.codecTag;
 
+    if (!settings_.captions.empty() && container.subtitleEncoder) openCaptionTrack(container.subtitleEncoder);
+
     // FFmpeg retries a write that a signal interrupted; its interrupt callback
     // is how a stop request ends a write blocked on a full pipe.
     format_->interrupt_callback.callback = &FfmpegVideoSink::interrupted;
@@ -126,6 +128,7 @@ FfmpegVideoSink::FfmpegVideoSink(const std::string& path, const ContainerSpec& c
 
     packet_.reset(av_packet_alloc());
     if (!packet_) throwAvError("av_packet_alloc", AVERROR(ENOMEM), displayName_);
+    if (captionCodec_) writeCaptions();
     if (own_) {
         state_ = State::Open;
         return;
@@ -193,6 +196,96 @@ void FfmpegVideoSink::openEncoder(const CodecSpec& codec) {
     if (savedScheduling) ::pthread_setschedparam(::pthread_self(), policy, &priority);
     check(opened, "avcodec_open2");
     rejectUnused(opts.d, "avcodec_open2", displayName_);
+}
+
+namespace {
+
+// The ASS header FFmpeg's text subtitle encoders start from (they read styles
+// and events as ASS): one default style, bottom centre.
+constexpr const char* kAssHeader =
+    "[Script Info]\r\n"
+    "ScriptType: v4.00+\r\n"
+    "PlayResX: 384\r\n"
+    "PlayResY: 288\r\n"
+    "\r\n"
+    "[V4+ Styles]\r\n"
+    "Format: Name, Fontname, Fontsize, PrimaryColour, SecondaryColour, OutlineColour, BackColour, Bold, Italic, "
+    "Underline, StrikeOut, ScaleX, ScaleY, Spacing, Angle, BorderStyle, Outline, Shadow, Alignment, MarginL, "
+    "MarginR, MarginV, Encoding\r\n"
+    "Style: Default,Arial,16,&Hffffff,&Hffffff,&H0,&H0,0,0,0,0,100,100,0,0,1,1,0,2,10,10,10,0\r\n"
+    "\r\n"
+    "[Events]\r\n"
+    "Format: Layer, Start, End, Style, Name, MarginL, MarginR, MarginV, Effect, Text\r\n";
+
+// A caption as an ASS event line without its times (what AVSubtitleRect::ass
+// holds): line breaks as \N, and braces, which ASS reads as style overrides,
+// as parentheses. FFmpeg's WebVTT encoder passes &, < and > through, which
+// WebVTT reads as markup: escaped for it.
+std::string assEvent(const std::string& text, bool forWebvtt) {
+    std::string out = "0,0,Default,,0,0,0,,";
+    for (const char c : text) {
+        if (c == '\n') out += "\\N";
+        else if (c == '{') out += '(';
+        else if (c == '}') out += ')';
+        else if (forWebvtt && c == '&') out += "&amp;";
+        else if (forWebvtt && c == '<') out += "&lt;";
+        else if (forWebvtt && c == '>') out += "&gt;";
+        else if (c != '\r') out += c;
+    }
+    return out;
+}
+
+}  // namespace
+
+void FfmpegVideoSink::openCaptionTrack(const char* encoderName) {
+    const AVCodec* encoder = avcodec_find_encoder_by_name(encoderName);
+    if (!encoder) throw RuntimeError(displayName_ + ": this FFmpeg build has no " + encoderName + " encoder for captions");
+    captionCodec_.reset(avcodec_alloc_context3(encoder));
+    if (!captionCodec_) throwAvError("avcodec_alloc_context3", AVERROR(ENOMEM), displayName_);
+    AVCodecContext& c = *captionCodec_;
+    c.time_base = AVRational{1, 1000};  // milliseconds, as WebVTT counts
+    c.width = settings_.width;
+    c.height = settings_.height;
+    c.subtitle_header = reinterpret_cast<std::uint8_t*>(av_strdup(kAssHeader));  // freed with the context
+    if (!c.subtitle_header) throwAvError("av_strdup", AVERROR(ENOMEM), displayName_);
+    c.subtitle_header_size = static_cast<int>(std::strlen(kAssHeader));
+    if (format_->oformat->flags & AVFMT_GLOBALHEADER) c.flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+    c.flags |= AV_CODEC_FLAG_BITEXACT;
+    check(avcodec_open2(captionCodec_.get(), encoder, nullptr), "avcodec_open2 (captions)");
+    captionStream_ = avformat_new_stream(format_.get(), nullptr);
+    if (!captionStream_) throwAvError("avformat_new_stream", AVERROR(ENOMEM), displayName_);
+    captionStream_->time_base = c.time_base;
+    check(avcodec_parameters_from_context(captionStream_->codecpar, captionCodec_.get()),
+          "avcodec_parameters_from_context (captions)");
+}
+
+// Every caption goes to the muxer before the first frame: it interleaves them
+// with the video by time.
+void FfmpegVideoSink::writeCaptions() {
+    std::vector<std::uint8_t> buffer(1 << 16);
+    for (const TimedText& caption : settings_.captions) {
+        std::string event = assEvent(caption.text, captionCodec_->codec_id == AV_CODEC_ID_WEBVTT);
+        AVSubtitleRect rect{};
+        rect.type = SUBTITLE_ASS;
+        rect.ass = event.data();
+        AVSubtitleRect* rects[] = {&rect};
+        AVSubtitle sub{};
+        sub.num_rects = 1;
+        sub.rects = rects;
+        const std::int64_t startMs = std::llround(caption.startSec * 1000.0);
+        const std::int64_t endMs = std::llround(caption.endSec * 1000.0);
+        sub.end_display_time = static_cast<std::uint32_t>(endMs - startMs);
+        const int size = check(avcodec_encode_subtitle(captionCodec_.get(), buffer.data(), static_cast<int>(buffer.size()), &sub),
+                               "avcodec_encode_subtitle");
+        check(av_new_packet(packet_.get(), size), "av_new_packet");
+        std::memcpy(packet_->data, buffer.data(), static_cast<std::size_t>(size));
+        packet_->pts = packet_->dts = startMs;
+        packet_->duration = endMs - startMs;
+        packet_->flags |= AV_PKT_FLAG_KEY;
+        av_packet_rescale_ts(packet_.get(), AVRational{1, 1000}, captionStream_->time_base);
+        packet_->stream_index = captionStream_->index;
+        check(av_interleaved_write_frame(format_.get(), packet_.get()), "av_interleaved_write_frame (captions)");
+    }
 }
 
 void FfmpegVideoSink::openConverter(AVChromaLocation chromaLocation) {

@@ -58,6 +58,9 @@ private:
     void encodeKeptFrames();
     void stopIfAsked() const;  // throws Stopped when settings_.stopRequested says so
     static int interrupted(void* self);  // FFmpeg's interrupt callback: 1 to give up a blocked write
+    // Captions: a subtitle stream, and its packets (all before the first frame).
+    void openCaptionTrack(const char* encoderName);
+    void writeCaptions();
     // Our own encoder's packet for the frame, muxed.
     void writeOwnPacket(const ImageRGBA8& image);
     // Sends a frame (null: flush) and muxes every packet the encoder has ready.
@@ -82,6 +85,8 @@ private:
     AVStream* stream_ = nullptr;  // owned by format_
     CodecContextPtr codec_;                 // FFmpeg's encoder, or
     std::unique_ptr<PacketEncoder> own_;  // ours (CodecSpec::ownEncoder)
+    CodecContextPtr captionCodec_;        // null: no caption track
+    AVStream* captionStream_ = nullptr;   // owned by format_
     FramePtr frame_;
     PacketPtr packet_;
     SwsContextPtr sws_;  // null for paletted output and where yuv420_ converts

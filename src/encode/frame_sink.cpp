@@ -141,6 +141,11 @@ std::unique_ptr<FrameSink> openVideoOutput(const std::string& path, const VideoS
     return std::make_unique<FfmpegVideoSink>(path, *container, *codec, settings);
 }
 
+bool captionsBesideVideo(const std::string& path) {
+    const ContainerSpec* c = findContainer(path);
+    return c && c->captionsBeside && path != kStdoutPath;
+}
+
 bool isVideoPath(const std::string& path) {
     return findContainer(path) != nullptr;
 }

@@ -3,6 +3,7 @@
 // order; it knows nothing of scenes or rendering.
 #include "core/image.hpp"
 #include "core/stage_times.hpp"
+#include "core/timed_text.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -36,6 +37,9 @@ struct VideoSettings {
     std::function<int(AVIOContext**)> closeOutput;
     // When set, colour conversion and encoding add their time here.
     StageTimes* times = nullptr;
+    // A subtitle track in containers that have one (MP4: mov_text, WebM:
+    // WebVTT); others ignore them (see captionsBesideVideo).
+    Captions captions;
 };
 
 // Finishing was stopped on request (stopRequested); nothing was committed.
@@ -67,6 +71,10 @@ public:
 // the supported choices), and cgem::RuntimeError when this FFmpeg lacks the
 // encoder (the message names the package) or FFmpeg fails.
 std::unique_ptr<FrameSink> openVideoOutput(const std::string& path, const VideoSettings& settings);
+
+// Whether a video written to `path` gets its captions as a .vtt file beside
+// it: .mp4, .webm and .avi do; GIF, PNG sequences and Y4M do not.
+bool captionsBesideVideo(const std::string& path);
 
 // True when openVideoOutput knows this path's extension (or it is "-" or a
 // directory path ending in '/').

@@ -157,6 +157,8 @@ const std::vector<ContainerSpec>& table() {
             .label = ".mp4",
             .extensions = {".mp4"},
             .muxer = "mp4",
+            .subtitleEncoder = "mov_text",
+            .captionsBeside = true,
             // The index goes to the front so players can start before the download ends.
             .muxerOptions = "movflags=+faststart",
             .codecs =
@@ -186,6 +188,8 @@ const std::vector<ContainerSpec>& table() {
             .label = ".webm",
             .extensions = {".webm"},
             .muxer = "webm",
+            .subtitleEncoder = "webvtt",
+            .captionsBeside = true,
             .codecs =
                 {
                     {.names = {"vp9", "libvpx-vp9"},
@@ -211,6 +215,7 @@ const std::vector<ContainerSpec>& table() {
             .label = ".avi",
             .extensions = {".avi"},
             .muxer = "avi",
+            .captionsBeside = true,  // AVI has no text track players agree on
             .codecs =
                 {
                     // Cinepak codes RGB in 4x4 blocks. Our own encoder

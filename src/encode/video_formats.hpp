@@ -69,6 +69,12 @@ struct ContainerSpec {
     std::string_view label;                    // ".mp4", shown in messages
     std::vector<std::string_view> extensions;  // lower case, with the dot
     const char* muxer = nullptr;               // avformat short name
+    // Captions (VideoSettings::captions) as a subtitle track, by this encoder
+    // ("mov_text" in MP4, "webvtt" in WebM); null: the container has none.
+    const char* subtitleEncoder = nullptr;
+    // Whether a video of this container gets its captions as NAME.vtt beside
+    // it (the HTML5 <track> file): the video files, not GIF, PNGs or Y4M.
+    bool captionsBeside = false;
     // Muxer options in av_dict_parse_string syntax ("key=value:key=value").
     const char* muxerOptions = "";
     std::vector<CodecSpec> codecs;  // codecs[0] is the container's default

@@ -163,9 +163,22 @@ struct Settings {
     std::vector<std::string> outputs;
 };
 
+// A timed line of text for the video's captions (WebVTT beside the video, a
+// subtitle track inside MP4 and WebM). ${...} fields take their values at the
+// caption's start.
+struct Caption {
+    double startSec = 0;
+    double endSec = 0;
+    TextDef text;  // plain text with ${...} fields (no label markup)
+};
+
 struct Scene {
     std::string file;  // the file it came from, for messages
     Settings settings;
+    std::vector<Caption> captions;  // in time order, not overlapping
+    // What the picture shows, for readers who cannot see it (a figure's alt
+    // text in the gallery page and the manifest); empty when not given.
+    std::string alt;
     std::vector<NamedValue> values;  // in dependency order (the loader sorts them)
     std::vector<ObjectDef> objects;
     CameraDef camera;

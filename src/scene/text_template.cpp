@@ -52,4 +52,29 @@ std::string formatNumber(double value, const TemplateField& field, int defaultDe
     return (negative ? "\u2212" : "") + std::string(buf) + (field.degrees ? "\u00B0" : "");
 }
 
+std::string fillTemplate(const std::string& text, const std::vector<Value>& values, int defaultDecimals) {
+    const auto fields = parseTemplate(text);
+    std::string out;
+    out.reserve(text.size());
+    std::size_t copied = 0;
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+        const Value& v = values.at(i);
+        auto number = [&](double x) { return formatNumber(x, fields[i], defaultDecimals); };
+        auto triple = [&](const glm::dvec3& x) { return "(" + number(x.x) + ", " + number(x.y) + ", " + number(x.z) + ")"; };
+        out.append(text, copied, fields[i].begin - copied);
+        switch (v.type) {
+            case ValueType::Scalar: out += number(v.scalar); break;
+            case ValueType::Vector: out += triple(v.vector); break;
+            case ValueType::Matrix: {  // rows, as a matrix is read
+                const glm::dmat3 t = glm::transpose(v.matrix);
+                out += "[" + triple(t[0]) + ", " + triple(t[1]) + ", " + triple(t[2]) + "]";
+                break;
+            }
+        }
+        copied = fields[i].end;
+    }
+    out.append(text, copied, std::string::npos);
+    return out;
+}
+
 }  // namespace cgem::scene

@@ -199,6 +199,8 @@ private:
 std::vector<TypedExpr> expressionsOf(const Scene& scene) {
     std::vector<TypedExpr> out;
     for (const ObjectDef& o : scene.objects) objectExprs(o, out);
+    for (const Caption& c : scene.captions)
+        for (const Expr& f : c.text.fields) out.push_back({&f, std::nullopt, "a caption's ${...} field"});
     const ValueType S = ValueType::Scalar, V = ValueType::Vector;
     out.push_back({&scene.camera.fovYRad, S, "camera fov"});
     for (const CameraKey& k : scene.camera.keys) {

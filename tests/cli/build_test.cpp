@@ -208,6 +208,31 @@ TEST_F(Build, ARestoredCacheElsewhereIsUsed) {
     EXPECT_NE(r.out.find("0 rendered, 4 unchanged"), std::string::npos) << r.out;
 }
 
+TEST_F(Build, CaptionsGoBesideTheVideoAndIntoTheManifest) {
+    std::string scene = sceneText("red", "[out/c.mp4, out/c.gif]");
+    scene += "captions:\n  - {at: [0, 0.2], text: \"first\"}\n  - {at: [0.3, 0.5], text: \"at ${theta:deg}\"}\n";
+    scene += "alt: \"A red arrow turning a quarter turn\"\n";
+    write("scenes/spin.yaml", scene);
+    const BuildRun r = build();
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(bytesOf("out/c.vtt"),
+              "WEBVTT\n\n1\n00:00:00.000 --> 00:00:00.200\nfirst\n\n2\n00:00:00.300 --> 00:00:00.500\nat 58.3°\n");  // theta eases: 90° x smoothstep(0.6)
+    const cgem::build::Manifest m = cgem::build::readManifest(dir_ / "out/manifest.json");
+    const cgem::build::ManifestEntry* vtt = m.find("c.vtt");
+    ASSERT_NE(vtt, nullptr);
+    EXPECT_EQ(vtt->kind, "captions");
+    EXPECT_EQ(vtt->codec, "webvtt");
+    EXPECT_EQ(vtt->frames, 2);
+    EXPECT_EQ(m.find("c.mp4")->alt, "A red arrow turning a quarter turn");
+    EXPECT_FALSE(fs::exists(dir_ / "out/c.gif.vtt"));
+    // A lost captions file is made again, and only it is reported.
+    fs::remove(dir_ / "out/c.vtt");
+    const BuildRun again = build();
+    EXPECT_NE(again.out.find("c.vtt (file missing)"), std::string::npos) << again.out;
+    EXPECT_EQ(verdicts(again.out)["c.mp4"], "unchanged") << again.out;
+    EXPECT_EQ(build("--check").code, 0);
+}
+
 TEST_F(Build, ForceRendersEverything) {
     ASSERT_EQ(build().code, 0);
     const BuildRun r = build("--force");

@@ -62,30 +62,10 @@ int Props::decimalsFor(std::size_t index) const {
     return d < 0 ? 3 : (*this)[Prop<int>{static_cast<std::size_t>(d)}];
 }
 
-// One pass, left to right: linear in the text's length however many fields it has.
 std::string Props::fill(const TextDef& text, int decimals) const {
-    const auto fields = parseTemplate(text.markup);
-    std::string out;
-    out.reserve(text.markup.size());
-    std::size_t copied = 0;
-    for (size_t i = 0; i < fields.size(); ++i) {
-        const Value v = evaluate(text.fields.at(i));
-        auto number = [&](double x) { return formatNumber(x, fields[i], decimals); };
-        auto triple = [&](const glm::dvec3& x) { return "(" + number(x.x) + ", " + number(x.y) + ", " + number(x.z) + ")"; };
-        out.append(text.markup, copied, fields[i].begin - copied);
-        switch (v.type) {
-            case ValueType::Scalar: out += number(v.scalar); break;
-            case ValueType::Vector: out += triple(v.vector); break;
-            case ValueType::Matrix: {  // rows, as a matrix is read
-                const glm::dmat3 t = glm::transpose(v.matrix);
-                out += "[" + triple(t[0]) + ", " + triple(t[1]) + ", " + triple(t[2]) + "]";
-                break;
-            }
-        }
-        copied = fields[i].end;
-    }
-    out.append(text.markup, copied, std::string::npos);
-    return out;
+    std::vector<Value> values;
+    for (const Expr& f : text.fields) values.push_back(evaluate(f));
+    return fillTemplate(text.markup, values, decimals);
 }
 
 std::string Props::operator[](Prop<Markup> p) const {

@@ -3,6 +3,7 @@
 #include "scene/palette.hpp"
 #include "scene/value_graph.hpp"
 #include "scene/yaml/reader.hpp"
+#include "scene/text_template.hpp"
 
 #include "core/limits.hpp"
 
@@ -59,7 +60,7 @@ Scene SceneReader::read(const std::string& text) {
         error(root, "a scene file must be a mapping with keys settings, values, camera, objects");
         finish();
     }
-    checkKeys(root, {"cgem", "settings", "colors", "values", "camera", "objects"}, "top level");
+    checkKeys(root, {"cgem", "settings", "colors", "values", "camera", "objects", "captions", "alt"}, "top level");
     if (root["colors"]) readColors(root["colors"]);
     if (root["cgem"]) {
         int version = 0;
@@ -70,6 +71,13 @@ Scene SceneReader::read(const std::string& text) {
     if (root["values"]) readValues(root["values"], scene);
     readCamera(root["camera"], scene.camera);
     if (root["objects"]) readObjects(root["objects"], scene.objects, scene.settings);
+    if (root["captions"]) readCaptions(root["captions"], scene);
+    if (auto alt = root["alt"]) {
+        if (!alt.IsScalar() || alt.Scalar().empty())
+            error(alt, "alt is the text that says what the picture shows, for readers who cannot see it");
+        else
+            scene.alt = alt.Scalar();
+    }
     checkObjects(scene);
     finish();
     for (const std::string& e : checkValueGraph(scene)) errors_.push_back(e);
@@ -95,6 +103,64 @@ void SceneReader::readValues(const YAML::Node& n, Scene& scene) {
                                  "reserved)");
         scene.values.push_back(NamedValue{name, readExpr(it->second), ValueType::Scalar, locOf(it->first)});
     }
+}
+
+// captions: [{at: [t0, t1], text: "..."}, ...], in time order, each within
+// the scene and none overlapping the one before (players show at most one).
+void SceneReader::readCaptions(const YAML::Node& n, Scene& scene) {
+    if (!n.IsSequence() || n.size() == 0)
+        return error(n, "captions is a list of {at: [start, end], text: \"...\"} (seconds)");
+    const double end = scene.settings.durationSec;
+    for (const auto& item : n) {
+        if (!item.IsMap()) {
+            error(item, "a caption is {at: [start, end], text: \"...\"}");
+            continue;
+        }
+        checkKeys(item, {"at", "text"}, "caption");
+        Caption c;
+        const YAML::Node at = item["at"];
+        if (!at || !at.IsSequence() || at.size() != 2 || !readNumber(at[0], c.startSec) || !readNumber(at[1], c.endSec)) {
+            error(at ? at : item, "a caption's at is [start, end] in seconds");
+            continue;
+        }
+        if (!(c.startSec >= 0) || !(c.endSec > c.startSec) || c.endSec > end + 1e-9) {
+            error(at, "a caption's at [start, end] must have 0 <= start < end <= the duration (" + seconds(end) + ")");
+            continue;
+        }
+        if (!scene.captions.empty() && c.startSec < scene.captions.back().endSec - 1e-9) {
+            error(at, "this caption starts at " + seconds(c.startSec) + ", before the one above ends (" +
+                          seconds(scene.captions.back().endSec) + "): captions go in time order, one at a time");
+            continue;
+        }
+        const YAML::Node text = item["text"];
+        if (!text || !text.IsScalar() || text.Scalar().empty()) {
+            error(text ? text : item, "a caption needs text: \"...\"");
+            continue;
+        }
+        c.text = readPlainText(text);
+        scene.captions.push_back(std::move(c));
+    }
+}
+
+// Text with ${...} fields and nothing else: each field becomes a reference,
+// so an undefined name is caught like any other.
+TextDef SceneReader::readPlainText(const YAML::Node& n) {
+    TextDef t;
+    t.loc = locOf(n);
+    t.markup = n.Scalar();
+    try {
+        for (const TemplateField& f : parseTemplate(t.markup)) {
+            Expr ref;
+            ref.kind = Expr::Kind::Ref;
+            ref.ref = f.name;
+            ref.loc = t.loc;
+            t.fields.push_back(ref);
+        }
+    } catch (const InputError& e) {
+        error(n, e.what());
+        t.fields.clear();
+    }
+    return t;
 }
 
 // A keyframe after the end never plays: almost always a typo in a time.

@@ -63,8 +63,10 @@ private:
     void readTimeline(const YAML::Node& n, Timeline& show);
     void checkObjects(const Scene& scene);
 
-    // values (read_scene.cpp)
+    // values, captions and alt text (read_scene.cpp)
     void readValues(const YAML::Node& n, Scene& scene);
+    void readCaptions(const YAML::Node& n, Scene& scene);
+    TextDef readPlainText(const YAML::Node& n);
     void warnPastEnd(const Scene& scene);
 
     std::string file_;

@@ -70,3 +70,12 @@ objects:
            position: [48, -92], anchor: bottom-left, size: 28, color: rx, show: [4.1, end], fade: 0.5}
   - text: {text: "**M**_R = cos *θ* **I** + (1 − cos *θ*) **a** **a**^T + sin *θ* [**a**]_×", position: [48, -44], anchor: bottom-left, size: 28,
            show: [5.6, end], fade: 0.5}
+
+captions:
+  - {at: [0, 1.5], text: "The x, y, z axes and the red unit axis a = (1, 2, 2)/3; M_R is the identity."}
+  - {at: [1.5, 3], text: "x, y, z turn about a by θ, leaving faint ghosts where they started."}
+  - {at: [3, 4.5], text: "The columns of M_R, coloured like R(x), R(y), R(z), follow θ. Here a × x = (0, az, −ay)."}
+  - {at: [4.5, 6], text: "With c = cos θ and s = sin θ, the first column R(x) is written out in a, c and s."}
+  - {at: [6, 7.5], text: "The closed form: M_R = cos θ I + (1 − cos θ) a aᵀ + sin θ [a]×."}
+  - {at: [7.5, 9], text: "At θ = ${theta:.0deg}, the columns of M_R are R(x), R(y) and R(z)."}
+alt: "The x, y and z axes turn together about the red unit axis a = (1, 2, 2)/3 by θ from 0 to 120°, leaving faint ghosts where they started, and their images R(x), R(y), R(z) are the three columns of the matrix M_R shown beside them, whose numbers follow θ. Step by step the formulas a × x = (0, az, −ay), the first column R(x), and M_R = cos θ I + (1 − cos θ) a aᵀ + sin θ [a]× appear."

@@ -58,3 +58,11 @@ objects:
   - line: {from: center, to: Rv, color: gold, dashed: true, radius: 0.007, opacity: fade_in}
   # v itself, turning about a: at angle theta it is R(v) = M_R(a, theta) v
   - arrow: {to: Rv, color: blue, radius: 0.03, label: "**v**"}
+
+captions:
+  - {at: [0, 1.5], text: "The red unit axis a and the blue vector v, the x axis scaled for visibility."}
+  - {at: [1.5, 3.2], text: "v turns about a, sweeping out a translucent blue cone."}
+  - {at: [3.2, 4.8], text: "The tip of v traces a gold circle perpendicular to a."}
+  - {at: [4.8, 6.4], text: "The circle is centred on a at (a·v) a; a dashed radius runs to the tip of v."}
+  - {at: [6.4, 8], text: "After a full turn v is back where it started, and the cone and circle are complete."}
+alt: "The blue vector v (the x axis, scaled) makes one full turn about the red unit axis a, sweeping out a translucent cone. Its tip traces a gold circle perpendicular to a, centred on a at the point (a·v) a, which is marked with a dot."

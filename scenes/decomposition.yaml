@@ -102,3 +102,16 @@ objects:
            position: [44, -78], anchor: bottom-left, size: 26, show: [15.5, end], fade: 0.5}
   - text: {text: "|R(**v**) − (**v**_∥ + R(**v**_⊥))| = ${gap:.3}", position: [44, -36], anchor: bottom-left, size: 24,
            color: [0.3, 0.3, 0.3], show: [15.9, end], fade: 0.5}
+
+captions:
+  - {at: [0, 1.5], text: "The red unit axis a, the blue vector v and the x, y, z axes."}
+  - {at: [1.5, 3], text: "v∥ = (a·v) a, the part of v along a, grows in green along a."}
+  - {at: [3, 4.5], text: "v⊥ = v − (a·v) a, in orange, runs from the tip of v∥ to the tip of v."}
+  - {at: [4.5, 6.7], text: "Dashed guides complete the parallelogram: v = v∥ + v⊥."}
+  - {at: [6.7, 9.4], text: "The guides and axes leave; the camera turns to look across a, with a upright."}
+  - {at: [9.4, 10.9], text: "R(v) = v∥ + R(v⊥). v and v⊥ fade to ghosts as R(v) and R(v⊥) appear."}
+  - {at: [10.9, 13], text: "v⊥ turns by θ in the plane perpendicular to a, while v∥ stays fixed."}
+  - {at: [13, 15.4], text: "v∥ + R(v⊥), drawn tip to tail, lands exactly on R(v), where v itself turns to."}
+  - {at: [15.4, 16.9], text: "Together: R(v) = (a·v) a + cos θ (v − (a·v) a) + sin θ (a × v)."}
+  - {at: [16.9, 18.5], text: "Check: R(v) and v∥ + R(v⊥) differ by ${gap:.3} at θ = ${theta:.0deg}."}
+alt: "The blue vector v is split into v∥ = (a·v) a, in green along the red unit axis a, and v⊥ = v − (a·v) a, in orange, perpendicular to a; dashed guides show v = v∥ + v⊥. After the camera turns, v⊥ rotates by θ = 120° in the plane perpendicular to a while v∥ stays fixed, and R(v) = v∥ + R(v⊥), drawn tip to tail, lands exactly where rotating v itself lands."

@@ -39,3 +39,5 @@ objects:
   - arrow: {to: Rv, color: purple, radius: 0.026, label: "R(**v**)", label_size: 32}
   # the curved arrow for theta, around the axis
   - angle: {center: turn_center, axis: a, start: v, angle: theta, radius: 0.4, tube: 0.016, color: black, label: "*θ*", label_size: 36, offset: [92, -22]}   # pinned beside the head: auto-placement tucks it against the shaft of a
+
+alt: "The red unit axis a with a black curved arrow turning about it by the angle θ. The blue vector v and its image R(v), in purple, have their tips on a gold circle about a, centred on a, with dashed radii from the centre to each tip."

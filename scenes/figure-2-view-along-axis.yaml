@@ -30,3 +30,5 @@ objects:
   - arrow: {to: v, color: blue, radius: 0.032, label: "**v**", label_size: 34}
   - arrow: {to: Rv, color: purple, radius: 0.032, label: "R(**v**)", label_size: 34}
   - arrow: {to: axis_tip, color: red, radius: 0.034, label: "**a**", label_size: 34, offset: [-52, 48]}   # pinned below-left of the ⊙: auto-placement sets it on the shaft of v
+
+alt: "The top-down view, looking straight down the red axis a, which is seen end-on: the blue vector v points to the right and R(v), in purple, is v turned by θ about a. Their tips lie on a gold circle centred on a, so the rotation looks like a rotation in 2D."

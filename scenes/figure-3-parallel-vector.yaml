@@ -40,3 +40,5 @@ objects:
   - angle: {center: turn_center, axis: a, start: ref, angle: theta, radius: 0.36, tube: 0.016, color: black, label: "*θ*", label_size: 36, offset: [103, -21]}   # pinned beside the head, clear of v
   - text: {text: "R(**v**) = **v** when **v** ∥ **a**", position: [48, 44], size: 36}
   - text: {text: "|R(**v**) − **v**| = ${gap:.3}", position: [48, -44], anchor: bottom-left, size: 28, color: [0.3, 0.3, 0.3]}
+
+alt: "A blue vector v lying along the red axis a, with a curved arrow for the rotation by θ about a. R(v) lands exactly on v, as the caption R(v) = v when v ∥ a and the readout |R(v) − v| = 0.000 state."

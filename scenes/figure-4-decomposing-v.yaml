@@ -48,3 +48,5 @@ objects:
   - label: {at: vperp_mid, text: "**v**_⊥", color: orange, offset: [30, -24], size: 34}
   - text: {text: "**v** = **v**_∥ + **v**_⊥", position: [48, 40], size: 34}
   - text: {text: "**v**_∥ = (**a**·**v**) **a**,   **v**_⊥ = **v** − (**a**·**v**) **a**", position: [48, 92], size: 28, color: [0.3, 0.3, 0.3]}
+
+alt: "The blue vector v split into v∥, in green along the red unit axis a, and v⊥, in orange, running from the tip of v∥ to the tip of v at a right angle to a. Dashed guides complete the parallelogram, showing v = v∥ + v⊥, with v∥ = (a·v) a and v⊥ = v − (a·v) a."

@@ -29,3 +29,5 @@ objects:
   - arrow: {to: vperp, color: orange, radius: 0.032, label: "**v**_⊥", label_size: 34}
   - arrow: {to: Rvperp, color: magenta, radius: 0.032, label: "R(**v**_⊥)", label_size: 34}
   - arrow: {to: axis_tip, color: red, radius: 0.034, label: "**a**", label_size: 34, offset: [-52, 48]}
+
+alt: "The top-down view, looking straight down the red axis a, seen end-on: v⊥, in orange, points to the right and R(v⊥), in magenta, is v⊥ turned by θ. Both lie on a gold circle of radius |v⊥| centred on a, just as in a 2D rotation."

@@ -39,3 +39,5 @@ objects:
   - label: {at: sin_mid, text: "sin *θ*", color: teal, offset: [-52, 0], size: 32}
   - angle: {axis: z, start: [1, 0, 0], angle: theta, radius: 0.28, tube: 0.008, color: black, label: "*θ*", label_size: 32}
   - arrow: {to: u, color: blue, radius: 0.02, label: "(cos *θ*, sin *θ*)", label_size: 30}
+
+alt: "The x, y plane with a blue unit vector at angle θ from the x axis, its tip on the unit circle at (cos θ, sin θ). Dashed projections onto the axes mark its parts: cos θ along x, in orange, and sin θ along y, in teal."

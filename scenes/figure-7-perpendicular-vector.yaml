@@ -46,3 +46,5 @@ objects:
   - arrow: {to: vperp, color: orange, radius: 0.032, label: "**v**_⊥", label_size: 34}
   - arrow: {to: axvperp, color: teal, radius: 0.032, label: "**a** × **v**_⊥", label_size: 34}
   - arrow: {to: axis_tip, color: red, radius: 0.034, label: "**a**", label_size: 34}
+
+alt: "The view down the red axis a, tilted so that a can be seen: v⊥, in orange, and a × v⊥, in teal, have equal length and lie on a gold circle in the plane perpendicular to a. Right-angle marks show that a × v⊥ is perpendicular to both v⊥ and a."

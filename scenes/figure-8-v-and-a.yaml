@@ -44,3 +44,5 @@ objects:
   - angle: {from: a, to: v, radius: 0.3, tube: 0.01, color: black, label: "*φ*", label_size: 34}
   - text: {text: "|**v**_⊥| = |**v**| sin *φ*", position: [48, 40], size: 36}
   - text: {text: "|**v**_⊥| = ${len_vperp:.3},   |**v**| sin *φ* = ${v_sin_phi:.3},   |**a** × **v**| = ${len_axv:.3},   *φ* = ${phi:deg}", position: [48, -44], anchor: bottom-left, size: 26, color: [0.3, 0.3, 0.3]}
+
+alt: "The red unit axis a and the blue vector v with the angle φ between them; dropping at a right angle from the tip of v to a gives v⊥, in orange, the side opposite φ in a right triangle whose hypotenuse is v. The formula |v⊥| = |v| sin φ is shown, with readouts showing that |v⊥|, |v| sin φ and |a × v| are all 1.508."

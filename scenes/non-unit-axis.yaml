@@ -92,3 +92,14 @@ objects:
   - text: {text: "With a non-unit axis, **M**_R is not a rotation: lengths and angles change.", position: [40, -104], anchor: bottom-left, size: 24, show: [8, end], fade: 0.5}
   - text: {text: "It is not a rotation, not even a scale composed with one.", position: [40, -70], anchor: bottom-left, size: 24, show: [9.5, end], fade: 0.5}
   - text: {text: "Systems commonly normalize the axis or scale the angle by |**b**|: the formula must get a unit **a**.", position: [40, -36], anchor: bottom-left, size: 24, show: [11, end], fade: 0.5}
+
+captions:
+  - {at: [0, 1.5], text: "Left: the rotation R about the unit axis a, applied to a cube and the x, y, z axes."}
+  - {at: [1.5, 3.2], text: "Right: F, the same formula fed b = (1, 2, 2), of length 3, not normalized."}
+  - {at: [3.2, 5], text: "As θ grows, the left cube turns rigidly: |R(x)| = 1, det = 1, right angles stay."}
+  - {at: [5, 7], text: "The right cube shears and swells: F changes lengths and angles."}
+  - {at: [7, 8.5], text: "At θ = ${theta:.0deg}: |F(x)| = ${len_F:.2} and det F = ${det_F:.1}, against 1 for R."}
+  - {at: [8.5, 10], text: "With a non-unit axis the formula is not a rotation: lengths and angles change."}
+  - {at: [10, 11.5], text: "It is not even a scale composed with a rotation."}
+  - {at: [11.5, 14], text: "So the axis must be a unit vector; systems normalize it or scale the angle by |b|."}
+alt: "Side by side, a cube and the coordinate axes are turned by θ up to 40°: on the left by the true rotation about the unit axis a = (1, 2, 2)/3, which keeps them rigid, and on the right by the same formula fed the non-unit b = (1, 2, 2), which shears and enlarges the cube, stretching F(x) to length about 2.18 with determinant about 12.4. Warnings then state that with a non-unit axis the result is not a rotation, not even a scale composed with one, so the axis must be a unit vector."

@@ -77,3 +77,13 @@ objects:
   - text: {text: "R(**v**_⊥) = cos *θ* **v**_⊥ + sin *θ* (**a** × **v**)", position: [40, 40], size: 32}
   - text: {text: "*θ* = ${theta:deg}    cos *θ* = ${cos_t:.3}    sin *θ* = ${sin_t:.3}", position: [40, -40],
            anchor: bottom-left, size: 24, color: [0.3, 0.3, 0.3], opacity: sweep}
+
+captions:
+  - {at: [0, 1.5], text: "Seen from the side: the red axis a, v⊥ in orange and a × v in teal."}
+  - {at: [1.5, 3], text: "Fact 2: a × v⊥, grown as a pale sleeve, lands on a × v, so the two are equal."}
+  - {at: [3, 4.5], text: "The camera turns to look straight down a; v⊥ lies on a circle of radius |v⊥|."}
+  - {at: [4.5, 6.5], text: "R(v⊥) turns along the circle; cos θ v⊥ and sin θ (a × v) form a parallelogram."}
+  - {at: [6.5, 8], text: "Past 90°, cos θ is negative, so the cos θ v⊥ side points opposite v⊥."}
+  - {at: [8, 10.5], text: "Past 180°, sin θ is negative, so the sin θ (a × v) side points opposite a × v."}
+  - {at: [10.5, 12], text: "At θ = ${theta:.0deg}, still R(v⊥) = cos θ v⊥ + sin θ (a × v)."}
+alt: "First, seen from the side, a × v⊥ is shown to coincide with a × v. Then, looking straight down the red axis a, v⊥ and a × v lie at right angles and with equal length on a gold circle of radius |v⊥|, and as θ sweeps to 300°, R(v⊥) turns along the circle as the diagonal of a parallelogram with sides cos θ v⊥ and sin θ (a × v), showing R(v⊥) = cos θ v⊥ + sin θ (a × v)."

@@ -43,3 +43,11 @@ objects:
   - arrow: {id: Rv, to: Rv, color: purple, radius: 0.03, label: "R(**v**)", opacity: turned_in}
   - arrow: {id: v, to: v, color: blue, radius: 0.03, label: "**v**"}
   - text: {text: "looking straight down **a**", position: [48, 44], size: 30, color: [0.3, 0.3, 0.3], opacity: trace_in}
+
+captions:
+  - {at: [0, 1.5], text: "An oblique view of the red unit axis a, the blue vector v and the x, y, z axes."}
+  - {at: [1.5, 4], text: "The camera turns until it looks straight down a, with v pointing to the right."}
+  - {at: [4, 5.5], text: "Now a points at the viewer, seen end-on; the circle the tip of v moves on appears."}
+  - {at: [5.5, 8.5], text: "R(v) turns off v by θ about a, its tip moving along the gold circle."}
+  - {at: [8.5, 10], text: "Seen straight down a, the turn by θ = 120° looks just like a rotation in 2D."}
+alt: "The camera turns from an oblique view until it looks straight down the red axis a, which is seen end-on pointing at the viewer, with the blue vector v pointing to the right. Then R(v) turns away from v by θ = 120° along a gold circle centred on a, and the rotation looks like an ordinary 2D rotation."

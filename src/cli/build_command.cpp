@@ -1,9 +1,11 @@
 #include "cli/build_command.hpp"
 
 #include "build/fingerprint.hpp"
+#include "build/gallery.hpp"
 #include "build/job_runner.hpp"
 #include "build/manifest.hpp"
 #include "build/sha256.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/helper_paths.hpp"
 #include "encode/frame_sink.hpp"
@@ -13,6 +15,7 @@
 #include "scene/scene.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <ostream>
@@ -30,6 +33,7 @@ namespace {
 constexpr const char* kVersionTag = "cgem build 1";  // bump when what keys cover changes
 constexpr const char* kManifestName = "manifest.json";
 constexpr const char* kSheetName = "contact-sheet.png";
+constexpr const char* kPageName = "index.html";
 
 struct Output {
     fs::path file;  // where the child writes it
@@ -123,6 +127,76 @@ std::string whyRender(const Output& o, const ManifestEntry* before, bool force) 
     return "";
 }
 
+std::string downloadLabel(const std::string& codec, const std::string& path) {
+    const std::string ext = fs::path(path).extension().string();
+    if (codec == "h264") return "MP4 (H.264)";
+    if (codec == "hevc") return "MP4 (HEVC)";
+    if (codec == "vp9") return "WebM (VP9)";
+    if (codec == "av1") return "WebM (AV1)";
+    if (codec == "cinepak") return "AVI (Cinepak)";
+    if (codec == "msmpeg4v3") return "AVI (Microsoft MPEG-4)";
+    if (codec == "divx") return "AVI (DivX)";
+    if (codec == "gif") return "GIF";
+    return ext.empty() ? codec : ext.substr(1);
+}
+
+// The page's contents from the manifest: per animation scene its videos (WebM,
+// then MP4, to play), captions, poster and downloads, with the handout's AVI
+// sets where render-avi-sets.sh made them; the figures; the sheet.
+build::Gallery galleryOf(const build::Manifest& m, const fs::path& outDir) {
+    build::Gallery g;
+    g.title = "Rotation About an Arbitrary Axis";
+    std::error_code ec;
+    std::map<std::string, std::vector<const ManifestEntry*>> byScene;
+    std::vector<std::string> sceneOrder;
+    for (const ManifestEntry& e : m.outputs) {
+        if (e.kind == "figure") {
+            g.figures.push_back({fs::path(e.scene).stem().string(), build::titleFromName(fs::path(e.scene).stem().string()),
+                                 e.alt, e.path, e.width, e.height});
+        } else if (e.kind == "sheet") {
+            g.sheets.push_back({"contact-sheet", "Every animation's middle frame and every figure",
+                                "A grid of every animation's middle frame and every figure, each captioned with its scene's name",
+                                e.path, e.width, e.height});
+        } else if (!e.scene.empty()) {
+            if (!byScene.count(e.scene)) sceneOrder.push_back(e.scene);
+            byScene[e.scene].push_back(&e);
+        }
+    }
+    std::sort(sceneOrder.begin(), sceneOrder.end());
+    for (const std::string& scene : sceneOrder) {
+        build::GalleryVideo v;
+        v.id = fs::path(scene).stem().string();
+        v.title = build::titleFromName(v.id);
+        const ManifestEntry* first = nullptr;
+        for (const char* ext : {".webm", ".mp4"})
+            for (const ManifestEntry* e : byScene[scene])
+                if (e->kind == "video" && fs::path(e->path).extension() == ext) {
+                    v.sources.push_back({"", e->path});
+                    if (!first) first = e;
+                }
+        for (const ManifestEntry* e : byScene[scene]) {
+            if (e->kind == "video") v.downloads.push_back({downloadLabel(e->codec, e->path), e->path});
+            if (e->kind == "captions" && v.captions.empty()) v.captions = e->path, v.captionCount = static_cast<int>(e->frames);
+            if (e->kind == "poster") v.poster = e->path;
+            if (!e->alt.empty()) v.alt = e->alt;
+        }
+        if (!first) continue;  // a scene with no video a browser plays (GIF only, say)
+        v.durationSec = first->durationSec;
+        v.width = first->width;
+        v.height = first->height;
+        for (const auto& [dir, label] : std::vector<std::pair<std::string, std::string>>{
+                 {"cinepak", "Cinepak AVI"}, {"msmpeg4", "Microsoft MPEG-4 AVI"}, {"divx", "DivX AVI"}}) {
+            const std::string path = dir + "/" + v.id + ".avi";
+            if (fs::exists(outDir / path, ec)) v.downloads.push_back({label, path});
+        }
+        g.videos.push_back(std::move(v));
+    }
+    for (const auto& [file, label] : std::vector<std::pair<std::string, std::string>>{
+             {"MicrosoftMPEG4.zip", "Microsoft MPEG-4 set (zip)"}, {"DivxMPEG4.zip", "DivX MPEG-4 set (zip)"}})
+        if (fs::exists(outDir / file, ec)) g.sets.push_back({label, file});
+    return g;
+}
+
 // What renders: this program when it is cgem-media, else the cgem-media it
 // would hand media commands to (a test binary runs builds too).
 fs::path mediaProgram() {
@@ -177,8 +251,10 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
     const std::vector<fs::path> scenes = sceneFiles(options.inputs);
     const fs::path self = mediaProgram();
     std::error_code ec;
-    fs::create_directories(outDir / "figures", ec);
-    if (ec) throw RuntimeError("build: cannot create " + (outDir / "figures").string() + ": " + ec.message());
+    for (const char* sub : {"figures", "posters"}) {
+        fs::create_directories(outDir / sub, ec);
+        if (ec) throw RuntimeError("build: cannot create " + (outDir / sub).string() + ": " + ec.message());
+    }
 
     // What every output's key shares: the program, its libraries, the fonts,
     // the image plugin (stills and the sheet only).
@@ -252,7 +328,11 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
         const long long frames = scene::frameCount(sc.settings);
         std::vector<encode::OutputRequest> requests;
         for (const std::string& o : sc.settings.outputs) requests.push_back(encode::parseOutputArgument(o));
-        if (requests.empty()) requests.push_back({(outDir / (name + ".mp4")).string(), ""});
+        // The lesson's default: H.264 and VP9 (what every browser plays), one render.
+        if (requests.empty()) {
+            requests.push_back({(outDir / (name + ".mp4")).string(), ""});
+            requests.push_back({(outDir / (name + ".webm")).string(), ""});
+        }
         build::Job job{{self.string(), "render", scenePath.string()}};
         for (const std::string& a : frameArgs(options.fo)) job.argv.push_back(a);
         std::set<std::string> captionFiles;
@@ -279,6 +359,22 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
         }
         jobs.push_back(job);
         jobFrames.push_back(frames);
+        // The poster: the middle frame, as the contact sheet shows it.
+        {
+            const fs::path file = outDir / "posters" / (name + ".png");
+            char time[40];
+            std::snprintf(time, sizeof time, "%.17g", static_cast<double>(frames / 2) / sc.settings.fps);
+            std::vector<std::string> how = {"still", "--time", time};
+            for (const std::string& a : frameArgs(options.fo)) how.push_back(a);
+            addOutput(file, "png", "poster", how, sc.settings, 1);
+            outputs.back().entry.durationSec = 0;
+            outputs.back().job = jobs.size();
+            build::Job still{{self.string(), "still", scenePath.string(), "--time", time}};
+            for (const std::string& a : frameArgs(options.fo)) still.argv.push_back(a);
+            still.argv.insert(still.argv.end(), {"-o", file.string()});
+            jobs.push_back(still);
+            jobFrames.push_back(1);
+        }
         sheetScenes.push_back(scenePath);
         sheetInputsKey += sceneKey;
     }
@@ -388,7 +484,32 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
         }
     }
     for (const ManifestEntry& e : manifest.outputs)
-        if (!planned.count(e.path) && (e.scene.empty() || fs::exists(outDir / e.scene, ec))) next.outputs.push_back(e);
+        if (!planned.count(e.path) && e.kind != "page" && (e.scene.empty() || fs::exists(outDir / e.scene, ec)))
+            next.outputs.push_back(e);
+
+    // The gallery page, from what the manifest now lists: written when its
+    // text changes, its key its own contents.
+    {
+        const std::string html = build::galleryHtml(galleryOf(next, outDir));
+        const fs::path page = outDir / kPageName;
+        ManifestEntry e;
+        e.path = kPageName;
+        e.kind = "page";
+        e.codec = "html";
+        e.sha256 = build::sha256Hex(html);
+        e.bytes = static_cast<std::int64_t>(html.size());
+        e.keyParts["contents"] = e.sha256;
+        e.key = joinedKey(e.keyParts);
+        const ManifestEntry* before = manifest.find(kPageName);
+        const std::string why = whyRender(Output{page, {}, e, 0, ""}, before, options.force);
+        if (why.empty()) {
+            out << "unchanged " << kPageName << "\n";
+        } else {
+            writeFileAtomically(page, reinterpret_cast<const unsigned char*>(html.data()), html.size(), "gallery page");
+            out << "wrote     " << kPageName << " (" << why << ")\n";
+        }
+        next.outputs.push_back(e);
+    }
     build::writeManifest(manifestFile, next);
 
     out << "build: " << made << " rendered, " << kept << " unchanged, " << lost << " not made; " << manifestFile.string()

@@ -200,4 +200,6 @@ if(CGEM_BUILD_TESTS)
     get_filename_component(scene_name ${scene} NAME_WE)
     add_test(NAME lint.scene.${scene_name} COMMAND cgem lint ${scene} --size 1280x720 --size 640x480)
   endforeach()
+  # The gallery page in headless Chromium, served from a scratch cgem build.
+  add_test(NAME gallery.chromium COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/gallery/gallery_test.sh $<TARGET_FILE:cgem>)
 endif()

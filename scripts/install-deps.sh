@@ -17,6 +17,7 @@ packages=(
   libgtest-dev                   # unit tests
   ffmpeg                         # ffprobe, used by tests/scripts to check what we wrote
   zip                            # render-avi-sets.sh packs the MPEG-4 sets
+  python3 chromium               # the gallery test: a local HTTP server and a headless browser
 )
 
 missing=()

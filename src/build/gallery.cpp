@@ -100,7 +100,7 @@ constexpr const char* kScript = R"(
     });
   });
   if (location.search.indexOf("selftest") < 0) return;
-  var report = { videos: [], tracks: [], images: [], errors: [] };
+  var report = { videos: [], sources: [], tracks: [], images: [], errors: [] };
   window.addEventListener("error", function (e) {
     var t = e.target;
     report.errors.push(t && t !== window ? "failed to load " + (t.src || t.currentSrc || t.tagName) : String(e.message));
@@ -122,6 +122,16 @@ constexpr const char* kScript = R"(
       var sources = v.querySelectorAll("source");
       if (sources.length) sources[sources.length - 1].addEventListener("error", function () { finish(result(false)); });
     }).then(function (r) { report.videos.push(r || { id: v.id, ok: false, timeout: true }); }));
+    // Each source on its own too, not only the one the browser picked.
+    v.querySelectorAll("source").forEach(function (s) {
+      var probe = document.createElement("video");
+      probe.preload = "metadata";
+      waits.push(settle(function (finish) {
+        probe.addEventListener("loadedmetadata", function () { finish({ id: v.id, ok: true, duration: probe.duration, expected: Number(v.dataset.duration), src: s.getAttribute("src"), type: s.type }); });
+        probe.addEventListener("error", function () { finish({ id: v.id, ok: false, src: s.getAttribute("src"), type: s.type }); });
+        probe.src = s.getAttribute("src");
+      }).then(function (r) { report.sources.push(r || { id: v.id, ok: false, timeout: true, src: s.getAttribute("src") }); }));
+    });
     v.querySelectorAll("track").forEach(function (t) {
       t.track.mode = "hidden";
       waits.push(settle(function (finish) {
@@ -175,6 +185,7 @@ std::string galleryHtml(const Gallery& g) {
     std::string h;
     h += "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
     h += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
+    h += "<link rel=\"icon\" href=\"data:,\">\n";  // else browsers ask for /favicon.ico
     h += "<title>" + esc(g.title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
     h += "<header>\n<h1>" + esc(g.title) + "</h1>\n";
     h += "<p>The lesson's animations and figures, rendered by cgem. Every video has captions; every picture says "

@@ -200,6 +200,36 @@ if(CGEM_BUILD_TESTS)
     get_filename_component(scene_name ${scene} NAME_WE)
     add_test(NAME lint.scene.${scene_name} COMMAND cgem lint ${scene} --size 1280x720 --size 640x480)
   endforeach()
+  # The installed layout and the .deb (no system changes; scripts/test-package.sh installs it with apt).
+  add_test(NAME install.prefix_and_deb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/install_test.sh ${CMAKE_BINARY_DIR})
   # The gallery page in headless Chromium, served from a scratch cgem build.
   add_test(NAME gallery.chromium COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/gallery/gallery_test.sh $<TARGET_FILE:cgem>)
 endif()
+
+# ---- install and package ---------------------------------------------------
+# bin/cgem, and beside it in libexec/cgem/ what it hands media commands to
+# (cgem-media) and the image plugin: where core/helper_paths looks from an
+# installed bin/. The lesson's scenes and the scene language's page go to
+# share/cgem/scenes/. Label fonts are Debian's fonts-stix (a dependency).
+include(GNUInstallDirs)
+install(TARGETS cgem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS cgem-media RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/cgem)
+install(TARGETS cgem-imageio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/cgem)
+install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/cgem/scenes
+        FILES_MATCHING PATTERN "*.yaml" PATTERN "README.md")
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# `cpack -G DEB` in the build directory: a .deb whose Depends dpkg-shlibdeps
+# computes from the binaries (so apt installs FFmpeg, Mesa, OpenImageIO, ...).
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME cgem)
+set(CPACK_PACKAGE_VENDOR "cgem")
+set(CPACK_PACKAGE_CONTACT "cgem maintainers <cgem@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "headless renderer for math-lesson animations and figures")
+set(CPACK_PACKAGE_DESCRIPTION "cgem renders keyframed YAML scenes to video (H.264, VP9, Cinepak, ...) and stills with offscreen OpenGL (Mesa llvmpipe), no GPU or display needed; it ships the lesson Rotation About an Arbitrary Axis.")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-stix")
+include(CPack)

@@ -1,5 +1,7 @@
 #include "cli/command_support.hpp"
 
+#include <charconv>
+
 #include "core/limits.hpp"
 #include "scene/load_yaml.hpp"
 
@@ -58,6 +60,24 @@ void applyFrameOptions(const FrameOptions& o, scene::Settings& s) {
         s.width = w, s.height = h;
     }
     if (o.fps > 0) s.fps = o.fps;
+}
+
+FrameRange parseFrameRange(const std::string& text, long long total) {
+    const auto bad = [&] {
+        return InputError("--frames: expected A-B, frame numbers from 0 with 0 <= A <= B <= " + std::to_string(total - 1) +
+                          " (the scene has " + std::to_string(total) + " frames), e.g. 0-" +
+                          std::to_string(std::max(0LL, total / 2 - 1)) + "; got '" + text + "'");
+    };
+    const auto dash = text.find('-');
+    if (dash == std::string::npos || dash == 0 || dash + 1 >= text.size()) throw bad();
+    FrameRange r;
+    const char* begin = text.data();
+    const char* end = text.data() + text.size();
+    auto [p1, e1] = std::from_chars(begin, begin + dash, r.first);
+    auto [p2, e2] = std::from_chars(begin + dash + 1, end, r.last);
+    if (e1 != std::errc() || p1 != begin + dash || e2 != std::errc() || p2 != end) throw bad();
+    if (r.first < 0 || r.first > r.last || r.last >= total) throw bad();
+    return r;
 }
 
 // Loads a scene and prints the warnings loading gave, grouped; also when it

@@ -45,6 +45,15 @@ struct FrameOptions {
 void addFrameOptions(CLI::App* cmd, FrameOptions& o, bool withFps);
 void applyFrameOptions(const FrameOptions& o, scene::Settings& s);
 
+// Frames first..last of a scene, both included, counting from 0.
+struct FrameRange {
+    long long first = 0;
+    long long last = 0;
+};
+// "A-B" for a scene of `total` frames; InputError naming the form and the
+// scene's range otherwise.
+FrameRange parseFrameRange(const std::string& text, long long total);
+
 // The renderer's settings for a width x height frame from --aa and --samples.
 // Throws InputError for --samples with --aa fxaa or none.
 render::RenderSettings renderSettingsFor(const FrameOptions& o, int width, int height);

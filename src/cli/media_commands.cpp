@@ -112,7 +112,7 @@ void printTimings(std::ostream& err, const StageTimes& times, long long frames, 
 }
 
 int cmdRender(const std::string& scenePath, const std::vector<std::string>& outputs, const FrameOptions& fo,
-              bool timings, bool progressJson, std::ostream& err) {
+              bool timings, bool progressJson, const std::string& framesRange, std::ostream& err) {
     const auto started = std::chrono::steady_clock::now();
     StageTimes times;
     StageTimes* measured = timings ? &times : nullptr;
@@ -131,7 +131,10 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     if (std::count_if(requests.begin(), requests.end(), [](const auto& r) { return r.path == "-"; }) > 1)
         throw InputError("-o -: standard output can be given only once");
 
-    const long long frames = scene::frameCount(s);
+    const long long total = scene::frameCount(s);
+    // --frames A-B: a part, frames A..B of the whole (see VideoSettings::firstFrame).
+    const FrameRange range = framesRange.empty() ? FrameRange{0, total - 1} : parseFrameRange(framesRange, total);
+    const long long frames = range.last - range.first + 1;
     const render::RenderSettings rs = renderSettingsFor(fo, s.width, s.height);
     render::checkBufferBudget(rs);  // a size too large is bad input, before any output opens
     SignalGuard signals;  // before anything is opened; also ignores SIGPIPE (a closed pipe is a write error)
@@ -143,6 +146,17 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     vs.codec = fo.codec;
     vs.crf = fo.crf;
     vs.captions = scene::timedCaptions(sc, warnings.sink());
+    vs.firstFrame = range.first;
+    // A part's track holds the captions shown during it (concat keeps one of
+    // each); its .vtt beside is the whole scene's, as the full render's is.
+    const Captions allCaptions = vs.captions;
+    {
+        const double from = static_cast<double>(range.first) / s.fps, to = static_cast<double>(range.last + 1) / s.fps;
+        Captions during;
+        for (const TimedText& c : vs.captions)
+            if (c.endSec > from && c.startSec < to) during.push_back(c);
+        vs.captions = during;
+    }
     if (!fo.bitrate.empty()) vs.bitRate = encode::parseBitRate(fo.bitrate);
     vs.frameCount = frames;  // lets GIF refuse a clip too long to buffer before rendering it
     vs.times = measured;
@@ -168,7 +182,7 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     encode::EncodePipeline pipeline(std::move(sinks), s.width, s.height, 3, &StopSignalsElsewhere::takeStopSignals);
     DrawList drawnFrame;  // the frame submitted last
     long long drawn = 0;
-    for (long long i = 0; i < frames; ++i) {
+    for (long long i = range.first; i <= range.last; ++i) {
         if (gStopSignal) throw Interrupted{gStopSignal};
         // Time is an argument: frame i is at i / fps, and is the still at that time.
         const double t = static_cast<double>(i) / s.fps;
@@ -187,7 +201,7 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
         } else {
             pipeline.repeat();
         }
-        progress.update(i + 1);
+        progress.update(i - range.first + 1);
     }
     try {
         pipeline.drain();
@@ -207,14 +221,14 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     // The captions file beside each video (one for a.mp4 and a.webm), after
     // the videos are in place.
     std::set<std::string> captionFiles;
-    if (!vs.captions.empty())
+    if (!allCaptions.empty())
         for (const auto& r : requests)
             if (encode::captionsBesideVideo(r.path))
                 captionFiles.insert(std::filesystem::path(r.path).replace_extension(".vtt").string());
-    const std::string vtt = encode::webvttText(vs.captions);
+    const std::string vtt = encode::webvttText(allCaptions);
     for (const std::string& file : captionFiles) {
         writeFileAtomically(file, reinterpret_cast<const unsigned char*>(vtt.data()), vtt.size(), "captions");
-        err << "wrote " << file << " (" << vs.captions.size() << " captions)\n";
+        err << "wrote " << file << " (" << allCaptions.size() << " captions)\n";
     }
     if (timings)
         printTimings(err, times, frames, drawn,
@@ -319,6 +333,9 @@ public:
                           "After rendering, print where the time went: ms per frame for each stage (evaluate, "
                           "tessellate, draw, antialias, readback, overlay, convert, encode); finishes GL after each "
                           "stage, so a measured render runs a little slower");
+        render_->add_option("--frames", framesRange_,
+                            "Render frames A-B only (from 0, both included) as a part that plays on its own: "
+                            "timestamps from A; parts from `cgem plan` join with `cgem concat` into the whole render");
         render_->add_option("--progress", progress_,
                             "auto: a live bar on a terminal, one summary line otherwise; json: one JSON line a "
                             "second on stderr (frame, frames, fps, eta_s, output) and a last one with \"done\": true")
@@ -372,7 +389,7 @@ public:
     }
 
     std::optional<int> runChosen(const ParsedArgs& args, std::ostream& out, std::ostream& err) override {
-        if (*render_) return cmdRender(args.scenePath, outputs_, args.fo, timings_, progress_ == "json", err);
+        if (*render_) return cmdRender(args.scenePath, outputs_, args.fo, timings_, progress_ == "json", framesRange_, err);
         if (*still_) return cmdStill(args.scenePath, args.timeSec, stillOut_, args.fo, err);
         if (*sheet_) return cmdSheet(sheetInputs_, sheetOut_, sheetLayout_, err);
         if (*build_) return cmdBuild(buildOptions_, out, err);
@@ -386,6 +403,7 @@ private:
     std::vector<std::string> outputs_;
     bool timings_ = false;
     std::string progress_ = "auto";
+    std::string framesRange_;
     std::string stillOut_;
     std::vector<std::string> sheetInputs_;
     std::string sheetOut_;

@@ -67,6 +67,9 @@ FfmpegVideoSink::FfmpegVideoSink(const std::string& path, const ContainerSpec& c
                                  const VideoSettings& settings)
     : displayName_(path == kStdoutPath ? std::string("standard output") : path),
       settings_(settings),
+      codecSpec_(&codec),
+      segmentFrames_(2 * static_cast<std::int64_t>(settings.fps)),
+      timestampsFromZero_(container.timestampsFromZero),
       colour_(colourTagsFor(settings.width, settings.height)) {
     std::string url;
     if (path == kStdoutPath) {
@@ -123,6 +126,8 @@ FfmpegVideoSink::FfmpegVideoSink(const std::string& path, const ContainerSpec& c
 
     Dictionary muxOpts;
     check(av_dict_parse_string(&muxOpts.d, container.muxerOptions, "=", ":", 0), "av_dict_parse_string");
+    // A part's PNGs are numbered by their frame index, as the whole render's.
+    if (container.isDirectory()) check(av_dict_set_int(&muxOpts.d, "start_number", settings_.firstFrame, 0), "av_dict_set_int");
     check(avformat_write_header(format_.get(), &muxOpts.d), "avformat_write_header");
     rejectUnused(muxOpts.d, "avformat_write_header", displayName_);
 
@@ -354,6 +359,7 @@ void FfmpegVideoSink::write(const ImageRGBA8& image) {
         state_ = State::Open;
         return;
     }
+    if (onSegmentStart()) restartEncoder();
     if (own_) {
         writeOwnPacket(image);
         ++framesWritten_;
@@ -374,7 +380,7 @@ void FfmpegVideoSink::write(const ImageRGBA8& image) {
                   "sws_scale");
         }
     }
-    frame_->pts = framesWritten_;
+    frame_->pts = frameIndex();
     // Fixed-quantizer encoders (AV_CODEC_FLAG_QSCALE) take each frame's quantizer from here.
     frame_->quality = codec_->global_quality;
     StageClock clock(settings_.times, Stage::Encode);
@@ -392,6 +398,8 @@ void FfmpegVideoSink::encode(const AVFrame* frame) {
         // Every frame lasts one tick. Encoders here leave duration 0, and
         // without it MP4 gives the last frame no time at all.
         if (packet_->duration == 0) packet_->duration = 1;
+        if (packet_->pts != AV_NOPTS_VALUE) packet_->pts -= fileTimeOffset();
+        if (packet_->dts != AV_NOPTS_VALUE) packet_->dts -= fileTimeOffset();
         av_packet_rescale_ts(packet_.get(), codec_->time_base, stream_->time_base);
         packet_->stream_index = stream_->index;
         // Takes the packet's reference, success or not.
@@ -399,12 +407,29 @@ void FfmpegVideoSink::encode(const AVFrame* frame) {
     }
 }
 
+void FfmpegVideoSink::restartEncoder() {
+    StageClock clock(settings_.times, Stage::Encode);
+    if (own_) {
+        own_ = codecSpec_->ownEncoder(settings_);
+        return;
+    }
+    encode(nullptr);  // the last segment's frames out
+    openEncoder(*codecSpec_);
+    // The stream's header was written from the first encoder's parameter
+    // sets; a fresh encoder with the same settings must make the same.
+    const AVCodecParameters& par = *stream_->codecpar;
+    if (codec_->extradata_size != par.extradata_size ||
+        (par.extradata_size > 0 && std::memcmp(codec_->extradata, par.extradata, static_cast<std::size_t>(par.extradata_size)) != 0))
+        throw RuntimeError(displayName_ + ": " + codecSpec_->encoder +
+                           " made different stream parameters when restarted at frame " + std::to_string(frameIndex()));
+}
+
 void FfmpegVideoSink::writeOwnPacket(const ImageRGBA8& image) {
     StageClock clock(settings_.times, Stage::Encode);
     const PacketEncoder::Packet p = own_->encode(image);
     check(av_new_packet(packet_.get(), static_cast<int>(p.size)), "av_new_packet");
     std::memcpy(packet_->data, p.data, p.size);
-    packet_->pts = packet_->dts = framesWritten_;
+    packet_->pts = packet_->dts = frameIndex() - fileTimeOffset();
     packet_->duration = 1;
     if (p.keyframe) packet_->flags |= AV_PKT_FLAG_KEY;
     av_packet_rescale_ts(packet_.get(), AVRational{1, settings_.fps}, stream_->time_base);

@@ -53,6 +53,15 @@ private:
     enum class State { Open, Finished, Failed };
 
     void openEncoder(const CodecSpec& codec);
+    // On the keyframe grid: the encoder flushed and opened afresh, so what
+    // follows depends on nothing before it.
+    void restartEncoder();
+    std::int64_t frameIndex() const { return settings_.firstFrame + framesWritten_; }
+    // What the file's timestamps subtract from frame indices: in AVI a part's
+    // first frame (encoders still see the frame's index, so their bitstream is
+    // the single render's), elsewhere nothing.
+    std::int64_t fileTimeOffset() const { return timestampsFromZero_ ? settings_.firstFrame : 0; }
+    bool onSegmentStart() const { return framesWritten_ > 0 && frameIndex() % segmentFrames_ == 0; }
     void openConverter(AVChromaLocation chromaLocation);
     // GIF: palette for all kept frames, then each mapped and encoded.
     void encodeKeptFrames();
@@ -74,6 +83,9 @@ private:
 
     std::string displayName_;  // the user's path, for messages
     VideoSettings settings_;
+    const CodecSpec* codecSpec_ = nullptr;  // a row of the static format table
+    std::int64_t segmentFrames_ = 1;        // the keyframe grid: 2 s of frames
+    bool timestampsFromZero_ = false;       // ContainerSpec::timestampsFromZero
     ColourTags colour_;
     State state_ = State::Failed;  // Open once the constructor succeeds
     std::int64_t framesWritten_ = 0;

@@ -61,6 +61,9 @@ void validate(const ContainerSpec& container, const CodecSpec& codec, const Vide
                          "whole hundredths of a second; browsers slow shorter ones down); got " +
                          std::to_string(s.fps) + ": use --fps " + std::to_string(codec.maxFps) + " or less, " +
                          "ideally one that divides 100 (10, 20, 25, 50)");
+    if (codec.buffersFrames() && s.firstFrame != 0)
+        throw InputError(what + " output builds one palette from the whole clip, so it cannot be rendered in parts "
+                         "(--frames): render it whole, or render parts as .mp4, .webm or .avi");
     if (codec.buffersFrames() && s.frameCount) {
         const std::int64_t bytes = *s.frameCount * s.width * s.height * 3;
         if (bytes > codec.bufferLimitBytes)

@@ -37,6 +37,12 @@ struct VideoSettings {
     std::function<int(AVIOContext**)> closeOutput;
     // When set, colour conversion and encoding add their time here.
     StageTimes* times = nullptr;
+    // The frame index of the first write() (a part rendered with --frames A-B:
+    // A). Timestamps count from it. Every output restarts its encoder on the
+    // keyframe grid (frame indices that are multiples of 2 s), in every render,
+    // so the packets of a part that starts on the grid are those a single
+    // render makes there, and parts join into the single render (concat).
+    std::int64_t firstFrame = 0;
     // A subtitle track in containers that have one (MP4: mov_text, WebM:
     // WebVTT); others ignore them (see captionsBesideVideo).
     Captions captions;

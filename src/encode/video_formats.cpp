@@ -216,6 +216,7 @@ const std::vector<ContainerSpec>& table() {
             .extensions = {".avi"},
             .muxer = "avi",
             .captionsBeside = true,  // AVI has no text track players agree on
+            .timestampsFromZero = true,
             .codecs =
                 {
                     // Cinepak codes RGB in 4x4 blocks. Our own encoder

@@ -75,6 +75,9 @@ struct ContainerSpec {
     // Whether a video of this container gets its captions as NAME.vtt beside
     // it (the HTML5 <track> file): the video files, not GIF, PNGs or Y4M.
     bool captionsBeside = false;
+    // AVI numbers frames from its start and pads a later first timestamp with
+    // empty frames: a part's timestamps start at 0 there (concat renumbers).
+    bool timestampsFromZero = false;
     // Muxer options in av_dict_parse_string syntax ("key=value:key=value").
     const char* muxerOptions = "";
     std::vector<CodecSpec> codecs;  // codecs[0] is the container's default

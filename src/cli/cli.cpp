@@ -290,8 +290,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
 
 bool needsMediaCommands(const std::vector<std::string>& args) {
     if (args.empty()) return false;
-    // The full help lists every command; render, still, sheet and build are media commands.
-    for (const char* name : {"render", "still", "sheet", "build", "--help", "-h"})
+    // The full help lists every command; render, still, sheet, build and concat are media commands.
+    for (const char* name : {"render", "still", "sheet", "build", "concat", "--help", "-h"})
         if (args[0] == name) return true;
     return false;
 }

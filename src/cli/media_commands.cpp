@@ -4,6 +4,7 @@
 #include "cli/command_support.hpp"
 #include "cli/frame_source.hpp"
 #include "cli/progress.hpp"
+#include "encode/concat.hpp"
 #include "encode/encode_pipeline.hpp"
 #include "encode/frame_sink.hpp"
 #include "encode/video_formats.hpp"
@@ -372,6 +373,11 @@ public:
         sheet_->add_option("--columns", sheetLayout_.columns, "Pictures per row")->capture_default_str();
         sheet_->add_option("--cell-width", sheetLayout_.cellWidth, "Width of every picture, pixels")->capture_default_str();
 
+        concat_ = app.add_subcommand("concat", "Join parts made with render --frames (in order) into one file by "
+                                               "stream copy: .mp4, .webm or .avi");
+        concat_->add_option("parts", concatParts_, "The parts, in order")->required();
+        concat_->add_option("-o,--output", concatOut_, "The joined file")->required();
+
         build_ = app.add_subcommand("build", "Render every scene's outputs that changed (content keys, no mtimes) "
                                              "and record them in OUT/manifest.json");
         build_->add_option("inputs", buildOptions_.inputs, "Scene files and directories of them (default: scenes/)");
@@ -393,6 +399,12 @@ public:
         if (*still_) return cmdStill(args.scenePath, args.timeSec, stillOut_, args.fo, err);
         if (*sheet_) return cmdSheet(sheetInputs_, sheetOut_, sheetLayout_, err);
         if (*build_) return cmdBuild(buildOptions_, out, err);
+        if (*concat_) {
+            const encode::ConcatResult r = encode::concatParts(concatParts_, concatOut_);
+            err << "wrote " << concatOut_ << " (" << concatParts_.size() << " parts, " << r.frames << " frames"
+                << (r.captionsCopied ? ", captions beside" : "") << ")\n";
+            return 0;
+        }
         return std::nullopt;
     }
 
@@ -409,6 +421,9 @@ private:
     std::string sheetOut_;
     sheet::SheetLayout sheetLayout_;
     CLI::App* build_ = nullptr;
+    CLI::App* concat_ = nullptr;
+    std::vector<std::string> concatParts_;
+    std::string concatOut_;
     BuildOptions buildOptions_;
 };
 

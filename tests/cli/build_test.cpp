@@ -80,7 +80,9 @@ protected:
     fs::path dir_;
 };
 
-const std::set<std::string> kAll = {"contact-sheet.png", "figures/figure-still.png", "spin.mp4", "turn.mp4"};
+// What the build makes of the three scenes (the page, index.html, is listed apart).
+const std::set<std::string> kAll = {"contact-sheet.png", "figures/figure-still.png", "posters/spin.png", "posters/turn.png",
+                                    "spin.mp4", "spin.webm", "turn.mp4", "turn.webm"};
 
 TEST_F(Build, RendersEverythingOnceThenNothing) {
     const BuildRun first = build();
@@ -92,15 +94,16 @@ TEST_F(Build, RendersEverythingOnceThenNothing) {
     const BuildRun second = build();
     ASSERT_EQ(second.code, 0) << second.out;
     v = verdicts(second.out);
-    EXPECT_EQ(v.size(), kAll.size()) << second.out;
+    EXPECT_EQ(v.size(), kAll.size() + 1) << second.out;  // and the page
+    EXPECT_EQ(v["index.html"], "unchanged") << second.out;
     for (const std::string& name : kAll) EXPECT_EQ(v[name], "unchanged") << name << "\n" << second.out;
-    EXPECT_NE(second.out.find("0 rendered, 4 unchanged"), std::string::npos) << second.out;
+    EXPECT_NE(second.out.find("0 rendered, 8 unchanged"), std::string::npos) << second.out;
     EXPECT_EQ(bytesOf("out/manifest.json"), manifestBefore);
 
     // A comment or a change of layout is not a change of the pictures.
     write("scenes/spin.yaml", "# the same scene, written out differently\n" + sceneText("red") + "\n\n");
     const BuildRun third = build();
-    EXPECT_NE(third.out.find("0 rendered, 4 unchanged"), std::string::npos) << third.out;
+    EXPECT_NE(third.out.find("0 rendered, 8 unchanged"), std::string::npos) << third.out;
 }
 
 TEST_F(Build, ManifestDescribesEveryFile) {
@@ -116,7 +119,9 @@ TEST_F(Build, ManifestDescribesEveryFile) {
         EXPECT_EQ(e.key.size(), 64u);
         EXPECT_FALSE(e.keyParts.empty());
     }
-    EXPECT_EQ(paths, kAll);
+    std::set<std::string> expected = kAll;
+    expected.insert("index.html");
+    EXPECT_EQ(paths, expected);
     // In path order, and the videos say what they are.
     for (std::size_t i = 1; i < m.outputs.size(); ++i) EXPECT_LT(m.outputs[i - 1].path, m.outputs[i].path);
     const cgem::build::ManifestEntry* spin = m.find("spin.mp4");
@@ -169,7 +174,7 @@ TEST_F(Build, CheckFindsChangedAndMissingFiles) {
     ASSERT_EQ(build().code, 0);
     BuildRun ok = build("--check");
     EXPECT_EQ(ok.code, 0) << ok.out;
-    EXPECT_NE(ok.out.find("4 files match"), std::string::npos) << ok.out;
+    EXPECT_NE(ok.out.find("9 files match"), std::string::npos) << ok.out;  // and the page
     {
         std::fstream f(dir_ / "out/turn.mp4", std::ios::in | std::ios::out | std::ios::binary);
         f.seekg(100);
@@ -205,7 +210,7 @@ TEST_F(Build, ARestoredCacheElsewhereIsUsed) {
         fs::last_write_time(e.path(), fs::file_time_type::clock::now());
     const BuildRun r = build("", elsewhere);
     EXPECT_EQ(r.code, 0) << r.out;
-    EXPECT_NE(r.out.find("0 rendered, 4 unchanged"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("0 rendered, 8 unchanged"), std::string::npos) << r.out;
 }
 
 TEST_F(Build, CaptionsGoBesideTheVideoAndIntoTheManifest) {
@@ -236,7 +241,7 @@ TEST_F(Build, CaptionsGoBesideTheVideoAndIntoTheManifest) {
 TEST_F(Build, ForceRendersEverything) {
     ASSERT_EQ(build().code, 0);
     const BuildRun r = build("--force");
-    EXPECT_NE(r.out.find("4 rendered, 0 unchanged"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("8 rendered, 0 unchanged"), std::string::npos) << r.out;
 }
 
 TEST_F(Build, ABrokenSceneStopsTheBuildBeforeAnyRender) {

@@ -1,0 +1,203 @@
+#include "encode/concat.hpp"
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "encode/ffmpeg_support.hpp"
+#include "encode/frame_sink.hpp"
+#include "encode/video_formats.hpp"
+
+extern "C" {
+#include <libavformat/avformat.h>
+#include <libavutil/dict.h>
+}
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <utility>
+
+namespace cgem::encode {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Part {
+    std::string path;
+    InputFormatContextPtr format;
+    int video = -1;  // stream index
+};
+
+Part openPart(const std::string& path) {
+    Part p;
+    p.path = path;
+    AVFormatContext* fmt = nullptr;
+    const std::string url = "file:" + path;
+    int ret = avformat_open_input(&fmt, url.c_str(), nullptr, nullptr);
+    if (ret < 0) throw InputError("concat: cannot open " + path + ": " + avErrorText(ret));
+    p.format.reset(fmt);
+    ret = avformat_find_stream_info(fmt, nullptr);
+    if (ret < 0) throw InputError("concat: cannot read " + path + ": " + avErrorText(ret));
+    p.video = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+    if (p.video < 0) throw InputError("concat: " + path + " has no video stream");
+    return p;
+}
+
+bool sameExtradata(const AVCodecParameters& a, const AVCodecParameters& b) {
+    return a.extradata_size == b.extradata_size &&
+           (a.extradata_size == 0 || std::memcmp(a.extradata, b.extradata, static_cast<std::size_t>(a.extradata_size)) == 0);
+}
+
+// Part k must hold the streams part 0 holds, with the same parameters.
+void checkLike(const Part& first, const Part& p) {
+    const auto& a = *first.format;
+    const auto& b = *p.format;
+    auto differs = [&](const std::string& what) {
+        return InputError("concat: " + p.path + " " + what + " than " + first.path +
+                          " (parts must be rendered with the same settings)");
+    };
+    if (a.nb_streams != b.nb_streams) throw differs("has other streams");
+    for (unsigned i = 0; i < a.nb_streams; ++i) {
+        const AVCodecParameters& x = *a.streams[i]->codecpar;
+        const AVCodecParameters& y = *b.streams[i]->codecpar;
+        if (x.codec_type != y.codec_type || x.codec_id != y.codec_id) throw differs("has another codec");
+        if (x.codec_type == AVMEDIA_TYPE_VIDEO &&
+            (x.width != y.width || x.height != y.height || x.format != y.format || !sameExtradata(x, y)))
+            throw differs("has another frame size or stream parameters");
+    }
+}
+
+std::string readAll(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+}  // namespace
+
+ConcatResult concatParts(const std::vector<std::string>& parts, const std::string& output) {
+    quietFfmpegLogging();
+    if (parts.empty()) throw InputError("concat: no parts given");
+    const ContainerSpec* container = findContainer(output);
+    if (!container || output == kStdoutPath)
+        throw InputError("concat: cannot tell the format of " + output + " (join into .mp4, .webm or .avi)");
+    if (container->isDirectory() || container->codecs.front().buffersFrames() ||
+        std::string_view(container->muxer) == "yuv4mpegpipe")
+        throw InputError("concat: " + std::string(container->label) +
+                         " cannot be joined from parts (GIF builds one palette for the whole clip; PNG frames and Y4M "
+                         "need no joining: copy or cat them); join .mp4, .webm or .avi");
+    std::vector<Part> opened;
+    for (const std::string& path : parts) {
+        if (findContainer(path) != container)
+            throw InputError("concat: " + path + " is not a " + std::string(container->label) + " file like " + output);
+        opened.push_back(openPart(path));
+        if (opened.size() > 1) checkLike(opened.front(), opened.back());
+    }
+
+    AtomicOutputPath atomic(output);
+    // The URL goes in the context too: MP4's faststart reopens it to move the index.
+    const std::string url = "file:" + atomic.tempPath().string();
+    AVFormatContext* fmt = nullptr;
+    avCheck(avformat_alloc_output_context2(&fmt, nullptr, container->muxer, url.c_str()), "avformat_alloc_output_context2", output);
+    OutputFormatContextPtr out(fmt);
+    out->flags |= AVFMT_FLAG_BITEXACT;
+    const AVFormatContext& first = *opened.front().format;
+    for (unsigned i = 0; i < first.nb_streams; ++i) {
+        AVStream* s = avformat_new_stream(out.get(), nullptr);
+        if (!s) throwAvError("avformat_new_stream", AVERROR(ENOMEM), output);
+        avCheck(avcodec_parameters_copy(s->codecpar, first.streams[i]->codecpar), "avcodec_parameters_copy", output);
+        s->time_base = first.streams[i]->time_base;
+        s->avg_frame_rate = first.streams[i]->avg_frame_rate;
+        s->sample_aspect_ratio = first.streams[i]->sample_aspect_ratio;
+    }
+    avCheck(avio_open2(&out->pb, url.c_str(), AVIO_FLAG_WRITE, nullptr, nullptr), "avio_open2", output);
+    Dictionary muxOpts;
+    avCheck(av_dict_parse_string(&muxOpts.d, container->muxerOptions, "=", ":", 0), "av_dict_parse_string", output);
+    avCheck(avformat_write_header(out.get(), &muxOpts.d), "avformat_write_header", output);
+
+    // Frames in the stream's time base: what one frame lasts.
+    const AVStream* v0 = first.streams[opened.front().video];
+    const AVRational frameRate = v0->avg_frame_rate.num > 0 ? v0->avg_frame_rate : v0->r_frame_rate;
+    auto frameOf = [&](std::int64_t ts, AVRational tb) { return av_rescale_q(ts, tb, av_inv_q(frameRate)); };
+
+    PacketPtr packet(av_packet_alloc());
+    if (!packet) throwAvError("av_packet_alloc", AVERROR(ENOMEM), output);
+    std::set<std::pair<std::int64_t, std::string>> captionsSeen;  // (ms, bytes) written
+    std::map<int, std::int64_t> lastCaptionMs;                    // per caption stream
+    ConcatResult result;
+    std::int64_t nextFrame = -1;  // the frame the next part must start at
+    std::int64_t frameShift = 0;  // AVI: parts count from 0, the join from the first part
+    for (Part& part : opened) {
+        AVFormatContext& in = *part.format;
+        std::int64_t firstFrame = -1, lastFrame = -1, count = 0;
+        for (;;) {
+            const int ret = av_read_frame(&in, packet.get());
+            if (ret == AVERROR_EOF) break;
+            if (ret < 0) throw InputError("concat: cannot read " + part.path + ": " + avErrorText(ret));
+            AVStream* is = in.streams[packet->stream_index];
+            AVStream* os = out->streams[packet->stream_index];
+            if (is->codecpar->codec_type == AVMEDIA_TYPE_VIDEO) {
+                if (packet->size == 0) {  // AVI's padding, none of ours
+                    av_packet_unref(packet.get());
+                    continue;
+                }
+                const std::int64_t f = frameOf(packet->pts, is->time_base);
+                if (firstFrame < 0 || f < firstFrame) firstFrame = f;
+                lastFrame = std::max(lastFrame, f);
+                ++count;
+                if (container->timestampsFromZero) {
+                    const std::int64_t shift = av_rescale_q(frameShift, av_inv_q(frameRate), is->time_base);
+                    packet->pts += shift;
+                    if (packet->dts != AV_NOPTS_VALUE) packet->dts += shift;
+                }
+            } else {
+                // Captions: each part has those shown during it, so one across
+                // a cut comes twice; MP4 also fills a part's gaps with empty
+                // samples (one before its first caption). Kept: what is new
+                // and not earlier than what was written.
+                const std::int64_t t = av_rescale_q(packet->pts, is->time_base, AVRational{1, 1000});
+                const std::pair<std::int64_t, std::string> key{
+                    t, std::string(reinterpret_cast<const char*>(packet->data), static_cast<std::size_t>(packet->size))};
+                const bool earlier = lastCaptionMs.count(packet->stream_index) && t < lastCaptionMs[packet->stream_index];
+                if (earlier || !captionsSeen.insert(key).second) {
+                    av_packet_unref(packet.get());
+                    continue;
+                }
+                lastCaptionMs[packet->stream_index] = t;
+            }
+            av_packet_rescale_ts(packet.get(), is->time_base, os->time_base);
+            packet->pos = -1;
+            avCheck(av_interleaved_write_frame(out.get(), packet.get()), "av_interleaved_write_frame", output);
+        }
+        if (count == 0) throw InputError("concat: " + part.path + " has no frames");
+        if (!container->timestampsFromZero) {
+            if (nextFrame >= 0 && firstFrame != nextFrame)
+                throw InputError("concat: " + part.path + " starts at frame " + std::to_string(firstFrame) +
+                                 " but the part before it ended at frame " + std::to_string(nextFrame - 1) +
+                                 (firstFrame > nextFrame ? ": a part is missing" : ": the parts overlap"));
+            nextFrame = lastFrame + 1;
+        }
+        frameShift += count;
+        result.frames += count;
+    }
+    avCheck(av_write_trailer(out.get()), "av_write_trailer", output);
+    avCheck(avio_closep(&out->pb), "avio_closep", output);
+    atomic.commit();
+
+    // The scene's captions beside the first part go beside the join.
+    const fs::path vtt = fs::path(parts.front()).replace_extension(".vtt");
+    std::error_code ec;
+    if (container->captionsBeside && fs::exists(vtt, ec)) {
+        const std::string text = readAll(vtt);
+        writeFileAtomically(fs::path(output).replace_extension(".vtt"), reinterpret_cast<const unsigned char*>(text.data()),
+                            text.size(), "captions");
+        result.captionsCopied = true;
+    }
+    return result;
+}
+
+}  // namespace cgem::encode

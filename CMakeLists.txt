@@ -202,6 +202,8 @@ if(CGEM_BUILD_TESTS)
   endforeach()
   # The installed layout and the .deb (no system changes; scripts/test-package.sh installs it with apt).
   add_test(NAME install.prefix_and_deb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/install_test.sh ${CMAKE_BINARY_DIR})
+  # Every lesson animation in 3 parts through render-parallel.sh and concat = the single render.
+  add_test(NAME chunks.lesson COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/chunks/chunks_test.sh $<TARGET_FILE:cgem> ${CMAKE_CURRENT_SOURCE_DIR})
   # The gallery page in headless Chromium, served from a scratch cgem build.
   add_test(NAME gallery.chromium COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/gallery/gallery_test.sh $<TARGET_FILE:cgem>)
 endif()

@@ -18,6 +18,7 @@ packages=(
   ffmpeg                         # ffprobe, used by tests/scripts to check what we wrote
   zip                            # render-avi-sets.sh packs the MPEG-4 sets
   python3 chromium               # the gallery test: a local HTTP server and a headless browser
+  parallel                       # render-parallel.sh: GNU parallel runs a scene's parts (here or over ssh)
 )
 
 missing=()

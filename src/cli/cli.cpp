@@ -1,6 +1,8 @@
 #include "cli/cli.hpp"
 
+#include "cli/chunk_plan.hpp"
 #include "cli/command_support.hpp"
+#include "core/keyframes.hpp"
 #include "cli/frame_source.hpp"
 #include "cli/value_text.hpp"
 #include "cli/warnings.hpp"
@@ -208,6 +210,28 @@ int cmdMatrix(const std::string& axisText, const std::string& angleText, bool js
 
 }  // namespace
 
+// ---- plan -----------------------------------------------------------------
+
+int cmdPlan(const std::string& scenePath, int chunks, bool json, const FrameOptions& fo, std::ostream& out,
+            std::ostream& err) {
+    WarningPrinter warnings(err);
+    scene::Scene sc = loadScene(scenePath, warnings);
+    applyFrameOptions(fo, sc.settings);
+    const long long frames = scene::frameCount(sc.settings);
+    const std::vector<FrameRange> plan = planChunks(frames, sc.settings.fps, chunks);
+    if (!json) {
+        for (const FrameRange& r : plan) out << r.first << "-" << r.last << "\n";
+        return 0;
+    }
+    out << "{\"scene\": " << jsonString(scenePath) << ", \"frames\": " << frames << ", \"fps\": " << sc.settings.fps
+        << ", \"keyframe_interval\": " << keyframeInterval(sc.settings.fps) << ", \"chunks\": [";
+    for (std::size_t i = 0; i < plan.size(); ++i)
+        out << (i ? ", " : "") << "{\"index\": " << i << ", \"first\": " << plan[i].first << ", \"last\": " << plan[i].last
+            << ", \"frames\": \"" << plan[i].first << "-" << plan[i].last << "\"}";
+    out << "]}\n";
+    return 0;
+}
+
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, MediaCommands* media) {
     CLI::App app{"cgem: renders the media of \"Rotation About an Arbitrary Axis\" from scene files, headless.", "cgem"};
     app.set_version_flag("--version", kVersion);
@@ -242,6 +266,18 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
                    "Print JSON: {\"time\": T, \"values\": {NAME: {\"type\": number|vector|matrix, \"value\": ...}}} "
                    "(matrices by rows; a non-finite number is null, with a warning)");
 
+    int planChunksWanted = 1;
+    auto* plan = app.add_subcommand("plan", "Cut a scene's frames into parts on the 2 s keyframe grid, for "
+                                            "render --frames on several machines and concat: one A-B a line");
+    plan->add_option("scene", scenePath, "Scene file (YAML)")->required();
+    plan->add_option("--chunks", planChunksWanted, "How many parts (fewer when the scene has fewer 2 s segments)")
+        ->check(CLI::Range(1, 100000))
+        ->capture_default_str();
+    plan->add_flag("--json", json,
+                   "Print JSON: {\"scene\", \"frames\", \"fps\", \"keyframe_interval\", \"chunks\": [{\"index\", "
+                   "\"first\", \"last\", \"frames\": \"A-B\"}]} (e.g. for a CI matrix)");
+    addFrameOptions(plan, fo, true);  // -q, --size, --fps: the parts must be rendered with the same
+
     auto* matrix = app.add_subcommand("matrix", "Print M_R, the matrix of the rotation about an axis");
     matrix->add_option("--axis", axisText, "Rotation axis X,Y,Z (a non-unit axis is normalized, with a warning)")
         ->required()
@@ -269,6 +305,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         if (*eval) return cmdEval(scenePath, timeSec, json, out, err);
         if (*lintCmd) return cmdLint(scenePath, lintSizes, lintEvery, fo, out, err);
         if (*matrix) return cmdMatrix(axisText, angleText, json, out, err);
+        if (*plan) return cmdPlan(scenePath, planChunksWanted, json, fo, out, err);
     } catch (const InputError& e) {
         const std::string msg = e.what();
         // Scene errors already start with file:line:column.

@@ -146,6 +146,13 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
                     continue;
                 }
                 const std::int64_t f = frameOf(packet->pts, is->time_base);
+                // A part opens with its keyframe, the lowest frame it holds:
+                // it must be where the part before ended, checked before
+                // anything of it is written.
+                if (count == 0 && !container->timestampsFromZero && nextFrame >= 0 && f != nextFrame)
+                    throw InputError("concat: " + part.path + " starts at frame " + std::to_string(f) +
+                                     " but the part before it ended at frame " + std::to_string(nextFrame - 1) +
+                                     (f > nextFrame ? ": a part is missing" : ": the parts overlap"));
                 if (firstFrame < 0 || f < firstFrame) firstFrame = f;
                 lastFrame = std::max(lastFrame, f);
                 ++count;
@@ -175,10 +182,9 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
         }
         if (count == 0) throw InputError("concat: " + part.path + " has no frames");
         if (!container->timestampsFromZero) {
-            if (nextFrame >= 0 && firstFrame != nextFrame)
-                throw InputError("concat: " + part.path + " starts at frame " + std::to_string(firstFrame) +
-                                 " but the part before it ended at frame " + std::to_string(nextFrame - 1) +
-                                 (firstFrame > nextFrame ? ": a part is missing" : ": the parts overlap"));
+            if (lastFrame - firstFrame + 1 != count)
+                throw InputError("concat: " + part.path + " has " + std::to_string(count) + " frames for frames " +
+                                 std::to_string(firstFrame) + "-" + std::to_string(lastFrame) + ": not a part cgem rendered");
             nextFrame = lastFrame + 1;
         }
         frameShift += count;

@@ -1,6 +1,7 @@
 #include "encode/ffmpeg_video_sink.hpp"
 
 #include "core/error.hpp"
+#include "core/keyframes.hpp"
 #include "encode/palette.hpp"
 
 extern "C" {
@@ -68,7 +69,7 @@ FfmpegVideoSink::FfmpegVideoSink(const std::string& path, const ContainerSpec& c
     : displayName_(path == kStdoutPath ? std::string("standard output") : path),
       settings_(settings),
       codecSpec_(&codec),
-      segmentFrames_(2 * static_cast<std::int64_t>(settings.fps)),
+      segmentFrames_(keyframeInterval(settings.fps)),
       timestampsFromZero_(container.timestampsFromZero),
       colour_(colourTagsFor(settings.width, settings.height)) {
     std::string url;
@@ -174,7 +175,7 @@ void FfmpegVideoSink::openEncoder(const CodecSpec& codec) {
     c.time_base = AVRational{1, settings_.fps};
     c.framerate = AVRational{settings_.fps, 1};
     c.pix_fmt = codec.pixFmt;
-    c.gop_size = 2 * settings_.fps;  // a keyframe every two seconds keeps seeking cheap
+    c.gop_size = static_cast<int>(keyframeInterval(settings_.fps));  // seeking stays cheap; the grid restarts it anyway
     c.sample_aspect_ratio = AVRational{1, 1};
     if (isYuv(codec.pixFmt)) {
         c.colorspace = colour_.matrix;

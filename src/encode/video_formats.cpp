@@ -1,5 +1,6 @@
 #include "encode/video_formats.hpp"
 
+#include "core/keyframes.hpp"
 #include "encode/cinepak/cinepak_encoder.hpp"
 #include "encode/ffmpeg_support.hpp"
 
@@ -136,7 +137,7 @@ void configurePng(AVCodecContext& ctx, AVDictionary*& opts, const VideoSettings&
 
 std::unique_ptr<PacketEncoder> makeCinepakEncoder(const VideoSettings& s) {
     cinepak::EncoderOptions options;
-    options.keyframeInterval = 2 * s.fps;  // like gop_size for FFmpeg's encoders
+    options.keyframeInterval = static_cast<int>(keyframeInterval(s.fps));  // the grid, as FFmpeg's encoders
     return std::make_unique<cinepak::CinepakEncoder>(s.width, s.height, options);
 }
 

@@ -1,0 +1,144 @@
+// cgem plan, render --frames and cgem concat in-process: the plan's ranges,
+// what a part is, and every way a join can go wrong.
+#include "cli/chunk_plan.hpp"
+#include "cli/cli.hpp"
+#include "cli/media_commands.hpp"
+#include "video_test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using cgem::cli::FrameRange;
+
+struct Result {
+    int code;
+    std::string out, err;
+};
+
+Result run(const std::vector<std::string>& args) {
+    std::ostringstream out, err;
+    const int code = cgem::cli::run(args, out, err, cgem::cli::makeMediaCommands().get());
+    return {code, out.str(), err.str()};
+}
+
+TEST(ChunkPlan, CoversEveryFrameOnTheKeyframeGrid) {
+    for (const long long frames : {1LL, 59LL, 60LL, 61LL, 240LL, 555LL, 5000LL})
+        for (const int fps : {10, 24, 30, 60})
+            for (const int chunks : {1, 2, 3, 7, 100}) {
+                const auto plan = cgem::cli::planChunks(frames, fps, chunks);
+                SCOPED_TRACE(std::to_string(frames) + " frames at " + std::to_string(fps) + " fps in " + std::to_string(chunks));
+                const long long grid = 2LL * fps, segments = (frames + grid - 1) / grid;
+                ASSERT_EQ(static_cast<long long>(plan.size()), std::min<long long>(chunks, segments));
+                long long next = 0, smallest = frames, largest = 0;
+                for (const FrameRange& r : plan) {
+                    EXPECT_EQ(r.first, next);          // in order, no gap, no overlap
+                    EXPECT_EQ(r.first % grid, 0);      // each starts on a keyframe
+                    EXPECT_LE(r.first, r.last);
+                    next = r.last + 1;
+                    if (r.last + 1 < frames) {        // all but the last: whole segments
+                        smallest = std::min(smallest, (r.last + 1 - r.first) / grid);
+                        largest = std::max(largest, (r.last + 1 - r.first) / grid);
+                    }
+                }
+                EXPECT_EQ(next, frames);
+                if (plan.size() > 2) {
+                    EXPECT_LE(largest - smallest, 1);  // as even as whole segments allow
+                }
+            }
+    EXPECT_TRUE(cgem::cli::planChunks(0, 30, 3).empty());
+}
+
+TEST(ChunkPlan, TheCommandPrintsRangesAndJson) {
+    const fs::path dir = fs::temp_directory_path() / "cgem_plan_test";
+    fs::create_directories(dir);
+    const std::string scene = (dir / "s.yaml").string();
+    std::ofstream(scene) << "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 7}\nobjects:\n  - arrow: {to: [1, 0, 0]}\n";
+    Result r = run({"plan", scene, "--chunks", "3"});
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.out, "0-19\n20-39\n40-69\n");  // 4 segments of 20 frames (the last 10): 1, 1, 2
+    r = run({"plan", scene, "--chunks", "2", "--json", "--fps", "20"});
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("\"frames\": 140, \"fps\": 20, \"keyframe_interval\": 40"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("{\"index\": 1, \"first\": 80, \"last\": 139, \"frames\": \"80-139\"}"), std::string::npos) << r.out;
+    fs::remove_all(dir);
+}
+
+class Parts : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("cgem_parts_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+        std::ofstream(path("s.yaml")) << "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 6}\n"
+                                         "values:\n  t: {track: [[0, 0], [6, 300deg]]}\n  v: {rotate: [1, 0, 0], axis: [0, 0, 1], angle: t}\n"
+                                         "objects:\n  - arrow: {to: v, color: red}\n";
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    std::string part(const std::string& frames, const std::string& name) {
+        const Result r = run({"render", path("s.yaml"), "--frames", frames, "-o", path(name)});
+        EXPECT_EQ(r.code, 0) << r.err;
+        return path(name);
+    }
+    fs::path dir_;
+};
+
+TEST_F(Parts, APartPlaysOnItsOwnWithItsTimestamps) {
+    part("20-39", "p.mp4");
+    const auto v = cgem::encode::test::decodeVideo(path("p.mp4"));
+    EXPECT_EQ(v.frames.size(), 20u);
+    // The part shows frames 20..39 of the whole.
+    ASSERT_EQ(run({"render", path("s.yaml"), "-o", path("whole/")}).code, 0);
+    const Result still = run({"still", path("s.yaml"), "--time", "2", "-o", path("t2.png")});
+    ASSERT_EQ(still.code, 0) << still.err;
+    const auto whole = cgem::encode::test::decodeVideo(path("whole/frame_%05d.png"));
+    ASSERT_EQ(whole.frames.size(), 60u);
+    const auto close = cgem::encode::test::compareRgb(whole.frames[20], v.frames[0]);
+    EXPECT_LT(close.meanAbs, 3.0);
+}
+
+TEST_F(Parts, BadRangesAreRefused) {
+    for (const char* bad : {"0-60", "10-5", "-1-3", "a-b", "5", "3-", "1-2-3"}) {
+        const Result r = run({"render", path("s.yaml"), "--frames", bad, "-o", path("x.mp4")});
+        EXPECT_EQ(r.code, 2) << bad;
+        EXPECT_NE(r.err.find("--frames: expected A-B"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("0 <= A <= B <= 59"), std::string::npos) << r.err;
+    }
+    const Result gif = run({"render", path("s.yaml"), "--frames", "20-39", "-o", path("x.gif")});
+    EXPECT_EQ(gif.code, 2);
+    EXPECT_NE(gif.err.find("cannot be rendered in parts"), std::string::npos) << gif.err;
+    EXPECT_FALSE(fs::exists(path("x.mp4")));
+}
+
+TEST_F(Parts, JoinsWhatFollowsOnAndRefusesTheRest) {
+    const std::string a = part("0-19", "a.mp4"), b = part("20-39", "b.mp4"), c = part("40-59", "c.mp4");
+    Result r = run({"concat", a, b, c, "-o", path("abc.mp4")});
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(cgem::encode::test::decodeVideo(path("abc.mp4")).frames.size(), 60u);
+
+    auto refused = [&](std::vector<std::string> args, const std::string& why) {
+        args.insert(args.begin(), "concat");
+        args.insert(args.end(), {"-o", path("bad.mp4")});
+        const Result x = run(args);
+        EXPECT_EQ(x.code, 2) << why;
+        EXPECT_NE(x.err.find(why), std::string::npos) << x.err;
+        EXPECT_FALSE(fs::exists(path("bad.mp4")));  // nothing half-written
+    };
+    refused({a, c}, "starts at frame 40 but the part before it ended at frame 19: a part is missing");
+    refused({a, b, b}, "the parts overlap");
+    part("0-19", "a.webm");
+    refused({a, path("a.webm")}, "is not a .mp4 file");
+    ASSERT_EQ(run({"render", path("s.yaml"), "--frames", "20-39", "--size", "96x64", "-o", path("big.mp4")}).code, 0);
+    refused({a, path("big.mp4")}, "has another frame size or stream parameters");
+    refused({path("missing.mp4")}, "cannot open");
+    const Result gif = run({"concat", a, "-o", path("x.gif")});
+    EXPECT_NE(gif.err.find("cannot be joined"), std::string::npos) << gif.err;
+}
+
+}  // namespace

@@ -426,7 +426,7 @@ TEST(LoadBad, UnknownTopLevelKey) {
     const std::string what = loadError("settings: {fps: 30}\nobject:\n  - axes:\n");
     EXPECT_EQ(what,
               "test.yaml:2:1: error: unknown key 'object' in top level (did you mean 'objects'?) (expected one of: "
-              "cgem, settings, colors, values, camera, objects)");
+              "cgem, settings, colors, values, camera, objects, captions, alt)");
 }
 
 TEST(LoadBad, UnknownKeyInSettings) {

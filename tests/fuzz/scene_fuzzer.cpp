@@ -1,7 +1,7 @@
 // libFuzzer target: any bytes as a scene file, through the reader, the value
 // graph check, the label markup and ${...} templates, the evaluator, the
 // renderer's work budget and label placement with its ⊙/⊗ marks (no GL: both
-// are arithmetic). A bad scene may
+// are arithmetic), the captions and the canonical form cgem build keys on. A bad scene may
 // only ever be an InputError; anything else (a crash, a sanitizer report,
 // another exception) is a bug. Built by scripts/fuzz.sh.
 #include "core/diagnostics.hpp"
@@ -9,7 +9,9 @@
 #include "render/label_placement.hpp"
 #include "render/renderer.hpp"
 #include "render/work_budget.hpp"
+#include "scene/captions.hpp"
 #include "scene/evaluate.hpp"
+#include "scene/render_identity.hpp"
 #include "scene/load_yaml.hpp"
 
 #include <cstddef>
@@ -32,6 +34,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             placer.place(frame, true);
             cgem::render::endOnMarks(frame, small.width, small.height);
         }
+        // Captions with their values, and what a build keys the scene on.
+        for (const cgem::TimedText& c : cgem::scene::timedCaptions(scene, ignore)) (void)c.text.size();
+        (void)cgem::scene::renderIdentity(text);
     } catch (const cgem::InputError&) {
         // Bad input, reported as such: the expected outcome for most inputs.
     }

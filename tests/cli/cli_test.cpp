@@ -1061,7 +1061,10 @@ TEST(CliBinary, ASignalMidFrameOrMidGifStopsAtOnceLeavingNothing) {
 // thread, once the encoding thread (which takes stop signals while frames
 // flow) has ended: a signal then must still stop it. A still scene, so the
 // frames are held (not drawn) and most of the time is that finishing; the
-// signal is sent at 75% of a whole run's time.
+// signal is sent at 75% of a whole run's time. On a busy machine (ctest runs
+// tests side by side) a run can be quicker than the one measured, so a run
+// that finished before the signal (exit 0, nothing to test) is tried again
+// with the signal sooner, up to three times.
 TEST(CliBinary, ASignalWhileAGifFinishesStopsItLeavingNothing) {
     Shell sh;
     std::ofstream(sh.dir / "still.yaml") << "settings: {size: [480, 360], fps: 30, duration: 20}\n"
@@ -1069,8 +1072,12 @@ TEST(CliBinary, ASignalWhileAGifFinishesStopsItLeavingNothing) {
     const std::string got = sh.run(
         "s=$(date +%s%N); $cgem render still.yaml -o whole.gif 2>/dev/null; e=$(date +%s%N); rm -f whole.gif\n"
         "late=$(( (e - s) * 3 / 4 / 1000000 ))\n"
-        "$cgem render still.yaml -o clip.gif 2>/dev/null & pid=$!\n"
-        "sleep $(printf '%d.%03d' $((late / 1000)) $((late % 1000))); kill -INT $pid; wait $pid; echo $?");
+        "for attempt in 1 2 3; do\n"
+        "  $cgem render still.yaml -o clip.gif 2>/dev/null & pid=$!\n"
+        "  sleep $(printf '%d.%03d' $((late / 1000)) $((late % 1000))); kill -INT $pid; wait $pid; rc=$?\n"
+        "  [ $rc = 0 ] || break\n"
+        "  rm -f clip.gif; late=$((late * 2 / 3))\n"
+        "done; echo $rc");
     EXPECT_EQ(got, "130\n");
     EXPECT_FALSE(fs::exists(sh.dir / "clip.gif"));
     EXPECT_EQ(sh.hidden(), std::vector<std::string>{});

@@ -43,14 +43,15 @@ jobs="${jobs:-${#ranges[@]}}"
 first_dir="$(dirname "${outputs[0]#*:}")"
 parts="$(mktemp -d "$first_dir/.parts.XXXXXX")"
 trap 'rm -rf "$parts"' EXIT
-# Each part renders every output once: PARTS/part_K_I.EXT for output I.
-part_args=()
+# Each output's path (after any CODEC: prefix); each part renders
+# every output once: PARTS/part_K_I.EXT for output I.
+paths=() part_args=()
 for i in "${!outputs[@]}"; do
   out="${outputs[$i]}"
   prefix=""
-  case "${out%%:*}" in "$out"|*/*|*.*) ;; *) prefix="${out%%:*}:" ;; esac  # CODEC: before the path
-  path="${out#"$prefix"}"
-  part_args+=(-o "${prefix}$parts/part_{#}_$i.${path##*.}")
+  case "${out%%:*}" in "$out"|*/*|*.*) ;; *) prefix="${out%%:*}:" ;; esac
+  paths+=("${out#"$prefix"}")
+  part_args+=(-o "${prefix}$parts/part_{#}_$i.${paths[$i]##*.}")
 done
 echo "render-parallel: $(basename "$scene") in ${#ranges[@]} parts (${ranges[*]}), $jobs at a time" >&2
 printf '%s\n' "${ranges[@]}" |
@@ -58,11 +59,7 @@ printf '%s\n' "${ranges[@]}" |
     "$cgem" render "$scene" --frames {} "${frame_opts[@]}" "${render_opts[@]}" "${part_args[@]}"
 
 for i in "${!outputs[@]}"; do
-  out="${outputs[$i]}"
-  prefix=""
-  case "${out%%:*}" in "$out"|*/*|*.*) ;; *) prefix="${out%%:*}:" ;; esac  # CODEC: before the path
-  path="${out#"$prefix"}"
   pieces=()
-  for k in $(seq 1 ${#ranges[@]}); do pieces+=("$parts/part_${k}_$i.${path##*.}"); done
-  "$cgem" concat "${pieces[@]}" -o "$path"
+  for k in $(seq 1 ${#ranges[@]}); do pieces+=("$parts/part_${k}_$i.${paths[$i]##*.}"); done
+  "$cgem" concat "${pieces[@]}" -o "${paths[$i]}"
 done

@@ -348,7 +348,7 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
             outputs.back().arguments = {"-o", codec + ":" + r.path};
             // Its captions, written by the same render beside it (one file
             // for a.mp4 and a.webm): remade by rendering this video again.
-            const std::string vtt = fs::path(r.path).replace_extension(".vtt").string();
+            const std::string vtt = encode::captionsPathFor(r.path);
             if (!sc.captions.empty() && encode::captionsBesideVideo(r.path) && captionFiles.insert(vtt).second) {
                 const std::vector<std::string> videoArguments = outputs.back().arguments;
                 addOutput(vtt, "webvtt", "captions", {"captions"}, sc.settings, static_cast<long long>(sc.captions.size()));

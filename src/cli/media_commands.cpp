@@ -225,7 +225,7 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     if (!allCaptions.empty())
         for (const auto& r : requests)
             if (encode::captionsBesideVideo(r.path))
-                captionFiles.insert(std::filesystem::path(r.path).replace_extension(".vtt").string());
+                captionFiles.insert(encode::captionsPathFor(r.path));
     const std::string vtt = encode::webvttText(allCaptions);
     for (const std::string& file : captionFiles) {
         writeFileAtomically(file, reinterpret_cast<const unsigned char*>(vtt.data()), vtt.size(), "captions");

@@ -195,11 +195,11 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
     atomic.commit();
 
     // The scene's captions beside the first part go beside the join.
-    const fs::path vtt = fs::path(parts.front()).replace_extension(".vtt");
+    const std::string vtt = captionsPathFor(parts.front());
     std::error_code ec;
     if (container->captionsBeside && fs::exists(vtt, ec)) {
         const std::string text = readAll(vtt);
-        writeFileAtomically(fs::path(output).replace_extension(".vtt"), reinterpret_cast<const unsigned char*>(text.data()),
+        writeFileAtomically(captionsPathFor(output), reinterpret_cast<const unsigned char*>(text.data()),
                             text.size(), "captions");
         result.captionsCopied = true;
     }

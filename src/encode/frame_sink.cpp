@@ -149,6 +149,10 @@ bool captionsBesideVideo(const std::string& path) {
     return c && c->captionsBeside && path != kStdoutPath;
 }
 
+std::string captionsPathFor(const std::string& videoPath) {
+    return std::filesystem::path(videoPath).replace_extension(".vtt").string();
+}
+
 bool isVideoPath(const std::string& path) {
     return findContainer(path) != nullptr;
 }

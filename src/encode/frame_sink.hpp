@@ -81,6 +81,8 @@ std::unique_ptr<FrameSink> openVideoOutput(const std::string& path, const VideoS
 // Whether a video written to `path` gets its captions as a .vtt file beside
 // it: .mp4, .webm and .avi do; GIF, PNG sequences and Y4M do not.
 bool captionsBesideVideo(const std::string& path);
+// That file's name: the video's with .vtt for its extension (a.mp4 -> a.vtt).
+std::string captionsPathFor(const std::string& videoPath);
 
 // True when openVideoOutput knows this path's extension (or it is "-" or a
 // directory path ending in '/').

@@ -192,8 +192,23 @@ Expr SceneReader::readTrack(const YAML::Node& n) {
     return e;
 }
 
-// Markup is checked at load, so a typo fails with its position; each ${name}
-// becomes a reference, so undefined names are caught like any other.
+namespace {
+
+// Each ${name} of a text becomes a reference, so undefined names are caught
+// like any other.
+void addFieldRefs(const std::vector<TemplateField>& fields, TextDef& t) {
+    for (const TemplateField& f : fields) {
+        Expr ref;
+        ref.kind = Expr::Kind::Ref;
+        ref.ref = f.name;
+        ref.loc = t.loc;
+        t.fields.push_back(ref);
+    }
+}
+
+}  // namespace
+
+// Markup is checked at load, so a typo fails with its position.
 TextDef SceneReader::readText(const YAML::Node& n) {
     TextDef t;
     t.loc = locOf(n);
@@ -210,17 +225,25 @@ TextDef SceneReader::readText(const YAML::Node& n) {
         }
         sample.append(t.markup, copied, std::string::npos);
         text::parseMarkup(sample);
-        for (const TemplateField& f : fields) {
-            Expr ref;
-            ref.kind = Expr::Kind::Ref;
-            ref.ref = f.name;
-            ref.loc = t.loc;
-            t.fields.push_back(ref);
-        }
+        addFieldRefs(fields, t);
     } catch (const InputError& e) {
         error(n, e.what());
         t.fields.clear();
         t.markup.clear();
+    }
+    return t;
+}
+
+// Captions: ${...} fields and nothing else, no markup.
+TextDef SceneReader::readPlainText(const YAML::Node& n) {
+    TextDef t;
+    t.loc = locOf(n);
+    t.markup = n.Scalar();
+    try {
+        addFieldRefs(parseTemplate(t.markup), t);
+    } catch (const InputError& e) {
+        error(n, e.what());
+        t.fields.clear();
     }
     return t;
 }

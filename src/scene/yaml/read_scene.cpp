@@ -3,7 +3,6 @@
 #include "scene/palette.hpp"
 #include "scene/value_graph.hpp"
 #include "scene/yaml/reader.hpp"
-#include "scene/text_template.hpp"
 
 #include "core/limits.hpp"
 
@@ -140,27 +139,6 @@ void SceneReader::readCaptions(const YAML::Node& n, Scene& scene) {
         c.text = readPlainText(text);
         scene.captions.push_back(std::move(c));
     }
-}
-
-// Text with ${...} fields and nothing else: each field becomes a reference,
-// so an undefined name is caught like any other.
-TextDef SceneReader::readPlainText(const YAML::Node& n) {
-    TextDef t;
-    t.loc = locOf(n);
-    t.markup = n.Scalar();
-    try {
-        for (const TemplateField& f : parseTemplate(t.markup)) {
-            Expr ref;
-            ref.kind = Expr::Kind::Ref;
-            ref.ref = f.name;
-            ref.loc = t.loc;
-            t.fields.push_back(ref);
-        }
-    } catch (const InputError& e) {
-        error(n, e.what());
-        t.fields.clear();
-    }
-    return t;
 }
 
 // A keyframe after the end never plays: almost always a typo in a time.

@@ -46,7 +46,8 @@ private:
     Expr readOp(const YAML::Node& n);
     Expr readTrack(const YAML::Node& n);
     Easing readEasing(const YAML::Node& n);
-    TextDef readText(const YAML::Node& n);
+    TextDef readText(const YAML::Node& n);       // label markup with ${...} fields
+    TextDef readPlainText(const YAML::Node& n);  // ${...} fields only (captions)
     void noteKeyTime(double t, const SourceLoc& loc, const char* what);
 
     // settings.cpp
@@ -66,7 +67,6 @@ private:
     // values, captions and alt text (read_scene.cpp)
     void readValues(const YAML::Node& n, Scene& scene);
     void readCaptions(const YAML::Node& n, Scene& scene);
-    TextDef readPlainText(const YAML::Node& n);
     void warnPastEnd(const Scene& scene);
 
     std::string file_;

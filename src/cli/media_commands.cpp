@@ -180,7 +180,9 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     Progress progress(scenePath, frames, progressJson ? Progress::Mode::Json : Progress::Mode::Auto, outputPaths);
     FrameSource source(sc, s.width, s.height, typesetter.get(), warnings.sink());
     // The outputs encode on their own thread while the next frame is drawn.
-    encode::EncodePipeline pipeline(std::move(sinks), s.width, s.height, 3, &StopSignalsElsewhere::takeStopSignals);
+    encode::EncodePipeline pipeline(std::move(sinks), s.width, s.height,
+                                    encode::EncodePipeline::buffersFor(s.width, s.height),
+                                    &StopSignalsElsewhere::takeStopSignals);
     DrawList drawnFrame;  // the frame submitted last
     long long drawn = 0;
     for (long long i = range.first; i <= range.last; ++i) {

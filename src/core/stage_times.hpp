@@ -15,7 +15,7 @@ enum class Stage : std::size_t {
     Tessellate,  // shapes into triangles, the frame's vertex upload
     Draw,        // GL drawing, finished
     AntiAlias,   // the multisample resolve, or FXAA
-    Readback,    // glReadPixels and the row flip
+    Readback,    // glReadPixels (the frame is drawn upside down: no row flip)
     Overlay,     // labels, screen text and matrices composited on the CPU
     Convert,     // RGBA to the codec's pixel format (swscale)
     Encode,      // the codec and the muxer

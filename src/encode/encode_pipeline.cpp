@@ -8,12 +8,15 @@ namespace cgem::encode {
 
 EncodePipeline::EncodePipeline(std::vector<std::unique_ptr<FrameSink>> sinks, int width, int height,
                                std::size_t buffers, std::function<void()> onWorkerStart)
-    : sinks_(std::move(sinks)) {
-    // Two at least: repeat() keeps the last frame while the next is drawn.
-    const std::size_t count = std::max<std::size_t>(buffers, 2);
-    buffers_.reserve(count);
-    for (std::size_t i = 0; i < count; ++i) buffers_.emplace_back(width, height);
-    uses_.assign(count, 0);
+    : sinks_(std::move(sinks)),
+      width_(width),
+      height_(height),
+      // Two at least: repeat() keeps the last frame while the next is drawn.
+      maxBuffers_(std::max<std::size_t>(buffers, 2)) {
+    for (int i = 0; i < 2; ++i) {
+        buffers_.emplace_back(width_, height_);
+        uses_.push_back(0);
+    }
     worker_ = std::thread([this, start = std::move(onWorkerStart)] {
         if (start) start();
         run();
@@ -38,6 +41,7 @@ ImageRGBA8& EncodePipeline::nextBuffer() {
     std::unique_lock lock(mutex_);
     if (lent_ != SIZE_MAX) throw RuntimeError("EncodePipeline::nextBuffer called twice without submit");
     std::size_t free = SIZE_MAX;
+    bool grow = false;
     changed_.wait(lock, [&] {
         if (failure_) return true;
         for (std::size_t i = 0; i < buffers_.size(); ++i)
@@ -45,9 +49,17 @@ ImageRGBA8& EncodePipeline::nextBuffer() {
                 free = i;
                 return true;
             }
-        return false;
+        grow = buffers_.size() < maxBuffers_;
+        return grow;
     });
     rethrowFailure();
+    if (grow) {
+        // Only this thread adds buffers; the encoding thread reads those
+        // queued before, whose references a deque's push_back keeps.
+        buffers_.emplace_back(width_, height_);
+        uses_.push_back(0);
+        free = buffers_.size() - 1;
+    }
     lent_ = free;
     return buffers_[free];
 }
@@ -82,16 +94,18 @@ void EncodePipeline::repeat() {
 void EncodePipeline::run() {
     for (;;) {
         std::size_t buffer;
+        const ImageRGBA8* image;
         {
             std::unique_lock lock(mutex_);
             changed_.wait(lock, [&] { return abandon_ || closing_ || !queue_.empty(); });
             if (abandon_ || queue_.empty()) return;  // abandoned, or closing with nothing left
             buffer = queue_.front();
+            image = &buffers_[buffer];  // under the lock: the drawing side may be adding a buffer
         }
         try {
             // Only this thread reads a queued buffer; the drawing side waits
             // for its use count to drop before lending it again.
-            for (auto& sink : sinks_) sink->write(buffers_[buffer]);
+            for (auto& sink : sinks_) sink->write(*image);
         } catch (...) {
             {
                 std::lock_guard lock(mutex_);
@@ -124,11 +138,21 @@ void EncodePipeline::finish() {
     for (auto& sink : sinks_) sink->finish();
 }
 
+std::size_t EncodePipeline::buffersFor(int width, int height, std::size_t budgetBytes) {
+    const std::size_t frameBytes = 4 * static_cast<std::size_t>(std::max(width, 1)) * static_cast<std::size_t>(std::max(height, 1));
+    return std::clamp<std::size_t>(budgetBytes / frameBytes, 3, 24);
+}
+
 std::size_t EncodePipeline::buffersInUse() const {
     std::lock_guard lock(mutex_);
     std::size_t n = 0;
     for (std::size_t i = 0; i < buffers_.size(); ++i) n += (uses_[i] > 0 || i == lent_ || i == last_) ? 1 : 0;
     return n;
+}
+
+std::size_t EncodePipeline::buffersMade() const {
+    std::lock_guard lock(mutex_);
+    return buffers_.size();
 }
 
 }  // namespace cgem::encode

@@ -22,13 +22,23 @@ namespace cgem::encode {
 
 class EncodePipeline {
 public:
-    // Takes the sinks (opened by the caller); `buffers` frames of
+    // Takes the sinks (opened by the caller); at most `buffers` frames of
     // width x height, at least 2: one being drawn while the others wait or
-    // are encoded. More buffers let drawing run further ahead.
+    // are encoded. More buffers let drawing run further ahead. A buffer is
+    // made only when drawing is that far ahead, so memory follows the
+    // queue's actual depth.
     // `onWorkerStart`, when given, runs first on the encoding thread (the
     // CLI routes stop signals there, so they interrupt a blocked write).
     EncodePipeline(std::vector<std::unique_ptr<FrameSink>> sinks, int width, int height, std::size_t buffers = 3,
                    std::function<void()> onWorkerStart = {});
+
+    // How many frames of width x height to let drawing run ahead by: as many
+    // as `budgetBytes` holds, from 3 to 24. The encoders do not take frames
+    // at an even pace (x264 drains its lookahead at every keyframe-grid
+    // restart, then fills it again without encoding), and a deeper queue
+    // keeps drawing busy meanwhile.
+    static std::size_t buffersFor(int width, int height, std::size_t budgetBytes = kQueueBudgetBytes);
+    static constexpr std::size_t kQueueBudgetBytes = 48u << 20;
     // Without finish(): stops the thread and abandons the sinks (their
     // temporary files go; nothing reaches a final name).
     ~EncodePipeline();
@@ -52,6 +62,7 @@ public:
     void finish();
 
     std::size_t buffersInUse() const;  // for tests: never more than were made
+    std::size_t buffersMade() const;   // for tests: grows with the queue's depth, up to `buffers`
 
 private:
     void run();
@@ -59,7 +70,9 @@ private:
     void rethrowFailure();  // with the lock held
 
     std::vector<std::unique_ptr<FrameSink>> sinks_;
-    std::vector<ImageRGBA8> buffers_;
+    int width_, height_;
+    std::size_t maxBuffers_;
+    std::deque<ImageRGBA8> buffers_;   // grows up to maxBuffers_; a deque keeps lent references valid
     std::vector<int> uses_;            // per buffer: queued or being encoded
     std::deque<std::size_t> queue_;    // buffer indices, in frame order
     std::size_t lent_ = SIZE_MAX;      // given by nextBuffer(), not yet submitted

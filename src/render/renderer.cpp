@@ -56,7 +56,10 @@ void main() {
     float diffuse = max(dot(n, key), 0.0) * 0.62 + max(dot(n, fill), 0.0) * 0.18;
     float ambient = mix(0.30, 0.42, n.y * 0.5 + 0.5);
     vec3 h = normalize(key + toEye);
-    float specular = pow(max(dot(n, h), 0.0), 48.0) * 0.28;
+    // x^48 as x^32 * x^16 by squaring: llvmpipe's pow is exp2(48 log2 x),
+    // several times dearer per pixel.
+    float s1 = max(dot(n, h), 0.0), s2 = s1 * s1, s4 = s2 * s2, s8 = s4 * s4, s16 = s8 * s8;
+    float specular = s16 * s16 * s16 * 0.28;
     vec3 color = baseColor * (ambient + diffuse) + vec3(specular);
     fragColor = vec4(min(color, vec3(1.0)), opacity);
 }
@@ -105,7 +108,6 @@ struct Renderer::Impl {
     GLuint resolveFbo = 0, resolveColor = 0;
     GLint locClipFromWorld = -1, locViewFromWorld = -1, locBaseColor = -1, locOpacity = -1, locTwoSided = -1;
     MeshBuilder mesh;
-    std::vector<std::uint8_t> rowScratch;
     FxaaScratch fxaaScratch;
     std::function<bool()> stopRequested;
     StageTimes* times = nullptr;
@@ -269,7 +271,11 @@ struct Renderer::Impl {
         const int w = settings.width, h = settings.height;
         const glm::dmat4 viewFromWorld =
             math::lookAtGuarded(frame.camera.eye, frame.camera.target, frame.camera.upHint);
-        const glm::mat4 clip(clipFromWorld(frame.camera, static_cast<double>(w) / h));
+        // Drawn upside down (clip y negated), so glReadPixels, which returns
+        // rows bottom-up, gives the picture's rows top-down with no flip
+        // pass; the mirror turns front faces clockwise on screen.
+        const glm::dmat4 flipY(glm::dvec4(1, 0, 0, 0), glm::dvec4(0, -1, 0, 0), glm::dvec4(0, 0, 1, 0), glm::dvec4(0, 0, 0, 1));
+        const glm::mat4 clip(flipY * clipFromWorld(frame.camera, static_cast<double>(w) / h));
         const glm::mat4 view(viewFromWorld);
 
         glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo);
@@ -280,6 +286,7 @@ struct Renderer::Impl {
         verticesSinceFinish = 0;
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
+        glFrontFace(GL_CW);
         if (samples > 1) glEnable(GL_MULTISAMPLE);
 
         glUseProgram(program);
@@ -293,7 +300,15 @@ struct Renderer::Impl {
 
         glDisable(GL_BLEND);
         glDepthMask(GL_TRUE);
-        for (const DrawItem& item : opaque) draw(item);
+        // A closed opaque mesh shows only its front faces: culling the back
+        // ones halves what llvmpipe rasterizes and shades, same pixels.
+        glCullFace(GL_BACK);
+        for (const DrawItem& item : opaque) {
+            if (item.twoSided || getenv("NOCULL")) glDisable(GL_CULL_FACE);
+            else glEnable(GL_CULL_FACE);
+            draw(item);
+        }
+        glDisable(GL_CULL_FACE);
 
         glEnable(GL_BLEND);
         // Alpha stays 1 in the framebuffer: the picture is opaque.
@@ -348,20 +363,10 @@ struct Renderer::Impl {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, samples > 1 ? resolveFbo : msaaFbo);
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
         if (image.width() != w || image.height() != h) image = ImageRGBA8(w, h);
+        // The frame was drawn upside down: its bottom-up rows are the
+        // picture's, top-down.
         glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, image.data());
         checkGl("reading back the frame");
-
-        // Rows come bottom-up from glReadPixels; images are top-down: swapped
-        // in place, through one row of scratch (no second frame in memory).
-        const size_t row = image.rowBytes();
-        rowScratch.resize(row);
-        for (int y = 0; y < h / 2; ++y) {
-            std::uint8_t* top = image.data() + static_cast<size_t>(y) * row;
-            std::uint8_t* bottom = image.data() + static_cast<size_t>(h - 1 - y) * row;
-            std::memcpy(rowScratch.data(), top, row);
-            std::memcpy(top, bottom, row);
-            std::memcpy(bottom, rowScratch.data(), row);
-        }
     }
 };
 

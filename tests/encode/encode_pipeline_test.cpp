@@ -123,6 +123,62 @@ TEST(EncodePipeline, AbandonedWithoutFinishTheSinksAreNotFinished) {
     EXPECT_LE(log.firstPixels.size(), 5u);
 }
 
+// A sink whose writes wait until the test opens the gate.
+class GatedSink final : public FrameSink {
+public:
+    GatedSink(Log& log, std::atomic<bool>& open) : log_(log), open_(open) {}
+    void write(const ImageRGBA8& frame) override {
+        while (!open_) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        log_.firstPixels.push_back(frame.at(0, 0).r);
+        ++written_;
+    }
+    void finish() override { ++log_.finished; }
+    std::int64_t framesWritten() const override { return written_; }
+
+private:
+    Log& log_;
+    std::atomic<bool>& open_;
+    int written_ = 0;
+};
+
+TEST(EncodePipeline, DrawingRunsAheadByAtMostTheBuffersAndTheyAreMadeOnlyWhenNeeded) {
+    Log log;
+    std::atomic<bool> open{false};
+    std::vector<std::unique_ptr<FrameSink>> gated;
+    gated.push_back(std::make_unique<GatedSink>(log, open));
+    EncodePipeline pipeline(std::move(gated), 4, 4, 6);
+    EXPECT_EQ(pipeline.buffersMade(), 2u);  // nothing drawn yet: no more than the minimum
+    // The sink takes nothing: five frames wait, the sixth buffer is being drawn.
+    for (int i = 0; i < 5; ++i) {
+        drawFrame(pipeline.nextBuffer(), 20 + i);
+        pipeline.submit();
+        EXPECT_EQ(pipeline.buffersMade(), std::max<std::size_t>(2, static_cast<std::size_t>(i) + 1));
+    }
+    drawFrame(pipeline.nextBuffer(), 25);
+    EXPECT_EQ(pipeline.buffersMade(), 6u);
+    EXPECT_EQ(pipeline.buffersInUse(), 6u);
+    pipeline.submit();
+    open = true;  // the next frame waits for a buffer to come back, and none is added
+    for (int i = 6; i < 30; ++i) {
+        drawFrame(pipeline.nextBuffer(), 20 + i);
+        pipeline.submit();
+        EXPECT_LE(pipeline.buffersMade(), 6u);
+    }
+    pipeline.finish();
+    std::vector<int> expected;
+    for (int i = 0; i < 30; ++i) expected.push_back(20 + i);
+    EXPECT_EQ(log.firstPixels, expected);
+}
+
+TEST(EncodePipeline, TheQueueHoldsWhatItsByteBudgetAllowsWithinBounds) {
+    const std::size_t frame720 = 4u * 1280 * 720;
+    EXPECT_EQ(EncodePipeline::buffersFor(1280, 720), EncodePipeline::kQueueBudgetBytes / frame720);
+    EXPECT_EQ(EncodePipeline::buffersFor(1280, 720, 10 * frame720), 10u);
+    EXPECT_EQ(EncodePipeline::buffersFor(7680, 4320), 3u);  // never fewer than three
+    EXPECT_EQ(EncodePipeline::buffersFor(64, 48), 24u);     // nor more than 24
+    EXPECT_EQ(EncodePipeline::buffersFor(0, 0), 24u);       // a degenerate size is not a division by zero
+}
+
 TEST(EncodePipeline, MisuseIsAnError) {
     Log log;
     EncodePipeline pipeline(sinks(log), 4, 4);

@@ -68,8 +68,12 @@ void configureX265(AVCodecContext&, AVDictionary*& opts, const VideoSettings& s)
 constexpr CrfRange kVp9Crf{0, 63, 31};
 
 void configureVp9(AVCodecContext& ctx, AVDictionary*& opts, const VideoSettings& s) {
-    setOption(opts, "deadline", "good", "libvpx-vp9 options");
-    setOption(opts, "cpu-used", 2, "libvpx-vp9 options");
+    // The realtime deadline at speed 5: on the lesson's frames (2 cores,
+    // decomposition and cone sweep at 720p30) 3.5-5x faster than "good" at
+    // cpu-used 2, PSNR within 0.02 dB of it, files 17-23 % larger; it made
+    // VP9 most of the lesson's build time.
+    setOption(opts, "deadline", "realtime", "libvpx-vp9 options");
+    setOption(opts, "cpu-used", 5, "libvpx-vp9 options");
     // Row multithreading makes the output independent of the thread count
     // (checked: 2 and 4 threads give the same bytes); the count is fixed anyway.
     setOption(opts, "row-mt", 1, "libvpx-vp9 options");

@@ -21,7 +21,12 @@ int boundedCount(double n) {
     return n >= MeshBuilder::kMaxPieces ? MeshBuilder::kMaxPieces : static_cast<int>(n);
 }
 
-int segmentsFor(double sweepRad) { return boundedCount(MeshBuilder::sweepSegments(sweepRad)); }
+// The fewest sides level of detail leaves a circle: below them a lit tube
+// or sphere looks faceted however small.
+constexpr int kMinTubeSides = 10;
+constexpr int kMinArrowSides = 14;
+constexpr int kMinSegmentsPerTurn = 32;
+constexpr int kMinPointStacks = 6, kMinPointSlices = 10;
 
 constexpr int kPointStacks = 12, kPointSlices = 20;
 constexpr std::size_t kPointTriangles = 2 * kPointStacks * kPointSlices - 2 * kPointSlices;  // no slivers at the poles
@@ -42,6 +47,29 @@ glm::dvec3 unitOrUp(const glm::dvec3& v) {
 
 double MeshBuilder::sweepSegments(double sweepRad) {
     return std::ceil(std::abs(sweepRad) / (2 * kPi) * kSegmentsPerTurn);
+}
+
+int MeshBuilder::sidesFor(double radius, double distance, int minSides, int maxSides) const {
+    // A placed surface keeps full detail: its map may stretch the circle.
+    if (!(detail_.pixelsPerUnit > 0) || placement_ || !(distance > 0)) return maxSides;
+    const double pixels = radius * detail_.pixelsPerUnit / distance;
+    // An inscribed n-gon strays r (1 - cos(pi / n)) from its circle.
+    if (!(pixels > detail_.tolerancePixels)) return minSides;
+    const double needed = kPi / std::acos(1 - detail_.tolerancePixels / pixels);
+    if (!(needed < maxSides)) return maxSides;  // also NaN
+    return std::max(minSides, static_cast<int>(std::ceil(needed)));
+}
+
+int MeshBuilder::sweepSegmentsFor(double sweepRad, double radius, double distance) const {
+    const int perTurn = sidesFor(radius, distance, kMinSegmentsPerTurn, kSegmentsPerTurn);
+    return boundedCount(std::ceil(std::abs(sweepRad) / (2 * kPi) * perTurn));
+}
+
+double MeshBuilder::eyeDistanceToSegment(const glm::dvec3& p0, const glm::dvec3& p1) const {
+    const glm::dvec3 d = p1 - p0;
+    const double len2 = glm::dot(d, d);
+    const double t = len2 > 0 ? std::clamp(glm::dot(detail_.eye - p0, d) / len2, 0.0, 1.0) : 0.0;
+    return glm::length(detail_.eye - (p0 + t * d));
 }
 
 double MeshBuilder::dashCount(const SegmentPrim& s) {
@@ -162,16 +190,19 @@ void MeshBuilder::add(const ArrowPrim& arrow) {
     }
     const double headRadius = kHeadRadiusPerShaft * r;
     const glm::dvec3 headBase = arrow.to - headLen * dir;
-    addFrustum(arrow.from, r, headBase, r, kArrowSides, true, false);
-    addFrustum(headBase, headRadius, arrow.to, 0.0, kArrowSides, true, false);
+    // One count for shaft and head, so the head's base meets the shaft's cap.
+    const int sides = sidesFor(headRadius, eyeDistanceToSegment(arrow.from, arrow.to) - headRadius, kMinArrowSides, kArrowSides);
+    addFrustum(arrow.from, r, headBase, r, sides, true, false);
+    addFrustum(headBase, headRadius, arrow.to, 0.0, sides, true, false);
 }
 
 void MeshBuilder::add(const SegmentPrim& s) {
     const glm::dvec3 d = s.to - s.from;
     const double len = glm::length(d);
     if (len < 1e-12) return;
+    const int sides = sidesFor(s.radius, eyeDistanceToSegment(s.from, s.to) - s.radius, kMinTubeSides, kTubeSides);
     if (s.dashLength <= 0) {
-        addFrustum(s.from, s.radius, s.to, s.radius, kTubeSides, true, true);
+        addFrustum(s.from, s.radius, s.to, s.radius, sides, true, true);
         return;
     }
     // Dash and gap of equal length, starting and ending with a dash.
@@ -179,7 +210,7 @@ void MeshBuilder::add(const SegmentPrim& s) {
     const double period = len / (2 * dashes - 1);
     for (int i = 0; i < dashes; ++i) {
         const double a = 2 * i * period, b = a + period;
-        addFrustum(s.from + d * (a / len), s.radius, s.from + d * (b / len), s.radius, kTubeSides, true, true);
+        addFrustum(s.from + d * (a / len), s.radius, s.from + d * (b / len), s.radius, sides, true, true);
     }
 }
 
@@ -188,9 +219,12 @@ void MeshBuilder::add(const ConeSurfacePrim& cone) {
 }
 
 void MeshBuilder::addConeUnplaced(const ConeSurfacePrim& cone) {
-    const int n = segmentsFor(cone.sweepRad);
     if (std::abs(cone.sweepRad) < 1e-9 || glm::length(cone.startEdge) < 1e-12) return;
     const glm::dvec3 a = cone.unitAxis;
+    // The rim's circle; the whole surface lies within |edge| of the apex.
+    const double rimRadius = glm::length(cone.startEdge - glm::dot(cone.startEdge, a) * a);
+    const int n = sweepSegmentsFor(cone.sweepRad, rimRadius,
+                                   glm::length(detail_.eye - cone.apex) - glm::length(cone.startEdge));
     // Rim points follow the exact rotation the scene describes.
     std::vector<glm::dvec3> rim(n + 1);
     for (int i = 0; i <= n; ++i)
@@ -219,17 +253,20 @@ void MeshBuilder::add(const ArcPrim& arc) {
 void MeshBuilder::addArcUnplaced(const ArcPrim& arc) {
     const double radius = glm::length(arc.startRadial);
     if (std::abs(arc.sweepRad) < 1e-9 || radius < 1e-12) return;
-    const int n = segmentsFor(arc.sweepRad);
+    const double r = arc.tubeRadius;
+    // No point of the tube is nearer the eye than this.
+    const double nearest = glm::length(detail_.eye - arc.center) - radius - r;
+    const int n = sweepSegmentsFor(arc.sweepRad, radius, nearest);
+    const int sides = sidesFor(r, nearest, kMinTubeSides, kTubeSides);
     const glm::dvec3 axis = arc.unitNormal;
     std::vector<glm::dvec3> ring(n + 1);
     for (int i = 0; i <= n; ++i) ring[i] = math::rotateAbout(arc.startRadial, axis, arc.sweepRad * i / n);
-    const double r = arc.tubeRadius;
     for (int i = 0; i < n; ++i) {
         // A tube around the arc: a cross-section circle in the plane spanned by
         // the radial direction and the normal at each end.
         const glm::dvec3 radial0 = ring[i] / radius, radial1 = ring[i + 1] / radius;
-        for (int k = 0; k < kTubeSides; ++k) {
-            const double t0 = 2 * kPi * k / kTubeSides, t1 = 2 * kPi * (k + 1) / kTubeSides;
+        for (int k = 0; k < sides; ++k) {
+            const double t0 = 2 * kPi * k / sides, t1 = 2 * kPi * (k + 1) / sides;
             const glm::dvec3 n00 = std::cos(t0) * radial0 + std::sin(t0) * axis;
             const glm::dvec3 n01 = std::cos(t1) * radial0 + std::sin(t1) * axis;
             const glm::dvec3 n10 = std::cos(t0) * radial1 + std::sin(t0) * axis;
@@ -253,7 +290,8 @@ void MeshBuilder::addDiskUnplaced(const DiskPrim& disk) {
     if (disk.radius <= 0) return;
     glm::dvec3 u, w;
     orthonormalBasis(disk.unitNormal, u, w);
-    const int n = kSegmentsPerTurn;
+    const int n = sidesFor(disk.radius, glm::length(detail_.eye - disk.center) - disk.radius, kMinSegmentsPerTurn,
+                           kSegmentsPerTurn);
     const glm::dvec3 nrm = disk.unitNormal;
     for (int i = 0; i < n; ++i) {
         const double t0 = 2 * kPi * i / n, t1 = 2 * kPi * (i + 1) / n;
@@ -293,7 +331,10 @@ void MeshBuilder::add(const PlanePrim& plane) {
 }
 
 void MeshBuilder::add(const PointPrim& point) {
-    const int stacks = kPointStacks, slices = kPointSlices;
+    const double nearest = glm::length(detail_.eye - point.position) - point.radius;
+    const int slices = sidesFor(point.radius, nearest, kMinPointSlices, kPointSlices);
+    // Stacks span half a turn: about half the slices, in proportion to the full detail's.
+    const int stacks = std::clamp((slices * kPointStacks + kPointSlices - 1) / kPointSlices, kMinPointStacks, kPointStacks);
     auto at = [&](int i, int j) {
         const double phi = kPi * i / stacks, lam = 2 * kPi * j / slices;
         return glm::dvec3(std::sin(phi) * std::cos(lam), std::sin(phi) * std::sin(lam), std::cos(phi));

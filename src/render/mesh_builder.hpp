@@ -29,6 +29,22 @@ public:
     void add(const BoxPrim& box);
     void add(const PlanePrim& plane);
 
+    // Screen-space level of detail: circles (tube and arrow cross-sections,
+    // arcs, cone rims, disks, spheres) get as many sides as keep the polygon
+    // within `tolerancePixels` of the true circle where it comes nearest the
+    // eye, between a floor that keeps shading round and the full detail
+    // maxTriangles() counts. Without it (or for a placed surface, whose map
+    // may stretch it) every circle gets the full detail.
+    struct Detail {
+        glm::dvec3 eye{0.0};
+        double pixelsPerUnit = 0;  // image pixels per world unit at distance 1 (0: off)
+        double tolerancePixels = 0.25;
+    };
+    void setDetail(const Detail& detail) { detail_ = detail; }
+    // The sides of a circle of `radius` whose nearest point is `distance`
+    // from the eye, between minSides and maxSides (maxSides without detail).
+    int sidesFor(double radius, double distance, int minSides, int maxSides) const;
+
     const std::vector<Vertex>& vertices() const { return vertices_; }
     void clear() { vertices_.clear(); }  // keeps the capacity for the next frame
     void reserveTriangles(std::size_t n) { vertices_.reserve(3 * n); }
@@ -72,8 +88,15 @@ private:
     void emitTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                       const glm::dvec3& na, const glm::dvec3& nb, const glm::dvec3& nc);
 
+    // Segments for an arc or cone sweep of `sweepRad` on a circle of `radius`
+    // whose nearest point is `distance` from the eye.
+    int sweepSegmentsFor(double sweepRad, double radius, double distance) const;
+    // Distance from the eye to the nearest point of the segment p0-p1.
+    double eyeDistanceToSegment(const glm::dvec3& p0, const glm::dvec3& p1) const;
+
     std::vector<Vertex> vertices_;
     const ActivePlacement* placement_ = nullptr;  // null: emit as tessellated
+    Detail detail_;
 };
 
 // Whether the renderer lights a kind from whichever side is seen: open or flat

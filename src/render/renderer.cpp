@@ -13,6 +13,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <optional>
 #include <string>
@@ -253,6 +254,9 @@ struct Renderer::Impl {
     void tessellateFrame(const DrawList& frame, std::size_t triangles, std::vector<DrawItem>& opaque,
                          std::vector<DrawItem>& translucent) {
         mesh.clear();
+        // Circles get the sides this frame's size and camera need, no more.
+        const double focalPixels = 0.5 * settings.height / std::tan(0.5 * glm::radians(frame.camera.fovYDeg));
+        mesh.setDetail({frame.camera.eye, focalPixels, MeshBuilder::Detail{}.tolerancePixels});
         // One allocation, sized by the bound the work budget checked: growing
         // the buffer by copies mid-frame would cost time no stop request can cut.
         mesh.reserveTriangles(triangles);

@@ -216,3 +216,93 @@ TEST(MeshBuilderBounds, HugeOrNaNSweepsAndDashesStayBounded) {
 
 }  // namespace
 }  // namespace cgem::render
+
+// ---- screen-space level of detail -------------------------------------------
+
+namespace {
+constexpr double kFocal = 1343.0;  // 720 rows at a 30 degree field of view
+MeshBuilder::Detail detailFrom(const glm::dvec3& eye) { return {eye, kFocal, 0.25}; }
+// How far an inscribed n-gon of a circle strays from it, in pixels, at `distance`.
+double sagittaPixels(double radius, int sides, double distance) {
+    return radius * (1 - std::cos(M_PI / sides)) * kFocal / distance;
+}
+}  // namespace
+
+TEST(MeshBuilderDetail, ATubeGetsTheFewestSidesThatKeepItWithinTheTolerance) {
+    const glm::dvec3 eye(0, -6, 0);
+    MeshBuilder mesh;
+    mesh.setDetail(detailFrom(eye));
+    for (double radius : {0.006, 0.02, 0.05}) {
+        const double distance = 6.0 - radius;  // the tube's nearest point
+        const int sides = mesh.sidesFor(radius, distance, 3, 64);
+        EXPECT_LE(sagittaPixels(radius, sides, distance), 0.25) << radius;
+        if (sides > 3) {
+            EXPECT_GT(sagittaPixels(radius, sides - 1, distance), 0.25) << radius;
+        }
+        // What a solid segment is made of: 4 triangles a side (sides and caps).
+        MeshBuilder tube;
+        tube.setDetail(detailFrom(eye));
+        tube.add(SegmentPrim{{-1, 0, 0}, {1, 0, 0}, radius, 0.0, {}});
+        const int made = static_cast<int>(tube.vertices().size() / 12);
+        EXPECT_LE(made, 14) << radius;  // never more than the full detail...
+        // ...which is what a tube too thick for it gets (0.05: 11 pixels wide).
+        if (made < 14) {
+            EXPECT_LE(sagittaPixels(radius, made, distance), 0.25) << radius;
+        } else {
+            EXPECT_GT(sagittaPixels(radius, 13, distance), 0.25) << radius;
+        }
+    }
+    // Thin and far: fewer triangles than full detail; near and thick: the full detail.
+    MeshBuilder full, far, near;
+    far.setDetail(detailFrom({0, -40, 0}));
+    near.setDetail(detailFrom({0, -0.5, 0}));
+    for (MeshBuilder* m : {&full, &far, &near}) m->add(SegmentPrim{{-1, 0, 0}, {1, 0, 0}, 0.01, 0.0, {}});
+    EXPECT_LT(far.vertices().size(), full.vertices().size());
+    EXPECT_EQ(near.vertices().size(), full.vertices().size());
+}
+
+TEST(MeshBuilderDetail, AnArcsChordsStayWithinTheToleranceWhereItComesNearest) {
+    const glm::dvec3 n(0, 0, 1), center(0, 0, 0), start(1.5, 0, 0);
+    const glm::dvec3 eye(0, -7, 3);
+    MeshBuilder mesh, full;
+    mesh.setDetail(detailFrom(eye));
+    const ArcPrim arc{center, n, start, 2 * M_PI, 0.016, {}, {}};
+    mesh.add(arc);
+    full.add(arc);
+    EXPECT_LT(mesh.vertices().size(), full.vertices().size() / 2);
+    // Ring points are the vertices nearest the axis of the tube: recover the
+    // segment count from the angle between neighbouring ring positions.
+    std::set<long> angles;
+    for (const auto& v : mesh.vertices()) {
+        const glm::dvec3 p(v.position);
+        if (std::abs(glm::length(glm::dvec2(p)) - 1.5) > 0.02 || std::abs(p.z) > 0.02) continue;
+        angles.insert(std::lround(std::atan2(p.y, p.x) * 1e4));
+    }
+    ASSERT_GT(angles.size(), 10u);
+    double widest = 0;
+    long previous = *angles.begin();
+    for (long a : angles) {
+        widest = std::max(widest, (a - previous) * 1e-4);
+        previous = a;
+    }
+    // The chord over the widest step, seen from the nearest the circle comes
+    // to the eye, strays at most the tolerance (plus the tube's cross-section
+    // rounding the recovered angles).
+    const double nearest = glm::length(eye - center) - 1.5 - 0.016;
+    EXPECT_LE(1.5 * (1 - std::cos(widest / 2)) * kFocal / nearest, 0.25 + 0.05);
+}
+
+TEST(MeshBuilderDetail, APlacedSurfaceAndAMissingDetailKeepTheFullDetail) {
+    const ArcPrim unplaced{{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, 3.0, 0.01, {}, {}};
+    ArcPrim placed = unplaced;
+    placed.placement.linear = glm::dmat3(3.0);  // stretched: the unplaced size says nothing
+    MeshBuilder full, far, farPlaced;
+    far.setDetail(detailFrom({0, -50, 0}));
+    farPlaced.setDetail(detailFrom({0, -50, 0}));
+    full.add(unplaced);
+    far.add(unplaced);
+    farPlaced.add(placed);
+    EXPECT_LT(far.vertices().size(), full.vertices().size());
+    EXPECT_EQ(farPlaced.vertices().size(), full.vertices().size());
+    EXPECT_EQ(full.vertices().size(), 3 * MeshBuilder::maxTriangles(unplaced));
+}

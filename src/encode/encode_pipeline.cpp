@@ -64,12 +64,12 @@ ImageRGBA8& EncodePipeline::nextBuffer() {
     return buffers_[free];
 }
 
-void EncodePipeline::send(std::size_t buffer) {
+void EncodePipeline::send(std::size_t buffer, bool repeat) {
     {
         std::lock_guard lock(mutex_);
         rethrowFailure();
         ++uses_[buffer];
-        queue_.push_back(buffer);
+        queue_.push_back({buffer, repeat});
     }
     changed_.notify_all();
 }
@@ -83,29 +83,33 @@ void EncodePipeline::submit() {
         lent_ = SIZE_MAX;
         last_ = buffer;
     }
-    send(buffer);
+    send(buffer, false);
 }
 
 void EncodePipeline::repeat() {
     if (last_ == SIZE_MAX) throw RuntimeError("EncodePipeline::repeat before any frame");
-    send(last_);
+    send(last_, true);
 }
 
 void EncodePipeline::run() {
     for (;;) {
-        std::size_t buffer;
+        Queued next;
         const ImageRGBA8* image;
         {
             std::unique_lock lock(mutex_);
             changed_.wait(lock, [&] { return abandon_ || closing_ || !queue_.empty(); });
             if (abandon_ || queue_.empty()) return;  // abandoned, or closing with nothing left
-            buffer = queue_.front();
-            image = &buffers_[buffer];  // under the lock: the drawing side may be adding a buffer
+            next = queue_.front();
+            image = &buffers_[next.buffer];  // under the lock: the drawing side may be adding a buffer
         }
+        const std::size_t buffer = next.buffer;
         try {
             // Only this thread reads a queued buffer; the drawing side waits
             // for its use count to drop before lending it again.
-            for (auto& sink : sinks_) sink->write(*image);
+            for (auto& sink : sinks_) {
+                if (next.repeat) sink->writeRepeat(*image);
+                else sink->write(*image);
+            }
         } catch (...) {
             {
                 std::lock_guard lock(mutex_);

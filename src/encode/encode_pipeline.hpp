@@ -66,7 +66,7 @@ public:
 
 private:
     void run();
-    void send(std::size_t buffer);
+    void send(std::size_t buffer, bool repeat);
     void rethrowFailure();  // with the lock held
 
     std::vector<std::unique_ptr<FrameSink>> sinks_;
@@ -74,7 +74,11 @@ private:
     std::size_t maxBuffers_;
     std::deque<ImageRGBA8> buffers_;   // grows up to maxBuffers_; a deque keeps lent references valid
     std::vector<int> uses_;            // per buffer: queued or being encoded
-    std::deque<std::size_t> queue_;    // buffer indices, in frame order
+    struct Queued {
+        std::size_t buffer;
+        bool repeat;  // the frame before, again: FrameSink::writeRepeat
+    };
+    std::deque<Queued> queue_;         // in frame order
     std::size_t lent_ = SIZE_MAX;      // given by nextBuffer(), not yet submitted
     std::size_t last_ = SIZE_MAX;      // submitted last (kept for repeat())
     bool closing_ = false;             // no more frames: the thread ends when the queue is empty

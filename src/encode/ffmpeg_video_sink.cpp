@@ -367,20 +367,42 @@ void FfmpegVideoSink::write(const ImageRGBA8& image) {
         state_ = State::Open;
         return;
     }
+    encodeFrame(&image);
+}
+
+void FfmpegVideoSink::writeRepeat(const ImageRGBA8& image) {
+    // Only the FFmpeg encoders' path keeps a converted picture (frame_);
+    // GIF keeps RGB and own encoders take the image itself.
+    if (keepLimitBytes_ > 0 || own_ || !frameHoldsLastWrite_ || state_ != State::Open) {
+        write(image);
+        return;
+    }
+    state_ = State::Failed;  // until this frame is fully handed over
+    if (onSegmentStart()) restartEncoder();
+    encodeFrame(nullptr);
+}
+
+void FfmpegVideoSink::encodeFrame(const ImageRGBA8* image) {
     // The encoder may still hold a reference to the previous frame's buffers
-    // (wrapped_avframe always does); this copies them away if so.
+    // (wrapped_avframe always does); this copies them away if so, contents
+    // included, so a repeat (image null) finds the last picture still there.
     {
         StageClock clock(settings_.times, Stage::Convert);
+        frameHoldsLastWrite_ = false;
         check(av_frame_make_writable(frame_.get()), "av_frame_make_writable");
+    }
+    if (image) {
+        StageClock clock(settings_.times, Stage::Convert);
         if (yuv420_) {
-            rgbaToYuv420(image, yuv420_->first, yuv420_->second, frame_->data, frame_->linesize);
+            rgbaToYuv420(*image, yuv420_->first, yuv420_->second, frame_->data, frame_->linesize);
         } else {
-            const std::uint8_t* srcPlanes[1] = {image.data()};
-            const int srcStrides[1] = {static_cast<int>(image.rowBytes())};
-            check(sws_scale(sws_.get(), srcPlanes, srcStrides, 0, image.height(), frame_->data, frame_->linesize),
+            const std::uint8_t* srcPlanes[1] = {image->data()};
+            const int srcStrides[1] = {static_cast<int>(image->rowBytes())};
+            check(sws_scale(sws_.get(), srcPlanes, srcStrides, 0, image->height(), frame_->data, frame_->linesize),
                   "sws_scale");
         }
     }
+    frameHoldsLastWrite_ = true;
     frame_->pts = frameIndex();
     // Fixed-quantizer encoders (AV_CODEC_FLAG_QSCALE) take each frame's quantizer from here.
     frame_->quality = codec_->global_quality;

@@ -46,6 +46,9 @@ public:
     FfmpegVideoSink& operator=(const FfmpegVideoSink&) = delete;
 
     void write(const ImageRGBA8& frame) override;
+    // A held frame: the converted picture of the last write is encoded again
+    // (no colour conversion) where there is one.
+    void writeRepeat(const ImageRGBA8& frame) override;
     void finish() override;
     std::int64_t framesWritten() const override { return framesWritten_; }
 
@@ -72,6 +75,9 @@ private:
     void writeCaptions();
     // Our own encoder's packet for the frame, muxed.
     void writeOwnPacket(const ImageRGBA8& image);
+    // Converts `image` into frame_ (none: frame_ keeps the last picture) and
+    // encodes it as the next frame.
+    void encodeFrame(const ImageRGBA8* image);
     // Sends a frame (null: flush) and muxes every packet the encoder has ready.
     void encode(const AVFrame* frame);
     // A call that gave up because a stop was asked (the interrupt callback) is
@@ -100,6 +106,7 @@ private:
     CodecContextPtr captionCodec_;        // null: no caption track
     AVStream* captionStream_ = nullptr;   // owned by format_
     FramePtr frame_;
+    bool frameHoldsLastWrite_ = false;  // frame_ has the last write()'s converted picture
     PacketPtr packet_;
     SwsContextPtr sws_;  // null for paletted output and where yuv420_ converts
     // 8-bit limited-range 4:2:0 (every YUV codec here) is converted by

@@ -60,6 +60,10 @@ class FrameSink {
 public:
     virtual ~FrameSink() = default;
     virtual void write(const ImageRGBA8& frame) = 0;
+    // The frame written last, once more (a held frame: `frame` is the same
+    // picture). An output that keeps what it made of the last frame reuses it;
+    // the default writes `frame` again.
+    virtual void writeRepeat(const ImageRGBA8& frame) { write(frame); }
     // Flushes the encoder, writes the trailer and moves the file into place.
     virtual void finish() = 0;
     // Frames accepted so far.

@@ -48,7 +48,6 @@ __attribute__((target_clones("avx2", "default"))) void rgbaToYuv420(const ImageR
     if (w <= 0 || h <= 0) return;
     const std::uint8_t* px = image.data();
     const std::size_t row = image.rowBytes();
-    for (int y = 0; y < h; ++y) lumaRow(px + static_cast<std::size_t>(y) * row, planes[0] + std::ptrdiff_t{y} * strides[0], w, k);
 
     // Chroma from weighted RGB sums (conversion is linear, so averaging RGB
     // then converting equals converting then averaging), rounded once. Each
@@ -70,6 +69,10 @@ __attribute__((target_clones("avx2", "default"))) void rgbaToYuv420(const ImageR
         }
     };
     for (int j = 0; j < ch; ++j) {
+        // Luma of the row pair while its pixels are in cache: one pass over
+        // the picture instead of two.
+        for (int y = 2 * j; y < std::min(2 * j + 2, h); ++y)
+            lumaRow(px + static_cast<std::size_t>(y) * row, planes[0] + std::ptrdiff_t{y} * strides[0], w, k);
         rowNumerators(px + static_cast<std::size_t>(2 * j) * row, px + static_cast<std::size_t>(std::min(2 * j + 1, h - 1)) * row);
         std::uint8_t* u = planes[1] + std::ptrdiff_t{j} * strides[1];
         std::uint8_t* v = planes[2] + std::ptrdiff_t{j} * strides[2];

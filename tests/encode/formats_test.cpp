@@ -136,10 +136,55 @@ TEST_P(EachFormat, ByteIdenticalWhenReencoded) {
     }
 }
 
+// A held frame handed over with writeRepeat gives the bytes of writing it
+// again, in every format (the FFmpeg encoders reuse the converted picture).
+TEST_P(EachFormat, ARepeatedFrameGivesTheBytesOfWritingItAgain) {
+    const Format& f = GetParam();
+    TempDir dir;
+    const bool x26x = f.codecId == AV_CODEC_ID_H264 || f.codecId == AV_CODEC_ID_HEVC;
+    const int w = x26x ? 128 : f.width, h = x26x ? 96 : f.height;
+    const auto frames = makeFrames(w, h, 3);
+    const std::vector<int> order = {0, 1, 1, 1, 2};
+    const std::string ext = f.file.back() == '/' ? "/" : fs::path(f.file).extension().string();
+    for (const char* name : {"written", "repeated"}) {
+        auto sink = openVideoOutput((dir / (name + ext)).string(), settings(w, h, f.codec));
+        for (std::size_t i = 0; i < order.size(); ++i) {
+            const bool repeat = std::string(name) == "repeated" && i > 0 && order[i] == order[i - 1];
+            if (repeat) sink->writeRepeat(frames[static_cast<std::size_t>(order[i])]);
+            else sink->write(frames[static_cast<std::size_t>(order[i])]);
+        }
+        sink->finish();
+    }
+    if (ext == "/") {
+        for (int i = 0; i < 5; ++i) {
+            const std::string frame = "frame_0000" + std::to_string(i) + ".png";
+            EXPECT_EQ(test::readBytes(dir / "written" / frame), test::readBytes(dir / "repeated" / frame)) << frame;
+        }
+    } else {
+        EXPECT_EQ(test::readBytes(dir / ("written" + ext)), test::readBytes(dir / ("repeated" + ext)));
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(Formats, EachFormat, ::testing::ValuesIn(formats()),
                          [](const ::testing::TestParamInfo<Format>& info) { return info.param.name; });
 
 // ---------------------------------------------------------------- one pass, many outputs
+
+// An H.264 repeat encodes the picture converted for the write before: the
+// image it is given is not read again (here a different one, to tell).
+TEST(Formats, AnH264RepeatReusesTheConvertedPicture) {
+    TempDir dir;
+    const auto frames = makeFrames(128, 96, 3);
+    for (const char* name : {"a.mp4", "b.mp4"}) {
+        auto sink = openVideoOutput((dir / name).string(), settings(128, 96));
+        sink->write(frames[0]);
+        if (std::string(name) == "a.mp4") sink->write(frames[0]);
+        else sink->writeRepeat(frames[2]);  // not the frame before: must not be read
+        sink->write(frames[1]);
+        sink->finish();
+    }
+    EXPECT_EQ(test::readBytes(dir / "a.mp4"), test::readBytes(dir / "b.mp4"));
+}
 
 TEST(Formats, OneRenderFeedsEveryFormat) {
     TempDir dir;

@@ -61,9 +61,10 @@ struct SignalGuard {
 
 // While a render runs, SIGINT and SIGTERM are blocked on the drawing thread
 // and on every thread it starts (llvmpipe's, the codecs'), and taken by the
-// encoding thread alone (takeStopSignals): a signal must interrupt the write
-// that may be blocked on a full pipe there, which it does only when it
-// arrives on that thread.
+// outputs' encoding threads alone (takeStopSignals): a signal must interrupt
+// the write that may be blocked on a full pipe there, which it does only when
+// it arrives on that thread (so with standard output among the outputs, its
+// thread alone takes them).
 struct StopSignalsElsewhere {
     sigset_t old{};
     bool blocked = true;
@@ -179,10 +180,16 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     for (const auto& r : requests) outputPaths.push_back(r.path);
     Progress progress(scenePath, frames, progressJson ? Progress::Mode::Json : Progress::Mode::Auto, outputPaths);
     FrameSource source(sc, s.width, s.height, typesetter.get(), warnings.sink());
-    // The outputs encode on their own thread while the next frame is drawn.
+    // The outputs encode on their own threads while the next frame is drawn.
+    std::size_t pipeOutput = SIZE_MAX;
+    for (std::size_t k = 0; k < requests.size(); ++k)
+        if (requests[k].path == "-") pipeOutput = k;
     encode::EncodePipeline pipeline(std::move(sinks), s.width, s.height,
                                     encode::EncodePipeline::buffersFor(s.width, s.height),
-                                    &StopSignalsElsewhere::takeStopSignals);
+                                    [pipeOutput](std::size_t k) {
+                                        if (pipeOutput == SIZE_MAX || k == pipeOutput)
+                                            StopSignalsElsewhere::takeStopSignals();
+                                    });
     DrawList drawnFrame;  // the frame submitted last
     long long drawn = 0;
     for (long long i = range.first; i <= range.last; ++i) {

@@ -7,7 +7,7 @@
 namespace cgem::encode {
 
 EncodePipeline::EncodePipeline(std::vector<std::unique_ptr<FrameSink>> sinks, int width, int height,
-                               std::size_t buffers, std::function<void()> onWorkerStart)
+                               std::size_t buffers, std::function<void(std::size_t)> onWorkerStart)
     : sinks_(std::move(sinks)),
       width_(width),
       height_(height),
@@ -17,20 +17,24 @@ EncodePipeline::EncodePipeline(std::vector<std::unique_ptr<FrameSink>> sinks, in
         buffers_.emplace_back(width_, height_);
         uses_.push_back(0);
     }
-    worker_ = std::thread([this, start = std::move(onWorkerStart)] {
-        if (start) start();
-        run();
-    });
+    // One thread per output: a codec that encodes inside its send call
+    // (libvpx) does not hold up the others.
+    next_.assign(sinks_.size(), 0);
+    for (std::size_t k = 0; k < sinks_.size(); ++k)
+        workers_.emplace_back([this, k, start = onWorkerStart] {
+            if (start) start(k);
+            run(k);
+        });
 }
 
 EncodePipeline::~EncodePipeline() {
-    if (!worker_.joinable()) return;
     {
         std::lock_guard lock(mutex_);
         abandon_ = true;
     }
     changed_.notify_all();
-    worker_.join();
+    for (auto& worker : workers_)
+        if (worker.joinable()) worker.join();
 }
 
 void EncodePipeline::rethrowFailure() {
@@ -68,7 +72,7 @@ void EncodePipeline::send(std::size_t buffer, bool repeat) {
     {
         std::lock_guard lock(mutex_);
         rethrowFailure();
-        ++uses_[buffer];
+        uses_[buffer] += static_cast<int>(sinks_.size());  // one use per output
         queue_.push_back({buffer, repeat});
     }
     changed_.notify_all();
@@ -91,37 +95,42 @@ void EncodePipeline::repeat() {
     send(last_, true);
 }
 
-void EncodePipeline::run() {
+void EncodePipeline::run(std::size_t k) {
+    FrameSink& sink = *sinks_[k];
     for (;;) {
         Queued next;
         const ImageRGBA8* image;
         {
             std::unique_lock lock(mutex_);
-            changed_.wait(lock, [&] { return abandon_ || closing_ || !queue_.empty(); });
-            if (abandon_ || queue_.empty()) return;  // abandoned, or closing with nothing left
-            next = queue_.front();
+            const auto waiting = [&] { return next_[k] - queueBase_ < queue_.size(); };
+            changed_.wait(lock, [&] { return abandon_ || failure_ || closing_ || waiting(); });
+            // Abandoned, another output failed, or closing with nothing left.
+            if (abandon_ || failure_ || !waiting()) return;
+            next = queue_[next_[k] - queueBase_];
             image = &buffers_[next.buffer];  // under the lock: the drawing side may be adding a buffer
         }
-        const std::size_t buffer = next.buffer;
         try {
-            // Only this thread reads a queued buffer; the drawing side waits
+            // The outputs only read a queued buffer; the drawing side waits
             // for its use count to drop before lending it again.
-            for (auto& sink : sinks_) {
-                if (next.repeat) sink->writeRepeat(*image);
-                else sink->write(*image);
-            }
+            if (next.repeat) sink.writeRepeat(*image);
+            else sink.write(*image);
         } catch (...) {
             {
                 std::lock_guard lock(mutex_);
-                failure_ = std::current_exception();
+                if (!failure_) failure_ = std::current_exception();
             }
             changed_.notify_all();
             return;
         }
         {
             std::lock_guard lock(mutex_);
-            queue_.pop_front();
-            --uses_[buffer];
+            --uses_[next.buffer];
+            ++next_[k];
+            // A frame leaves the queue once every output has written it.
+            while (!queue_.empty() && *std::min_element(next_.begin(), next_.end()) > queueBase_) {
+                queue_.pop_front();
+                ++queueBase_;
+            }
         }
         changed_.notify_all();
     }
@@ -133,7 +142,8 @@ void EncodePipeline::drain() {
         closing_ = true;
     }
     changed_.notify_all();
-    if (worker_.joinable()) worker_.join();
+    for (auto& worker : workers_)
+        if (worker.joinable()) worker.join();
     rethrowFailure();
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// Runs the outputs (colour conversion and encoding) on their own thread, so
-// the next frame is drawn while the last one is encoded. The caller draws
+// Runs the outputs (colour conversion and encoding) each on its own thread,
+// so the next frame is drawn while the last one is encoded. The caller draws
 // into buffers the pipeline lends (a few, reused: no allocation per frame)
 // and hands them over in order; every sink sees the frames in that order, so
 // the bytes written are the same as writing each frame in turn.
@@ -27,10 +27,11 @@ public:
     // are encoded. More buffers let drawing run further ahead. A buffer is
     // made only when drawing is that far ahead, so memory follows the
     // queue's actual depth.
-    // `onWorkerStart`, when given, runs first on the encoding thread (the
-    // CLI routes stop signals there, so they interrupt a blocked write).
+    // Each output encodes on its own thread, in frame order. `onWorkerStart`,
+    // when given, runs first on each output's thread with the output's index
+    // (the CLI routes stop signals there, so they interrupt a blocked write).
     EncodePipeline(std::vector<std::unique_ptr<FrameSink>> sinks, int width, int height, std::size_t buffers = 3,
-                   std::function<void()> onWorkerStart = {});
+                   std::function<void(std::size_t sink)> onWorkerStart = {});
 
     // How many frames of width x height to let drawing run ahead by: as many
     // as `budgetBytes` holds, from 3 to 24. The encoders do not take frames
@@ -53,7 +54,7 @@ public:
     void submit();
     // Sends the frame submitted last once more (a held frame, not drawn again).
     void repeat();
-    // Waits until every frame is written and the encoding thread has ended.
+    // Waits until every frame is written and the encoding threads have ended.
     // Rethrows the error an output met. Idempotent.
     void drain();
     // drain(), then finishes each sink (flush, trailer, moving the file into
@@ -65,7 +66,7 @@ public:
     std::size_t buffersMade() const;   // for tests: grows with the queue's depth, up to `buffers`
 
 private:
-    void run();
+    void run(std::size_t sink);
     void send(std::size_t buffer, bool repeat);
     void rethrowFailure();  // with the lock held
 
@@ -78,7 +79,9 @@ private:
         std::size_t buffer;
         bool repeat;  // the frame before, again: FrameSink::writeRepeat
     };
-    std::deque<Queued> queue_;         // in frame order
+    std::deque<Queued> queue_;         // in frame order, until every output has written the frame
+    std::uint64_t queueBase_ = 0;      // frame number of queue_.front()
+    std::vector<std::uint64_t> next_;  // per output: the frame number it writes next
     std::size_t lent_ = SIZE_MAX;      // given by nextBuffer(), not yet submitted
     std::size_t last_ = SIZE_MAX;      // submitted last (kept for repeat())
     bool closing_ = false;             // no more frames: the thread ends when the queue is empty
@@ -86,7 +89,7 @@ private:
     std::exception_ptr failure_;
     mutable std::mutex mutex_;
     std::condition_variable changed_;
-    std::thread worker_;
+    std::vector<std::thread> workers_;  // one per output
 };
 
 }  // namespace cgem::encode

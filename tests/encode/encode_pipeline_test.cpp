@@ -3,9 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -16,7 +18,8 @@ namespace {
 // A sink that remembers the first pixel of every frame it is given, and can
 // be slow, fail at a frame, or count finish() calls.
 struct Log {
-    std::vector<int> firstPixels;
+    std::vector<int> firstPixels;  // read once the writing thread has ended
+    std::atomic<int> written{0};   // readable while it runs
     std::atomic<int> finished{0};
 };
 
@@ -27,6 +30,7 @@ public:
         std::this_thread::sleep_for(delay_);
         if (written_ == failAt_) throw RuntimeError("disk full at frame " + std::to_string(written_));
         log_.firstPixels.push_back(frame.at(0, 0).r);
+        ++log_.written;
         ++written_;
     }
     void finish() override { ++log_.finished; }
@@ -130,6 +134,7 @@ public:
     void write(const ImageRGBA8& frame) override {
         while (!open_) std::this_thread::sleep_for(std::chrono::milliseconds(1));
         log_.firstPixels.push_back(frame.at(0, 0).r);
+        ++log_.written;
         ++written_;
     }
     void finish() override { ++log_.finished; }
@@ -168,6 +173,40 @@ TEST(EncodePipeline, DrawingRunsAheadByAtMostTheBuffersAndTheyAreMadeOnlyWhenNee
     std::vector<int> expected;
     for (int i = 0; i < 30; ++i) expected.push_back(20 + i);
     EXPECT_EQ(log.firstPixels, expected);
+}
+
+TEST(EncodePipeline, EachOutputEncodesOnItsOwnThread) {
+    // The first output takes nothing until the gate opens; the second must
+    // not wait for it (a codec that encodes inside its send call, like
+    // libvpx, would otherwise hold up every other output).
+    Log gatedLog, freeLog;
+    std::atomic<bool> open{false};
+    std::vector<std::unique_ptr<FrameSink>> two;
+    two.push_back(std::make_unique<GatedSink>(gatedLog, open));
+    two.push_back(std::make_unique<RecordingSink>(freeLog));
+    std::vector<std::size_t> started;
+    std::mutex startedMutex;
+    EncodePipeline pipeline(std::move(two), 4, 4, 8, [&](std::size_t k) {
+        std::lock_guard lock(startedMutex);
+        started.push_back(k);
+    });
+    for (int i = 0; i < 5; ++i) {
+        drawFrame(pipeline.nextBuffer(), 40 + i);
+        pipeline.submit();
+    }
+    pipeline.repeat();
+    for (int waited = 0; freeLog.written < 6 && waited < 5000; ++waited)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    EXPECT_EQ(freeLog.written.load(), 6);
+    EXPECT_EQ(gatedLog.written.load(), 0);
+    EXPECT_EQ(pipeline.buffersInUse(), 5u);  // every frame still waits for the gated output
+    open = true;
+    pipeline.finish();
+    const std::vector<int> expected = {40, 41, 42, 43, 44, 44};
+    EXPECT_EQ(gatedLog.firstPixels, expected);
+    EXPECT_EQ(freeLog.firstPixels, expected);
+    std::sort(started.begin(), started.end());
+    EXPECT_EQ(started, (std::vector<std::size_t>{0, 1}));  // the start hook ran on each output's thread
 }
 
 TEST(EncodePipeline, TheQueueHoldsWhatItsByteBudgetAllowsWithinBounds) {

@@ -33,6 +33,10 @@ EncodePipeline::~EncodePipeline() {
         abandon_ = true;
     }
     changed_.notify_all();
+    joinWorkers();
+}
+
+void EncodePipeline::joinWorkers() {
     for (auto& worker : workers_)
         if (worker.joinable()) worker.join();
 }
@@ -58,7 +62,7 @@ ImageRGBA8& EncodePipeline::nextBuffer() {
     });
     rethrowFailure();
     if (grow) {
-        // Only this thread adds buffers; the encoding thread reads those
+        // Only this thread adds buffers; the encoding threads read those
         // queued before, whose references a deque's push_back keeps.
         buffers_.emplace_back(width_, height_);
         uses_.push_back(0);
@@ -142,8 +146,7 @@ void EncodePipeline::drain() {
         closing_ = true;
     }
     changed_.notify_all();
-    for (auto& worker : workers_)
-        if (worker.joinable()) worker.join();
+    joinWorkers();
     rethrowFailure();
 }
 

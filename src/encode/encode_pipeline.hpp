@@ -67,6 +67,7 @@ public:
 
 private:
     void run(std::size_t sink);
+    void joinWorkers();
     void send(std::size_t buffer, bool repeat);
     void rethrowFailure();  // with the lock held
 

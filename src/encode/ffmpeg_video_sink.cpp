@@ -390,12 +390,9 @@ void FfmpegVideoSink::encodeFrame(const ImageRGBA8* image) {
         StageClock clock(settings_.times, Stage::Convert);
         frameHoldsLastWrite_ = false;
         check(av_frame_make_writable(frame_.get()), "av_frame_make_writable");
-    }
-    if (image) {
-        StageClock clock(settings_.times, Stage::Convert);
-        if (yuv420_) {
+        if (image && yuv420_) {
             rgbaToYuv420(*image, yuv420_->first, yuv420_->second, frame_->data, frame_->linesize);
-        } else {
+        } else if (image) {
             const std::uint8_t* srcPlanes[1] = {image->data()};
             const int srcStrides[1] = {static_cast<int>(image->rowBytes())};
             check(sws_scale(sws_.get(), srcPlanes, srcStrides, 0, image->height(), frame_->data, frame_->linesize),

@@ -21,6 +21,9 @@ int boundedCount(double n) {
     return n >= MeshBuilder::kMaxPieces ? MeshBuilder::kMaxPieces : static_cast<int>(n);
 }
 
+// Segments for a sweep at `perTurn` segments a full turn.
+double segmentsOfSweep(double sweepRad, int perTurn) { return std::ceil(std::abs(sweepRad) / (2 * kPi) * perTurn); }
+
 // The fewest sides level of detail leaves a circle: below them a lit tube
 // or sphere looks faceted however small.
 constexpr int kMinTubeSides = 10;
@@ -45,9 +48,7 @@ glm::dvec3 unitOrUp(const glm::dvec3& v) {
 }
 }  // namespace
 
-double MeshBuilder::sweepSegments(double sweepRad) {
-    return std::ceil(std::abs(sweepRad) / (2 * kPi) * kSegmentsPerTurn);
-}
+double MeshBuilder::sweepSegments(double sweepRad) { return segmentsOfSweep(sweepRad, kSegmentsPerTurn); }
 
 int MeshBuilder::sidesFor(double radius, double distance, int minSides, int maxSides) const {
     // A placed surface keeps full detail: its map may stretch the circle.
@@ -62,7 +63,7 @@ int MeshBuilder::sidesFor(double radius, double distance, int minSides, int maxS
 
 int MeshBuilder::sweepSegmentsFor(double sweepRad, double radius, double distance) const {
     const int perTurn = sidesFor(radius, distance, kMinSegmentsPerTurn, kSegmentsPerTurn);
-    return boundedCount(std::ceil(std::abs(sweepRad) / (2 * kPi) * perTurn));
+    return boundedCount(segmentsOfSweep(sweepRad, perTurn));
 }
 
 double MeshBuilder::eyeDistanceToSegment(const glm::dvec3& p0, const glm::dvec3& p1) const {

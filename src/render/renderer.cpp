@@ -14,7 +14,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <optional>
 #include <string>
 #include <variant>
@@ -256,7 +255,7 @@ struct Renderer::Impl {
         mesh.clear();
         // Circles get the sides this frame's size and camera need, no more.
         const double focalPixels = 0.5 * settings.height / std::tan(0.5 * glm::radians(frame.camera.fovYDeg));
-        mesh.setDetail({frame.camera.eye, focalPixels, MeshBuilder::Detail{}.tolerancePixels});
+        mesh.setDetail({frame.camera.eye, focalPixels});  // the default tolerance
         // One allocation, sized by the bound the work budget checked: growing
         // the buffer by copies mid-frame would cost time no stop request can cut.
         mesh.reserveTriangles(triangles);
@@ -308,7 +307,7 @@ struct Renderer::Impl {
         // ones halves what llvmpipe rasterizes and shades, same pixels.
         glCullFace(GL_BACK);
         for (const DrawItem& item : opaque) {
-            if (item.twoSided || getenv("NOCULL")) glDisable(GL_CULL_FACE);
+            if (item.twoSided) glDisable(GL_CULL_FACE);
             else glEnable(GL_CULL_FACE);
             draw(item);
         }

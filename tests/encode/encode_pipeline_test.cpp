@@ -16,7 +16,8 @@ namespace cgem::encode {
 namespace {
 
 // A sink that remembers the first pixel of every frame it is given, and can
-// be slow, fail at a frame, or count finish() calls.
+// be slow, fail at a frame, wait for a gate the test opens, or count
+// finish() calls.
 struct Log {
     std::vector<int> firstPixels;  // read once the writing thread has ended
     std::atomic<int> written{0};   // readable while it runs
@@ -25,8 +26,10 @@ struct Log {
 
 class RecordingSink final : public FrameSink {
 public:
-    RecordingSink(Log& log, int failAt = -1, std::chrono::milliseconds delay = {}) : log_(log), failAt_(failAt), delay_(delay) {}
+    RecordingSink(Log& log, int failAt = -1, std::chrono::milliseconds delay = {}, const std::atomic<bool>* gate = nullptr)
+        : log_(log), failAt_(failAt), delay_(delay), gate_(gate) {}
     void write(const ImageRGBA8& frame) override {
+        while (gate_ && !*gate_) std::this_thread::sleep_for(std::chrono::milliseconds(1));
         std::this_thread::sleep_for(delay_);
         if (written_ == failAt_) throw RuntimeError("disk full at frame " + std::to_string(written_));
         log_.firstPixels.push_back(frame.at(0, 0).r);
@@ -40,8 +43,14 @@ private:
     Log& log_;
     int failAt_;
     std::chrono::milliseconds delay_;
+    const std::atomic<bool>* gate_;  // writes wait while it is false
     int written_ = 0;
 };
+
+// A sink whose writes wait until the test opens the gate.
+std::unique_ptr<FrameSink> gatedSink(Log& log, const std::atomic<bool>& open) {
+    return std::make_unique<RecordingSink>(log, -1, std::chrono::milliseconds{}, &open);
+}
 
 std::vector<std::unique_ptr<FrameSink>> sinks(Log& log, int failAt = -1, std::chrono::milliseconds delay = {}) {
     std::vector<std::unique_ptr<FrameSink>> v;
@@ -127,30 +136,11 @@ TEST(EncodePipeline, AbandonedWithoutFinishTheSinksAreNotFinished) {
     EXPECT_LE(log.firstPixels.size(), 5u);
 }
 
-// A sink whose writes wait until the test opens the gate.
-class GatedSink final : public FrameSink {
-public:
-    GatedSink(Log& log, std::atomic<bool>& open) : log_(log), open_(open) {}
-    void write(const ImageRGBA8& frame) override {
-        while (!open_) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-        log_.firstPixels.push_back(frame.at(0, 0).r);
-        ++log_.written;
-        ++written_;
-    }
-    void finish() override { ++log_.finished; }
-    std::int64_t framesWritten() const override { return written_; }
-
-private:
-    Log& log_;
-    std::atomic<bool>& open_;
-    int written_ = 0;
-};
-
 TEST(EncodePipeline, DrawingRunsAheadByAtMostTheBuffersAndTheyAreMadeOnlyWhenNeeded) {
     Log log;
     std::atomic<bool> open{false};
     std::vector<std::unique_ptr<FrameSink>> gated;
-    gated.push_back(std::make_unique<GatedSink>(log, open));
+    gated.push_back(gatedSink(log, open));
     EncodePipeline pipeline(std::move(gated), 4, 4, 6);
     EXPECT_EQ(pipeline.buffersMade(), 2u);  // nothing drawn yet: no more than the minimum
     // The sink takes nothing: five frames wait, the sixth buffer is being drawn.
@@ -182,7 +172,7 @@ TEST(EncodePipeline, EachOutputEncodesOnItsOwnThread) {
     Log gatedLog, freeLog;
     std::atomic<bool> open{false};
     std::vector<std::unique_ptr<FrameSink>> two;
-    two.push_back(std::make_unique<GatedSink>(gatedLog, open));
+    two.push_back(gatedSink(gatedLog, open));
     two.push_back(std::make_unique<RecordingSink>(freeLog));
     std::vector<std::size_t> started;
     std::mutex startedMutex;

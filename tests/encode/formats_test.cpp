@@ -89,6 +89,18 @@ fs::path readBackPath(const TempDir& dir, const Format& f) {
 
 class EachFormat : public ::testing::TestWithParam<Format> {};
 
+// Outputs a and b (NAME + ext, or NAME/ holding `frames` PNGs) hold the same bytes.
+void expectSameBytes(const TempDir& dir, const std::string& a, const std::string& b, const std::string& ext, int frames) {
+    if (ext != "/") {
+        EXPECT_EQ(test::readBytes(dir / (a + ext)), test::readBytes(dir / (b + ext)));
+        return;
+    }
+    for (int i = 0; i < frames; ++i) {
+        const std::string name = "frame_0000" + std::to_string(i) + ".png";
+        EXPECT_EQ(test::readBytes(dir / a / name), test::readBytes(dir / b / name)) << name;
+    }
+}
+
 TEST_P(EachFormat, RoundTrip) {
     const Format& f = GetParam();
     TempDir dir;
@@ -126,14 +138,7 @@ TEST_P(EachFormat, ByteIdenticalWhenReencoded) {
     const std::string ext = f.file.back() == '/' ? "/" : fs::path(f.file).extension().string();
     encodeTo((dir / ("a" + ext)).string(), settings(w, h, f.codec), frames);
     encodeTo((dir / ("b" + ext)).string(), settings(w, h, f.codec), frames);
-    if (ext == "/") {
-        for (int i = 0; i < 4; ++i) {
-            const std::string name = "frame_0000" + std::to_string(i) + ".png";
-            EXPECT_EQ(test::readBytes(dir / "a" / name), test::readBytes(dir / "b" / name)) << name;
-        }
-    } else {
-        EXPECT_EQ(test::readBytes(dir / ("a" + ext)), test::readBytes(dir / ("b" + ext)));
-    }
+    expectSameBytes(dir, "a", "b", ext, 4);
 }
 
 // A held frame handed over with writeRepeat gives the bytes of writing it
@@ -155,14 +160,7 @@ TEST_P(EachFormat, ARepeatedFrameGivesTheBytesOfWritingItAgain) {
         }
         sink->finish();
     }
-    if (ext == "/") {
-        for (int i = 0; i < 5; ++i) {
-            const std::string frame = "frame_0000" + std::to_string(i) + ".png";
-            EXPECT_EQ(test::readBytes(dir / "written" / frame), test::readBytes(dir / "repeated" / frame)) << frame;
-        }
-    } else {
-        EXPECT_EQ(test::readBytes(dir / ("written" + ext)), test::readBytes(dir / ("repeated" + ext)));
-    }
+    expectSameBytes(dir, "written", "repeated", ext, static_cast<int>(order.size()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, EachFormat, ::testing::ValuesIn(formats()),

@@ -13,6 +13,15 @@ struct Rgba8 {
     friend bool operator==(const Rgba8&, const Rgba8&) = default;
 };
 
+// Pixels x0 <= x < x1, y0 <= y < y1 of a picture (y = 0 the top row).
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    int width() const { return x1 - x0; }
+    int height() const { return y1 - y0; }
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+    friend bool operator==(const PixelRect&, const PixelRect&) = default;
+};
+
 class ImageRGBA8 {
 public:
     ImageRGBA8() = default;

@@ -48,20 +48,29 @@ std::uint8_t mixChannel(std::uint8_t a, std::uint8_t b, float t) {
 
 }  // namespace
 
-void applyFxaa(ImageRGBA8& image, FxaaScratch& scratch) {
-    const int w = image.width(), h = image.height();
+void applyFxaa(ImageRGBA8& image, FxaaScratch& scratch) { applyFxaa(image, scratch, {0, 0, image.width(), image.height()}); }
+
+void applyFxaa(ImageRGBA8& image, FxaaScratch& scratch, const PixelRect& region) {
+    const PixelRect r{std::max(region.x0, 0), std::max(region.y0, 0), std::min(region.x1, image.width()),
+                      std::min(region.y1, image.height())};
+    const int w = r.width(), h = r.height();
     if (w < 2 || h < 2) return;
     const std::size_t pixels = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-    std::uint8_t* px = image.data();
+    // (x, y) below count from the region's corner.
+    const std::size_t stride = image.rowBytes();
+    std::uint8_t* px = image.data() + static_cast<std::size_t>(r.y0) * stride + 4 * static_cast<std::size_t>(r.x0);
     std::vector<std::uint8_t>& luma = scratch.luma;
     luma.resize(pixels);
-    lumaOf(px, luma.data(), pixels);
+    for (int y = 0; y < h; ++y)
+        lumaOf(px + static_cast<std::size_t>(y) * stride, &luma[static_cast<std::size_t>(y) * static_cast<std::size_t>(w)],
+               static_cast<std::size_t>(w));
     auto L = [&](int x, int y) {
         x = std::clamp(x, 0, w - 1);
         y = std::clamp(y, 0, h - 1);
         return kByte * luma[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)];
     };
     auto at = [&](int x, int y) { return static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x); };
+    auto pixelAt = [&](int x, int y) { return static_cast<std::size_t>(y) * stride + 4 * static_cast<std::size_t>(x); };
 
     scratch.changes.clear();
     std::vector<std::uint8_t>& edge = scratch.edge;
@@ -135,16 +144,16 @@ void applyFxaa(ImageRGBA8& image, FxaaScratch& scratch) {
 
             const int nx = horizontal ? x : std::clamp(x + step, 0, w - 1);
             const int ny = horizontal ? std::clamp(y + step, 0, h - 1) : y;
-            const std::uint8_t* a = px + 4 * at(x, y);
-            const std::uint8_t* b = px + 4 * at(nx, ny);
-            scratch.changes.push_back({static_cast<std::uint32_t>(at(x, y)),
+            const std::uint8_t* a = px + pixelAt(x, y);
+            const std::uint8_t* b = px + pixelAt(nx, ny);
+            scratch.changes.push_back({pixelAt(x, y),
                                        Rgba8{mixChannel(a[0], b[0], offset), mixChannel(a[1], b[1], offset),
                                              mixChannel(a[2], b[2], offset), a[3]}});
         }
     }
     // Written after the pass, which must read the picture as drawn.
-    for (const auto& [index, colour] : scratch.changes) {
-        std::uint8_t* p = px + 4 * static_cast<std::size_t>(index);
+    for (const auto& [offset, colour] : scratch.changes) {
+        std::uint8_t* p = px + offset;
         p[0] = colour.r;
         p[1] = colour.g;
         p[2] = colour.b;

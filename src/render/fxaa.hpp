@@ -19,9 +19,16 @@ namespace cgem::render {
 struct FxaaScratch {
     std::vector<std::uint8_t> luma;
     std::vector<std::uint8_t> edge;  // one row: which pixels are on an edge
-    std::vector<std::pair<std::uint32_t, Rgba8>> changes;
+    std::vector<std::pair<std::size_t, Rgba8>> changes;  // byte offset from the region's corner, new colour
 };
 
 void applyFxaa(ImageRGBA8& image, FxaaScratch& scratch);
+
+// Only within `region` (clipped to the picture), reading nothing outside it:
+// the same bytes as the whole picture's pass when everything outside is one
+// flat colour that also lines the region's border (a ring at least a pixel
+// wide), since the searches along edges then read beyond the border what
+// they read on it.
+void applyFxaa(ImageRGBA8& image, FxaaScratch& scratch, const PixelRect& region);
 
 }  // namespace cgem::render

@@ -7,7 +7,7 @@
 namespace cgem::render {
 
 namespace {
-constexpr double kNear = 0.05;
+constexpr double kNear = kNearPlane;
 constexpr double kFar = 200.0;
 }  // namespace
 

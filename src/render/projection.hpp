@@ -7,6 +7,10 @@
 
 namespace cgem::render {
 
+// The distance from the eye at which the view starts: nearer is clipped away.
+// A point's clip w is its distance in front of the eye.
+constexpr double kNearPlane = 0.05;
+
 // clipFromWorld for a camera and an aspect ratio (also used by tests to know
 // where a world point lands).
 glm::dmat4 clipFromWorld(const CameraView& camera, double aspect);

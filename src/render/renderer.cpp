@@ -4,6 +4,7 @@
 #include "core/limits.hpp"
 #include "math/camera.hpp"
 #include "render/gl.hpp"
+#include "render/content_rect.hpp"
 #include "render/fxaa.hpp"
 #include "render/gl_program.hpp"
 #include "render/mesh_builder.hpp"
@@ -106,6 +107,7 @@ struct Renderer::Impl {
     GLuint vao = 0, vbo = 0;
     GLuint msaaFbo = 0, msaaColor = 0, msaaDepth = 0;
     GLuint resolveFbo = 0, resolveColor = 0;
+    int targetWidth = 0, targetHeight = 0;  // the framebuffers' size: the part of the frame drawn, rounded up
     GLint locClipFromWorld = -1, locViewFromWorld = -1, locBaseColor = -1, locOpacity = -1, locTwoSided = -1;
     MeshBuilder mesh;
     FxaaScratch fxaaScratch;
@@ -140,7 +142,7 @@ struct Renderer::Impl {
         checkGl("querying the sample count");
         samples = std::clamp(settings.msaaSamples, 1, std::max(1, static_cast<int>(maxSamples)));
         if (settings.antiAliasing == AntiAliasing::Fxaa) samples = 1;  // smoothed after readback
-        createFramebuffers();
+        createFramebuffers(settings.width, settings.height);
     }
 
     void createVertexBuffer() {
@@ -157,8 +159,24 @@ struct Renderer::Impl {
         checkGl("vertex buffer set-up");
     }
 
-    void createFramebuffers() {
-        const int w = settings.width, h = settings.height;
+    // Framebuffers big enough for a drawn part of `need` pixels: kept while
+    // they hold it without being a tile row or column too large (llvmpipe
+    // clears all of them), otherwise made again at its size rounded up to
+    // tiles. Making them costs about as much as drawing a frame, and a
+    // moving figure changes size by a tile only now and then.
+    void fitFramebuffers(int needWidth, int needHeight) {
+        constexpr int kTile = 64;  // llvmpipe's tile
+        auto rounded = [](int n, int limit) { return std::min(limit, (n + kTile - 1) / kTile * kTile); };
+        const int w = rounded(needWidth, settings.width), h = rounded(needHeight, settings.height);
+        if (targetWidth >= needWidth && targetHeight >= needHeight && targetWidth <= w + kTile && targetHeight <= h + kTile)
+            return;
+        releaseFramebuffers();
+        createFramebuffers(w, h);
+    }
+
+    void createFramebuffers(int w, int h) {
+        targetWidth = w;
+        targetHeight = h;
         // Multisampled colour + depth to draw into...
         // One sample means plain storage: Mesa rounds a multisample request of 1 up to 4.
         auto storage = [&](GLenum format) {
@@ -197,12 +215,18 @@ struct Renderer::Impl {
     }
 
     // GL ignores the name 0, so this also frees a partly created set.
-    void release() {
+    void releaseFramebuffers() {
         glDeleteFramebuffers(1, &msaaFbo);
         glDeleteFramebuffers(1, &resolveFbo);
         glDeleteRenderbuffers(1, &msaaColor);
         glDeleteRenderbuffers(1, &msaaDepth);
         glDeleteRenderbuffers(1, &resolveColor);
+        msaaFbo = resolveFbo = msaaColor = msaaDepth = resolveColor = 0;
+        targetWidth = targetHeight = 0;
+    }
+
+    void release() {
+        releaseFramebuffers();
         glDeleteBuffers(1, &vbo);
         glDeleteVertexArrays(1, &vao);
         glDeleteProgram(program);
@@ -210,30 +234,35 @@ struct Renderer::Impl {
 
     void render(const DrawList& frame, ImageRGBA8& image) {
         std::vector<DrawItem> opaque, translucent;
+        const glm::mat4 clip = clipMatrix(frame);
+        PixelRect drawn;
         {
             StageClock clock(times, Stage::Tessellate);
             const std::size_t triangles = checkFrameBudget(frame, settings, typesetter);  // before anything is built
             context.makeCurrent();
             tessellateFrame(frame, triangles, opaque, translucent);
+            drawn = partToDraw(clip);
         }
         {
             StageClock clock(times, Stage::Draw);
-            drawScene(frame, opaque, translucent);
+            fitFramebuffers(drawn.width(), drawn.height());
+            drawScene(frame, clip, drawn, opaque, translucent);
             finishWhenMeasuring();
         }
         stopIfAsked();
         if (samples > 1) {
             StageClock clock(times, Stage::AntiAlias);
-            resolve();
+            resolve(drawn);
             finishWhenMeasuring();
         }
         {
             StageClock clock(times, Stage::Readback);
-            readBack(image);
+            readBack(drawn, image);
         }
         if (settings.antiAliasing == AntiAliasing::Fxaa) {
             StageClock clock(times, Stage::AntiAlias);
-            applyFxaa(image, fxaaScratch);  // before the overlays: text is smoothed already
+            // Outside the drawn part the picture is flat: nothing to smooth.
+            applyFxaa(image, fxaaScratch, drawn);  // before the overlays: text is smoothed already
         }
         StageClock clock(times, Stage::Overlay);
         drawOverlays(image, frame, typesetter, stopRequested);
@@ -246,6 +275,27 @@ struct Renderer::Impl {
 
     void stopIfAsked() const {
         if (stopRequested && stopRequested()) throw Stopped();
+    }
+
+    // Drawn upside down (clip y negated), so glReadPixels, which returns
+    // rows bottom-up, gives the picture's rows top-down with no flip pass;
+    // the mirror turns front faces clockwise on screen.
+    glm::mat4 clipMatrix(const DrawList& frame) const {
+        const glm::dmat4 flipY(glm::dvec4(1, 0, 0, 0), glm::dvec4(0, -1, 0, 0), glm::dvec4(0, 0, 1, 0), glm::dvec4(0, 0, 0, 1));
+        return glm::mat4(flipY * clipFromWorld(frame.camera, static_cast<double>(settings.width) / settings.height));
+    }
+
+    // The part of the frame drawn with GL: what the triangles can cover, with
+    // a ring of background at least kRing pixels wide wherever it stops short
+    // of the frame's edge (FXAA's region needs one; the spare pixel absorbs
+    // float rounding). Never empty, so the background colour is always read
+    // back from GL rather than guessed.
+    static constexpr int kRing = 2;
+    PixelRect partToDraw(const glm::mat4& clip) const {
+        const PixelRect whole{0, 0, settings.width, settings.height};
+        if (!settings.cropToContent) return whole;
+        const PixelRect r = contentRect(mesh.vertices(), clip, settings.width, settings.height, kRing);
+        return r.empty() ? PixelRect{0, 0, 1, 1} : r;
     }
 
     // Every visible primitive into one buffer, remembering slices; translucent
@@ -269,20 +319,14 @@ struct Renderer::Impl {
                          [](const DrawItem& a, const DrawItem& b) { return a.viewDepth > b.viewDepth; });
     }
 
-    void drawScene(const DrawList& frame, const std::vector<DrawItem>& opaque,
-                   const std::vector<DrawItem>& translucent) {
-        const int w = settings.width, h = settings.height;
-        const glm::dmat4 viewFromWorld =
-            math::lookAtGuarded(frame.camera.eye, frame.camera.target, frame.camera.upHint);
-        // Drawn upside down (clip y negated), so glReadPixels, which returns
-        // rows bottom-up, gives the picture's rows top-down with no flip
-        // pass; the mirror turns front faces clockwise on screen.
-        const glm::dmat4 flipY(glm::dvec4(1, 0, 0, 0), glm::dvec4(0, -1, 0, 0), glm::dvec4(0, 0, 1, 0), glm::dvec4(0, 0, 0, 1));
-        const glm::mat4 clip(flipY * clipFromWorld(frame.camera, static_cast<double>(w) / h));
-        const glm::mat4 view(viewFromWorld);
+    // Draws the `drawn` part of the frame into the framebuffers' corner: the
+    // whole frame's viewport, moved so that part's corner lands there.
+    void drawScene(const DrawList& frame, const glm::mat4& clip, const PixelRect& drawn,
+                   const std::vector<DrawItem>& opaque, const std::vector<DrawItem>& translucent) {
+        const glm::mat4 view(math::lookAtGuarded(frame.camera.eye, frame.camera.target, frame.camera.upHint));
 
         glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo);
-        glViewport(0, 0, w, h);
+        glViewport(-drawn.x0, -drawn.y0, settings.width, settings.height);
         glClearColor(frame.background.r, frame.background.g, frame.background.b, 1.0f);
         glClearDepth(1.0);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -351,25 +395,38 @@ struct Renderer::Impl {
     GLsizei verticesSinceFinish = 0;
 
     // Averages the samples into the single-sample buffer that is read back.
-    void resolve() {
-        const int w = settings.width, h = settings.height;
+    void resolve(const PixelRect& drawn) {
+        const int w = drawn.width(), h = drawn.height();
         glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFbo);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo);
         glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     }
 
-    // Reads the resolved picture back into `image` (its storage reused when
-    // the size fits), rows top to bottom.
-    void readBack(ImageRGBA8& image) {
+    // Reads the drawn part back into its place in `image` (storage reused
+    // when the size fits), rows top to bottom, and fills the rest with the
+    // background.
+    void readBack(const PixelRect& drawn, ImageRGBA8& image) {
         const int w = settings.width, h = settings.height;
         // One sample needs no resolve: read what was drawn.
         glBindFramebuffer(GL_READ_FRAMEBUFFER, samples > 1 ? resolveFbo : msaaFbo);
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glPixelStorei(GL_PACK_ROW_LENGTH, w);
         if (image.width() != w || image.height() != h) image = ImageRGBA8(w, h);
         // The frame was drawn upside down: its bottom-up rows are the
         // picture's, top-down.
-        glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, image.data());
+        std::uint8_t* corner = image.data() + static_cast<std::size_t>(drawn.y0) * image.rowBytes() +
+                               4 * static_cast<std::size_t>(drawn.x0);
+        glReadPixels(0, 0, drawn.width(), drawn.height(), GL_RGBA, GL_UNSIGNED_BYTE, corner);
         checkGl("reading back the frame");
+        if (drawn == PixelRect{0, 0, w, h}) return;
+        // A pixel of the background ring on a side that stops short of the
+        // frame's edge: the clear colour exactly as GL stored it.
+        Rgba8 background;
+        if (drawn.x0 > 0) background = image.at(drawn.x0, drawn.y0);
+        else if (drawn.x1 < w) background = image.at(drawn.x1 - 1, drawn.y0);
+        else if (drawn.y0 > 0) background = image.at(drawn.x0, drawn.y0);
+        else background = image.at(drawn.x0, drawn.y1 - 1);
+        fillOutside(image, drawn, background);
     }
 };
 

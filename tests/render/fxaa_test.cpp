@@ -106,6 +106,39 @@ TEST(Fxaa, TheSamePictureGivesTheSameBytesAndAlphaStays) {
         for (int x = 0; x < kW; ++x) ASSERT_EQ(a.at(x, y).a, 255);
 }
 
+TEST(Fxaa, ARegionRingedByTheFlatOutsideGivesTheWholePassBytes) {
+    // A circle and a shallow edge ending a few pixels inside the region's
+    // border, whose searches along the edge run out of the region.
+    const auto inside = [](double x, double y) {
+        return std::hypot(x - 36, y - 22) < 9.3 || (x > 14 && x < 60 && y > 34 + 0.07 * x && y < 40);
+    };
+    ImageRGBA8 whole = aliased(inside), part = aliased(inside);
+    render::FxaaScratch s1, s2;
+    render::applyFxaa(whole, s1);
+    render::applyFxaa(part, s2, {12, 10, 62, 44});  // the shapes span x 14..60, y 12..40
+    EXPECT_EQ(part, whole);
+    EXPECT_NE(whole, aliased(inside));  // there was something to smooth
+}
+
+TEST(Fxaa, ARegionReadsAndWritesNothingOutsideIt) {
+    const auto inside = [](double x, double y) { return std::hypot(x - 36, y - 22) < 9.3; };
+    const PixelRect region{24, 10, 50, 36};
+    // Outside the region: stripes, which the pass must neither smooth nor see.
+    auto striped = [&](ImageRGBA8 img) {
+        for (int y = 0; y < kH; ++y)
+            for (int x = 0; x < kW; ++x)
+                if (x < region.x0 || x >= region.x1 || y < region.y0 || y >= region.y1)
+                    img.set(x, y, {static_cast<std::uint8_t>(x % 2 ? 0 : 255), 0, 0, 255});
+        return img;
+    };
+    ImageRGBA8 flat = aliased(inside), noisy = striped(aliased(inside));
+    render::FxaaScratch s1, s2;
+    render::applyFxaa(flat, s1, region);
+    render::applyFxaa(noisy, s2, region);
+    EXPECT_EQ(noisy, striped(flat));
+    EXPECT_NE(flat, aliased(inside));
+}
+
 TEST(Fxaa, TinyPicturesAreFine) {
     for (auto [w, h] : {std::pair{1, 1}, {1, 5}, {5, 1}, {2, 2}, {3, 2}}) {
         ImageRGBA8 img(w, h);
@@ -113,6 +146,7 @@ TEST(Fxaa, TinyPicturesAreFine) {
             for (int x = 0; x < w; ++x) img.set(x, y, {static_cast<std::uint8_t>((x + y) % 2 ? 255 : 0), 0, 0, 255});
         render::FxaaScratch scratch;
         render::applyFxaa(img, scratch);  // no read outside the picture (ASan)
+        render::applyFxaa(img, scratch, {-4, -4, w + 4, h + 4});  // a region past the picture is clipped to it
     }
 }
 

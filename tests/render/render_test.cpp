@@ -220,6 +220,86 @@ TEST(Renderer, SameFrameRendersIdentically) {
     EXPECT_TRUE(r.render(frame) == r.render(frame));
 }
 
+// Drawing only the part the shapes cover gives the picture of drawing every
+// pixel: the background exact, the shapes' edges the same but for the odd
+// pixel whose coverage a rounding in the moved viewport tips (about one in
+// two thousand edge pixels).
+TEST(Renderer, DrawingOnlyTheCoveredPartGivesTheWholePicture) {
+    constexpr int w = 192, h = 108;
+    const Color sky{0.13f, 0.57f, 0.91f};
+    struct Case {
+        const char* name;
+        DrawList frame;
+    };
+    std::vector<Case> cases;
+    {
+        DrawList f;  // a small arrow in the middle
+        f.background = sky;
+        f.camera.eye = {5, 4, 3};
+        f.primitives.push_back(ArrowPrim{{0, 0, 0}, glm::dvec3(0.5, 1, 1), 0.05, {kRed, 1.0}});
+        cases.push_back({"arrow", f});
+    }
+    {
+        DrawList f;  // opaque and translucent shapes running off the right edge
+        f.background = kWhite;
+        f.camera = frontCamera();
+        f.primitives.push_back(ConeSurfacePrim{{0.8, 0, -0.2}, {0, 0, 1}, {1, 0, 0}, 3.0, {kRed, 0.4}, {}});
+        f.primitives.push_back(PointPrim{{1.7, 0, 0.3}, 0.5, {{0.1f, 0.2f, 0.9f}, 1.0}});
+        cases.push_back({"off the edge", f});
+    }
+    {
+        DrawList f;  // a segment from beside the camera to far in front: the whole frame
+        f.background = sky;
+        f.camera = frontCamera();
+        f.primitives.push_back(SegmentPrim{{0.3, -7, 0.1}, {0.2, 3, -0.4}, 0.03, 0.0, {kRed, 1.0}});
+        f.primitives.push_back(PointPrim{{-0.5, 0, 0}, 0.3, {{0.1f, 0.6f, 0.2f}, 1.0}});
+        cases.push_back({"behind the eye", f});
+    }
+    {
+        DrawList f;  // nothing at all
+        f.background = sky;
+        cases.push_back({"empty", f});
+    }
+    for (const auto& [aa, samples] : {std::pair{render::AntiAliasing::Fxaa, 1}, {render::AntiAliasing::Multisample, 4},
+                                      {render::AntiAliasing::Multisample, 1}}) {
+        render::RenderSettings whole{w, h, samples, aa};
+        whole.cropToContent = false;
+        render::RenderSettings cropped = whole;
+        cropped.cropToContent = true;
+        render::Renderer full(context(), whole), part(context(), cropped);
+        for (const Case& c : cases) {
+            const ImageRGBA8 a = full.render(c.frame), b = part.render(c.frame);
+            const Rgba8 background = a.at(0, 0);
+            int shape = 0, differ = 0, differOnBackground = 0;
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    const bool isShape = a.at(x, y) != background;
+                    shape += isShape;
+                    differ += a.at(x, y) != b.at(x, y);
+                    // A pixel of background far from any shape pixel must match exactly.
+                    bool nearShape = false;
+                    for (int dy = -2; dy <= 2 && !nearShape; ++dy)
+                        for (int dx = -2; dx <= 2 && !nearShape; ++dx) {
+                            const int xx = std::clamp(x + dx, 0, w - 1), yy = std::clamp(y + dy, 0, h - 1);
+                            nearShape = a.at(xx, yy) != background;
+                        }
+                    differOnBackground += !nearShape && a.at(x, y) != b.at(x, y);
+                }
+            const std::string what = std::string(c.name) + ", samples " + std::to_string(samples);
+            EXPECT_EQ(differOnBackground, 0) << what;
+            EXPECT_LE(differ, 2 + shape / 200) << what << ": " << shape << " shape pixels";
+            if (std::string(c.name) != "empty") {
+                EXPECT_GT(shape, 100) << what;
+            }
+            if (HasFailure()) {
+                keepForInspection(a, "whole_" + what);
+                keepForInspection(b, "cropped_" + what);
+                return;
+            }
+        }
+    }
+}
+
 TEST(Renderer, RejectsBadSize) {
     EXPECT_THROW(render::Renderer(context(), {0, 10, 4}), cgem::InputError);
     EXPECT_THROW(render::Renderer(context(), {10, -1, 4}), cgem::InputError);

@@ -42,8 +42,13 @@ void markEdges(const std::uint8_t* __restrict row, const std::uint8_t* __restric
     edge[w - 1] = onEdge(row[w - 1], up[w - 1], down[w - 1], row[std::max(w - 2, 0)], row[w - 1]);
 }
 
+// Rounded half away from zero, as std::lround, without its libm call (a
+// percent of a render): the blend lies in [0, 255], where the fraction
+// v - trunc(v) is exact.
 std::uint8_t mixChannel(std::uint8_t a, std::uint8_t b, float t) {
-    return static_cast<std::uint8_t>(std::lround(static_cast<float>(a) + (static_cast<float>(b) - a) * t));
+    const float v = static_cast<float>(a) + (static_cast<float>(b) - a) * t;
+    const int whole = static_cast<int>(v);
+    return static_cast<std::uint8_t>(whole + (v - static_cast<float>(whole) >= 0.5f ? 1 : 0));
 }
 
 }  // namespace

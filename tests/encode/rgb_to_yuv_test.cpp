@@ -7,21 +7,38 @@
 #include <cmath>
 #include <cstdlib>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace cgem::encode {
 namespace {
 
+// The planes with a few bytes of padding after each row, as an AVFrame's
+// may have, holding a sentinel the conversion must not touch.
 struct Planes {
+    static constexpr int kPad = 3;
+    static constexpr std::uint8_t kSentinel = 0xA5;
     int w, h, cw, ch;
     std::vector<std::uint8_t> y, u, v;
     Planes(int width, int height)
-        : w(width), h(height), cw((width + 1) / 2), ch((height + 1) / 2), y(std::size_t(w) * h), u(std::size_t(cw) * ch),
-          v(std::size_t(cw) * ch) {}
+        : w(width), h(height), cw((width + 1) / 2), ch((height + 1) / 2), y(std::size_t(w + kPad) * h, kSentinel),
+          u(std::size_t(cw + kPad) * ch, kSentinel), v(std::size_t(cw + kPad) * ch, kSentinel) {}
     void convert(const ImageRGBA8& img, YuvMatrix m, ChromaSiting s) {
         std::uint8_t* planes[3] = {y.data(), u.data(), v.data()};
-        const int strides[3] = {w, cw, cw};
+        const int strides[3] = {w + kPad, cw + kPad, cw + kPad};
         rgbaToYuv420(img, m, s, planes, strides);
+    }
+    int luma(int x, int row) const { return y[std::size_t(row) * (w + kPad) + x]; }
+    int cb(int i, int j) const { return u[std::size_t(j) * (cw + kPad) + i]; }
+    int cr(int i, int j) const { return v[std::size_t(j) * (cw + kPad) + i]; }
+    bool paddingUntouched() const {
+        auto untouched = [](const std::vector<std::uint8_t>& plane, int width, int rows) {
+            for (int r = 0; r < rows; ++r)
+                for (int i = width; i < width + kPad; ++i)
+                    if (plane[std::size_t(r) * (width + kPad) + i] != kSentinel) return false;
+            return true;
+        };
+        return untouched(y, w, h) && untouched(u, cw, ch) && untouched(v, cw, ch);
     }
 };
 
@@ -38,6 +55,41 @@ void reference(double r, double g, double b, YuvMatrix m, double& y, double& cb,
     cr = 128 + 224 * (r / 255 - e) / (2 * (1 - kr));
 }
 
+// Every code of the conversion against the standards' formulas, and nothing
+// written past a row.
+void expectTheFormulas(const ImageRGBA8& img, YuvMatrix m, ChromaSiting s) {
+    const int w = img.width(), h = img.height();
+    Planes p(w, h);
+    p.convert(img, m, s);
+    const std::string where = std::to_string(w) + "x" + std::to_string(h) + (s == ChromaSiting::Left ? " left" : " centre");
+    int exactY = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const Rgba8 c = img.at(x, y);
+            double ry, rcb, rcr;
+            reference(c.r, c.g, c.b, m, ry, rcb, rcr);
+            ASSERT_LE(std::abs(p.luma(x, y) - ry), kHalfStep) << x << "," << y << " in " << where;
+            exactY += p.luma(x, y) == static_cast<int>(std::lround(ry));
+        }
+    EXPECT_GE(exactY, w * h * 99 / 100) << where;
+    for (int j = 0; j < p.ch; ++j)
+        for (int i = 0; i < p.cw; ++i) {
+            // The weighted average of the RGB around the sample.
+            double r = 0, g = 0, b = 0, total = 0;
+            for (int dy = 0; dy < 2; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const double weight = s == ChromaSiting::Left ? (dx == 0 ? 2 : 1) : (dx == -1 ? 0 : 1);
+                    const Rgba8 c = img.at(std::clamp(2 * i + dx, 0, w - 1), std::min(2 * j + dy, h - 1));
+                    r += weight * c.r, g += weight * c.g, b += weight * c.b, total += weight;
+                }
+            double ry, rcb, rcr;
+            reference(r / total, g / total, b / total, m, ry, rcb, rcr);
+            ASSERT_LE(std::abs(p.cb(i, j) - rcb), kHalfStep) << i << "," << j << " in " << where;
+            ASSERT_LE(std::abs(p.cr(i, j) - rcr), kHalfStep) << i << "," << j << " in " << where;
+        }
+    EXPECT_TRUE(p.paddingUntouched()) << where;
+}
+
 TEST(RgbToYuv, MatchesTheStandardsFormulasRoundedToTheNearestCode) {
     std::mt19937 rng(7);
     for (YuvMatrix m : {YuvMatrix::Bt709, YuvMatrix::Bt601})
@@ -47,36 +99,30 @@ TEST(RgbToYuv, MatchesTheStandardsFormulasRoundedToTheNearestCode) {
                 for (int y = 0; y < h; ++y)
                     for (int x = 0; x < w; ++x)
                         img.set(x, y, {std::uint8_t(rng()), std::uint8_t(rng()), std::uint8_t(rng()), 255});
-                Planes p(w, h);
-                p.convert(img, m, s);
-                int exactY = 0;
-                for (int y = 0; y < h; ++y)
-                    for (int x = 0; x < w; ++x) {
-                        const Rgba8 c = img.at(x, y);
-                        double ry, rcb, rcr;
-                        reference(c.r, c.g, c.b, m, ry, rcb, rcr);
-                        const int got = p.y[std::size_t(y) * w + x];
-                        ASSERT_LE(std::abs(got - ry), kHalfStep) << x << "," << y;
-                        exactY += got == static_cast<int>(std::lround(ry));
-                    }
-                EXPECT_GE(exactY, w * h * 99 / 100);
-                for (int j = 0; j < p.ch; ++j)
-                    for (int i = 0; i < p.cw; ++i) {
-                        // The weighted average of the RGB around the sample.
-                        double r = 0, g = 0, b = 0, total = 0;
-                        for (int dy = 0; dy < 2; ++dy)
-                            for (int dx = -1; dx <= 1; ++dx) {
-                                const double weight = s == ChromaSiting::Left ? (dx == 0 ? 2 : 1) : (dx == -1 ? 0 : 1);
-                                const Rgba8 c = img.at(std::clamp(2 * i + dx, 0, w - 1), std::min(2 * j + dy, h - 1));
-                                r += weight * c.r, g += weight * c.g, b += weight * c.b, total += weight;
-                            }
-                        double ry, rcb, rcr;
-                        reference(r / total, g / total, b / total, m, ry, rcb, rcr);
-                        ASSERT_LE(std::abs(p.u[std::size_t(j) * p.cw + i] - rcb), kHalfStep)
-                            << i << "," << j << " in " << w << "x" << h << (s == ChromaSiting::Left ? " left" : " centre");
-                        ASSERT_LE(std::abs(p.v[std::size_t(j) * p.cw + i] - rcr), kHalfStep) << i << "," << j;
-                    }
+                expectTheFormulas(img, m, s);
             }
+}
+
+// Runs of one colour at a row pair's ends are filled rather than computed:
+// the same codes, whatever the widths, the runs' ends and the pixels that
+// break them.
+TEST(RgbToYuv, FlatBackgroundGivesTheCodesOfComputingIt) {
+    std::mt19937 rng(11);
+    auto colour = [&] { return Rgba8{std::uint8_t(rng()), std::uint8_t(rng()), std::uint8_t(rng()), 255}; };
+    for (YuvMatrix m : {YuvMatrix::Bt709, YuvMatrix::Bt601})
+        for (ChromaSiting s : {ChromaSiting::Left, ChromaSiting::Center})
+            for (int w : {1, 2, 3, 7, 8, 9, 16, 17, 18, 33, 64, 67})
+                for (int h : {1, 2, 3, 6})
+                    for (int trial = 0; trial < 4; ++trial) {
+                        ImageRGBA8 img(w, h);
+                        const Rgba8 background = colour(), other = trial == 3 ? colour() : background;
+                        // Two backgrounds (left and right halves) in the last trial.
+                        for (int y = 0; y < h; ++y)
+                            for (int x = 0; x < w; ++x) img.set(x, y, 2 * x < w ? background : other);
+                        for (int n = 0; n < trial; ++n) img.set(int(rng() % w), int(rng() % h), colour());
+                        expectTheFormulas(img, m, s);
+                        if (HasFatalFailure()) return;
+                    }
 }
 
 TEST(RgbToYuv, WhiteBlackAndGreyAreTheirLimitedRangeCodes) {

@@ -190,7 +190,21 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
                                         if (pipeOutput == SIZE_MAX || k == pipeOutput)
                                             StopSignalsElsewhere::takeStopSignals();
                                     });
-    DrawList drawnFrame;  // the frame submitted last
+    // Two frames in flight: while GL draws one, this thread evaluates the
+    // next and finishes the one before (background, FXAA, overlays), so
+    // llvmpipe's threads and this one work at once.
+    DrawList drawnFrame;  // the frame drawn last, still to be read back and finished
+    double drawnAt = 0;
+    bool inFlight = false;
+    // Reads the frame in flight back, finishes it and hands it on; `next`, if
+    // any, is drawn in between, so GL draws it while the CPU finishes this one.
+    auto handOn = [&](const DrawList* next, double nextAt) {
+        ImageRGBA8& image = pipeline.nextBuffer();
+        const render::Renderer::DrawnPart part = atTime(drawnAt, [&] { return renderer.readBack(image); });
+        if (next) atTime(nextAt, [&] { renderer.draw(*next); });
+        atTime(drawnAt, [&] { renderer.finish(drawnFrame, image, part); });
+        pipeline.submit();
+    };
     long long drawn = 0;
     for (long long i = range.first; i <= range.last; ++i) {
         if (gStopSignal) throw Interrupted{gStopSignal};
@@ -203,16 +217,20 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
         }
         // In a hold the frame equals the one before: the same pixels, sent again.
         if (drawn == 0 || !(frame == drawnFrame)) {
-            ImageRGBA8& image = pipeline.nextBuffer();
-            atTime(t, [&] { renderer.renderInto(frame, image); });
-            pipeline.submit();
+            if (inFlight) handOn(&frame, t);
+            else atTime(t, [&] { renderer.draw(frame); });
             drawnFrame = std::move(frame);
+            drawnAt = t;
+            inFlight = true;
             ++drawn;
         } else {
+            if (inFlight) handOn(nullptr, 0);
+            inFlight = false;
             pipeline.repeat();
         }
         progress.update(i - range.first + 1);
     }
+    if (inFlight) handOn(nullptr, 0);
     try {
         pipeline.drain();
         // The outputs finish on this thread (a GIF's palette and encoding take

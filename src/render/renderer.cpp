@@ -232,7 +232,9 @@ struct Renderer::Impl {
         glDeleteProgram(program);
     }
 
-    void render(const DrawList& frame, ImageRGBA8& image) {
+    // Tessellates and draws the frame, and returns with llvmpipe drawing it
+    // on its own threads; readBack() waits for it.
+    void draw(const DrawList& frame) {
         std::vector<DrawItem> opaque, translucent;
         const glm::mat4 clip = clipMatrix(frame);
         PixelRect drawn;
@@ -255,9 +257,18 @@ struct Renderer::Impl {
             resolve(drawn);
             finishWhenMeasuring();
         }
+        glFlush();  // llvmpipe starts drawing now, not when read back
+        checkGl("drawing the frame");
+        drawnPart = drawn;
+    }
+    PixelRect drawnPart;  // of the frame draw() drew last
+
+    // The CPU's part of a frame read back: the background around the drawn
+    // part, FXAA, the overlays.
+    void finish(const DrawList& frame, ImageRGBA8& image, const PixelRect& drawn) {
         {
             StageClock clock(times, Stage::Readback);
-            readBack(drawn, image);
+            fillBackground(drawn, image);
         }
         if (settings.antiAliasing == AntiAliasing::Fxaa) {
             StageClock clock(times, Stage::AntiAlias);
@@ -403,9 +414,10 @@ struct Renderer::Impl {
     }
 
     // Reads the drawn part back into its place in `image` (storage reused
-    // when the size fits), rows top to bottom, and fills the rest with the
-    // background.
-    void readBack(const PixelRect& drawn, ImageRGBA8& image) {
+    // when the size fits), rows top to bottom.
+    PixelRect readBack(ImageRGBA8& image) {
+        StageClock clock(times, Stage::Readback);
+        const PixelRect drawn = drawnPart;
         const int w = settings.width, h = settings.height;
         // One sample needs no resolve: read what was drawn.
         glBindFramebuffer(GL_READ_FRAMEBUFFER, samples > 1 ? resolveFbo : msaaFbo);
@@ -418,6 +430,12 @@ struct Renderer::Impl {
                                4 * static_cast<std::size_t>(drawn.x0);
         glReadPixels(0, 0, drawn.width(), drawn.height(), GL_RGBA, GL_UNSIGNED_BYTE, corner);
         checkGl("reading back the frame");
+        return drawn;
+    }
+
+    // Fills `image` around the drawn part with the background.
+    static void fillBackground(const PixelRect& drawn, ImageRGBA8& image) {
+        const int w = image.width(), h = image.height();
         if (drawn == PixelRect{0, 0, w, h}) return;
         // A pixel of the background ring on a side that stops short of the
         // frame's edge: the clear colour exactly as GL stored it.
@@ -442,11 +460,25 @@ Renderer::~Renderer() = default;
 
 ImageRGBA8 Renderer::render(const DrawList& frame) {
     ImageRGBA8 image;
-    impl_->render(frame, image);
+    renderInto(frame, image);
     return image;
 }
 
-void Renderer::renderInto(const DrawList& frame, ImageRGBA8& image) { impl_->render(frame, image); }
+void Renderer::renderInto(const DrawList& frame, ImageRGBA8& image) {
+    draw(frame);
+    finish(frame, image, readBack(image));
+}
+
+void Renderer::draw(const DrawList& frame) { impl_->draw(frame); }
+
+Renderer::DrawnPart Renderer::readBack(ImageRGBA8& image) {
+    impl_->context.makeCurrent();
+    return {impl_->readBack(image)};
+}
+
+void Renderer::finish(const DrawList& frame, ImageRGBA8& image, const DrawnPart& part) {
+    impl_->finish(frame, image, part.rect);
+}
 
 int Renderer::samples() const { return impl_->samples; }
 

@@ -52,6 +52,20 @@ public:
     // size (a video's frames need no allocation each).
     void renderInto(const DrawList& frame, ImageRGBA8& image);
 
+    // renderInto() in three steps, so that the CPU's part of one frame runs
+    // while GL draws the next: draw() tessellates and submits a frame and
+    // returns while llvmpipe draws it on its own threads; readBack() waits
+    // for it and copies it into `image`; finish() completes that image on
+    // the CPU (background, FXAA, overlays) with the frame it was drawn
+    // from, also after the next frame's draw(). One frame at a time between
+    // draw() and readBack().
+    struct DrawnPart {
+        PixelRect rect;  // the part of the frame GL drew; the rest is background
+    };
+    void draw(const DrawList& frame);
+    DrawnPart readBack(ImageRGBA8& image);
+    void finish(const DrawList& frame, ImageRGBA8& image, const DrawnPart& part);
+
     int samples() const;  // MSAA samples actually in use
 
     // Asked between the steps of a frame (tessellating each shape, drawing

@@ -300,6 +300,31 @@ TEST(Renderer, DrawingOnlyTheCoveredPartGivesTheWholePicture) {
     }
 }
 
+// The steps a video's loop takes, the next frame drawn before the last one
+// is finished, give each frame's picture.
+TEST(Renderer, DrawingTheNextFrameBeforeFinishingThisOneChangesNeither) {
+    render::RenderSettings settings{kW, kH, 1, render::AntiAliasing::Fxaa};
+    render::Renderer r(context(), settings);
+    DrawList a, b;
+    a.background = kWhite;
+    a.camera = frontCamera();
+    a.primitives.push_back(PointPrim{{-0.9, 0, 0.3}, 0.3, {kRed, 1.0}});  // small, upper left
+    b.background = Color{0.2f, 0.3f, 0.4f};
+    b.camera = frontCamera();
+    b.primitives.push_back(DiskPrim{{0.4, 0, -0.2}, {0, -1, 0}, 0.7, {{0.9f, 0.8f, 0.1f}, 1.0}, {}});  // large, lower right
+    const ImageRGBA8 wantA = r.render(a), wantB = r.render(b);
+    ImageRGBA8 gotA, gotB;
+    r.draw(a);
+    const auto partA = r.readBack(gotA);
+    r.draw(b);
+    r.finish(a, gotA, partA);
+    const auto partB = r.readBack(gotB);
+    r.finish(b, gotB, partB);
+    EXPECT_TRUE(gotA == wantA);
+    EXPECT_TRUE(gotB == wantB);
+    EXPECT_FALSE(partA.rect == partB.rect);  // each finished by its own part
+}
+
 TEST(Renderer, RejectsBadSize) {
     EXPECT_THROW(render::Renderer(context(), {0, 10, 4}), cgem::InputError);
     EXPECT_THROW(render::Renderer(context(), {10, -1, 4}), cgem::InputError);

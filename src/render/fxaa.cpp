@@ -15,9 +15,16 @@ constexpr float kByte = 1.0f / 255.0f;
 // How far each step of the search along an edge goes, in pixels: near ends
 // are found exactly, far ones coarsely (at most 45 pixels away).
 constexpr int kSearchSteps[] = {1, 1, 1, 1, 1, 2, 2, 2, 2, 4, 8, 18};
+// The farthest a search goes: 1 + the steps after the first.
+constexpr int kSearchReach = [] {
+    int reach = 1;
+    for (std::size_t i = 1; i < std::size(kSearchSteps); ++i) reach += kSearchSteps[i];
+    return reach;
+}();
 
-// Luma in 8 bits (Rec. 601 weights / 256), as FXAA itself keeps it.
-void lumaOf(const std::uint8_t* __restrict rgba, std::uint8_t* __restrict luma, std::size_t pixels) {
+// Luma in 8 bits (Rec. 601 weights / 256), as FXAA itself keeps it. Integer
+// arithmetic: the AVX2 clone gives the same bytes.
+__attribute__((target_clones("avx2", "default"))) void lumaOf(const std::uint8_t* __restrict rgba, std::uint8_t* __restrict luma, std::size_t pixels) {
     for (std::size_t i = 0; i < pixels; ++i)
         luma[i] = static_cast<std::uint8_t>((77u * rgba[4 * i] + 150u * rgba[4 * i + 1] + 29u * rgba[4 * i + 2]) >> 8);
 }
@@ -69,11 +76,6 @@ void applyFxaa(ImageRGBA8& image, FxaaScratch& scratch, const PixelRect& region)
     for (int y = 0; y < h; ++y)
         lumaOf(px + static_cast<std::size_t>(y) * stride, &luma[static_cast<std::size_t>(y) * static_cast<std::size_t>(w)],
                static_cast<std::size_t>(w));
-    auto L = [&](int x, int y) {
-        x = std::clamp(x, 0, w - 1);
-        y = std::clamp(y, 0, h - 1);
-        return kByte * luma[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)];
-    };
     auto at = [&](int x, int y) { return static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x); };
     auto pixelAt = [&](int x, int y) { return static_cast<std::size_t>(y) * stride + 4 * static_cast<std::size_t>(x); };
 
@@ -120,9 +122,18 @@ void applyFxaa(ImageRGBA8& image, FxaaScratch& scratch, const PixelRect& region)
             const float gradient = 0.25f * std::max(gBefore, gAfter);
 
             // Luma halfway between this row (column) and the one across,
-            // `k` pixels along the edge.
+            // `k` pixels along the edge (clamped to the region, which only a
+            // pixel within the searches' reach of its edge needs).
+            const std::ptrdiff_t along = horizontal ? 1 : w;
+            const int position = horizontal ? x : y, extent = horizontal ? w : h;
+            const std::uint8_t* here = &luma[at(x, y)];
+            const std::uint8_t* there =
+                &luma[horizontal ? at(x, std::clamp(y + step, 0, h - 1)) : at(std::clamp(x + step, 0, w - 1), y)];
+            const bool withinReach = position >= kSearchReach && position + kSearchReach < extent;
             auto between = [&](int k) {
-                return horizontal ? 0.5f * (L(x + k, y) + L(x + k, y + step)) : 0.5f * (L(x, y + k) + L(x + step, y + k));
+                const std::ptrdiff_t offset =
+                    along * (withinReach ? k : std::clamp(position + k, 0, extent - 1) - position);
+                return 0.5f * (kByte * here[offset] + kByte * there[offset]);
             };
             int d1 = 1, d2 = 1;
             float end1 = between(-d1) - lLocal, end2 = between(d2) - lLocal;

@@ -16,10 +16,10 @@ constexpr int kW = 80, kH = 48;
 
 // A dark shape on white, drawn the way one sample per pixel draws it: a pixel
 // is dark when its centre is inside.
-ImageRGBA8 aliased(const std::function<bool(double, double)>& inside) {
-    ImageRGBA8 img(kW, kH);
-    for (int y = 0; y < kH; ++y)
-        for (int x = 0; x < kW; ++x) {
+ImageRGBA8 aliased(const std::function<bool(double, double)>& inside, int width = kW, int height = kH) {
+    ImageRGBA8 img(width, height);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
             const std::uint8_t v = inside(x + 0.5, y + 0.5) ? 20 : 255;
             img.set(x, y, {v, v, v, 255});
         }
@@ -108,35 +108,57 @@ TEST(Fxaa, TheSamePictureGivesTheSameBytesAndAlphaStays) {
 
 TEST(Fxaa, ARegionRingedByTheFlatOutsideGivesTheWholePassBytes) {
     // A circle and a shallow edge ending a few pixels inside the region's
-    // border, whose searches along the edge run out of the region.
-    const auto inside = [](double x, double y) {
-        return std::hypot(x - 36, y - 22) < 9.3 || (x > 14 && x < 60 && y > 34 + 0.07 * x && y < 40);
-    };
-    ImageRGBA8 whole = aliased(inside), part = aliased(inside);
-    render::FxaaScratch s1, s2;
-    render::applyFxaa(whole, s1);
-    render::applyFxaa(part, s2, {12, 10, 62, 44});  // the shapes span x 14..60, y 12..40
-    EXPECT_EQ(part, whole);
-    EXPECT_NE(whole, aliased(inside));  // there was something to smooth
+    // border, whose searches along the edge run out of the region; in a
+    // picture of the region's size and in one so large that the pixels far
+    // from its border search without clamping.
+    for (const int shift : {0, 60}) {
+        const auto inside = [shift](double x, double y) {
+            x -= shift, y -= shift;
+            return std::hypot(x - 36, y - 22) < 9.3 || (x > 14 && x < 160 && y > 34 + 0.03 * x && y < 42);
+        };
+        const int w = 172 + 2 * shift, h = kH + 2 * shift;
+        ImageRGBA8 whole = aliased(inside, w, h), part = aliased(inside, w, h);
+        render::FxaaScratch s1, s2;
+        render::applyFxaa(whole, s1);
+        // The shapes span x 14..160, y 12..42 (before the shift).
+        render::applyFxaa(part, s2, {12 + shift, 10 + shift, 162 + shift, 44 + shift});
+        EXPECT_EQ(part, whole) << "shift " << shift;
+        EXPECT_NE(whole, aliased(inside, w, h));  // there was something to smooth
+    }
 }
 
 TEST(Fxaa, ARegionReadsAndWritesNothingOutsideIt) {
-    const auto inside = [](double x, double y) { return std::hypot(x - 36, y - 22) < 9.3; };
-    const PixelRect region{24, 10, 50, 36};
-    // Outside the region: stripes, which the pass must neither smooth nor see.
-    auto striped = [&](ImageRGBA8 img) {
-        for (int y = 0; y < kH; ++y)
-            for (int x = 0; x < kW; ++x)
-                if (x < region.x0 || x >= region.x1 || y < region.y0 || y >= region.y1)
-                    img.set(x, y, {static_cast<std::uint8_t>(x % 2 ? 0 : 255), 0, 0, 255});
-        return img;
+    // A circle inside a small region; bands across regions wide and tall
+    // enough that their middle pixels search without clamping, whose edges'
+    // searches run to their full reach, out through the region's sides
+    // (where a search that missed its clamp would read outside the region's
+    // luma: ASan).
+    struct Case {
+        std::function<bool(double, double)> inside;
+        int width, height;
+        PixelRect region;
     };
-    ImageRGBA8 flat = aliased(inside), noisy = striped(aliased(inside));
-    render::FxaaScratch s1, s2;
-    render::applyFxaa(flat, s1, region);
-    render::applyFxaa(noisy, s2, region);
-    EXPECT_EQ(noisy, striped(flat));
-    EXPECT_NE(flat, aliased(inside));
+    const Case cases[] = {
+        {[](double x, double y) { return std::hypot(x - 36, y - 22) < 9.3; }, kW, kH, {24, 10, 50, 36}},
+        {[](double, double y) { return y > 20 && y < 27.5; }, 220, kH, {40, 8, 180, 40}},
+        {[](double x, double) { return x > 30 && x < 37.5; }, kW, 130, {8, 20, 70, 110}},  // the same, up and down
+    };
+    for (const Case& c : cases) {
+        // Outside the region: stripes, which the pass must neither smooth nor see.
+        auto striped = [&](ImageRGBA8 img) {
+            for (int y = 0; y < c.height; ++y)
+                for (int x = 0; x < c.width; ++x)
+                    if (x < c.region.x0 || x >= c.region.x1 || y < c.region.y0 || y >= c.region.y1)
+                        img.set(x, y, {static_cast<std::uint8_t>(x % 2 ? 0 : 255), 0, 0, 255});
+            return img;
+        };
+        ImageRGBA8 flat = aliased(c.inside, c.width, c.height), noisy = striped(flat);
+        render::FxaaScratch s1, s2;
+        render::applyFxaa(flat, s1, c.region);
+        render::applyFxaa(noisy, s2, c.region);
+        EXPECT_EQ(noisy, striped(flat)) << c.width;
+        EXPECT_NE(flat, aliased(c.inside, c.width, c.height));
+    }
 }
 
 TEST(Fxaa, TinyPicturesAreFine) {

@@ -100,9 +100,13 @@ TextBitmap Typesetter::layout(const std::vector<Run>& runs, double sizePx, int m
         if (auto it = impl_->memo.find(key); it != impl_->memo.end()) return it->second;
     }
     TextBitmap set = layoutUncached(runs, sizePx, marginPx);
+    if (marginPx > 0) {
+        set.halo = dilateByDisc(set, marginPx, 0, 0, set.width, set.height);
+        set.haloRadius = marginPx;
+    }
     // What an entry costs, counted the same way when making room and adding;
     // one larger than the whole memory is not kept.
-    const std::size_t entryBytes = set.coverage.size() + key.size() * sizeof(char32_t);
+    const std::size_t entryBytes = set.coverage.size() + set.halo.size() + key.size() * sizeof(char32_t);
     if (entryBytes > Impl::kMemoBytes) return set;
     std::lock_guard lock(impl_->memoMutex);
     if (impl_->memoBytes + entryBytes > Impl::kMemoBytes) {
@@ -259,15 +263,19 @@ void blendText(ImageRGBA8& image, const TextBitmap& text, int x0, int y0, Color 
     const int bx0 = std::max(0, -x0), bx1 = std::min(text.width, image.width() - x0);
     const int by0 = std::max(0, -y0), by1 = std::min(text.height, image.height() - y0);
     if (bx0 >= bx1 || by0 >= by1) return;
+    // The halo of the visible part: the bitmap's own, or dilated here.
+    const bool ownHalo = haloPx > 0 && text.haloRadius == haloPx && text.halo.size() == text.coverage.size();
     const std::vector<std::uint8_t> haloCov =
-        haloPx > 0 ? dilateByDisc(text, haloPx, bx0, by0, bx1, by1) : std::vector<std::uint8_t>();
-    const int haloW = bx1 - bx0;
+        haloPx > 0 && !ownHalo ? dilateByDisc(text, haloPx, bx0, by0, bx1, by1) : std::vector<std::uint8_t>();
+    auto haloAt = [&](int x, int y) {
+        return ownHalo ? text.halo[static_cast<size_t>(y) * text.width + x]
+                       : haloCov[static_cast<size_t>(y - by0) * (bx1 - bx0) + (x - bx0)];
+    };
     for (int y = by0; y < by1; ++y) {
         for (int x = bx0; x < bx1; ++x) {
             const int ix = x0 + x, iy = y0 + y;
             Rgba8 p = image.at(ix, iy);
-            const double ha =
-                haloPx > 0 ? haloCov[static_cast<size_t>(y - by0) * haloW + (x - bx0)] / 255.0 * opacity * 0.85 : 0.0;
+            const double ha = haloPx > 0 ? haloAt(x, y) / 255.0 * opacity * 0.85 : 0.0;
             if (ha > 0) p = blendOver(p, halo, ha);
             const double ta = text.at(x, y) / 255.0 * opacity;
             if (ta > 0) p = blendOver(p, color, ta);

@@ -21,6 +21,11 @@ struct TextBitmap {
     int originX = 0;    // pixel column of the pen's start
     int baselineY = 0;  // pixel row of the baseline
     std::vector<std::uint8_t> coverage;
+    // The coverage dilated by a disc of haloRadius (dilateByDisc over the
+    // whole bitmap), when layout() was asked for a margin: a label's halo,
+    // set once with its text rather than every frame it is drawn in.
+    int haloRadius = 0;
+    std::vector<std::uint8_t> halo;
     std::uint8_t at(int x, int y) const { return coverage[static_cast<size_t>(y) * width + x]; }
 };
 
@@ -42,8 +47,9 @@ public:
     static FontPaths defaultFonts();
 
     // Sets the runs at sizePx pixels per em. The bitmap has a margin of
-    // `marginPx` on every side (room for a halo). Remembers what it set
-    // (up to 32 MiB), so the same text at the same size is set once.
+    // `marginPx` on every side, filled by its halo of that radius (see
+    // TextBitmap::halo). Remembers what it set (up to 32 MiB), so the same
+    // text at the same size is set once.
     TextBitmap layout(const std::vector<Run>& runs, double sizePx, int marginPx = 0) const;
 
     // An upper bound on the size of layout()'s bitmap, from the glyphs'
@@ -66,8 +72,9 @@ private:
 std::vector<std::uint8_t> dilateByDisc(const TextBitmap& text, int radius, int x0, int y0, int x1, int y1);
 
 // Blends text into an image with its top-left at (x, y): first a halo of
-// `halo` colour `haloPx` wide (keeps labels legible over geometry), then the
-// text. `opacity` scales both.
+// `halo` colour `haloPx` wide (keeps labels legible over geometry; the
+// bitmap's own when it has one of that radius), then the text. `opacity`
+// scales both.
 void blendText(ImageRGBA8& image, const TextBitmap& text, int x, int y, Color color, Color halo, int haloPx,
                double opacity);
 

@@ -195,6 +195,25 @@ TEST(Halo, TextHalfOutsideTheImageBlendsAsTheVisiblePartOfAWholeOne) {
         }
 }
 
+TEST(Halo, ALabelsOwnHaloBlendsAsOneDilatedWhenDrawn) {
+    const text::Typesetter typesetter(text::Typesetter::defaultFonts());
+    const text::TextBitmap set = typesetter.layout(text::parseMarkup("**v**_⊥ = *θ*"), 22.0, 3);
+    ASSERT_EQ(set.haloRadius, 3);
+    text::TextBitmap bare = set;  // the same text with no halo of its own
+    bare.halo.clear();
+    bare.haloRadius = 0;
+    // Whole, hanging off the image's corner, and with another halo width.
+    for (auto [x, y, haloPx] : {std::array<int, 3>{6, 5, 3}, std::array<int, 3>{-9, -4, 3}, std::array<int, 3>{6, 5, 2}}) {
+        ImageRGBA8 a(90, 50), b(90, 50);
+        for (ImageRGBA8* im : {&a, &b})
+            for (int yy = 0; yy < 50; ++yy)
+                for (int xx = 0; xx < 90; ++xx) im->set(xx, yy, {40, 60, 80, 255});
+        text::blendText(a, set, x, y, {1, 0.2f, 0.1f}, {1, 1, 1}, haloPx, 0.9);
+        text::blendText(b, bare, x, y, {1, 0.2f, 0.1f}, {1, 1, 1}, haloPx, 0.9);
+        EXPECT_TRUE(a == b) << x << "," << y << " halo " << haloPx;
+    }
+}
+
 TEST(TextBound, IsNeverSmallerThanTheBitmapLayoutSets) {
     const text::Typesetter typesetter(text::Typesetter::defaultFonts());
     for (const char* markup : {"v", "**v**_⊥", "R(**v**) = **v**_∥ + cos *θ* **v**_⊥", "*x*^{n+1} a\\*b", "WWWWWW", "",

@@ -108,6 +108,7 @@ struct Renderer::Impl {
     GLuint msaaFbo = 0, msaaColor = 0, msaaDepth = 0;
     GLuint resolveFbo = 0, resolveColor = 0;
     int targetWidth = 0, targetHeight = 0;  // the framebuffers' size: the part of the frame drawn, rounded up
+    PixelRect drawnPart;                     // of the frame draw() drew last
     GLint locClipFromWorld = -1, locViewFromWorld = -1, locBaseColor = -1, locOpacity = -1, locTwoSided = -1;
     MeshBuilder mesh;
     FxaaScratch fxaaScratch;
@@ -261,7 +262,6 @@ struct Renderer::Impl {
         checkGl("drawing the frame");
         drawnPart = drawn;
     }
-    PixelRect drawnPart;  // of the frame draw() drew last
 
     // The CPU's part of a frame read back: the background around the drawn
     // part, FXAA, the overlays.
@@ -417,6 +417,7 @@ struct Renderer::Impl {
     // when the size fits), rows top to bottom.
     PixelRect readBack(ImageRGBA8& image) {
         StageClock clock(times, Stage::Readback);
+        context.makeCurrent();
         const PixelRect drawn = drawnPart;
         const int w = settings.width, h = settings.height;
         // One sample needs no resolve: read what was drawn.
@@ -471,10 +472,7 @@ void Renderer::renderInto(const DrawList& frame, ImageRGBA8& image) {
 
 void Renderer::draw(const DrawList& frame) { impl_->draw(frame); }
 
-Renderer::DrawnPart Renderer::readBack(ImageRGBA8& image) {
-    impl_->context.makeCurrent();
-    return {impl_->readBack(image)};
-}
+Renderer::DrawnPart Renderer::readBack(ImageRGBA8& image) { return {impl_->readBack(image)}; }
 
 void Renderer::finish(const DrawList& frame, ImageRGBA8& image, const DrawnPart& part) {
     impl_->finish(frame, image, part.rect);

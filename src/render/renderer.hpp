@@ -24,9 +24,10 @@ struct RenderSettings {
     int msaaSamples = 4;  // clamped to what the driver offers; 1 disables MSAA
     AntiAliasing antiAliasing = AntiAliasing::Multisample;  // Fxaa draws one sample (msaaSamples unused)
     // Draw with GL only the part of the frame the scene's shapes can cover
-    // and fill the rest with the background (content_rect.hpp): the same
-    // picture for much less clearing, drawing and reading back. Off, every
-    // pixel goes through GL (what tests compare against).
+    // and fill the rest with the background (content_rect.hpp): much less
+    // clearing, drawing and reading back for the same picture, but for the
+    // odd edge pixel whose coverage the moved viewport's rounding tips. Off,
+    // every pixel goes through GL (what tests compare against).
     bool cropToContent = true;
 };
 

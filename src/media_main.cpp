@@ -4,6 +4,7 @@
 #include "cli/process.hpp"
 
 int main(int argc, char** argv) {
+    cgem::cli::keepFreedHeapMemory();
     const auto media = cgem::cli::makeMediaCommands();
     return cgem::cli::runProcess(std::vector<std::string>(argv + 1, argv + argc), media.get());
 }

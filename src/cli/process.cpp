@@ -2,6 +2,7 @@
 
 #include "core/helper_paths.hpp"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -31,6 +32,20 @@ int runProcess(const std::vector<std::string>& args, MediaCommands* media) {
         if (code == 0) code = 1;
     }
     return code;
+}
+
+void keepFreedHeapMemory() {
+    // glibc's defaults raise the mmap threshold to the largest block freed so
+    // far and trim a heap whenever its free top passes twice that. A render
+    // frees and allocates big blocks all the time (x264 is closed and opened
+    // afresh on every keyframe-grid restart, with its frame threads), so the
+    // threads' arena heaps were made and unmapped again and again: 262 heaps of
+    // 64 MB in a 240-frame 720p render, each page faulted in anew. A fixed trim
+    // threshold also fixes the mmap threshold (128 KiB): big blocks get their
+    // own mappings, returned whole when freed, and the heaps stay. Measured on
+    // the cone sweep: 1080p60 peak RSS 680-730 -> 617 MB, 5-10 % less wall.
+    constexpr int kTrimThreshold = 1 << 30;
+    ::mallopt(M_TRIM_THRESHOLD, kTrimThreshold);
 }
 
 int execMedia(char** argv) {

@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -66,15 +67,25 @@ public:
         const std::size_t cells = static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_);
         std::vector<std::uint32_t> count(cells + 1, 0);
         auto inside = [&](glm::dvec2 p) { return p.x >= 0 && p.y >= 0 && p.x < cols_ * cell_ && p.y < rows_ * cell_; };
+        // Each sample's cell, worked out once for both passes (off screen
+        // covers nothing: kOffScreen).
+        std::size_t total = 0;
+        for (const ScreenStroke& st : strokes) total += st.samples.size();
+        std::vector<std::size_t> cellOf;
+        cellOf.reserve(total);
         for (const ScreenStroke& st : strokes)
-            for (glm::dvec2 p : st.samples)
-                if (inside(p)) ++count[index(p.x, p.y) + 1];  // off screen covers nothing
+            for (glm::dvec2 p : st.samples) {
+                const std::size_t cell = inside(p) ? index(p.x, p.y) : kOffScreen;
+                cellOf.push_back(cell);
+                if (cell != kOffScreen) ++count[cell + 1];
+            }
         for (std::size_t i = 1; i <= cells; ++i) count[i] += count[i - 1];
         start_ = count;
         samples_.resize(count[cells]);
+        std::size_t k = 0;
         for (std::size_t s = 0; s < strokes.size(); ++s)
             for (glm::dvec2 p : strokes[s].samples)
-                if (inside(p)) samples_[count[index(p.x, p.y)]++] = {p, static_cast<int>(s)};
+                if (const std::size_t cell = cellOf[k++]; cell != kOffScreen) samples_[count[cell]++] = {p, static_cast<int>(s)};
     }
     template <class Weight>
     double weigh(const Box& b, Weight&& weight) const {
@@ -104,6 +115,7 @@ private:
         return static_cast<std::size_t>(static_cast<int>(y / cell_)) * static_cast<std::size_t>(cols_) +
                static_cast<std::size_t>(x / cell_);
     }
+    static constexpr std::size_t kOffScreen = ~std::size_t{0};
     double cell_;
     int cols_, rows_;
     std::vector<std::uint32_t> start_;  // per cell, its first sample; one more at the end
@@ -162,10 +174,17 @@ std::vector<Candidate> candidatesFor(const LabelPrim& label, const ScreenPoint& 
     std::vector<Candidate> out;
     out.push_back({usual, 0.0});
     constexpr double kRingStepEm[3] = {0, 0.6, 1.4};  // how much farther out each ring is
-    for (int ring = 0; ring < 3; ++ring)
+    // Sixteen directions, a sixteenth of a turn apart (worked out once).
+    static const std::array<glm::dvec2, 16> kDirections = [] {
+        std::array<glm::dvec2, 16> d;
         for (int k = 0; k < 16; ++k) {
             const double angle = k * (3.14159265358979323846 / 8);
-            const glm::dvec2 u{std::cos(angle), std::sin(angle)};
+            d[static_cast<std::size_t>(k)] = {std::cos(angle), std::sin(angle)};
+        }
+        return d;
+    }();
+    for (int ring = 0; ring < 3; ++ring)
+        for (const glm::dvec2& u : kDirections) {
             const glm::dvec2 c = anchor.px + u * (boxReach(u, w, h) + gap + kRingStepEm[ring] * em);
             out.push_back({c, glm::length(c - usual) / em});
         }
@@ -314,18 +333,22 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
     auto choose = [&](std::size_t n) {
         Placing& p = placing[n];
         const int count = static_cast<int>(p.candidates.size());
-        std::vector<Cost> costs(p.candidates.size());
-        for (int c = 0; c < count; ++c) costs[static_cast<std::size_t>(c)] = cost(n, c);
         // Hysteresis: leaving a clear spot costs the full amount, so a label
         // stays put while it can; leaving a spot that has become blocked costs
         // little, so it does not stay over what it should avoid.
-        const double leaving = p.previous < 0                                             ? 0
-                               : costs[static_cast<std::size_t>(p.previous)].blocked <= 0 ? settings_.hysteresis
-                                                                                         : std::min(kLeavingBlocked, settings_.hysteresis);
+        const double leaving = p.previous < 0                   ? 0
+                               : cost(n, p.previous).blocked <= 0 ? settings_.hysteresis
+                                                                 : std::min(kLeavingBlocked, settings_.hysteresis);
         int best = 0;
         double bestCost = std::numeric_limits<double>::infinity();
         for (int c = 0; c < count; ++c) {
-            const double k = costs[static_cast<std::size_t>(c)].total() + (c == p.previous ? 0 : leaving);
+            // What covering things adds is never negative: a candidate whose
+            // stray and leaving alone cannot beat the best so far is not
+            // weighed (most of them, when the usual spot is clear). The
+            // choice is the one weighing them all would make.
+            const double leavingIt = c == p.previous ? 0 : leaving;
+            if (kStrayPerEm * p.candidates[static_cast<std::size_t>(c)].stray + leavingIt >= bestCost) continue;
+            const double k = cost(n, c).total() + leavingIt;
             if (k < bestCost) bestCost = k, best = c;  // ties: the earlier, so deterministic
         }
         p.chosen = best;

@@ -187,7 +187,8 @@ if(CGEM_BUILD_TESTS)
   cgem_tests(render cgem_render cgem_scene cgem_imageio)
   cgem_tests(encode cgem_encode PkgConfig::FFMPEG)
   cgem_tests(lint cgem_lint cgem_scene)
-  cgem_tests(sheet cgem_sheet cgem_imageio)
+  # OpenImageIO too: its own resize is the reference the sheet's resample is held to.
+  cgem_tests(sheet cgem_sheet cgem_imageio PkgConfig::OIIO)
   cgem_tests(cli cgem_cli_media cgem_imageio PkgConfig::FFMPEG)
   # The CLI tests decode what a render wrote with the encode tests' decoder.
   target_sources(test_cli PRIVATE tests/encode/video_test_support.cpp)

@@ -337,7 +337,7 @@ int cmdSheet(const std::vector<std::string>& inputs, const std::string& output, 
         items.push_back(sheetItem(input, layout.cellWidth, context, warnings));
     }
     const text::Typesetter typesetter(text::Typesetter::defaultFonts());
-    const ImageRGBA8 sheetImage = sheet::composeSheet(items, layout, typesetter, imagefiles::resizeImage);
+    const ImageRGBA8 sheetImage = sheet::composeSheet(items, layout, typesetter);
     if (gStopSignal) throw Interrupted{gStopSignal};
     imagefiles::writeStill(output, sheetImage);
     warnings.flush();

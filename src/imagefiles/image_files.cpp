@@ -17,7 +17,6 @@ namespace plugin = imageio::plugin;
 struct Plugin {
     plugin::WriteStillFn writeStill = nullptr;
     plugin::ReadImageFn readImage = nullptr;
-    plugin::ResizeImageFn resizeImage = nullptr;
 };
 
 // Loaded once, kept for the life of the process (OpenImageIO's own state
@@ -42,7 +41,6 @@ const Plugin& loaded() {
             };
             table.writeStill = reinterpret_cast<plugin::WriteStillFn>(find(plugin::kWriteStill));
             table.readImage = reinterpret_cast<plugin::ReadImageFn>(find(plugin::kReadImage));
-            table.resizeImage = reinterpret_cast<plugin::ResizeImageFn>(find(plugin::kResizeImage));
             return;
         }
         failure = std::string("image files need ") + plugin::kFileName + ", which could not be loaded" +
@@ -71,13 +69,6 @@ ImageRGBA8 readImage(const std::string& path) {
     ImageRGBA8 image;
     rethrow(loaded().readImage(path, image, error), error);
     return image;
-}
-
-ImageRGBA8 resizeImage(const ImageRGBA8& image, int width, int height) {
-    std::string error;
-    ImageRGBA8 out;
-    rethrow(loaded().resizeImage(image, width, height, out, error), error);
-    return out;
 }
 
 }  // namespace cgem::imagefiles

@@ -16,6 +16,5 @@ void load();
 
 void writeStill(const std::string& path, const ImageRGBA8& image);
 ImageRGBA8 readImage(const std::string& path);
-ImageRGBA8 resizeImage(const ImageRGBA8& image, int width, int height);
 
 }  // namespace cgem::imagefiles

@@ -14,11 +14,9 @@ enum Result : int { kOk = 0, kInputError = 1, kRuntimeError = 2 };
 
 using WriteStillFn = int (*)(const std::string& path, const ImageRGBA8& image, std::string& error);
 using ReadImageFn = int (*)(const std::string& path, ImageRGBA8& image, std::string& error);
-using ResizeImageFn = int (*)(const ImageRGBA8& image, int width, int height, ImageRGBA8& out, std::string& error);
 
 inline constexpr const char* kFileName = "cgem-imageio.so";
 inline constexpr const char* kWriteStill = "cgem_imageio_write_still";
 inline constexpr const char* kReadImage = "cgem_imageio_read_image";
-inline constexpr const char* kResizeImage = "cgem_imageio_resize_image";
 
 }  // namespace cgem::imageio::plugin

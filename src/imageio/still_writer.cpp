@@ -5,8 +5,6 @@
 #include "core/limits.hpp"
 
 #include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
 namespace cgem::imageio {
@@ -65,21 +63,6 @@ ImageRGBA8 readImage(const std::string& path) {
             image.set(x, y, c);
         }
     return image;
-}
-
-ImageRGBA8 resizeImage(const ImageRGBA8& image, int width, int height) {
-    const OIIO::ImageSpec from(image.width(), image.height(), 4, OIIO::TypeDesc::UINT8);
-    // An ImageBuf wraps only writable memory, so it wraps a copy of the caller's pixels.
-    ImageRGBA8 source = image;
-    const OIIO::ImageBuf src(from, source.data());
-    OIIO::ImageBuf dst(OIIO::ImageSpec(width, height, 4, OIIO::TypeDesc::UINT8));
-    if (!OIIO::ImageBufAlgo::resize(dst, src))
-        throw RuntimeError("OpenImageIO could not resize an image to " + std::to_string(width) + "x" +
-                           std::to_string(height) + ": " + dst.geterror());
-    ImageRGBA8 out(width, height);
-    if (!dst.get_pixels(OIIO::ROI(0, width, 0, height, 0, 1, 0, 4), OIIO::TypeDesc::UINT8, out.data()))
-        throw RuntimeError("OpenImageIO could not read back a resized image: " + dst.geterror());
-    return out;
 }
 
 }  // namespace cgem::imageio

@@ -17,8 +17,4 @@ void writeStill(const std::string& path, const ImageRGBA8& image);
 // Refuses (InputError) an image larger than a frame may be.
 ImageRGBA8 readImage(const std::string& path);
 
-// The image scaled to width x height with OpenImageIO's filtered resize
-// (Lanczos when shrinking). Throws RuntimeError when OpenImageIO fails.
-ImageRGBA8 resizeImage(const ImageRGBA8& image, int width, int height);
-
 }  // namespace cgem::imageio

@@ -36,15 +36,8 @@ __attribute__((visibility("default"))) int cgem_imageio_read_image(const std::st
     return guarded(error, [&] { image = cgem::imageio::readImage(path); });
 }
 
-__attribute__((visibility("default"))) int cgem_imageio_resize_image(const cgem::ImageRGBA8& image, int width,
-                                                                     int height, cgem::ImageRGBA8& out,
-                                                                     std::string& error) {
-    return guarded(error, [&] { out = cgem::imageio::resizeImage(image, width, height); });
-}
-
 }  // extern "C"
 
 // The table's types and the definitions above must agree.
 static_assert(std::is_same_v<decltype(&cgem_imageio_write_still), WriteStillFn>);
 static_assert(std::is_same_v<decltype(&cgem_imageio_read_image), ReadImageFn>);
-static_assert(std::is_same_v<decltype(&cgem_imageio_resize_image), ResizeImageFn>);

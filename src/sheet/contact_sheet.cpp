@@ -1,5 +1,7 @@
 #include "sheet/contact_sheet.hpp"
 
+#include "sheet/resample.hpp"
+
 #include "core/error.hpp"
 #include "core/limits.hpp"
 #include "text/markup.hpp"
@@ -21,8 +23,7 @@ void paste(ImageRGBA8& dst, const ImageRGBA8& src, int x0, int y0) {
 
 }  // namespace
 
-ImageRGBA8 composeSheet(const std::vector<SheetItem>& items, const SheetLayout& k, const text::Typesetter& typesetter,
-                        const Resize& resize) {
+ImageRGBA8 composeSheet(const std::vector<SheetItem>& items, const SheetLayout& k, const text::Typesetter& typesetter) {
     if (items.empty()) throw InputError("a contact sheet needs at least one picture");
     if (k.columns < 1 || k.columns > 16) throw InputError("a contact sheet has 1..16 columns, got " + std::to_string(k.columns));
     if (k.cellWidth < 16 || k.cellWidth > 4096)
@@ -57,7 +58,7 @@ ImageRGBA8 composeSheet(const std::vector<SheetItem>& items, const SheetLayout& 
         const int left = k.gap + column * (k.cellWidth + k.gap);
         const SheetItem& item = items[i];
         const int h = scaledHeight(item.image, k.cellWidth);
-        paste(out, resize(item.image, k.cellWidth, h), left, top);
+        paste(out, resample(item.image, k.cellWidth, h), left, top);
         // The caption, centred under the picture on the row's common line, set as plain text.
         const int pictureRowH = rowHeights[static_cast<std::size_t>(row)] - captionH;
         const std::vector<text::Run> runs{{text::decodeUtf8(item.caption), text::Style::Regular, text::Shift::Baseline}};

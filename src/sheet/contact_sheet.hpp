@@ -6,7 +6,6 @@
 #include "core/image.hpp"
 #include "text/typesetter.hpp"
 
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,13 +25,10 @@ struct SheetLayout {
     Color ink{0.15f, 0.15f, 0.15f};
 };
 
-// Scales a picture to width x height (imageio::resizeImage, or the media
-// commands' plugin-loaded one): the sheet itself reads and writes no files.
-using Resize = std::function<ImageRGBA8(const ImageRGBA8&, int width, int height)>;
-
+// Each picture is scaled to the cell width with sheet::resample.
 // Throws InputError for an empty list or a layout outside 1..16 columns and
 // 16..4096 pixels a cell, and when the sheet would be larger than a frame may be.
 ImageRGBA8 composeSheet(const std::vector<SheetItem>& items, const SheetLayout& layout,
-                        const text::Typesetter& typesetter, const Resize& resize);
+                        const text::Typesetter& typesetter);
 
 }  // namespace cgem::sheet

@@ -1,8 +1,8 @@
 // The contact sheet's grid: where each picture lands, at what size, with its
 // caption under it; and the filtered resize it uses.
 #include "core/error.hpp"
-#include "imageio/still_writer.hpp"
 #include "sheet/contact_sheet.hpp"
+#include "sheet/resample.hpp"
 
 #include <gtest/gtest.h>
 
@@ -36,7 +36,7 @@ TEST(ContactSheet, PicturesLandInTheirCellsScaledToTheCellWidth) {
     // 200x100 and 400x400 pictures: scaled to 100x50 and 100x100; the third starts row two.
     const std::vector<sheet::SheetItem> items = {
         {solid(200, 100, red), "one"}, {solid(400, 400, green), "two"}, {solid(100, 100, blue), "three"}};
-    const ImageRGBA8 s = sheet::composeSheet(items, k, typesetter(), imageio::resizeImage);
+    const ImageRGBA8 s = sheet::composeSheet(items, k, typesetter());
     const int captionH = 19;  // 1.6 em
     EXPECT_EQ(s.width(), 10 + 2 * (100 + 10));
     EXPECT_EQ(s.height(), 10 + (100 + captionH) + 10 + (100 + captionH) + 10);
@@ -61,19 +61,19 @@ TEST(ContactSheet, PicturesLandInTheirCellsScaledToTheCellWidth) {
 TEST(ContactSheet, BadLayoutsAreInputErrors) {
     const std::vector<sheet::SheetItem> one = {{solid(10, 10, {0, 0, 0, 255}), "x"}};
     sheet::SheetLayout k;
-    EXPECT_THROW(sheet::composeSheet({}, k, typesetter(), imageio::resizeImage), InputError);
+    EXPECT_THROW(sheet::composeSheet({}, k, typesetter()), InputError);
     k.columns = 0;
-    EXPECT_THROW(sheet::composeSheet(one, k, typesetter(), imageio::resizeImage), InputError);
+    EXPECT_THROW(sheet::composeSheet(one, k, typesetter()), InputError);
     k.columns = 4;
     k.cellWidth = 8;
-    EXPECT_THROW(sheet::composeSheet(one, k, typesetter(), imageio::resizeImage), InputError);
+    EXPECT_THROW(sheet::composeSheet(one, k, typesetter()), InputError);
     k.cellWidth = 4096;
     const std::vector<sheet::SheetItem> tall = {{solid(10, 100, {0, 0, 0, 255}), "x"}};  // 4096 x 40960
-    EXPECT_THROW(sheet::composeSheet(tall, k, typesetter(), imageio::resizeImage), InputError);
+    EXPECT_THROW(sheet::composeSheet(tall, k, typesetter()), InputError);
 }
 
-TEST(Resize, KeepsSolidColoursAndAveragesFineDetail) {
-    const ImageRGBA8 r = imageio::resizeImage(solid(64, 32, {10, 200, 90, 255}), 16, 8);
+TEST(Resample, KeepsSolidColoursAndAveragesFineDetail) {
+    const ImageRGBA8 r = sheet::resample(solid(64, 32, {10, 200, 90, 255}), 16, 8);
     ASSERT_EQ(r.width(), 16);
     ASSERT_EQ(r.height(), 8);
     for (int y = 0; y < 8; ++y)
@@ -85,7 +85,7 @@ TEST(Resize, KeepsSolidColoursAndAveragesFineDetail) {
             const std::uint8_t v = (x + y) % 2 ? 255 : 0;
             checker.set(x, y, {v, v, v, 255});
         }
-    const ImageRGBA8 g = imageio::resizeImage(checker, 16, 16);
+    const ImageRGBA8 g = sheet::resample(checker, 16, 16);
     for (int y = 2; y < 14; ++y)
         for (int x = 2; x < 14; ++x) EXPECT_NEAR(g.at(x, y).r, 128, 8) << x << "," << y;
 }

@@ -11,7 +11,8 @@
 #     floor       the ffmpeg program encoding cgem's own Y4M of the same frames with the
 #                 same x264 settings (preset medium, profile high, crf 18, 4 threads,
 #                 keyframe every 2 s): what encoding alone costs
-#     cgem/floor  wall of cgem over wall of the floor
+#     cgem/floor  wall (and CPU) of cgem over those of the floor run right after it:
+#                 the median over the interleaved pairs, and the pairs' range
 #     playback    wall over the video's duration
 #   start-up      `cgem --version`, `cgem check SCENE` (wall, peak RSS), and
 #                 `cgem render` of a 1-frame 64x48 scene (process start to exit)
@@ -71,14 +72,20 @@ for spec in $sizes; do
   rm -f "$tmp/frames.y4m"
   cw=$(field 1 <"$tmp/cgem.txt" | median); cc=$(field 2 <"$tmp/cgem.txt" | median); cm=$(field 3 <"$tmp/cgem.txt" | median)
   fw=$(field 1 <"$tmp/floor.txt" | median); fc=$(field 2 <"$tmp/floor.txt" | median); fm=$(field 3 <"$tmp/floor.txt" | median)
+  # The ratio of each pair run back to back, whose two halves saw the same
+  # phase of a noisy machine: their median, and their spread.
+  paste -d' ' "$tmp/cgem.txt" "$tmp/floor.txt" | awk '{printf "%.4f %.4f\n", $1 / $4, $2 / $5}' >"$tmp/pairs.txt"
+  rw=$(field 1 <"$tmp/pairs.txt" | median); rc=$(field 2 <"$tmp/pairs.txt" | median)
+  rlo=$(field 1 <"$tmp/pairs.txt" | sort -n | head -1); rhi=$(field 1 <"$tmp/pairs.txt" | sort -n | tail -1)
   echo "== ${size}@${fps}: $frames frames ($seconds s of video), H.264 crf 18 medium"
   sed -n 's/^  anti-aliasing:/  anti-aliasing:/p' "$tmp/timings"
   echo "  stages, ms per frame (one --timings run; GL finished after each stage):"
   awk '/^  (evaluate|tessellate|draw|antialias|readback|overlay|convert|encode) / {printf "    %-10s %7s\n", $1, $2}' "$tmp/timings"
-  awk -v n="$frames" -v s="$seconds" -v cw="$cw" -v cc="$cc" -v cm="$cm" -v fw="$fw" -v fc="$fc" -v fm="$fm" 'BEGIN {
+  awk -v n="$frames" -v s="$seconds" -v cw="$cw" -v cc="$cc" -v cm="$cm" -v fw="$fw" -v fc="$fc" -v fm="$fm" \
+      -v rw="$rw" -v rc="$rc" -v rlo="$rlo" -v rhi="$rhi" -v runs="$runs" 'BEGIN {
     printf "  cgem   %6.2f s wall  %6.2f s CPU  %5d MB peak RSS  %6.1f frames/s  %5.2fx playback\n", cw, cc, cm, n / cw, cw / s
     printf "  floor  %6.2f s wall  %6.2f s CPU  %5d MB peak RSS  %6.1f frames/s\n", fw, fc, fm, n / fw
-    printf "  cgem / floor = %.2f (wall), %.2f (CPU)\n", cw / fw, cc / fc
+    printf "  cgem / floor = %.2f (wall), %.2f (CPU): medians over the %d pairs (wall %.2f-%.2f)\n", rw, rc, runs, rlo, rhi
   }'
   echo
 done

@@ -43,7 +43,8 @@ void keepFreedHeapMemory() {
     // 64 MB in a 240-frame 720p render, each page faulted in anew. A fixed trim
     // threshold also fixes the mmap threshold (128 KiB): big blocks get their
     // own mappings, returned whole when freed, and the heaps stay. Measured on
-    // the cone sweep: 1080p60 peak RSS 680-730 -> 617 MB, 5-10 % less wall.
+    // the cone sweep: 1080p60 peak RSS 650-730 -> 603-618 MB, steady from run
+    // to run; wall and CPU the same within the noise.
     constexpr int kTrimThreshold = 1 << 30;
     ::mallopt(M_TRIM_THRESHOLD, kTrimThreshold);
 }

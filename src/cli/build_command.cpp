@@ -37,7 +37,7 @@ constexpr const char* kPageName = "index.html";
 
 struct Output {
     fs::path file;  // where the child writes it
-    std::vector<std::string> arguments;  // what its render adds for it ("-o", "h264:PATH"); none for a still
+    std::vector<std::string> arguments;  // what its job adds for it: a render's ("-o", "h264:PATH"), a still's SCENE[@T]
     ManifestEntry entry;  // what the manifest will say (sha256 and bytes once made)
     std::size_t job = 0;  // which render makes it
     std::string reason;   // why it is rendered; empty: skipped
@@ -281,6 +281,23 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
     std::vector<long long> jobFrames;  // for the order: longest first
     std::vector<fs::path> sheetScenes, sheetFigures;
     std::string sheetInputsKey;
+    // The figures, and the posters, are each one `still` of several scenes
+    // (into figures/ and posters/): one process loads the image plugin, some
+    // 0.4 s of a still's 0.9, for all of them. Made when the first asks.
+    std::optional<std::size_t> figures, posters;
+    auto stillsJob = [&](std::optional<std::size_t>& job, const std::vector<std::string>& options, const char* dir) {
+        if (!job) {
+            job = jobs.size();
+            build::Job still{{self.string(), "still"}};
+            still.argv.insert(still.argv.end(), options.begin(), options.end());
+            still.argv.insert(still.argv.end(), {"-o", (outDir / dir).string() + "/"});
+            jobs.push_back(still);
+            jobFrames.push_back(1);
+        }
+        return *job;
+    };
+    auto figureJob = [&] { return stillsJob(figures, {"--aa", "msaa"}, "figures"); };
+    auto posterJob = [&] { return stillsJob(posters, frameArgs(options.fo), "posters"); };
     for (const fs::path& scenePath : scenes) {
         const std::string bytes = readFile(scenePath);
         scene::Scene sc = scene::loadSceneString(bytes, scenePath.string(), [](const std::string&) {});
@@ -317,9 +334,8 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
             // Print figures are single frames: MSAA's finer edges cost nothing that matters.
             const std::vector<std::string> how = {"still", "--aa", "msaa"};
             addOutput(file, "png", "figure", how, sc.settings, 1);
-            outputs.back().job = jobs.size();
-            jobs.push_back({{self.string(), "still", scenePath.string(), "--aa", "msaa", "-o", file.string()}});
-            jobFrames.push_back(1);
+            outputs.back().job = figureJob();
+            outputs.back().arguments = {scenePath.string()};
             sheetFigures.push_back(file);
             sheetInputsKey += outputs.back().entry.key;
             continue;
@@ -368,12 +384,8 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
             for (const std::string& a : frameArgs(options.fo)) how.push_back(a);
             addOutput(file, "png", "poster", how, sc.settings, 1);
             outputs.back().entry.durationSec = 0;
-            outputs.back().job = jobs.size();
-            build::Job still{{self.string(), "still", scenePath.string(), "--time", time}};
-            for (const std::string& a : frameArgs(options.fo)) still.argv.push_back(a);
-            still.argv.insert(still.argv.end(), {"-o", file.string()});
-            jobs.push_back(still);
-            jobFrames.push_back(1);
+            outputs.back().job = posterJob();
+            outputs.back().arguments = {scenePath.string() + "@" + time};
         }
         sheetScenes.push_back(scenePath);
         sheetInputsKey += sceneKey;
@@ -419,14 +431,13 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
         o.reason = whyRender(o, manifest.find(o.entry.path), options.force);
         if (!o.reason.empty()) jobNeeded[o.job] = true;
     }
-    // A render writes only the outputs that are needed (a video and its
-    // captions ask for the same -o once).
+    // A job makes only the outputs that are needed: a render's -o, a
+    // still's scene (a video and its captions ask for the same -o once).
     for (const Output& o : outputs) {
         if (o.reason.empty() || o.arguments.empty()) continue;
         std::vector<std::string>& argv = jobs[o.job].argv;
-        bool present = false;
-        for (std::size_t i = 0; i + 1 < argv.size(); ++i) present = present || (argv[i] == "-o" && argv[i + 1] == o.arguments[1]);
-        if (!present) argv.insert(argv.end(), o.arguments.begin(), o.arguments.end());
+        if (std::search(argv.begin(), argv.end(), o.arguments.begin(), o.arguments.end()) == argv.end())
+            argv.insert(argv.end(), o.arguments.begin(), o.arguments.end());
     }
     // The sheet waits for the figures: it runs after everything else.
     std::vector<std::size_t> order;

@@ -16,6 +16,7 @@
 #include "scene/load_yaml.hpp"
 #include "scene/numbers.hpp"
 
+#include <cctype>
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -208,6 +209,23 @@ int cmdMatrix(const std::string& axisText, const std::string& angleText, bool js
     return 0;
 }
 
+// Scene errors already start with where they are: the scene's path, or
+// FILE:LINE:COLUMN (any of the scenes a still or sheet was given).
+bool saysWhere(const std::string& msg, const std::string& scenePath) {
+    if (!scenePath.empty() && msg.rfind(scenePath, 0) == 0) return true;
+    const std::size_t error = msg.find(": error: ");
+    if (error == std::string::npos) return false;
+    // ...:LINE:COLUMN just before it.
+    std::size_t end = error;
+    for (int field = 0; field < 2; ++field) {
+        std::size_t start = end;
+        while (start > 0 && std::isdigit(static_cast<unsigned char>(msg[start - 1]))) --start;
+        if (start == end || start == 0 || msg[start - 1] != ':') return false;
+        end = start - 1;
+    }
+    return end > 0;
+}
+
 }  // namespace
 
 // ---- plan -----------------------------------------------------------------
@@ -308,8 +326,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         if (*plan) return cmdPlan(scenePath, planChunksWanted, json, fo, out, err);
     } catch (const InputError& e) {
         const std::string msg = e.what();
-        // Scene errors already start with file:line:column.
-        err << (msg.rfind(scenePath, 0) == 0 && !scenePath.empty() ? "" : "cgem: error: ") << terminalSafe(msg) << "\n";
+        err << (saysWhere(msg, scenePath) ? "" : "cgem: error: ") << terminalSafe(msg) << "\n";
         return 2;
     } catch (const Interrupted& i) {
         return reportInterrupted(err, i.signal);

@@ -269,29 +269,84 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
 
 // ---- still ----------------------------------------------------------------
 
-int cmdStill(const std::string& scenePath, std::optional<double> time, const std::string& output, const FrameOptions& fo,
-             std::ostream& err) {
+// SCENE, or SCENE@SECONDS / SCENE@end (the still's and the sheet's inputs):
+// a path that names a file is taken whole, '@' and all.
+struct SceneAt {
+    std::string path;
+    std::optional<std::string> when;  // what followed the last '@'
+};
+
+SceneAt splitSceneAt(const std::string& input) {
+    const std::size_t at = input.rfind('@');
+    std::error_code ec;
+    if (at == std::string::npos || std::filesystem::is_regular_file(input, ec)) return {input, std::nullopt};
+    return {input.substr(0, at), input.substr(at + 1)};
+}
+
+// The time SCENE@T asks for, within the scene; `fallback` without one.
+double timeOf(const SceneAt& s, const std::string& input, const scene::Scene& sc, double fallback) {
+    double t = fallback;
+    if (s.when) {
+        if (*s.when == "end") t = sc.settings.durationSec;
+        else if (!scene::parseNumber(*s.when, t)) throw InputError(input + ": expected SCENE@SECONDS or SCENE@end");
+    }
+    return checkedTime(t, sc.settings);
+}
+
+int cmdStill(const std::vector<std::string>& inputs, std::optional<double> time, const std::string& output,
+             const FrameOptions& fo, std::ostream& err) {
     WarningPrinter warnings(err);
-    scene::Scene sc = loadScene(scenePath, warnings);
-    applyFrameOptions(fo, sc.settings);
-    // Without --time: the end of the scene, where a figure settles.
-    const double timeSec = checkedTime(time.value_or(sc.settings.durationSec), sc.settings);
-    const render::RenderSettings rs = renderSettingsFor(fo, sc.settings.width, sc.settings.height);
-    render::checkBufferBudget(rs);
-    imagefiles::load();  // before the frame is drawn
+    // Several scenes go into a directory, DIR/NAME.png each, in one process:
+    // the GL context and the image plugin (some 0.4 s to load) serve them all.
+    std::error_code ec;
+    const bool intoDirectory = (!output.empty() && output.back() == '/') || std::filesystem::is_directory(output, ec);
+    if (inputs.size() > 1 && !intoDirectory)
+        throw InputError("still: " + std::to_string(inputs.size()) + " scenes need -o DIR/ (each is written to DIR/NAME.png), not " + output);
+    struct Still {
+        scene::Scene sc;
+        double timeSec;
+        std::string file;
+    };
+    // Every scene is read and checked before any is drawn: a mistake in the
+    // last one fails in milliseconds.
+    std::vector<Still> stills;
+    std::set<std::string> files;
+    for (const std::string& input : inputs) {
+        const SceneAt s = splitSceneAt(input);
+        scene::Scene sc = loadScene(s.path, warnings);
+        applyFrameOptions(fo, sc.settings);
+        // Without a time: the end of the scene, where a figure settles.
+        const double t = timeOf(s, input, sc, time.value_or(sc.settings.durationSec));
+        render::checkBufferBudget(renderSettingsFor(fo, sc.settings.width, sc.settings.height));
+        std::string file = output;
+        if (intoDirectory) {
+            file = (std::filesystem::path(output) / (std::filesystem::path(s.path).stem().string() + ".png")).string();
+            if (!files.insert(file).second) throw InputError("still: two scenes would both write " + file);
+        }
+        stills.push_back({std::move(sc), t, std::move(file)});
+    }
+    if (intoDirectory) {
+        std::filesystem::create_directories(output, ec);
+        if (ec) throw RuntimeError("still: cannot create " + output + ": " + ec.message());
+    }
+    imagefiles::load();  // before the frames are drawn
     SignalGuard signals;
     auto context = render::createOffscreenContext();
-    const auto typesetter = typesetterFor(sc);
-    render::Renderer renderer(*context, rs, typesetter.get());
-    renderer.stopWhen([] { return gStopSignal != 0; });
-    const DrawList frame = FrameSource(sc, sc.settings.width, sc.settings.height, typesetter.get(), warnings.sink())
-                               .at(timeSec);
-    const ImageRGBA8 image = atTime(timeSec, [&] { return renderer.render(frame); });
-    if (gStopSignal) throw Interrupted{gStopSignal};  // asked to stop: write nothing
-    imagefiles::writeStill(output, image);
-    warnings.flush();
-    err << "wrote " << output << " (" << sc.settings.width << "x" << sc.settings.height << ", t = " << timeSec
-        << " s)\n";
+    for (const Still& still : stills) {
+        const scene::Scene& sc = still.sc;
+        const render::RenderSettings rs = renderSettingsFor(fo, sc.settings.width, sc.settings.height);
+        const auto typesetter = typesetterFor(sc);
+        render::Renderer renderer(*context, rs, typesetter.get());
+        renderer.stopWhen([] { return gStopSignal != 0; });
+        const DrawList frame = FrameSource(sc, sc.settings.width, sc.settings.height, typesetter.get(), warnings.sink())
+                                   .at(still.timeSec);
+        const ImageRGBA8 image = atTime(still.timeSec, [&] { return renderer.render(frame); });
+        if (gStopSignal) throw Interrupted{gStopSignal};  // asked to stop: write nothing more
+        imagefiles::writeStill(still.file, image);
+        warnings.flush();
+        err << "wrote " << still.file << " (" << sc.settings.width << "x" << sc.settings.height << ", t = "
+            << still.timeSec << " s)\n";
+    }
     return 0;
 }
 
@@ -302,19 +357,12 @@ int cmdStill(const std::string& scenePath, std::optional<double> time, const std
 // the cell width, so the sheet's downscale keeps edges smooth.
 sheet::SheetItem sheetItem(const std::string& input, int cellWidth, std::unique_ptr<render::GlContext>& context,
                            WarningPrinter& warnings) {
-    const std::size_t at = input.rfind('@');
-    const std::string path = at == std::string::npos ? input : input.substr(0, at);
-    const std::string ext = std::filesystem::path(path).extension().string();
-    const std::string stem = std::filesystem::path(path).stem().string();
+    const SceneAt s = splitSceneAt(input);
+    const std::string ext = std::filesystem::path(s.path).extension().string();
+    const std::string stem = std::filesystem::path(s.path).stem().string();
     if (ext != ".yaml" && ext != ".yml") return {imagefiles::readImage(input), stem};
-    scene::Scene sc = loadScene(path, warnings);
-    double t = sc.settings.durationSec / 2;
-    if (at != std::string::npos) {
-        const std::string when = input.substr(at + 1);
-        if (when == "end") t = sc.settings.durationSec;
-        else if (!scene::parseNumber(when, t)) throw InputError(input + ": expected SCENE@SECONDS or SCENE@end");
-        t = checkedTime(t, sc.settings);
-    }
+    scene::Scene sc = loadScene(s.path, warnings);
+    const double t = timeOf(s, input, sc, sc.settings.durationSec / 2);
     const int w = std::min(sc.settings.width, 2 * cellWidth);
     const int h = std::max(1, static_cast<int>(std::lround(double(sc.settings.height) * w / sc.settings.width)));
     if (!context) context = render::createOffscreenContext();
@@ -387,10 +435,13 @@ public:
                            "Average bit rate instead of constant quality, e.g. 2500k or 2.5M (h264, hevc, vp9, av1, "
                            "msmpeg4v3, divx)");
 
-        still_ = app.add_subcommand("still", "Render one frame of a scene to an image (.png; .tif, .jpg and .exr work too)");
-        still_->add_option("scene", args.scenePath, "Scene file (YAML)")->required();
+        still_ = app.add_subcommand("still", "Render one frame of a scene to an image (.png; .tif, .jpg and .exr work too), "
+                                             "or of several scenes into a directory");
+        still_->add_option("scenes", stillScenes_, "Scene files (YAML); SCENE.yaml@T or @end gives one its own time")
+            ->required();
         still_->add_option("-t,--time", args.timeSec, "Time in seconds (default: the end of the scene, where figures settle)");
-        still_->add_option("-o,--output", stillOut_, "Output image")->required();
+        still_->add_option("-o,--output", stillOut_, "Output image; for several scenes a directory, DIR/: DIR/NAME.png each")
+            ->required();
         addFrameOptions(still_, args.fo, false);
 
         sheet_ = app.add_subcommand("sheet", "Put pictures in one grid, each captioned: image files, or scenes "
@@ -423,7 +474,7 @@ public:
 
     std::optional<int> runChosen(const ParsedArgs& args, std::ostream& out, std::ostream& err) override {
         if (*render_) return cmdRender(args.scenePath, outputs_, args.fo, timings_, progress_ == "json", framesRange_, err);
-        if (*still_) return cmdStill(args.scenePath, args.timeSec, stillOut_, args.fo, err);
+        if (*still_) return cmdStill(stillScenes_, args.timeSec, stillOut_, args.fo, err);
         if (*sheet_) return cmdSheet(sheetInputs_, sheetOut_, sheetLayout_, err);
         if (*build_) return cmdBuild(buildOptions_, out, err);
         if (*concat_) {
@@ -443,6 +494,7 @@ private:
     bool timings_ = false;
     std::string progress_ = "auto";
     std::string framesRange_;
+    std::vector<std::string> stillScenes_;
     std::string stillOut_;
     std::vector<std::string> sheetInputs_;
     std::string sheetOut_;

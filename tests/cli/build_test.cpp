@@ -153,6 +153,38 @@ TEST_F(Build, EditingOneSceneRendersThatSceneAndTheSheet) {
     EXPECT_EQ(bytesOf("out/turn.mp4"), turnBefore);
 }
 
+// The figures are drawn by one `still` of the scenes that need it, and so are
+// the posters: a figure or poster whose scene did not change is not drawn
+// (not even rewritten), and each is the still of its scene alone.
+TEST_F(Build, FiguresAndPostersAreDrawnTogetherButOnlyWhereTheyChanged) {
+    write("scenes/figure-other.yaml", sceneText("purple"));
+    ASSERT_EQ(build().code, 0);
+    const auto otherTime = fs::last_write_time(dir_ / "out/figures/figure-other.png");
+    const auto turnPosterTime = fs::last_write_time(dir_ / "out/posters/turn.png");
+    write("scenes/figure-still.yaml", sceneText("orange"));
+    write("scenes/spin.yaml", sceneText("orange"));
+    const BuildRun r = build();
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::map<std::string, std::string> v = verdicts(r.out);
+    EXPECT_EQ(v["figures/figure-still.png"], "render") << r.out;
+    EXPECT_EQ(v["figures/figure-other.png"], "unchanged") << r.out;
+    EXPECT_EQ(v["posters/spin.png"], "render") << r.out;
+    EXPECT_EQ(v["posters/turn.png"], "unchanged") << r.out;
+    EXPECT_EQ(fs::last_write_time(dir_ / "out/figures/figure-other.png"), otherTime);
+    EXPECT_EQ(fs::last_write_time(dir_ / "out/posters/turn.png"), turnPosterTime);
+    // The figure as `still --aa msaa` draws it, and the poster as `still --time` of the middle frame.
+    const std::string cgem = CGEM_BINARY, d = dir_.string();
+    ASSERT_EQ(std::system((cgem + " still '" + d + "/scenes/figure-still.yaml' --aa msaa -o '" + d + "/f.png' 2>/dev/null").c_str()), 0);
+    EXPECT_EQ(bytesOf("f.png"), bytesOf("out/figures/figure-still.png"));
+    const cgem::build::Manifest m = cgem::build::readManifest(dir_ / "out/manifest.json");
+    ASSERT_NE(m.find("spin.mp4"), nullptr);
+    char middle[40];
+    std::snprintf(middle, sizeof middle, "%.17g", static_cast<double>(m.find("spin.mp4")->frames / 2) / m.find("spin.mp4")->fps);
+    ASSERT_EQ(std::system((cgem + " still '" + d + "/scenes/spin.yaml' --time " + middle + " -o '" + d + "/p.png' 2>/dev/null").c_str()), 0);
+    EXPECT_EQ(bytesOf("p.png"), bytesOf("out/posters/spin.png"));
+    EXPECT_EQ(build("--check").code, 0);
+}
+
 TEST_F(Build, ChangingOneOutputsCodecRendersOnlyThatOutput) {
     write("scenes/spin.yaml", sceneText("red", "[out/spin.mp4, out/spin.avi]"));
     ASSERT_EQ(build().code, 0);

@@ -735,6 +735,59 @@ objects:
     for (int k = 0; k < 10; ++k) expectFrameIsTheStill(scene, k);
 }
 
+// Several scenes in one `still` go into a directory, DIR/NAME.png each, and
+// each is the picture `still` of that scene alone gives, at its own time
+// (SCENE@T), else --time, else its end.
+TEST_F(CliTest, SeveralScenesGoIntoADirectoryEachTheStillOfThatSceneAlone) {
+    const std::string a = write("a.yaml", kTinyScene);  // an arrow turning over 0.5 s
+    const std::string b = write("b.yaml", R"(cgem: 1
+settings: {size: [48, 48], fps: 10, duration: 1}
+values:
+  turn: {track: [[0, 0], [1, 90deg]]}
+objects:
+  - arrow: {to: {rotate: [0, 1, 0], axis: z, angle: turn}, color: red}
+)");
+    Result r = run({"still", a, b + "@0.2", "-o", path("both") + "/"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    ASSERT_EQ(run({"still", a, "-o", path("a.png")}).code, 0);
+    ASSERT_EQ(run({"still", b, "--time", "0.2", "-o", path("b.png")}).code, 0);
+    EXPECT_TRUE(cgem::imageio::readImage(path("both/a.png")) == cgem::imageio::readImage(path("a.png")));
+    EXPECT_TRUE(cgem::imageio::readImage(path("both/b.png")) == cgem::imageio::readImage(path("b.png")));
+    // --time for the scenes without one of their own; the pictures differ from the ends'.
+    ASSERT_EQ(run({"still", a, b + "@0.2", "--time", "0.3", "-o", path("mid") + "/"}).code, 0);
+    ASSERT_EQ(run({"still", a, "--time", "0.3", "-o", path("a3.png")}).code, 0);
+    EXPECT_TRUE(cgem::imageio::readImage(path("mid/a.png")) == cgem::imageio::readImage(path("a3.png")));
+    EXPECT_FALSE(cgem::imageio::readImage(path("mid/a.png")) == cgem::imageio::readImage(path("a.png")));
+    EXPECT_TRUE(cgem::imageio::readImage(path("mid/b.png")) == cgem::imageio::readImage(path("b.png")));
+    // An existing file is taken whole, '@' and all.
+    const std::string at = write("v@2.yaml", kTinyScene);
+    r = run({"still", at, "-o", path("v.png")});
+    EXPECT_EQ(r.code, 0) << r.err;
+}
+
+TEST_F(CliTest, SeveralStillsAreCheckedBeforeAnyIsDrawn) {
+    const std::string a = write("a.yaml", kTinyScene);
+    const std::string bad = write("bad.yaml", "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 1}\nobjects:\n  - arrow: {to: [1, 0]}\n");
+    Result r = run({"still", a, bad, "-o", path("out") + "/"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.err.rfind(bad + ":4:", 0), 0u) << "a located error needs no 'cgem: error:' before it: " << r.err;
+    EXPECT_FALSE(fs::exists(path("out/a.png"))) << "a scene was drawn before the last was read";
+    // Several scenes need a directory; two of one name cannot share it; a time must be one.
+    r = run({"still", a, a + "@0.1", "-o", path("x.png")});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.err.rfind("cgem: error: still: 2 scenes need -o DIR/", 0), 0u) << r.err;
+    fs::create_directories(path("other"));
+    const std::string twin = (fs::path(path("other")) / "a.yaml").string();
+    std::ofstream(twin) << kTinyScene;
+    r = run({"still", a, twin, "-o", path("out") + "/"});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("two scenes would both write"), std::string::npos) << r.err;
+    r = run({"still", a + "@soon", "-o", path("x.png")});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("a.yaml@soon: expected SCENE@SECONDS or SCENE@end"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("x.png")));
+}
+
 // --fps and --size reach the file: its header and its number of frames.
 TEST_F(CliTest, FpsAndSizeOverridesReachTheFilesHeaderAndFrameCount) {
     const std::string scene = write("tiny.yaml", kTinyScene);  // 64x48, 10 fps, 0.5 s

@@ -16,10 +16,10 @@
 #include "scene/load_yaml.hpp"
 #include "scene/numbers.hpp"
 
-#include <cctype>
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <iomanip>
 #include <optional>

@@ -304,6 +304,7 @@ int cmdStill(const std::vector<std::string>& inputs, std::optional<double> time,
         throw InputError("still: " + std::to_string(inputs.size()) + " scenes need -o DIR/ (each is written to DIR/NAME.png), not " + output);
     struct Still {
         scene::Scene sc;
+        render::RenderSettings rs;
         double timeSec;
         std::string file;
     };
@@ -317,13 +318,14 @@ int cmdStill(const std::vector<std::string>& inputs, std::optional<double> time,
         applyFrameOptions(fo, sc.settings);
         // Without a time: the end of the scene, where a figure settles.
         const double t = timeOf(s, input, sc, time.value_or(sc.settings.durationSec));
-        render::checkBufferBudget(renderSettingsFor(fo, sc.settings.width, sc.settings.height));
+        const render::RenderSettings rs = renderSettingsFor(fo, sc.settings.width, sc.settings.height);
+        render::checkBufferBudget(rs);
         std::string file = output;
         if (intoDirectory) {
             file = (std::filesystem::path(output) / (std::filesystem::path(s.path).stem().string() + ".png")).string();
             if (!files.insert(file).second) throw InputError("still: two scenes would both write " + file);
         }
-        stills.push_back({std::move(sc), t, std::move(file)});
+        stills.push_back({std::move(sc), rs, t, std::move(file)});
     }
     if (intoDirectory) {
         std::filesystem::create_directories(output, ec);
@@ -334,9 +336,8 @@ int cmdStill(const std::vector<std::string>& inputs, std::optional<double> time,
     auto context = render::createOffscreenContext();
     for (const Still& still : stills) {
         const scene::Scene& sc = still.sc;
-        const render::RenderSettings rs = renderSettingsFor(fo, sc.settings.width, sc.settings.height);
         const auto typesetter = typesetterFor(sc);
-        render::Renderer renderer(*context, rs, typesetter.get());
+        render::Renderer renderer(*context, still.rs, typesetter.get());
         renderer.stopWhen([] { return gStopSignal != 0; });
         const DrawList frame = FrameSource(sc, sc.settings.width, sc.settings.height, typesetter.get(), warnings.sink())
                                    .at(still.timeSec);

@@ -3,16 +3,26 @@
 #include "core/error.hpp"
 
 #include <algorithm>
-#include <atomic>
+#include <array>
 #include <cerrno>
+#include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <system_error>
 #include <fcntl.h>
+#include <sys/random.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace cgem {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+std::string errnoText(int err) { return std::error_code(err, std::generic_category()).message(); }
+
+}  // namespace
 
 std::string temporaryName(const std::string& base, const std::string& tag, const std::string& extension) {
     constexpr std::size_t kNameMax = 255;
@@ -22,7 +32,26 @@ std::string temporaryName(const std::string& base, const std::string& tag, const
     return "." + head + tail;
 }
 
-AtomicOutputPath::AtomicOutputPath(fs::path finalPath) : final_(std::move(finalPath)) {
+std::string unpredictableTag(const char* kind) {
+    std::array<std::uint8_t, 8> bytes{};
+    std::size_t got = 0;
+    while (got < bytes.size()) {
+        const ssize_t n = ::getrandom(bytes.data() + got, bytes.size() - got, 0);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) throw RuntimeError(std::string("cannot draw a random temporary name: getrandom: ") + errnoText(errno));
+        got += static_cast<std::size_t>(n);
+    }
+    std::string tag = kind;
+    char hex[3];
+    for (std::uint8_t b : bytes) {
+        std::snprintf(hex, sizeof hex, "%02x", b);
+        tag += hex;
+    }
+    return tag;
+}
+
+AtomicOutputPath::AtomicOutputPath(fs::path finalPath, SyncFunction sync)
+    : final_(std::move(finalPath)), sync_(sync ? std::move(sync) : SyncFunction(::fsync)) {
     fs::path dir = final_.parent_path();
     if (dir.empty()) dir = ".";
     std::error_code ec;
@@ -30,54 +59,71 @@ AtomicOutputPath::AtomicOutputPath(fs::path finalPath) : final_(std::move(finalP
         throw InputError("output directory does not exist: " + dir.string() + " (for " + final_.string() + ")");
     if (fs::is_directory(final_, ec))
         throw InputError("output path is a directory: " + final_.string());
-    static std::atomic<unsigned> counter{0};
-    // Keep the extension last so libraries that pick a format by name still can.
-    const std::string tag = ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-    temp_ = dir / temporaryName(final_.stem().string(), tag, final_.extension().string());
+    // A name that is taken (by chance, or planted) is never reused: draw again.
+    for (int attempt = 0; attempt < 16; ++attempt) {
+        // Keep the extension last so libraries that pick a format by name still can.
+        temp_ = dir / temporaryName(final_.stem().string(), unpredictableTag(), final_.extension().string());
+        // 0666 less the umask, as any new file the user makes.
+        fd_ = ::open(temp_.c_str(), O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+        if (fd_ >= 0) return;
+        if (errno != EEXIST) break;
+    }
+    const int err = errno;
+    const fs::path tried = temp_;
+    temp_.clear();
+    throw RuntimeError("cannot create a temporary file for " + final_.string() + ": " + tried.string() + ": " +
+                       errnoText(err));
 }
 
 AtomicOutputPath::~AtomicOutputPath() {
-    if (!committed_) {
-        std::error_code ec;
-        fs::remove(temp_, ec);
+    // Remove the temporary only while its name is still the file made here.
+    if (!committed_ && !temp_.empty()) {
+        struct stat written {}, named {};
+        if (fd_ < 0 || (::fstat(fd_, &written) == 0 && ::lstat(temp_.c_str(), &named) == 0 &&
+                        named.st_dev == written.st_dev && named.st_ino == written.st_ino))
+            ::unlink(temp_.c_str());
     }
+    if (fd_ >= 0) ::close(fd_);
 }
 
-void AtomicOutputPath::commit() {
-    std::error_code ec;
-    fs::rename(temp_, final_, ec);
-    if (ec) throw RuntimeError("cannot move " + temp_.string() + " to " + final_.string() + ": " + ec.message());
+void AtomicOutputPath::commit(const std::string& what) {
+    if (committed_) return;
+    auto failed = [&](const char* step, int err) {
+        return RuntimeError("cannot write " + (what.empty() ? std::string() : what + " ") + final_.string() + ": " + step +
+                            " " + temp_.string() + ": " + errnoText(err));
+    };
+    if (sync_(fd_) != 0 && errno != EINVAL) throw failed("fsync", errno);  // EINVAL: a file system that cannot sync (fine)
+    // The rename goes by name: the name must still be the file written
+    // through fd_, not something moved in under it since (which would land
+    // under the final name in its place).
+    struct stat written {}, named {};
+    if (::fstat(fd_, &written) != 0) throw failed("fstat", errno);
+    if (::lstat(temp_.c_str(), &named) != 0 || named.st_dev != written.st_dev || named.st_ino != written.st_ino)
+        throw RuntimeError("cannot write " + (what.empty() ? std::string() : what + " ") + final_.string() + ": " +
+                           temp_.string() + " was replaced by another file while it was written; nothing was moved");
+    const int fd = fd_;
+    fd_ = -1;
+    if (::close(fd) != 0) throw failed("close", errno);
+    if (::rename(temp_.c_str(), final_.c_str()) != 0)
+        throw RuntimeError("cannot move " + temp_.string() + " to " + final_.string() + ": " + errnoText(errno));
     committed_ = true;
 }
 
-void writeFileAtomically(const fs::path& path, const unsigned char* bytes, std::size_t size, const std::string& what) {
-    AtomicOutputPath out(path);
-    const std::string temp = out.tempPath().string();
-    auto failed = [&](const char* step) {
-        return RuntimeError("cannot write " + what + " " + path.string() + ": " + step + " " + temp + ": " +
-                            std::strerror(errno));
-    };
-    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-    if (fd < 0) throw failed("open");
+void writeFileAtomically(const fs::path& path, const unsigned char* bytes, std::size_t size, const std::string& what,
+                         SyncFunction sync) {
+    AtomicOutputPath out(path, std::move(sync));
     std::size_t done = 0;
     while (done < size) {
-        const ssize_t n = ::write(fd, bytes + done, size - done);
+        const ssize_t n = ::write(out.fd(), bytes + done, size - done);
         if (n < 0 && errno == EINTR) continue;
         if (n <= 0) {
-            if (n == 0) errno = ENOSPC;
-            const RuntimeError error = failed("write");
-            ::close(fd);
-            throw error;
+            const int err = n == 0 ? ENOSPC : errno;
+            throw RuntimeError("cannot write " + what + " " + path.string() + ": write " + out.tempPath().string() +
+                               ": " + errnoText(err));
         }
         done += static_cast<std::size_t>(n);
     }
-    if (::fsync(fd) != 0 && errno != EINVAL) {  // EINVAL: a file system that cannot sync (fine)
-        const RuntimeError error = failed("fsync");
-        ::close(fd);
-        throw error;
-    }
-    if (::close(fd) != 0) throw failed("close");
-    out.commit();
+    out.commit(what);
 }
 
 }  // namespace cgem

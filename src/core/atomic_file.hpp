@@ -2,6 +2,7 @@
 // Write-then-rename: a result appears under its final name only once it is
 // complete, and a failed run never clobbers what the user already had.
 #include <filesystem>
+#include <functional>
 #include <string>
 
 namespace cgem {
@@ -11,33 +12,53 @@ namespace cgem {
 // name that fits must never fail because its temporary does not.
 std::string temporaryName(const std::string& base, const std::string& tag, const std::string& extension);
 
+// ".tmp-" and 16 random hex digits: a temporary's tag nobody can guess ahead
+// of time (a predictable name is one an attacker can plant a symlink under).
+std::string unpredictableTag(const char* kind = ".tmp-");
+
+// Flushes a descriptor to stable storage: fsync, or a test's stand-in.
+using SyncFunction = std::function<int(int fd)>;
+
 class AtomicOutputPath {
 public:
-    // Chooses a unique temporary name in the same directory as finalPath (so
-    // the rename cannot cross file systems). Throws InputError when the
-    // directory does not exist.
-    explicit AtomicOutputPath(std::filesystem::path finalPath);
-    ~AtomicOutputPath();  // removes the temporary file unless commit() ran
+    // Creates a new, empty temporary file in the same directory as finalPath
+    // (so the rename cannot cross file systems), under an unpredictable name,
+    // with O_EXCL | O_NOFOLLOW: it is always a file this process made, never
+    // one planted there or a link to one. Throws InputError when the
+    // directory does not exist or finalPath is a directory, RuntimeError when
+    // the file cannot be made.
+    explicit AtomicOutputPath(std::filesystem::path finalPath, SyncFunction sync = {});
+    ~AtomicOutputPath();  // closes and removes the temporary unless commit() ran
     AtomicOutputPath(const AtomicOutputPath&) = delete;
     AtomicOutputPath& operator=(const AtomicOutputPath&) = delete;
 
     const std::filesystem::path& tempPath() const { return temp_; }
     const std::filesystem::path& finalPath() const { return final_; }
+    // The temporary, open for reading and writing: write through this, never
+    // by opening tempPath() again.
+    int fd() const { return fd_; }
 
-    // Renames the temporary file onto the final name. Throws RuntimeError on failure.
-    void commit();
+    // Syncs the file to disk (a crash after the rename must not leave an
+    // empty or partial file under the final name), closes it (checked) and
+    // renames it onto the final name. Throws RuntimeError on failure, leaving
+    // the final name as it was; `what` names the file in that message
+    // ("still": "cannot write still out/a.png: ...").
+    void commit(const std::string& what = {});
 
 private:
     std::filesystem::path final_;
     std::filesystem::path temp_;
+    SyncFunction sync_;
+    int fd_ = -1;
     bool committed_ = false;
 };
 
 // Writes `bytes` to `path` atomically: a temporary beside it, every write(2)
 // checked (a full disk is an error, never a short file), fsync, close checked,
 // then rename. On any failure the temporary is removed and `path` is untouched.
-// `what` names the file in messages ("still", "manifest").
+// `what` names the file in messages ("still", "manifest"); `sync` replaces
+// fsync in tests.
 void writeFileAtomically(const std::filesystem::path& path, const unsigned char* bytes, std::size_t size,
-                         const std::string& what);
+                         const std::string& what, SyncFunction sync = {});
 
 }  // namespace cgem

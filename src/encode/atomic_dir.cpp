@@ -4,12 +4,12 @@
 #include "core/error.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <system_error>
 #include <unistd.h>
 
@@ -23,10 +23,6 @@ std::string errnoText(int err) {
     return std::error_code(err, std::generic_category()).message();
 }
 
-std::string uniqueSuffix(const char* kind) {
-    static std::atomic<unsigned> counter{0};
-    return std::string(kind) + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-}
 
 }  // namespace
 
@@ -57,12 +53,26 @@ AtomicOutputDir::AtomicOutputDir(fs::path finalDir, std::string framePattern) {
         throw InputError("output directory does not exist: " + dir.string() + " (for " + finalDir.string() + ")");
     checkReplaceable();
 
-    temp_ = dir / temporaryName(name, uniqueSuffix(".tmp-"), "");
-    if (!fs::create_directory(temp_, ec) || ec)
-        throw RuntimeError("cannot create " + temp_.string() + ": " + (ec ? ec.message() : std::string("it exists")));
+    // An unpredictable name, made by mkdir (which never follows a link).
+    temp_ = dir / temporaryName(name, unpredictableTag(), "");
+    if (::mkdir(temp_.c_str(), 0777) != 0) {
+        const int err = errno;
+        const fs::path tried = temp_;
+        temp_.clear();
+        throw RuntimeError("cannot create " + tried.string() + ": " + errnoText(err));
+    }
+    fd_ = ::open(temp_.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd_ < 0) {
+        const int err = errno;
+        ::rmdir(temp_.c_str());
+        const fs::path tried = temp_;
+        temp_.clear();
+        throw RuntimeError("cannot open " + tried.string() + ": " + errnoText(err));
+    }
 }
 
 AtomicOutputDir::~AtomicOutputDir() {
+    if (fd_ >= 0) ::close(fd_);
     if (!committed_ && !temp_.empty()) {
         std::error_code ec;
         fs::remove_all(temp_, ec);
@@ -112,7 +122,7 @@ void AtomicOutputDir::commit() {
         if (err != EINVAL && err != ENOSYS && err != ENOTSUP)
             throw RuntimeError("cannot exchange " + temp_.string() + " and " + final_.string() + ": " + errnoText(err));
         // No exchange on this file system: move the old one aside first.
-        old = final_.parent_path() / ("." + final_.filename().string() + uniqueSuffix(".old-"));
+        old = final_.parent_path() / ("." + final_.filename().string() + unpredictableTag(".old-"));
         if (::rename(final_.c_str(), old.c_str()) != 0)
             throw RuntimeError("cannot move " + final_.string() + " aside: " + errnoText(errno));
         if (::rename(temp_.c_str(), final_.c_str()) != 0) {

@@ -24,6 +24,10 @@ public:
 
     const std::filesystem::path& tempPath() const { return temp_; }
     const std::filesystem::path& finalPath() const { return final_; }
+    // The temporary directory, open (O_DIRECTORY | O_NOFOLLOW) since it was
+    // made: frames are created in it through this descriptor (openat), so a
+    // directory swapped in under its name cannot receive them.
+    int fd() const { return fd_; }
 
     // Puts the temporary directory in the final one's place (an atomic
     // exchange where the file system has one) and deletes the old sequence.
@@ -40,6 +44,7 @@ private:
     std::filesystem::path temp_;
     std::string prefix_, suffix_;
     int digits_ = 1;
+    int fd_ = -1;
     bool committed_ = false;
 };
 

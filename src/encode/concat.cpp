@@ -2,6 +2,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "encode/fd_output.hpp"
 #include "encode/ffmpeg_support.hpp"
 #include "encode/frame_sink.hpp"
 #include "encode/video_formats.hpp"
@@ -99,7 +100,8 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
     }
 
     AtomicOutputPath atomic(output);
-    // The URL goes in the context too: MP4's faststart reopens it to move the index.
+    // The URL goes in the context too: MP4's faststart reopens it (through
+    // attachFdOutput's descriptor) to move the index.
     const std::string url = "file:" + atomic.tempPath().string();
     AVFormatContext* fmt = nullptr;
     avCheck(avformat_alloc_output_context2(&fmt, nullptr, container->muxer, url.c_str()), "avformat_alloc_output_context2", output);
@@ -114,7 +116,7 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
         s->avg_frame_rate = first.streams[i]->avg_frame_rate;
         s->sample_aspect_ratio = first.streams[i]->sample_aspect_ratio;
     }
-    avCheck(avio_open2(&out->pb, url.c_str(), AVIO_FLAG_WRITE, nullptr, nullptr), "avio_open2", output);
+    attachFdOutput(out.get(), atomic.fd(), output);
     Dictionary muxOpts;
     avCheck(av_dict_parse_string(&muxOpts.d, container->muxerOptions, "=", ":", 0), "av_dict_parse_string", output);
     avCheck(avformat_write_header(out.get(), &muxOpts.d), "avformat_write_header", output);
@@ -191,8 +193,8 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
         result.frames += count;
     }
     avCheck(av_write_trailer(out.get()), "av_write_trailer", output);
-    avCheck(avio_closep(&out->pb), "avio_closep", output);
-    atomic.commit();
+    avCheck(closeOutputIo(out.get()), "closing the output", output);
+    atomic.commit("video");
 
     // The scene's captions beside the first part go beside the join.
     const std::string vtt = captionsPathFor(parts.front());

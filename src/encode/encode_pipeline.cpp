@@ -152,7 +152,10 @@ void EncodePipeline::drain() {
 
 void EncodePipeline::finish() {
     drain();
-    for (auto& sink : sinks_) sink->finish();
+    // Every output complete before any is moved into place: one that fails
+    // or is stopped leaves every final name as it was.
+    for (auto& sink : sinks_) sink->complete();
+    for (auto& sink : sinks_) sink->commit();
 }
 
 std::size_t EncodePipeline::buffersFor(int width, int height, std::size_t budgetBytes) {

@@ -57,8 +57,10 @@ public:
     // Waits until every frame is written and the encoding threads have ended.
     // Rethrows the error an output met. Idempotent.
     void drain();
-    // drain(), then finishes each sink (flush, trailer, moving the file into
-    // place) on this thread: a caller that routed signals to the encoding
+    // drain(), then completes every sink (flush, trailer, close) and only
+    // then commits them all (moving the files into place), on this thread,
+    // so an output that fails or is stopped leaves all the final names as
+    // they were. A caller that routed signals to the encoding
     // thread takes them back between the two (a GIF builds its palette here).
     void finish();
 

@@ -1,6 +1,7 @@
 #include "encode/ffmpeg_support.hpp"
 
 #include "core/error.hpp"
+#include "encode/fd_output.hpp"
 
 extern "C" {
 #include <libavutil/error.h>
@@ -27,6 +28,11 @@ void throwAvError(std::string_view call, int errnum, std::string_view context) {
     msg += " failed: ";
     msg += avErrorText(errnum);
     throw RuntimeError(msg);
+}
+
+void OutputFormatContextDeleter::operator()(AVFormatContext* f) const {
+    if (f->oformat && !(f->oformat->flags & AVFMT_NOFILE)) closeOutputIo(f);
+    avformat_free_context(f);
 }
 
 void quietFfmpegLogging() {

@@ -41,12 +41,10 @@ struct PacketDeleter {
 struct SwsContextDeleter {
     void operator()(SwsContext* s) const { sws_freeContext(s); }
 };
-// Output contexts: also closes the AVIOContext we opened, if finish() did not.
+// Output contexts: also closes the AVIOContext we opened (avio_open2 or
+// attachFdOutput), if finish() did not.
 struct OutputFormatContextDeleter {
-    void operator()(AVFormatContext* f) const {
-        if (f->pb && f->oformat && !(f->oformat->flags & AVFMT_NOFILE)) avio_closep(&f->pb);
-        avformat_free_context(f);
-    }
+    void operator()(AVFormatContext* f) const;
 };
 // Demuxer contexts from avformat_open_input.
 struct InputFormatContextDeleter {

@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/keyframes.hpp"
+#include "encode/fd_output.hpp"
 #include "encode/palette.hpp"
 
 extern "C" {
@@ -79,8 +80,9 @@ FfmpegVideoSink::FfmpegVideoSink(const std::string& path, const ContainerSpec& c
         atomicDir_ = std::make_unique<AtomicOutputDir>(path, container.framePattern);
         url = "file:" + escapePercent(atomicDir_->tempPath().string()) + "/" + container.framePattern;
     } else {
-        atomic_ = std::make_unique<AtomicOutputPath>(path);
-        // "file:" so a ':' in the path is never read as a protocol name.
+        atomic_ = std::make_unique<AtomicOutputPath>(path, settings.syncOutput);
+        // Only the muxer's name for its file (FFmpeg opens nothing by it: see
+        // attachFdOutput); "file:" so a ':' is never read as a protocol name.
         url = "file:" + atomic_->tempPath().string();
     }
 
@@ -122,7 +124,11 @@ FfmpegVideoSink::FfmpegVideoSink(const std::string& path, const ContainerSpec& c
     // is how a stop request ends a write blocked on a full pipe.
     format_->interrupt_callback.callback = &FfmpegVideoSink::interrupted;
     format_->interrupt_callback.opaque = this;
-    if (!(format_->oformat->flags & AVFMT_NOFILE))
+    if (atomic_)
+        attachFdOutput(format_.get(), atomic_->fd(), displayName_);
+    else if (atomicDir_)
+        attachFdDirectory(format_.get(), atomicDir_->fd());
+    else if (!(format_->oformat->flags & AVFMT_NOFILE))  // standard output
         check(avio_open2(&format_->pb, url.c_str(), AVIO_FLAG_WRITE, &format_->interrupt_callback, nullptr), "avio_open2");
 
     Dictionary muxOpts;
@@ -337,7 +343,8 @@ void FfmpegVideoSink::openConverter(AVChromaLocation chromaLocation) {
 }
 
 void FfmpegVideoSink::write(const ImageRGBA8& image) {
-    if (state_ == State::Finished) throw RuntimeError(displayName_ + ": write() after finish()");
+    if (state_ == State::Finished || state_ == State::Completed)
+        throw RuntimeError(displayName_ + ": write() after finish()");
     if (state_ == State::Failed) throw RuntimeError(displayName_ + ": the video output already failed");
     if (image.width() != settings_.width || image.height() != settings_.height)
         throw InputError(displayName_ + ": frame is " + std::to_string(image.width()) + "x" +
@@ -457,8 +464,8 @@ void FfmpegVideoSink::writeOwnPacket(const ImageRGBA8& image) {
     check(av_interleaved_write_frame(format_.get(), packet_.get()), "av_interleaved_write_frame");
 }
 
-void FfmpegVideoSink::finish() {
-    if (state_ == State::Finished) return;
+void FfmpegVideoSink::complete() {
+    if (state_ == State::Completed || state_ == State::Finished) return;
     if (state_ == State::Failed) throw RuntimeError(displayName_ + ": the video output already failed");
     if (framesWritten_ == 0) throw RuntimeError(displayName_ + ": no frames were written");
 
@@ -471,9 +478,16 @@ void FfmpegVideoSink::finish() {
         check(av_write_trailer(format_.get()), "av_write_trailer");
     }
     if (!(format_->oformat->flags & AVFMT_NOFILE))
-        check(settings_.closeOutput ? settings_.closeOutput(&format_->pb) : avio_closep(&format_->pb), "avio_closep");
+        check(settings_.closeOutput ? settings_.closeOutput(format_.get()) : closeOutputIo(format_.get()), "closing the output");
     stopIfAsked();  // the last moment: after this the file is the user's
-    if (atomic_) atomic_->commit();
+    state_ = State::Completed;
+}
+
+void FfmpegVideoSink::commit() {
+    if (state_ == State::Finished) return;
+    if (state_ != State::Completed) throw RuntimeError(displayName_ + ": commit() before complete()");
+    state_ = State::Failed;
+    if (atomic_) atomic_->commit("video");
     if (atomicDir_) atomicDir_->commit();
     state_ = State::Finished;
 }

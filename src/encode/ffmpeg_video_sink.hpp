@@ -49,11 +49,12 @@ public:
     // A held frame: the converted picture of the last write is encoded again
     // (no colour conversion) where there is one.
     void writeRepeat(const ImageRGBA8& frame) override;
-    void finish() override;
+    void complete() override;
+    void commit() override;
     std::int64_t framesWritten() const override { return framesWritten_; }
 
 private:
-    enum class State { Open, Finished, Failed };
+    enum class State { Open, Completed, Finished, Failed };  // Completed: closed, not yet renamed
 
     void openEncoder(const CodecSpec& codec);
     // On the keyframe grid: the encoder flushed and opened afresh, so what

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-struct AVIOContext;  // FFmpeg's output context, for VideoSettings::closeOutput
+struct AVFormatContext;  // FFmpeg's output context, for VideoSettings::closeOutput
 
 namespace cgem::encode {
 
@@ -32,9 +32,14 @@ struct VideoSettings {
     // just before the file is moved into place: when it says stop, finish()
     // throws Stopped and the file is not committed (the temporary goes).
     std::function<bool()> stopRequested;
-    // Closes the written file; empty means FFmpeg's avio_closep. Replaceable so
-    // a test can make closing fail and see that nothing is moved into place.
-    std::function<int(AVIOContext**)> closeOutput;
+    // Closes the written file's I/O context; empty means encode::closeOutputIo.
+    // Replaceable so a test can make closing fail and see that nothing is
+    // moved into place.
+    std::function<int(AVFormatContext*)> closeOutput;
+    // Flushes the file to disk before it is moved into place; empty means
+    // fsync. Replaceable so a test can see it is called, and failing, stops
+    // the commit.
+    std::function<int(int fd)> syncOutput;
     // When set, colour conversion and encoding add their time here.
     StageTimes* times = nullptr;
     // The frame index of the first write() (a part rendered with --frames A-B:
@@ -64,8 +69,20 @@ public:
     // picture). An output that keeps what it made of the last frame reuses it;
     // the default writes `frame` again.
     virtual void writeRepeat(const ImageRGBA8& frame) { write(frame); }
-    // Flushes the encoder, writes the trailer and moves the file into place.
-    virtual void finish() = 0;
+    // Flushes the encoder, writes the trailer and closes the output, which is
+    // then complete but still under its temporary name. After complete(),
+    // only commit() is left, which does no encoding and asks for no stop: a
+    // render with several outputs completes them all before committing any,
+    // so a failure or a stop in one leaves every final name as it was.
+    virtual void complete() = 0;
+    // Moves the completed output into place (a rename). Throws when the
+    // output was not completed.
+    virtual void commit() = 0;
+    // Both, for an output on its own.
+    void finish() {
+        complete();
+        commit();
+    }
     // Frames accepted so far.
     virtual std::int64_t framesWritten() const = 0;
 };

@@ -1136,6 +1136,44 @@ TEST(CliBinary, ASignalWhileAGifFinishesStopsItLeavingNothing) {
     EXPECT_EQ(sh.hidden(), std::vector<std::string>{});
 }
 
+// Several outputs: a stop while the last of them (the GIF) finishes leaves
+// every one as it was, the MP4 finished before it too, so "no output was
+// left behind" is true. Retried sooner as above when a run beat the signal.
+TEST(CliBinary, ASignalWhileTheLastOutputFinishesKeepsEveryOldFile) {
+    Shell sh;
+    std::ofstream(sh.dir / "still.yaml") << "settings: {size: [480, 360], fps: 30, duration: 20}\n"
+                                            "objects:\n  - arrow: {to: [1, 0.5, 0], color: blue}\n";
+    const std::string got = sh.run(
+        "s=$(date +%s%N); $cgem render still.yaml -o whole.mp4 -o whole.gif 2>/dev/null; e=$(date +%s%N)\n"
+        "rm -f whole.gif whole.mp4\n"
+        "late=$(( (e - s) * 3 / 4 / 1000000 ))\n"
+        "for attempt in 1 2 3; do\n"
+        "  echo old > keep.mp4\n"
+        "  $cgem render still.yaml -o keep.mp4 -o clip.gif 2>err.txt & pid=$!\n"
+        "  sleep $(printf '%d.%03d' $((late / 1000)) $((late % 1000))); kill -INT $pid; wait $pid; rc=$?\n"
+        "  [ $rc = 0 ] || break\n"
+        "  rm -f clip.gif; late=$((late * 2 / 3))\n"
+        "done; echo $rc; cat keep.mp4; grep -c 'no output was left behind' err.txt");
+    EXPECT_EQ(got, "130\nold\n1\n");
+    EXPECT_FALSE(fs::exists(sh.dir / "clip.gif"));
+    EXPECT_EQ(sh.hidden(), std::vector<std::string>{});
+}
+
+// The attack of the reliability issue, as it was run: links planted under
+// the temporary names a render would have used (".NAME.tmp-PID-N.EXT", the
+// PID known through exec) overwrote the victim. Temporaries are now named at
+// random and made with O_EXCL | O_NOFOLLOW: the victim keeps its bytes and
+// every output is a file of its own.
+TEST(CliBinary, LinksPlantedUnderTemporaryNamesAreNeverWrittenThrough) {
+    Shell sh;
+    const std::string got = sh.run(
+        "echo precious > victim\n"
+        "bash -c 'for n in 0 1 2 3; do for x in mp4 webm avi gif y4m; do ln -s victim .out.tmp-$$-$n.$x; done; done\n"
+        "  exec \"$0\" render s.yaml -o out.mp4 -o out.webm -o out.avi -o out.gif -o out.y4m' \"$cgem\" 2>/dev/null\n"
+        "echo $?; cat victim; for x in mp4 webm avi gif y4m; do [ -f out.$x ] && [ ! -L out.$x ] && echo $x; done");
+    EXPECT_EQ(got, "0\nprecious\nmp4\nwebm\navi\ngif\ny4m\n");
+}
+
 // ---- lint -------------------------------------------------------------------
 
 TEST_F(CliTest, LintExitsOneListingEachProblemWithItsTimesAndSizes) {

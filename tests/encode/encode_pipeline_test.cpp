@@ -21,7 +21,8 @@ namespace {
 struct Log {
     std::vector<int> firstPixels;  // read once the writing thread has ended
     std::atomic<int> written{0};   // readable while it runs
-    std::atomic<int> finished{0};
+    std::atomic<int> completed{0};
+    std::atomic<int> finished{0};  // committed
 };
 
 class RecordingSink final : public FrameSink {
@@ -36,7 +37,11 @@ public:
         ++log_.written;
         ++written_;
     }
-    void finish() override { ++log_.finished; }
+    void complete() override { ++log_.completed; }
+    void commit() override {
+        if (log_.completed.load() == 0) throw RuntimeError("commit() before complete()");
+        ++log_.finished;
+    }
     std::int64_t framesWritten() const override { return written_; }
 
 private:

@@ -1,4 +1,6 @@
 #include "core/error.hpp"
+#include "encode/encode_pipeline.hpp"
+#include "encode/fd_output.hpp"
 #include "encode/ffmpeg_video_sink.hpp"
 #include "encode/frame_sink.hpp"
 #include "video_test_support.hpp"
@@ -406,8 +408,8 @@ TEST(VideoOutput, AFailingCloseLeavesTheFinalPathUntouched) {
         TempDir dir;
         test::writeText(dir / name, "the user's old video");
         VideoSettings s = settings();
-        s.closeOutput = [](AVIOContext** pb) {
-            avio_closep(pb);  // the bytes are written; the close reports an error
+        s.closeOutput = [](AVFormatContext* format) {
+            closeOutputIo(format);  // the bytes are written; the close reports an error
             return AVERROR(EIO);
         };
         auto sink = openVideoOutput((dir / name).string(), s);
@@ -416,7 +418,7 @@ TEST(VideoOutput, AFailingCloseLeavesTheFinalPathUntouched) {
             sink->finish();
             ADD_FAILURE() << "finish() should fail when closing fails";
         } catch (const RuntimeError& e) {
-            EXPECT_NE(std::string(e.what()).find("avio_closep"), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("closing the output"), std::string::npos) << e.what();
         }
         sink.reset();
         EXPECT_EQ(test::readText(dir / name), "the user's old video");
@@ -504,6 +506,153 @@ TEST(VideoOutput, StopRequestedWhileFinishingCommitsNothing) {
         encodeTo(path, s, frames);
         EXPECT_TRUE(fs::exists(dir.path() / std::string(name).substr(0, std::string(name).find('/')))) << name;
     }
+}
+
+
+// ---------------------------------------------------------------- planted links
+
+// The hidden temporary beside `final` (the one entry besides what was there).
+fs::path temporaryBeside(const TempDir& dir, const std::string& finalName) {
+    const std::string stem = fs::path(finalName).stem().string();
+    for (const auto& e : fs::directory_iterator(dir.path()))
+        if (e.path().filename().string().rfind("." + stem + ".tmp-", 0) == 0) return e.path();
+    ADD_FAILURE() << "no temporary for " << finalName;
+    return {};
+}
+
+// How many of this process's descriptors are open on `path`.
+int descriptorsOpenOn(const fs::path& path) {
+    int n = 0;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator("/proc/self/fd", ec))
+        if (fs::read_symlink(e.path(), ec) == path) ++n;
+    return n;
+}
+
+// FFmpeg's file protocol opened temporaries by name with O_TRUNC, following
+// links: a link put in place of the temporary redirected the whole video
+// into any file the user could write. Every container now writes through
+// the descriptor cgem made: a link swapped in for the temporary while it
+// is written is never written through, the victim keeps its bytes, and the
+// link is not moved into the final name.
+TEST(VideoOutput, ALinkSwappedInForTheTemporaryReceivesNothing) {
+    for (const char* name : {"out.mp4", "out.webm", "out.avi", "out.gif", "out.y4m"}) {
+        SCOPED_TRACE(name);
+        TempDir dir;
+        test::writeText(dir / "victim", "precious");
+        auto sink = openVideoOutput((dir / name).string(), settings());
+        const fs::path temp = temporaryBeside(dir, name);
+        // Open once, by cgem: FFmpeg opened nothing by the name (had it, a
+        // link planted there between the two opens would have taken it).
+        EXPECT_EQ(descriptorsOpenOn(temp), 1);
+        ASSERT_EQ(::unlink(temp.c_str()), 0);
+        fs::create_symlink(dir / "victim", temp);
+        for (const auto& f : makeFrames(kW, kH, 3)) sink->write(f);
+        try {
+            sink->finish();
+            ADD_FAILURE() << "a swapped-in link was moved into place";
+        } catch (const RuntimeError& e) {
+            EXPECT_NE(std::string(e.what()).find("was replaced by another file"), std::string::npos) << e.what();
+        }
+        EXPECT_EQ(test::readText(dir / "victim"), "precious");
+        EXPECT_FALSE(fs::exists(fs::symlink_status(dir / name)));
+    }
+}
+
+// A PNG sequence's frames are created in the temporary directory through its
+// descriptor: a link swapped in for that directory receives no frame.
+TEST(VideoOutput, ALinkSwappedInForASequencesDirectoryReceivesNoFrame) {
+    TempDir dir;
+    fs::create_directory(dir / "elsewhere");
+    auto sink = openVideoOutput((dir / "seq/").string(), settings());
+    fs::path temp;
+    for (const auto& e : fs::directory_iterator(dir.path()))
+        if (e.path().filename().string().rfind(".seq.tmp-", 0) == 0) temp = e.path();
+    ASSERT_FALSE(temp.empty());
+    const fs::path moved = dir / "moved-aside";
+    fs::rename(temp, moved);
+    fs::create_directory_symlink(dir / "elsewhere", temp);
+    for (const auto& f : makeFrames(kW, kH, 3)) sink->write(f);
+    sink->finish();
+    EXPECT_TRUE(fs::is_empty(dir / "elsewhere"));
+    EXPECT_EQ(std::distance(fs::directory_iterator(moved), fs::directory_iterator()), 3);
+}
+
+// Nothing a muxer asks for but its own file: an AVIOContext over a
+// descriptor refuses to open any other name, for writing or reading.
+TEST(VideoOutput, TheMuxerCanOpenNothingButItsOwnFile) {
+    TempDir dir;
+    AVFormatContext* raw = nullptr;
+    const std::string url = "file:" + (dir / "a.mp4").string();
+    ASSERT_GE(avformat_alloc_output_context2(&raw, nullptr, "mp4", url.c_str()), 0);
+    OutputFormatContextPtr format(raw);
+    const int fd = ::open((dir / "a.mp4").c_str(), O_RDWR | O_CREAT | O_EXCL, 0644);
+    ASSERT_GE(fd, 0);
+    attachFdOutput(format.get(), fd, "a.mp4");
+    AVIOContext* pb = nullptr;
+    const std::string other = "file:" + (dir / "b.mp4").string();
+    EXPECT_EQ(format->io_open(format.get(), &pb, other.c_str(), AVIO_FLAG_WRITE, nullptr), AVERROR(EPERM));
+    EXPECT_EQ(format->io_open(format.get(), &pb, other.c_str(), AVIO_FLAG_READ, nullptr), AVERROR(EPERM));
+    EXPECT_EQ(format->io_open(format.get(), &pb, url.c_str(), AVIO_FLAG_WRITE, nullptr), AVERROR(EPERM));
+    EXPECT_FALSE(fs::exists(dir / "b.mp4"));
+    // Its own file, for reading, is what MP4's faststart pass needs.
+    avio_write(format->pb, reinterpret_cast<const unsigned char*>("abc"), 3);
+    avio_flush(format->pb);
+    ASSERT_EQ(format->io_open(format.get(), &pb, url.c_str(), AVIO_FLAG_READ, nullptr), 0);
+    unsigned char back[4] = {};
+    EXPECT_EQ(avio_read(pb, back, 4), 3);
+    EXPECT_EQ(std::string(reinterpret_cast<char*>(back), 3), "abc");
+    EXPECT_EQ(format->io_close2(format.get(), pb), 0);
+    EXPECT_EQ(closeOutputIo(format.get()), 0);
+    ::close(fd);
+}
+
+// The video is synced to disk before it is moved into place, complete; a
+// sync that fails leaves the user's old file.
+TEST(VideoOutput, TheFileIsSyncedBeforeItIsMovedIntoPlace) {
+    for (const char* name : {"keep.mp4", "keep.webm", "keep.gif"}) {
+        SCOPED_TRACE(name);
+        TempDir dir;
+        test::writeText(dir / name, "the user's old video");
+        VideoSettings s = settings();
+        int syncs = 0;
+        s.syncOutput = [&](int) {
+            ++syncs;
+            errno = EIO;
+            return -1;
+        };
+        auto sink = openVideoOutput((dir / name).string(), s);
+        for (const auto& f : makeFrames(kW, kH, 3)) sink->write(f);
+        EXPECT_THROW(sink->finish(), RuntimeError);
+        sink.reset();
+        EXPECT_EQ(syncs, 1);
+        EXPECT_EQ(test::readText(dir / name), "the user's old video");
+        EXPECT_EQ(dir.entries(), std::vector<std::string>{name});
+    }
+}
+
+// Several outputs of one render: every one completes before any is moved
+// into place, so one that fails at its close leaves the others' old files.
+TEST(VideoOutput, OneOutputFailingToCompleteLeavesEveryOtherOldFile) {
+    TempDir dir;
+    test::writeText(dir / "a.mp4", "old a");
+    test::writeText(dir / "b.webm", "old b");
+    VideoSettings failing = settings();
+    failing.closeOutput = [](AVFormatContext* format) {
+        closeOutputIo(format);
+        return AVERROR(ENOSPC);
+    };
+    std::vector<std::unique_ptr<FrameSink>> sinks;
+    sinks.push_back(openVideoOutput((dir / "a.mp4").string(), settings()));
+    sinks.push_back(openVideoOutput((dir / "b.webm").string(), failing));
+    EncodePipeline pipeline(std::move(sinks), kW, kH, 3);
+    for (const auto& f : makeFrames(kW, kH, 3)) {
+        pipeline.nextBuffer() = f;
+        pipeline.submit();
+    }
+    EXPECT_THROW(pipeline.finish(), RuntimeError);
+    EXPECT_EQ(test::readText(dir / "a.mp4"), "old a");
+    EXPECT_EQ(test::readText(dir / "b.webm"), "old b");
 }
 
 }  // namespace

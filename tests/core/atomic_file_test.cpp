@@ -1,0 +1,184 @@
+// Write-then-rename: temporaries nobody can plant ahead of time, written only
+// through the descriptor this process made, synced and checked before the
+// rename.
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cerrno>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <string>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace cgem {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Scratch {
+    fs::path path;
+    Scratch() {
+        std::string pattern = (fs::temp_directory_path() / "cgem-atomic-XXXXXX").string();
+        path = ::mkdtemp(pattern.data());
+    }
+    ~Scratch() {
+        std::error_code ec;
+        fs::remove_all(path, ec);
+    }
+    fs::path operator/(const std::string& name) const { return path / name; }
+    std::vector<std::string> entries() const {
+        std::set<std::string> names;
+        for (const auto& e : fs::directory_iterator(path)) names.insert(e.path().filename().string());
+        return {names.begin(), names.end()};
+    }
+};
+
+std::string readText(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void writeText(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+void writeAll(int fd, const std::string& text) { ASSERT_EQ(::write(fd, text.data(), text.size()), static_cast<ssize_t>(text.size())); }
+
+TEST(AtomicFile, TemporaryNamesCannotBeGuessed) {
+    Scratch dir;
+    std::set<std::string> names;
+    for (int i = 0; i < 50; ++i) {
+        AtomicOutputPath out(dir / "video.mp4");
+        const std::string name = out.tempPath().filename().string();
+        names.insert(name);
+        // Hidden, the extension last, and nothing of the process in it.
+        EXPECT_EQ(name.rfind(".video.tmp-", 0), 0u) << name;
+        EXPECT_EQ(name.substr(name.size() - 4), ".mp4") << name;
+        EXPECT_EQ(name.find(std::to_string(::getpid())), std::string::npos) << name;
+        EXPECT_EQ(name.size(), std::string(".video.tmp-").size() + 16 + 4) << name;
+    }
+    EXPECT_EQ(names.size(), 50u);  // never the same twice
+    EXPECT_TRUE(dir.entries().empty());
+}
+
+// The temporary exists from the constructor on, as a new empty regular file
+// of this process (not a link, not a file someone else made), and the
+// descriptor is that file.
+TEST(AtomicFile, TheTemporaryIsMadeNewAndHeldOpen) {
+    Scratch dir;
+    AtomicOutputPath out(dir / "a.png");
+    struct stat named {}, held {};
+    ASSERT_EQ(::lstat(out.tempPath().c_str(), &named), 0);
+    ASSERT_EQ(::fstat(out.fd(), &held), 0);
+    EXPECT_TRUE(S_ISREG(named.st_mode));
+    EXPECT_EQ(named.st_ino, held.st_ino);
+    EXPECT_EQ(named.st_size, 0);
+    EXPECT_EQ(named.st_nlink, 1u);
+}
+
+// The attack of the issue: a link planted where the temporary will be. With
+// names drawn at random nothing can be planted under the name itself, so
+// this plants a link under the temporary after it was made (as an attacker
+// who can write the directory could): the writes go to the file this
+// process made, the victim is never touched, and the commit refuses to move
+// the link into the final name.
+TEST(AtomicFile, ALinkSwappedInForTheTemporaryIsNeitherWrittenNorCommitted) {
+    Scratch dir;
+    writeText(dir / "victim", "precious");
+    writeText(dir / "out.bin", "the user's old file");
+    AtomicOutputPath out(dir / "out.bin");
+    ASSERT_EQ(::unlink(out.tempPath().c_str()), 0);
+    fs::create_symlink(dir / "victim", out.tempPath());
+    writeAll(out.fd(), "attacker-chosen bytes would go here");
+    try {
+        out.commit("test file");
+        ADD_FAILURE() << "commit() moved a swapped-in link into place";
+    } catch (const RuntimeError& e) {
+        EXPECT_NE(std::string(e.what()).find("was replaced by another file"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("cannot write test file " + (dir / "out.bin").string()), std::string::npos)
+            << e.what();
+    }
+    EXPECT_EQ(readText(dir / "victim"), "precious");
+    EXPECT_EQ(readText(dir / "out.bin"), "the user's old file");
+    EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(dir / "out.bin")));
+}
+
+// writeFileAtomically syncs the file before the rename, with the whole text
+// in it; a failing sync stops the rename and leaves no temporary.
+TEST(AtomicFile, TheFileIsSyncedCompleteBeforeTheRename) {
+    Scratch dir;
+    const fs::path path = dir / "manifest.json";
+    int syncs = 0;
+    writeFileAtomically(path, reinterpret_cast<const unsigned char*>("{\"a\": 1}"), 8, "manifest", [&](int fd) {
+        ++syncs;
+        struct stat st {};
+        EXPECT_EQ(::fstat(fd, &st), 0);
+        EXPECT_EQ(st.st_size, 8);                   // everything written
+        EXPECT_FALSE(fs::exists(path));             // and not yet renamed
+        return ::fsync(fd);
+    });
+    EXPECT_EQ(syncs, 1);
+    EXPECT_EQ(readText(path), "{\"a\": 1}");
+
+    writeText(path, "old");
+    try {
+        writeFileAtomically(path, reinterpret_cast<const unsigned char*>("new"), 3, "manifest", [](int) {
+            errno = EIO;
+            return -1;
+        });
+        ADD_FAILURE() << "a failing fsync was ignored";
+    } catch (const RuntimeError& e) {
+        EXPECT_NE(std::string(e.what()).find("cannot write manifest " + path.string() + ": fsync"), std::string::npos)
+            << e.what();
+    }
+    EXPECT_EQ(readText(path), "old");
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"manifest.json"});
+}
+
+// A file system that cannot sync (EINVAL: some FUSE and special file
+// systems) is not an error.
+TEST(AtomicFile, ASyncThatIsNotSupportedIsNoError) {
+    Scratch dir;
+    writeFileAtomically(dir / "a.txt", reinterpret_cast<const unsigned char*>("x"), 1, "file", [](int) {
+        errno = EINVAL;
+        return -1;
+    });
+    EXPECT_EQ(readText(dir / "a.txt"), "x");
+}
+
+TEST(AtomicFile, AnAbandonedTemporaryGoesAndAMissingDirectoryIsAnInputError) {
+    Scratch dir;
+    {
+        AtomicOutputPath out(dir / "x.mp4");
+        writeAll(out.fd(), "half");
+    }
+    EXPECT_TRUE(dir.entries().empty());
+    EXPECT_THROW(AtomicOutputPath(dir / "no" / "x.mp4"), InputError);
+    fs::create_directory(dir / "d");
+    EXPECT_THROW(AtomicOutputPath(dir / "d"), InputError);
+}
+
+// An abandoned temporary whose name now holds someone else's file leaves that file.
+TEST(AtomicFile, AbandoningRemovesOnlyTheFileItMade) {
+    Scratch dir;
+    fs::path temp;
+    {
+        AtomicOutputPath out(dir / "x.mp4");
+        temp = out.tempPath();
+        ASSERT_EQ(::unlink(temp.c_str()), 0);
+        writeText(temp, "not ours");
+    }
+    EXPECT_EQ(readText(temp), "not ours");
+}
+
+TEST(AtomicFile, TemporaryNamesStayWithinNameMax) {
+    const std::string base(300, 'b');
+    const std::string name = temporaryName(base, unpredictableTag(), ".mp4");
+    EXPECT_EQ(name.size(), 255u);
+    EXPECT_EQ(name.substr(name.size() - 4), ".mp4");
+}
+
+}  // namespace
+}  // namespace cgem

@@ -25,9 +25,11 @@ std::string esc(const std::string& s) {
 }
 
 // Relative URLs: each path segment percent-encoded where it must be.
+// A link to a file beside the page: always "./..." so no path can become
+// a link to another host ("//host/x") or scheme ("javascript:x").
 std::string url(const std::string& path) {
     static const char* hex = "0123456789ABCDEF";
-    std::string out;
+    std::string out = "./";
     for (const unsigned char c : path) {
         if (std::isalnum(c) || c == '/' || c == '.' || c == '-' || c == '_' || c == '~') {
             out += static_cast<char>(c);
@@ -193,7 +195,7 @@ std::string galleryHtml(const Gallery& g) {
     if (!g.videos.empty()) h += "<a href=\"#animations\">Animations</a>";
     if (!g.figures.empty()) h += "<a href=\"#figures\">Figures</a>";
     if (!g.sheets.empty()) h += "<a href=\"#sheet\">Contact sheet</a>";
-    h += "<a href=\"manifest.json\">manifest.json</a></nav>\n";
+    h += "<a href=\"./manifest.json\">manifest.json</a></nav>\n";
     if (!g.sets.empty()) {
         h += "<p class=\"downloads\">Download sets:";
         for (const GalleryLink& d : g.sets) h += " <a href=\"" + url(d.path) + "\" download>" + esc(d.label) + "</a>";

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <sys/stat.h>
 
 namespace cgem::build {
 
@@ -51,6 +52,36 @@ T field(const json& j, const char* name, const std::string& where) {
 
 }  // namespace
 
+std::string whyNotAnOutputPath(const std::string& path) {
+    if (path.empty()) return "it is empty";
+    if (path.front() == '/') return "it is absolute";
+    for (const unsigned char c : path)
+        if (c < 0x20 || c == 0x7f) return "it holds a control character";
+    std::size_t start = 0;
+    for (;;) {
+        const std::size_t slash = path.find('/', start);
+        const std::string part = path.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
+        if (part.empty()) return "it has an empty component";
+        if (part == "." || part == "..") return "it has a \"" + part + "\" component";
+        if (slash == std::string::npos) return "";
+        start = slash + 1;
+    }
+}
+
+OutputFileState outputFileState(const std::filesystem::path& dir, const std::string& path) {
+    std::filesystem::path at = dir;
+    std::size_t start = 0;
+    for (;;) {
+        const std::size_t slash = path.find('/', start);
+        at /= path.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
+        struct stat st {};
+        if (::lstat(at.c_str(), &st) != 0) return OutputFileState::Missing;
+        if (slash == std::string::npos) return S_ISREG(st.st_mode) ? OutputFileState::RegularFile : OutputFileState::NotARegularFile;
+        if (!S_ISDIR(st.st_mode)) return OutputFileState::NotARegularFile;  // a link or a file on the way
+        start = slash + 1;
+    }
+}
+
 const ManifestEntry* Manifest::find(const std::string& path) const {
     for (const ManifestEntry& e : outputs)
         if (e.path == path) return &e;
@@ -84,6 +115,9 @@ Manifest readManifest(const std::filesystem::path& file) {
         const std::string at = where + ": outputs[" + std::to_string(index++) + "]";
         ManifestEntry e;
         e.path = field<std::string>(o, "path", at);
+        if (const std::string why = whyNotAnOutputPath(e.path); !why.empty())
+            throw InputError(at + ": \"path\": \"" + e.path + "\" is not a file inside " +
+                             file.parent_path().string() + " (" + why + "); delete the manifest to rebuild everything");
         e.scene = field<std::string>(o, "scene", at);
         e.kind = field<std::string>(o, "kind", at);
         e.codec = field<std::string>(o, "codec", at);

@@ -34,8 +34,23 @@ struct Manifest {
 };
 
 // An absent file is an empty manifest; a malformed one is an InputError
-// naming the file (and line and column where the JSON parser says).
+// naming the file (and line and column where the JSON parser says), and so
+// is an entry whose path is not a relative path inside the manifest's
+// folder (see whyNotAnOutputPath): a manifest is read, hashed and linked
+// from, so it must never name /etc/shadow, ../x or //host/x.
 Manifest readManifest(const std::filesystem::path& file);
+
+// Why `path` cannot name an output inside the folder ("" when it can): it
+// must be relative, '/'-separated, with no empty, "." or ".." component
+// and no control character.
+std::string whyNotAnOutputPath(const std::string& path);
+
+// What is at DIR/PATH, where PATH passed whyNotAnOutputPath, looking at each
+// component without following links: a link anywhere on the way (a
+// symlinked out/posters) or a FIFO, device or folder at the end is
+// NotARegularFile, never followed or opened.
+enum class OutputFileState { Missing, RegularFile, NotARegularFile };
+OutputFileState outputFileState(const std::filesystem::path& dir, const std::string& path);
 // Sorted by path, written through a temporary file and renamed into place.
 void writeManifest(const std::filesystem::path& file, Manifest manifest);
 

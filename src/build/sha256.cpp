@@ -6,7 +6,9 @@
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <vector>
 
 namespace cgem::build {
@@ -44,15 +46,30 @@ std::string Sha256::hex() {
 std::string sha256Hex(std::string_view bytes) { return Sha256().add(bytes).hex(); }
 
 std::string sha256OfFile(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw RuntimeError("cannot read " + file.string() + ": " + std::strerror(errno));
+    // O_NONBLOCK: a FIFO opens at once instead of waiting for a writer, and
+    // is then refused with anything else that is not a regular file (a
+    // device such as /dev/zero would never end).
+    const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) throw RuntimeError("cannot read " + file.string() + ": " + std::strerror(errno));
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        ::close(fd);
+        throw RuntimeError("cannot read " + file.string() + ": not a regular file");
+    }
     Sha256 h;
     std::vector<char> buffer(1 << 16);
-    while (in) {
-        in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-        h.add(std::string_view(buffer.data(), static_cast<std::size_t>(in.gcount())));
+    for (;;) {
+        const ssize_t n = ::read(fd, buffer.data(), buffer.size());
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            const int err = errno;
+            ::close(fd);
+            throw RuntimeError("cannot read " + file.string() + ": " + std::strerror(err));
+        }
+        if (n == 0) break;
+        h.add(std::string_view(buffer.data(), static_cast<std::size_t>(n)));
     }
-    if (in.bad()) throw RuntimeError("cannot read " + file.string() + ": read error");
+    ::close(fd);
     return h.hex();
 }
 

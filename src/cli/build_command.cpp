@@ -4,6 +4,7 @@
 #include "build/gallery.hpp"
 #include "build/job_runner.hpp"
 #include "build/manifest.hpp"
+#include "build/output_lock.hpp"
 #include "build/sha256.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -37,6 +38,7 @@ constexpr const char* kPageName = "index.html";
 
 struct Output {
     fs::path file;  // where the child writes it
+    fs::path outDir;  // the build's --out, which entry.path is relative to
     std::vector<std::string> arguments;  // what its job adds for it: a render's ("-o", "h264:PATH"), a still's SCENE[@T]
     ManifestEntry entry;  // what the manifest will say (sha256 and bytes once made)
     std::size_t job = 0;  // which render makes it
@@ -84,11 +86,13 @@ std::string codecOf(const std::string& path, const std::string& codec) {
     return std::string(spec->names.front());
 }
 
-std::vector<std::string> frameArgs(const FrameOptions& fo) {
+// The frame options a job is given: a render's all of them; a still's (a
+// poster) all but --fps, which `still` has no use for (its time is given).
+std::vector<std::string> frameArgs(const FrameOptions& fo, bool withFps = true) {
     std::vector<std::string> a;
     if (!fo.quality.empty()) a.insert(a.end(), {"-q", fo.quality});
     if (!fo.size.empty()) a.insert(a.end(), {"--size", fo.size});
-    if (fo.fps > 0) a.insert(a.end(), {"--fps", std::to_string(fo.fps)});
+    if (withFps && fo.fps > 0) a.insert(a.end(), {"--fps", std::to_string(fo.fps)});
     return a;
 }
 
@@ -120,8 +124,12 @@ std::string whyRender(const Output& o, const ManifestEntry* before, bool force) 
         }
         return (changed.empty() ? std::string("key") : changed) + " changed";
     }
+    switch (build::outputFileState(o.outDir, o.entry.path)) {
+        case build::OutputFileState::Missing: return "file missing";
+        case build::OutputFileState::NotARegularFile: return "not a regular file";
+        case build::OutputFileState::RegularFile: break;
+    }
     std::error_code ec;
-    if (!fs::exists(o.file, ec)) return "file missing";
     if (static_cast<std::int64_t>(fs::file_size(o.file, ec)) != before->bytes || build::sha256OfFile(o.file) != before->sha256)
         return "file differs from the manifest";
     return "";
@@ -212,6 +220,9 @@ fs::path mediaProgram() {
 int checkAgainstManifest(const fs::path& outDir, std::ostream& out, std::ostream& err) {
     const fs::path manifestFile = outDir / kManifestName;
     std::error_code ec;
+    const build::OutputLock lock(outDir, build::OutputLock::Mode::Shared, [&] {
+        err << "build --check: waiting for the cgem build into " << outDir.string() << " to finish\n";
+    });
     if (!fs::exists(manifestFile, ec)) {
         err << "build --check: no " << manifestFile.string() << " (run cgem build first)\n";
         return 1;
@@ -220,8 +231,14 @@ int checkAgainstManifest(const fs::path& outDir, std::ostream& out, std::ostream
     int bad = 0;
     for (const ManifestEntry& e : m.outputs) {
         const fs::path f = outDir / e.path;
-        if (!fs::exists(f, ec)) {
+        const build::OutputFileState state = build::outputFileState(outDir, e.path);
+        if (state == build::OutputFileState::Missing) {
             err << "missing: " << e.path << "\n";
+            ++bad;
+            continue;
+        }
+        if (state == build::OutputFileState::NotARegularFile) {  // never opened: a FIFO would hang, a link lead out
+            err << "not a regular file: " << e.path << "\n";
             ++bad;
             continue;
         }
@@ -255,6 +272,12 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
         fs::create_directories(outDir / sub, ec);
         if (ec) throw RuntimeError("build: cannot create " + (outDir / sub).string() + ": " + ec.message());
     }
+    // Held to the end: the manifest is read, the outputs made and it is
+    // written back with no other build in between.
+    const build::OutputLock lock(outDir, build::OutputLock::Mode::Exclusive, [&] {
+        err << "build: waiting for another cgem build into " << outDir.string() << " to finish\n";
+        err.flush();
+    });
 
     // What every output's key shares: the program, its libraries, the fonts,
     // the image plugin (stills and the sheet only).
@@ -297,7 +320,7 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
         return *job;
     };
     auto figureJob = [&] { return stillsJob(figures, {"--aa", "msaa"}, "figures"); };
-    auto posterJob = [&] { return stillsJob(posters, frameArgs(options.fo), "posters"); };
+    auto posterJob = [&] { return stillsJob(posters, frameArgs(options.fo, false), "posters"); };
     for (const fs::path& scenePath : scenes) {
         const std::string bytes = readFile(scenePath);
         scene::Scene sc = scene::loadSceneString(bytes, scenePath.string(), [](const std::string&) {});
@@ -308,8 +331,12 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
                              const std::vector<std::string>& how, const scene::Settings& s, long long frames) {
             Output o;
             o.file = file;
+            o.outDir = outDir;
             ManifestEntry& e = o.entry;
             e.path = relativeTo(file, outDir);
+            if (const std::string why = build::whyNotAnOutputPath(e.path); !why.empty())
+                throw InputError(scenePath.string() + ": cgem build writes inside " + outDir.string() + " only; output " +
+                                 file.string() + " is not in it");
             e.scene = relativeTo(scenePath, outDir);
             e.kind = kind;
             e.codec = codec;
@@ -397,6 +424,7 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
         const fs::path file = outDir / kSheetName;
         Output o;
         o.file = file;
+        o.outDir = outDir;
         ManifestEntry& e = o.entry;
         e.path = relativeTo(file, outDir);
         e.kind = "sheet";
@@ -494,9 +522,21 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
             ++lost;
         }
     }
-    for (const ManifestEntry& e : manifest.outputs)
-        if (!planned.count(e.path) && e.kind != "page" && (e.scene.empty() || fs::exists(outDir / e.scene, ec)))
-            next.outputs.push_back(e);
+    // Entries of scenes this build did not plan are kept while their scenes
+    // exist; one this build planned something else for (its output moved)
+    // is dropped, so the manifest lists only what the scene now makes.
+    std::set<std::string> builtScenes;
+    for (const Output& o : outputs)
+        if (!o.entry.scene.empty()) builtScenes.insert(o.entry.scene);
+    for (const ManifestEntry& e : manifest.outputs) {
+        if (planned.count(e.path) || e.kind == "page") continue;
+        if (builtScenes.count(e.scene) || (e.kind == "sheet" && withSheet)) {
+            out << "dropped   " << e.path << " (" << (e.scene.empty() ? std::string("the sheet") : e.scene)
+                << " no longer makes it)\n";
+            continue;
+        }
+        if (e.scene.empty() || fs::exists(outDir / e.scene, ec)) next.outputs.push_back(e);
+    }
 
     // The gallery page, from what the manifest now lists: written when its
     // text changes, its key its own contents.
@@ -512,7 +552,7 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
         e.keyParts["contents"] = e.sha256;
         e.key = joinedKey(e.keyParts);
         const ManifestEntry* before = manifest.find(kPageName);
-        const std::string why = whyRender(Output{page, {}, e, 0, ""}, before, options.force);
+        const std::string why = whyRender(Output{page, outDir, {}, e, 0, ""}, before, options.force);
         if (why.empty()) {
             out << "unchanged " << kPageName << "\n";
         } else {

@@ -269,8 +269,11 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
 
 // ---- still ----------------------------------------------------------------
 
-// SCENE, or SCENE@SECONDS / SCENE@end (the still's and the sheet's inputs):
-// a path that names a file is taken whole, '@' and all.
+// SCENE, or SCENE@SECONDS / SCENE@end (the still's and the sheet's inputs).
+// Text after the last '@' that is a time is always the time, whatever files
+// exist: cgem build passes SCENE@T, and a file named "alpha.yaml@1" beside
+// alpha.yaml must not stand in for it (write "alpha.yaml@1@end" for that
+// file). Otherwise a path that names a file is taken whole, '@' and all.
 struct SceneAt {
     std::string path;
     std::optional<std::string> when;  // what followed the last '@'
@@ -278,9 +281,13 @@ struct SceneAt {
 
 SceneAt splitSceneAt(const std::string& input) {
     const std::size_t at = input.rfind('@');
+    if (at == std::string::npos) return {input, std::nullopt};
+    const std::string when = input.substr(at + 1);
+    double seconds = 0;
     std::error_code ec;
-    if (at == std::string::npos || std::filesystem::is_regular_file(input, ec)) return {input, std::nullopt};
-    return {input.substr(0, at), input.substr(at + 1)};
+    const bool isTime = when == "end" || scene::parseNumber(when, seconds);
+    if (!isTime && std::filesystem::is_regular_file(input, ec)) return {input, std::nullopt};
+    return {input.substr(0, at), when};  // not a time: timeOf says so
 }
 
 // The time SCENE@T asks for, within the scene; `fallback` without one.

@@ -2,6 +2,7 @@
 // what it skips and why, the manifest, --check, and a restored cache.
 #include "build/manifest.hpp"
 #include "build/sha256.hpp"
+#include "video_test_support.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -13,6 +14,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 namespace {
@@ -306,6 +308,161 @@ namespace {
 
 // render --progress json: every stderr line that starts with '{' is one JSON
 // object; the last says done, with frame == frames.
+// --fps and --size reach every job and every key: `still` (the posters)
+// was handed --fps it refuses, so every build with --fps failed; and a
+// key without the frame options would serve the old video after a change.
+TEST_F(Build, FrameOptionsReachEveryJobAndChangeTheKeys) {
+    const BuildRun first = build("--fps 12");
+    ASSERT_EQ(first.code, 0) << first.out;
+    const auto decoded = cgem::encode::test::decodeVideo(dir_ / "out/spin.mp4");
+    EXPECT_EQ(decoded.avgFrameRate.num, 12 * decoded.avgFrameRate.den);
+    EXPECT_EQ(decoded.frames.size(), 6u);  // 0.5 s at 12 fps
+    EXPECT_TRUE(fs::exists(dir_ / "out/posters/spin.png"));
+
+    const BuildRun same = build("--fps 12");
+    EXPECT_NE(same.out.find("0 rendered, 8 unchanged"), std::string::npos) << same.out;
+
+    const BuildRun fps = build("--fps 20");
+    ASSERT_EQ(fps.code, 0) << fps.out;
+    std::map<std::string, std::string> v = verdicts(fps.out);
+    for (const char* video : {"spin.mp4", "spin.webm", "turn.mp4", "posters/spin.png"}) EXPECT_EQ(v[video], "render") << video;
+    EXPECT_EQ(v["figures/figure-still.png"], "unchanged") << fps.out;  // a figure has no frame rate
+    EXPECT_EQ(cgem::encode::test::decodeVideo(dir_ / "out/spin.mp4").frames.size(), 10u);
+    EXPECT_EQ(cgem::build::readManifest(dir_ / "out/manifest.json").find("spin.mp4")->fps, 20);
+
+    const BuildRun size = build("--fps 20 --size 96x64");
+    ASSERT_EQ(size.code, 0) << size.out;
+    EXPECT_EQ(verdicts(size.out)["spin.mp4"], "render") << size.out;
+    EXPECT_EQ(cgem::encode::test::decodeVideo(dir_ / "out/spin.mp4").width, 96);
+    EXPECT_EQ(build("--check").code, 0);
+}
+
+// One build at a time into a folder: a build waits while another holds the
+// folder's lock (here the test holds it), and says so.
+TEST_F(Build, ABuildWaitsForAnotherIntoTheSameFolder) {
+    fs::create_directories(dir_ / "out");
+    const std::string script = "cd '" + dir_.string() + "' || exit; exec 9>out/.cgem-build.lock; flock 9 || exit; "
+                               "{ " + std::string(CGEM_BINARY) + " build scenes/spin.yaml -j 2 >log.txt 2>&1 9>&-; "
+                               "echo $? >rc.txt; } & sleep 2; "
+                               "if [ -e rc.txt ]; then echo early; fi; grep -c 'waiting for another cgem build' log.txt; "
+                               "flock -u 9; exec 9>&-; wait; cat rc.txt";
+    FILE* p = ::popen(("bash -c \"" + script + "\"").c_str(), "r");
+    std::string got;
+    char buf[256];
+    while (p && std::fgets(buf, sizeof buf, p)) got += buf;
+    if (p) ::pclose(p);
+    EXPECT_EQ(got, "1\n0\n") << bytesOf("log.txt");
+    EXPECT_EQ(build("--check").code, 0);
+}
+
+// Two builds of one scene at two sizes at once: whichever ends last, the
+// manifest describes the files that are there.
+TEST_F(Build, TwoBuildsAtOnceLeaveAManifestThatMatchesTheFiles) {
+    fs::remove(dir_ / "scenes/turn.yaml");
+    fs::remove(dir_ / "scenes/figure-still.yaml");
+    const std::string cgem = CGEM_BINARY;
+    const std::string script = "cd '" + dir_.string() + "' && { " + cgem + " build --size 160x120 >a.txt 2>&1 & " + cgem +
+                               " build --size 320x240 >b.txt 2>&1 & wait; }";
+    ASSERT_EQ(std::system(("bash -c \"" + script + "\"").c_str()), 0);
+    const BuildRun check = build("--check");
+    EXPECT_EQ(check.code, 0) << check.out << bytesOf("a.txt") << bytesOf("b.txt");
+    const cgem::build::Manifest m = cgem::build::readManifest(dir_ / "out/manifest.json");
+    const auto* e = m.find("spin.mp4");
+    ASSERT_NE(e, nullptr);
+    EXPECT_EQ(cgem::encode::test::decodeVideo(dir_ / "out/spin.mp4").width, e->width);
+    EXPECT_EQ(build("--size " + std::to_string(e->width) + "x" + std::to_string(e->height)).out.find("render    spin.mp4"),
+              std::string::npos);
+}
+
+// The manifest is input: a path that leaves the folder, names another host
+// or a FIFO is refused, never hashed, opened or linked.
+TEST_F(Build, AManifestNamingFilesOutsideTheFolderIsRefused) {
+    ASSERT_EQ(build("scenes/spin.yaml").code, 0);
+    const std::string good = bytesOf("out/manifest.json");
+    for (const char* hostile : {"../scenes/spin.yaml", "/etc/passwd", "//evil.example/x.mp4", "a/./b.mp4", "x\u0001.mp4"}) {
+        SCOPED_TRACE(hostile);
+        std::string text = good;
+        const std::string from = "\"path\": \"spin.mp4\"";
+        ASSERT_NE(text.find(from), std::string::npos);
+        nlohmann::json name = std::string(hostile);
+        text.replace(text.find(from), from.size(), "\"path\": " + name.dump());
+        write("out/manifest.json", text);
+        const BuildRun check = build("--check");
+        EXPECT_EQ(check.code, 2) << check.out;
+        EXPECT_NE(check.out.find("is not a file inside"), std::string::npos) << check.out;
+        EXPECT_EQ(check.out.find("root:"), std::string::npos) << check.out;
+        const BuildRun again = build("scenes/spin.yaml");
+        EXPECT_EQ(again.code, 2) << again.out;
+    }
+    // A FIFO, and a link, where a listed file should be: reported, not read (a FIFO would hang).
+    write("out/manifest.json", good);
+    fs::remove(dir_ / "out/spin.mp4");
+    ASSERT_EQ(::mkfifo((dir_ / "out/spin.mp4").c_str(), 0644), 0);
+    const std::string timed = "cd '" + dir_.string() + "' && timeout 20 " + std::string(CGEM_BINARY) + " build --check 2>&1";
+    FILE* p = ::popen(timed.c_str(), "r");
+    std::string got;
+    char buf[512];
+    while (p && std::fgets(buf, sizeof buf, p)) got += buf;
+    const int status = p ? ::pclose(p) : -1;
+    EXPECT_EQ(WEXITSTATUS(status), 1) << got;
+    EXPECT_NE(got.find("not a regular file: spin.mp4"), std::string::npos) << got;
+    fs::remove(dir_ / "out/spin.mp4");
+    fs::create_symlink(dir_ / "scenes/spin.yaml", dir_ / "out/spin.mp4");
+    const BuildRun linked = build("--check");
+    EXPECT_NE(linked.out.find("not a regular file: spin.mp4"), std::string::npos) << linked.out;
+    // A build replaces what is not a regular file with the video (the link itself, not its target).
+    const BuildRun rebuilt = build("scenes/spin.yaml");
+    EXPECT_NE(rebuilt.out.find("spin.mp4 (not a regular file)"), std::string::npos) << rebuilt.out;
+    EXPECT_EQ(bytesOf("scenes/spin.yaml"), sceneText("red"));
+    EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(dir_ / "out/spin.mp4")));
+    EXPECT_EQ(build("--check").code, 0);
+}
+
+// Every link on the page is to a file beside it ("./..."), whatever the manifest says.
+TEST_F(Build, ThePagesLinksAreAllBesideIt) {
+    ASSERT_EQ(build().code, 0);
+    const std::string html = bytesOf("out/index.html");
+    std::regex attr(R"re((src|href|poster)="([^"]*)")re");
+    int links = 0;
+    for (auto it = std::sregex_iterator(html.begin(), html.end(), attr); it != std::sregex_iterator(); ++it) {
+        const std::string target = (*it)[2];
+        if (target.rfind("#", 0) == 0 || target.rfind("data:", 0) == 0) continue;
+        EXPECT_EQ(target.rfind("./", 0), 0u) << target;
+        ++links;
+    }
+    EXPECT_GT(links, 10);
+}
+
+// A scene whose output moved: the old entry goes from the manifest (the
+// page no longer plays it, --check no longer asks for it).
+TEST_F(Build, AnOutputAScenesNoLongerMakesLeavesTheManifest) {
+    write("scenes/spin.yaml", sceneText("red", "[out/spin.mp4]"));
+    ASSERT_EQ(build().code, 0);
+    write("scenes/spin.yaml", sceneText("red", "[out/spun.mp4]"));
+    const BuildRun moved = build();
+    ASSERT_EQ(moved.code, 0) << moved.out;
+    EXPECT_NE(moved.out.find("dropped   spin.mp4 (../scenes/spin.yaml no longer makes it)"), std::string::npos) << moved.out;
+    const cgem::build::Manifest m = cgem::build::readManifest(dir_ / "out/manifest.json");
+    EXPECT_EQ(m.find("spin.mp4"), nullptr);
+    EXPECT_NE(m.find("spun.mp4"), nullptr);
+    EXPECT_NE(m.find("turn.mp4"), nullptr);  // other scenes' entries stay
+    EXPECT_EQ(bytesOf("out/index.html").find("spin.mp4"), std::string::npos);
+    fs::remove(dir_ / "out/spin.mp4");
+    EXPECT_EQ(build("--check").code, 0);
+    // A build of one scene keeps the others' entries, as before.
+    ASSERT_EQ(build("scenes/turn.yaml").code, 0);
+    EXPECT_NE(cgem::build::readManifest(dir_ / "out/manifest.json").find("spun.mp4"), nullptr);
+}
+
+// A scene may write only inside --out: what it writes is listed in the manifest.
+TEST_F(Build, AnOutputOutsideTheFolderIsRefused) {
+    write("scenes/spin.yaml", sceneText("red", "[elsewhere/spin.mp4]"));
+    const BuildRun r = build();
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find("cgem build writes inside out only; output elsewhere/spin.mp4 is not in it"), std::string::npos)
+        << r.out;
+}
+
 TEST(ProgressJson, LinesParseAndTheLastSaysDone) {
     const fs::path dir = fs::temp_directory_path() / "cgem_progress_json";
     fs::remove_all(dir);

@@ -763,6 +763,15 @@ objects:
     const std::string at = write("v@2.yaml", kTinyScene);
     r = run({"still", at, "-o", path("v.png")});
     EXPECT_EQ(r.code, 0) << r.err;
+    // But text after the last '@' that is a time is the time, whatever
+    // files exist: a file named "b.yaml@0.2" beside b.yaml is not b at 0.2
+    // (cgem build passes posters so), and is named with a time of its own.
+    write("b.yaml@0.2", kTinyScene);
+    ASSERT_EQ(run({"still", b + "@0.2", "-o", path("b02.png")}).code, 0);
+    EXPECT_TRUE(cgem::imageio::readImage(path("b02.png")) == cgem::imageio::readImage(path("b.png")));
+    ASSERT_EQ(run({"still", b + "@0.2@end", "-o", path("sibling.png")}).code, 0);
+    ASSERT_EQ(run({"still", a, "--time", "0.5", "-o", path("a-end.png")}).code, 0);
+    EXPECT_TRUE(cgem::imageio::readImage(path("sibling.png")) == cgem::imageio::readImage(path("a-end.png")));
 }
 
 TEST_F(CliTest, SeveralStillsAreCheckedBeforeAnyIsDrawn) {

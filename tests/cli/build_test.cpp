@@ -1,19 +1,26 @@
 // cgem build, end to end through the installed-like binary: what it renders,
-// what it skips and why, the manifest, --check, and a restored cache.
+// what it skips and why, the manifest, --check, and a restored cache; and its
+// parts on their own: the gallery page's markup and the job runner's -j.
+#include "build/gallery.hpp"
+#include "build/job_runner.hpp"
 #include "build/manifest.hpp"
 #include "build/sha256.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
@@ -207,6 +214,16 @@ TEST_F(Build, CheckFindsChangedAndMissingFiles) {
     BuildRun ok = build("--check");
     EXPECT_EQ(ok.code, 0) << ok.out;
     EXPECT_NE(ok.out.find("9 files match"), std::string::npos) << ok.out;  // and the page
+    // A missing file alone fails the check, and is counted.
+    const fs::path poster = dir_ / "out/posters/spin.png", aside = dir_ / "spin.png.aside";
+    fs::rename(poster, aside);
+    const BuildRun missing = build("--check");
+    EXPECT_EQ(missing.code, 1) << missing.out;
+    EXPECT_NE(missing.out.find("missing: posters/spin.png"), std::string::npos) << missing.out;
+    EXPECT_NE(missing.out.find("build --check: 1 of 9 files do not match"), std::string::npos) << missing.out;
+    EXPECT_EQ(missing.out.find("files match"), std::string::npos) << missing.out;
+    fs::rename(aside, poster);
+    EXPECT_EQ(build("--check").code, 0);
     {
         std::fstream f(dir_ / "out/turn.mp4", std::ios::in | std::ios::out | std::ios::binary);
         f.seekg(100);
@@ -339,6 +356,207 @@ TEST(ProgressJson, LinesParseAndTheLastSaysDone) {
     EXPECT_EQ(objects.back().at("frame").get<long long>(), 5);
     EXPECT_EQ(text.find("frames in"), std::string::npos) << "the summary line is for people: " << text;
     fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+// ---- the gallery page --------------------------------------------------------
+
+struct Tag {
+    std::string name;
+    std::map<std::string, std::string> attrs;  // values with their entities decoded
+};
+
+// The entity at s[i] ('&'), decoded, and its length; 0 when it is not one the page writes.
+std::size_t entityAt(const std::string& s, std::size_t i, char& decoded) {
+    static const std::pair<const char*, char> kEntities[] = {
+        {"&amp;", '&'}, {"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}, {"&#39;", '\''}};
+    for (const auto& [text, c] : kEntities)
+        if (s.compare(i, std::char_traits<char>::length(text), text) == 0) {
+            decoded = c;
+            return std::char_traits<char>::length(text);
+        }
+    return 0;
+}
+
+// The page's tags, read strictly: text holds no raw '<', '>' or bare '&';
+// a tag is <name attr attr="value" ...> or </name>, each value double-quoted
+// with no '<' or bare '&' in it (inline script and style are skipped). The
+// first thing out of place fails the test, so a value that was not escaped
+// (a '"' ending it early, a '<' in it) cannot go unseen.
+std::vector<Tag> strictTags(const std::string& h) {
+    std::vector<Tag> tags;
+    auto isName = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-'; };
+    std::size_t i = 0;
+    auto fail = [&](const std::string& what) {
+        ADD_FAILURE() << what << " at offset " << i << ": ..." << h.substr(i >= 60 ? i - 60 : 0, 120) << "...";
+        return tags;
+    };
+    if (h.rfind("<!doctype html>", 0) != 0) return fail("no doctype");
+    i = std::string("<!doctype html>").size();
+    while (i < h.size()) {
+        const char c = h[i];
+        char decoded = 0;
+        if (c == '&') {
+            const std::size_t n = entityAt(h, i, decoded);
+            if (n == 0) return fail("a bare '&' in text");
+            i += n;
+        } else if (c == '>') {
+            return fail("a raw '>' in text");
+        } else if (c != '<') {
+            ++i;
+        } else if (h.compare(i, 2, "</") == 0) {
+            std::size_t j = i + 2;
+            while (j < h.size() && isName(h[j])) ++j;
+            if (j == i + 2 || j >= h.size() || h[j] != '>') return fail("a malformed end tag");
+            i = j + 1;
+        } else {
+            Tag t;
+            std::size_t j = i + 1;
+            while (j < h.size() && isName(h[j])) t.name += h[j++];
+            if (t.name.empty()) return fail("a raw '<' in text");
+            for (;;) {
+                while (j < h.size() && h[j] == ' ') ++j;
+                if (j >= h.size()) return fail("an unfinished tag");
+                if (h[j] == '>') break;
+                std::string name;
+                while (j < h.size() && isName(h[j])) name += h[j++];
+                if (name.empty()) return fail("a stray character in <" + t.name + ">");
+                std::string value;
+                if (j < h.size() && h[j] == '=') {
+                    if (++j >= h.size() || h[j] != '"') return fail("an unquoted value in <" + t.name + ">");
+                    for (++j; j < h.size() && h[j] != '"'; ++j) {
+                        if (h[j] == '<') return fail("a raw '<' in " + name + "=\"...\"");
+                        if (h[j] == '&') {
+                            const std::size_t n = entityAt(h, j, decoded);
+                            if (n == 0) return fail("a bare '&' in " + name + "=\"...\"");
+                            value += decoded;
+                            j += n - 1;
+                        } else {
+                            value += h[j];
+                        }
+                    }
+                    if (j >= h.size()) return fail("an unfinished value");
+                    ++j;
+                    if (j < h.size() && h[j] != ' ' && h[j] != '>') return fail("no space after " + name + "=\"...\"");
+                }
+                if (!t.attrs.emplace(name, value).second) return fail("two " + name + " in <" + t.name + ">");
+            }
+            i = j + 1;
+            if (t.name == "script" || t.name == "style") {
+                const std::size_t end = h.find("</" + t.name + ">", i);
+                if (end == std::string::npos) return fail("no </" + t.name + ">");
+                i = end;
+            }
+            tags.push_back(std::move(t));
+        }
+    }
+    return tags;
+}
+
+// Whether some <name> has exactly these attribute values (decoded).
+bool hasTag(const std::vector<Tag>& tags, const std::string& name, const std::map<std::string, std::string>& attrs) {
+    return std::any_of(tags.begin(), tags.end(), [&](const Tag& t) {
+        if (t.name != name) return false;
+        for (const auto& [k, v] : attrs) {
+            const auto it = t.attrs.find(k);
+            if (it == t.attrs.end() || it->second != v) return false;
+        }
+        return true;
+    });
+}
+
+TEST(Gallery, EveryAttributeAndTextIsEscaped) {
+    // Every string the page writes carries the five characters that matter.
+    const std::string x = "\"'<&>";
+    const std::string pct = "%22%27%3C%26%3E";  // the same in a URL
+    cgem::build::Gallery g;
+    g.title = "Lesson " + x;
+    cgem::build::GalleryVideo v;
+    v.id = "spin" + x;
+    v.title = "Spin " + x;
+    v.alt = "A red arrow " + x;
+    v.sources = {{"WebM", "spin" + x + ".webm"}, {"MP4", "spin" + x + ".mp4"}};
+    v.poster = "posters/spin" + x + ".png";
+    v.captions = "spin" + x + ".vtt";
+    v.captionCount = 2;
+    v.durationSec = 1.5;
+    v.width = 64, v.height = 48;
+    v.downloads = {{"MP4 " + x, "spin" + x + ".mp4"}};
+    g.videos.push_back(v);
+    g.figures.push_back({"figure" + x, "Figure " + x, "A green arrow " + x, "figures/figure" + x + ".png", 64, 48});
+    g.figures.push_back({"untold" + x, "Untold " + x, "", "figures/untold" + x + ".png", 64, 48});  // alt: the title
+    g.sheets.push_back({"sheet" + x, "Contact sheet " + x, "Every scene " + x, "contact-sheet" + x + ".png", 64, 48});
+    g.sets.push_back({"AVI set " + x, "sets/avi" + x + ".zip"});
+    const std::string html = cgem::build::galleryHtml(g);
+
+    EXPECT_EQ(html.find(x), std::string::npos) << "written raw somewhere";
+    const std::vector<Tag> tags = strictTags(html);
+    ASSERT_FALSE(tags.empty());
+    // Each value reads back as what was given (paths percent-encoded first).
+    EXPECT_TRUE(hasTag(tags, "figure", {{"id", "spin" + x + "-figure"}}));
+    EXPECT_TRUE(hasTag(tags, "video", {{"id", "spin" + x},
+                                       {"poster", "posters/spin" + pct + ".png"},
+                                       {"aria-describedby", "spin" + x + "-alt"},
+                                       {"data-duration", "1.5"}}));
+    EXPECT_TRUE(hasTag(tags, "source", {{"src", "spin" + pct + ".webm"}, {"type", "video/webm"}}));
+    EXPECT_TRUE(hasTag(tags, "source", {{"src", "spin" + pct + ".mp4"}, {"type", "video/mp4"}}));
+    EXPECT_TRUE(hasTag(tags, "track", {{"src", "spin" + pct + ".vtt"}, {"data-cues", "2"}}));
+    EXPECT_TRUE(hasTag(tags, "span", {{"id", "spin" + x + "-duration"}}));
+    EXPECT_TRUE(hasTag(tags, "p", {{"id", "spin" + x + "-alt"}}));
+    EXPECT_TRUE(hasTag(tags, "a", {{"href", "spin" + pct + ".mp4"}, {"download", ""}}));
+    EXPECT_TRUE(hasTag(tags, "a", {{"href", "sets/avi" + pct + ".zip"}, {"download", ""}}));
+    EXPECT_TRUE(hasTag(tags, "figure", {{"id", "figure" + x + "-figure"}}));
+    EXPECT_TRUE(hasTag(tags, "a", {{"href", "figures/figure" + pct + ".png"}}));
+    EXPECT_TRUE(hasTag(tags, "img", {{"src", "figures/figure" + pct + ".png"}, {"alt", "A green arrow " + x}}));
+    EXPECT_TRUE(hasTag(tags, "img", {{"src", "figures/untold" + pct + ".png"}, {"alt", "Untold " + x}}));
+    EXPECT_TRUE(hasTag(tags, "img", {{"src", "contact-sheet" + pct + ".png"}, {"alt", "Every scene " + x}}));
+    // And the text: every title, alt and label, escaped.
+    const std::string e = "&quot;&#39;&lt;&amp;&gt;";
+    for (const std::string& text : {"<title>Lesson " + e + "</title>", "<h1>Lesson " + e + "</h1>", "<h3>Spin " + e + " ",
+                                    ">A red arrow " + e + "</p>", ">MP4 " + e + "</a>", ">AVI set " + e + "</a>",
+                                    "<h3>Figure " + e + "</h3>", "<p>A green arrow " + e + "</p>",
+                                    "<h3>Untold " + e + "</h3>", "<p>Every scene " + e + "</p>"})
+        EXPECT_NE(html.find(text), std::string::npos) << text;
+}
+
+// ---- the job runner -------------------------------------------------------------
+
+// The most jobs that ran at once when `count` jobs ran with -j `parallel`:
+// each marks itself running, waits, counts the marks, then unmarks itself
+// before it exits (so a job started only after another ended never sees it).
+int mostAtOnce(int parallel, int count) {
+    const fs::path dir = fs::temp_directory_path() / ("cgem_jobs_" + std::to_string(::getpid()) + "_" + std::to_string(parallel));
+    fs::remove_all(dir);
+    fs::create_directories(dir / "running");
+    const std::string script = "touch \"$1/running/$0\"; sleep 0.5; ls \"$1/running\" | wc -l > \"$1/seen.$0\"; rm \"$1/running/$0\"";
+    std::vector<cgem::build::Job> jobs;
+    for (int i = 0; i < count; ++i) jobs.push_back({{"/bin/sh", "-c", script, std::to_string(i), dir.string()}});
+    int stop = -1, done = 0;
+    const auto results = cgem::build::runJobs(jobs, parallel, [&](std::size_t, const cgem::build::JobResult& r) {
+        EXPECT_TRUE(r.ok()) << r.exitCode << " " << r.signal;
+        ++done;
+    }, stop);
+    EXPECT_EQ(stop, 0);
+    EXPECT_EQ(done, count);
+    int most = 0;
+    for (int i = 0; i < count; ++i) {
+        EXPECT_TRUE(results[static_cast<std::size_t>(i)].ok()) << "job " << i;
+        std::ifstream seen(dir / ("seen." + std::to_string(i)));
+        int n = 0;
+        EXPECT_TRUE(seen >> n) << "job " << i << " did not run";
+        most = std::max(most, n);
+    }
+    fs::remove_all(dir);
+    return most;
+}
+
+TEST(JobRunner, RunsAtMostNJobsAtOnce) {
+    EXPECT_EQ(mostAtOnce(1, 3), 1);
+    EXPECT_EQ(mostAtOnce(2, 5), 2);
+    EXPECT_EQ(mostAtOnce(3, 4), 3);
 }
 
 }  // namespace

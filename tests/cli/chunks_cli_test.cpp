@@ -7,9 +7,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -103,6 +108,57 @@ TEST_F(Parts, APartPlaysOnItsOwnWithItsTimestamps) {
     EXPECT_LT(close.meanAbs, 3.0);
 }
 
+// The frames (counted from 0 of the whole render) of the file's video
+// packets flagged as keyframes, in file order.
+std::vector<std::int64_t> keyframesOf(const std::string& file) {
+    AVFormatContext* fmt = nullptr;
+    if (avformat_open_input(&fmt, file.c_str(), nullptr, nullptr) < 0) {
+        ADD_FAILURE() << "cannot open " << file;
+        return {};
+    }
+    std::vector<std::int64_t> keys;
+    if (avformat_find_stream_info(fmt, nullptr) >= 0) {
+        const int video = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+        AVPacket* packet = av_packet_alloc();
+        if (video >= 0 && packet) {
+            const AVStream* s = fmt->streams[video];
+            while (av_read_frame(fmt, packet) >= 0) {
+                if (packet->stream_index == video && (packet->flags & AV_PKT_FLAG_KEY))
+                    keys.push_back(av_rescale_q(packet->pts, s->time_base, av_inv_q(s->avg_frame_rate)));
+                av_packet_unref(packet);
+            }
+        }
+        av_packet_free(&packet);
+    }
+    avformat_close_input(&fmt);
+    return keys;
+}
+
+TEST_F(Parts, APartOffTheGridRestartsOnTheWholeRendersGrid) {
+    // 10 fps: the grid is every 20 frames. A part from frame 5 opens with a
+    // keyframe and restarts where the whole render does, at 20 and 40 (not
+    // at 25 and 45), so from 20 on it has the whole render's keyframes
+    // (H.264's scene cuts add some of its own, the same in both).
+    for (const std::string ext : {".mp4", ".webm"}) {
+        const std::vector<std::int64_t> whole = keyframesOf(part("0-59", "whole" + ext));
+        for (const auto& [first, last] : {std::pair{5, 59}, std::pair{13, 47}}) {
+            const std::string range = std::to_string(first) + "-" + std::to_string(last);
+            SCOPED_TRACE(range + ext);
+            const std::vector<std::int64_t> keys = keyframesOf(part(range, "part-" + range + ext));
+            ASSERT_FALSE(keys.empty());
+            EXPECT_EQ(keys.front(), first);
+            for (const std::int64_t grid : {0, 20, 40})
+                EXPECT_EQ(std::count(keys.begin(), keys.end(), grid), grid == 0 || grid > last ? 0 : 1) << grid;
+            auto fromTheGrid = [&](const std::vector<std::int64_t>& all) {
+                std::vector<std::int64_t> kept;
+                std::copy_if(all.begin(), all.end(), std::back_inserter(kept), [&](std::int64_t f) { return f >= 20 && f <= last; });
+                return kept;
+            };
+            EXPECT_EQ(fromTheGrid(keys), fromTheGrid(whole));
+        }
+    }
+}
+
 TEST_F(Parts, BadRangesAreRefused) {
     for (const char* bad : {"0-60", "10-5", "-1-3", "a-b", "5", "3-", "1-2-3"}) {
         const Result r = run({"render", path("s.yaml"), "--frames", bad, "-o", path("x.mp4")});
@@ -132,6 +188,10 @@ TEST_F(Parts, JoinsWhatFollowsOnAndRefusesTheRest) {
     };
     refused({a, c}, "starts at frame 40 but the part before it ended at frame 19: a part is missing");
     refused({a, b, b}, "the parts overlap");
+    // One frame off either way is refused as well, naming the part.
+    const std::string late = part("21-39", "late.mp4"), to15 = part("0-15", "to15.mp4"), from15 = part("15-39", "from15.mp4");
+    refused({a, late}, "concat: " + late + " starts at frame 21 but the part before it ended at frame 19: a part is missing");
+    refused({to15, from15}, "concat: " + from15 + " starts at frame 15 but the part before it ended at frame 15: the parts overlap");
     part("0-19", "a.webm");
     refused({a, path("a.webm")}, "is not a .mp4 file");
     ASSERT_EQ(run({"render", path("s.yaml"), "--frames", "20-39", "--size", "96x64", "-o", path("big.mp4")}).code, 0);

@@ -16,8 +16,11 @@
 #include <unistd.h>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 namespace fs = std::filesystem;
 
@@ -645,6 +648,44 @@ TEST(CliBinary, WithoutCgemMediaBesideItRenderSaysWhatIsMissing) {
     EXPECT_NE(text.find((dir / "cgem-media").string()), std::string::npos) << "names where it looked: " << text;
     // The light commands still work alone.
     EXPECT_EQ(std::system(("'" + (dir / "cgem").string() + "' matrix --axis 0,0,1 --angle 90deg >/dev/null").c_str()), 0);
+    fs::remove_all(dir);
+}
+
+// Every media command given to the light binary reaches cgem-media and does
+// its work there: each makes its file, and the light ones stay light.
+TEST(CliBinary, TheLightBinaryHandsEveryMediaCommandToCgemMedia) {
+    for (const char* media : {"render", "still", "sheet", "build", "concat", "--help", "-h"})
+        EXPECT_TRUE(cgem::cli::needsMediaCommands({media, "x.yaml"})) << media;
+    for (const char* light : {"check", "lint", "eval", "plan", "matrix", "--version"})
+        EXPECT_FALSE(cgem::cli::needsMediaCommands({light, "x.yaml"})) << light;
+    EXPECT_FALSE(cgem::cli::needsMediaCommands({}));
+
+    const fs::path dir = fs::temp_directory_path() / ("cgem_handover_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::ofstream(dir / "tiny.yaml") << kTinyScene;  // 64x48, 10 fps, 0.5 s
+    auto light = [&](const std::string& args) {
+        const std::string command = "cd '" + dir.string() + "' && '" + CGEM_BINARY + "' " + args + " >out.txt 2>&1";
+        const int raw = std::system(command.c_str());
+        std::ifstream in(dir / "out.txt");
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        return std::make_pair(WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text);
+    };
+    auto [code, text] = light("still tiny.yaml -o a.png");
+    EXPECT_EQ(code, 0) << text;
+    ASSERT_TRUE(fs::exists(dir / "a.png")) << text;
+    EXPECT_EQ(cgem::imageio::readImage((dir / "a.png").string()).width(), 64);
+    std::tie(code, text) = light("sheet a.png tiny.yaml@end -o sheet.png --columns 2 --cell-width 64");
+    EXPECT_EQ(code, 0) << text;
+    EXPECT_NE(text.find("2 pictures"), std::string::npos) << text;
+    ASSERT_TRUE(fs::exists(dir / "sheet.png")) << text;
+    EXPECT_EQ(cgem::imageio::readImage((dir / "sheet.png").string()).width(), 24 + 2 * (64 + 24));
+    std::tie(code, text) = light("render tiny.yaml -o clip.mp4");
+    EXPECT_EQ(code, 0) << text;
+    EXPECT_EQ(cgem::encode::test::decodeVideo(dir / "clip.mp4").frames.size(), 5u);
+    std::tie(code, text) = light("concat clip.mp4 -o joined.mp4");
+    EXPECT_EQ(code, 0) << text;
+    EXPECT_EQ(cgem::encode::test::decodeVideo(dir / "joined.mp4").frames.size(), 5u);
     fs::remove_all(dir);
 }
 

@@ -1,7 +1,7 @@
 // Label placement as frames are drawn: labels crowded at one point stay apart
 // while the camera orbits, a still equals the video's frame at its time,
 // hysteresis keeps labels from jumping, an offset pins a label, and text
-// stays inside the frame.
+// stays inside the frame and its title-safe margin.
 #include "cli/frame_source.hpp"
 #include "render/label_placement.hpp"
 #include "render/overlay.hpp"
@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 
 using namespace cgem;
 
@@ -247,6 +248,58 @@ objects:
     };
     EXPECT_GT(rightEdge(unplaced), 640) << "the rule alone would cut it off";
     EXPECT_LE(rightEdge(placed), 640 * 0.98);
+}
+
+}  // namespace
+
+namespace {
+
+// A label whose usual spot would leave it in the frame but in the title-safe
+// band along one side (the outer 2 %) is moved inside the safe area: the
+// anchor is stepped towards each side in turn, and every step whose
+// unplaced label ends in that band is checked.
+TEST(LabelPlacement, ALabelInTheTitleSafeBandComesInsideIt) {
+    const int w = 640, h = 360;
+    const double mx = 0.02 * w, my = 0.02 * h;
+    struct Side {
+        const char* name;
+        glm::dvec3 direction;  // of the anchor from the middle
+        double from, to;        // how far along it, in units
+    };
+    // At distance 5 with a 30° field of view a unit is 180 / (5 tan 15°) = 134 px.
+    for (const Side& side : {Side{"bottom", {0, -1, 0}, 0.9, 1.6}, Side{"top", {0, 1, 0}, 0.9, 1.6},
+                             Side{"left", {-1, 0, 0}, 1.8, 2.6}, Side{"right", {1, 0, 0}, 1.8, 2.6}}) {
+        int inBand = 0;
+        for (double d = side.from; d <= side.to; d += 0.004) {
+            const glm::dvec3 at = side.direction * d;
+            char yaml[256];
+            std::snprintf(yaml, sizeof yaml,
+                          "cgem: 1\nsettings: {size: [%d, %d], duration: 1}\n"
+                          "camera: {look_along: {axis: [0, 0, 1], right: [1, 0, 0], distance: 5}}\n"
+                          "objects:\n  - label: {at: [%.4f, %.4f, 0], text: \"safe\"}\n",
+                          w, h, at.x, at.y);
+            const scene::Scene sc = load(yaml);
+            const auto unplaced = render::overlayBoxes(scene::evaluate(sc, 0, kQuiet), w, h, typesetter());
+            ASSERT_EQ(unplaced.size(), 1u);
+            const render::OverlayBox& u = unplaced[0];
+            const double into = side.name[0] == 'b'   ? u.y1 - (h - my)
+                                : side.name[0] == 't' ? my - u.y0
+                                : side.name[0] == 'l' ? mx - u.x0
+                                                      : u.x1 - (w - mx);
+            const double beyond = std::max({-u.x0, -u.y0, u.x1 - w, u.y1 - h});
+            if (into <= 0.5 || beyond > 0) continue;  // clear of the band, or past the frame's edge
+            ++inBand;
+            const DrawList placed = cli::FrameSource(sc, w, h, &typesetter(), kQuiet).at(0);
+            const auto boxes = render::overlayBoxes(placed, w, h, typesetter());
+            ASSERT_EQ(boxes.size(), 1u);
+            const render::OverlayBox& b = boxes[0];
+            EXPECT_GE(b.x0, mx) << side.name << " at " << d;
+            EXPECT_GE(b.y0, my) << side.name << " at " << d;
+            EXPECT_LE(b.x1, w - mx) << side.name << " at " << d;
+            EXPECT_LE(b.y1, h - my) << side.name << " at " << d;
+        }
+        EXPECT_GE(inBand, 3) << side.name << ": no step put the label in the band";
+    }
 }
 
 }  // namespace

@@ -76,6 +76,21 @@ TEST(WorkBudget, ATinyDashIsRefusedNamingTheLine) {
     EXPECT_EQ(budgetError("objects:\n  - line: {from: [0, 0, 0], to: [1, 0, 0], dashed: true, dash: 0.001}\n"), "");
 }
 
+TEST(WorkBudget, ALineOfExactlyTheDashLimitPassesOneDashMoreIsRefused) {
+    // (length / dash + 1) / 2 dashes: 32767 dash lengths make 16384, 32769 make 16385.
+    auto scene = [](int length) {
+        return "objects:\n  - line: {from: [0, 0, 0], to: [" + std::to_string(length) + ", 0, 0], dashed: true, dash: 1}\n";
+    };
+    SegmentPrim at{}, over{};
+    at.to = {32767, 0, 0}, over.to = {32769, 0, 0};
+    at.dashLength = over.dashLength = 1;
+    ASSERT_EQ(MeshBuilder::dashCount(at), WorkLimits::kDashesPerLine);
+    ASSERT_EQ(MeshBuilder::dashCount(over), WorkLimits::kDashesPerLine + 1);
+    EXPECT_EQ(budgetError(scene(32767)), "");
+    EXPECT_EQ(budgetError(scene(32769)), "budget.yaml:2:5: error: the line's dash of 1 on a line 32769 long makes 16385 dashes; "
+                                         "the limit is 16384 per line (make `dash` longer)");
+}
+
 TEST(WorkBudget, ManyLargeArcsTogetherPassTheTriangleLimit) {
     // Each is within its own limit; twenty of them are not, and the message
     // points at the one with the largest share.

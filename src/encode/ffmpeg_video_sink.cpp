@@ -11,6 +11,7 @@ extern "C" {
 }
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <pthread.h>
 #include <sched.h>
@@ -56,6 +57,21 @@ std::string escapePercent(const std::string& s) {
 // previous frame (as ffmpeg's palettegen reserves one by default).
 constexpr std::size_t kPaletteColours = 255;
 constexpr int kTransparentIndex = 255;
+
+// How many frames the encoder's packets are decoded ahead of their showing
+// (B-frames): libx264 says so in has_b_frames; libx265 (FFmpeg 5) leaves it 0,
+// and the decoder reads it from the stream's parameter sets.
+int reorderDelay(const AVCodecContext& encoder) {
+    if (encoder.has_b_frames > 0 || encoder.codec_id != AV_CODEC_ID_HEVC || encoder.extradata_size <= 0) return encoder.has_b_frames;
+    const AVCodec* decoder = avcodec_find_decoder(encoder.codec_id);
+    CodecContextPtr probe(decoder ? avcodec_alloc_context3(decoder) : nullptr);
+    if (!probe) return 0;
+    probe->extradata = static_cast<std::uint8_t*>(av_mallocz(static_cast<std::size_t>(encoder.extradata_size) + AV_INPUT_BUFFER_PADDING_SIZE));
+    if (!probe->extradata) return 0;
+    std::memcpy(probe->extradata, encoder.extradata, static_cast<std::size_t>(encoder.extradata_size));
+    probe->extradata_size = encoder.extradata_size;
+    return avcodec_open2(probe.get(), decoder, nullptr) < 0 ? 0 : probe->has_b_frames;
+}
 
 }  // namespace
 
@@ -113,6 +129,7 @@ FfmpegVideoSink::FfmpegVideoSink(const std::string& path, const ContainerSpec& c
     } else {
         openEncoder(codec);
         check(avcodec_parameters_from_context(stream_->codecpar, codec_.get()), "avcodec_parameters_from_context");
+        if (const int delay = reorderDelay(*codec_); delay > 0) nextDts_ = frameIndex() - fileTimeOffset() - delay;
     }
     if (codec.codecTag != 0) stream_->codecpar->codec_tag = codec.codecTag;
 
@@ -420,6 +437,7 @@ void FfmpegVideoSink::encode(const AVFrame* frame) {
         if (packet_->duration == 0) packet_->duration = 1;
         if (packet_->pts != AV_NOPTS_VALUE) packet_->pts -= fileTimeOffset();
         if (packet_->dts != AV_NOPTS_VALUE) packet_->dts -= fileTimeOffset();
+        if (nextDts_ != AV_NOPTS_VALUE) packet_->dts = nextDts_++;  // see nextDts_
         av_packet_rescale_ts(packet_.get(), codec_->time_base, stream_->time_base);
         packet_->stream_index = stream_->index;
         // Takes the packet's reference, success or not.

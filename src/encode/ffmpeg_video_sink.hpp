@@ -95,6 +95,17 @@ private:
     ColourTags colour_;
     State state_ = State::Failed;  // Open once the constructor succeeds
     std::int64_t framesWritten_ = 0;
+    // Encoders that reorder frames (H.264, HEVC: B-frames) date each packet's
+    // decoding by a delay each restarted encoder finds from its own frames, so
+    // a segment of fewer frames than the delay gets less of it: its decode
+    // times would run into the next segment's (a part starting a frame before
+    // the grid could not be muxed) or leave a gap after the one before (MP4
+    // then gives a frame three frames' time, the stream an average rate of
+    // 210/23 for 10). So the file's decode times are counted here, one a
+    // packet from its first frame less the codec's delay (reorderDelay),
+    // which is what the encoders give in segments of full length: those
+    // bytes do not change. AV_NOPTS_VALUE: left to the encoder.
+    std::int64_t nextDts_ = AV_NOPTS_VALUE;
 
     // Declared before the FFmpeg state so it is destroyed after the file is closed.
     std::unique_ptr<AtomicOutputPath> atomic_;    // null when writing to stdout or a directory

@@ -159,6 +159,46 @@ TEST_F(Parts, APartOffTheGridRestartsOnTheWholeRendersGrid) {
     }
 }
 
+// H.264 and HEVC delay decoding by two frames (B-frames), and each encoder,
+// restarted on the grid, finds that delay from its own frames: a segment of
+// one or two frames has less. A part starting one or two frames before the
+// grid, or ending one or two after it, still renders, plays at the scene's
+// rate with every frame, and joins.
+TEST_F(Parts, SegmentsOfOneOrTwoFramesRenderAndJoin) {
+    part("0-59", "whole/");
+    const auto whole = cgem::encode::test::decodeVideo(path("whole/frame_%05d.png"));
+    ASSERT_EQ(whole.frames.size(), 60u);
+    for (const std::string codec : {"h264", "hevc"}) {
+        for (const auto& [first, last] : {std::pair{18, 39}, std::pair{19, 39}, std::pair{0, 20}, std::pair{0, 21},
+                                          std::pair{19, 20}, std::pair{18, 41}}) {
+            const std::string range = std::to_string(first) + "-" + std::to_string(last);
+            SCOPED_TRACE(codec + " " + range);
+            const std::string file = path(codec + "-" + range + ".mp4");
+            const Result r = run({"render", path("s.yaml"), "--frames", range, "-o", codec + ":" + file});
+            EXPECT_EQ(r.code, 0) << r.err;
+            if (r.code != 0) continue;
+            const auto v = cgem::encode::test::decodeVideo(file);
+            EXPECT_EQ(static_cast<int>(v.frames.size()), last - first + 1);
+            EXPECT_EQ(v.avgFrameRate.num, 10);
+            EXPECT_EQ(v.avgFrameRate.den, 1);
+            for (std::size_t i = 0; i < v.frames.size() && first + i < 60; ++i)
+                EXPECT_LT(cgem::encode::test::compareRgb(whole.frames[first + i], v.frames[i]).meanAbs, 3.0) << i;
+        }
+        const Result alone = run({"concat", path(codec + "-0-20.mp4"), "-o", path(codec + "-alone.mp4")});
+        EXPECT_EQ(alone.code, 0) << alone.err;
+        EXPECT_EQ(cgem::encode::test::decodeVideo(path(codec + "-alone.mp4")).frames.size(), 21u);
+        const std::string a = path(codec + "-a.mp4"), c = path(codec + "-c.mp4");
+        ASSERT_EQ(run({"render", path("s.yaml"), "--frames", "0-17", "-o", codec + ":" + a}).code, 0);
+        ASSERT_EQ(run({"render", path("s.yaml"), "--frames", "42-59", "-o", codec + ":" + c}).code, 0);
+        const Result joined = run({"concat", a, path(codec + "-18-41.mp4"), c, "-o", path(codec + "-joined.mp4")});
+        ASSERT_EQ(joined.code, 0) << joined.err;
+        const auto v = cgem::encode::test::decodeVideo(path(codec + "-joined.mp4"));
+        ASSERT_EQ(v.frames.size(), 60u);
+        for (std::size_t i = 0; i < v.frames.size(); ++i)
+            EXPECT_LT(cgem::encode::test::compareRgb(whole.frames[i], v.frames[i]).meanAbs, 3.0) << codec << " " << i;
+    }
+}
+
 TEST_F(Parts, BadRangesAreRefused) {
     for (const char* bad : {"0-60", "10-5", "-1-3", "a-b", "5", "3-", "1-2-3"}) {
         const Result r = run({"render", path("s.yaml"), "--frames", bad, "-o", path("x.mp4")});

@@ -652,24 +652,25 @@ TEST(Gallery, EveryAttributeAndTextIsEscaped) {
     EXPECT_EQ(html.find(x), std::string::npos) << "written raw somewhere";
     const std::vector<Tag> tags = strictTags(html);
     ASSERT_FALSE(tags.empty());
-    // Each value reads back as what was given (paths percent-encoded first).
+    // Each value reads back as what was given (paths percent-encoded first,
+    // and linked as files beside the page: "./PATH").
     EXPECT_TRUE(hasTag(tags, "figure", {{"id", "spin" + x + "-figure"}}));
     EXPECT_TRUE(hasTag(tags, "video", {{"id", "spin" + x},
-                                       {"poster", "posters/spin" + pct + ".png"},
+                                       {"poster", "./posters/spin" + pct + ".png"},
                                        {"aria-describedby", "spin" + x + "-alt"},
                                        {"data-duration", "1.5"}}));
-    EXPECT_TRUE(hasTag(tags, "source", {{"src", "spin" + pct + ".webm"}, {"type", "video/webm"}}));
-    EXPECT_TRUE(hasTag(tags, "source", {{"src", "spin" + pct + ".mp4"}, {"type", "video/mp4"}}));
-    EXPECT_TRUE(hasTag(tags, "track", {{"src", "spin" + pct + ".vtt"}, {"data-cues", "2"}}));
+    EXPECT_TRUE(hasTag(tags, "source", {{"src", "./spin" + pct + ".webm"}, {"type", "video/webm"}}));
+    EXPECT_TRUE(hasTag(tags, "source", {{"src", "./spin" + pct + ".mp4"}, {"type", "video/mp4"}}));
+    EXPECT_TRUE(hasTag(tags, "track", {{"src", "./spin" + pct + ".vtt"}, {"data-cues", "2"}}));
     EXPECT_TRUE(hasTag(tags, "span", {{"id", "spin" + x + "-duration"}}));
     EXPECT_TRUE(hasTag(tags, "p", {{"id", "spin" + x + "-alt"}}));
-    EXPECT_TRUE(hasTag(tags, "a", {{"href", "spin" + pct + ".mp4"}, {"download", ""}}));
-    EXPECT_TRUE(hasTag(tags, "a", {{"href", "sets/avi" + pct + ".zip"}, {"download", ""}}));
+    EXPECT_TRUE(hasTag(tags, "a", {{"href", "./spin" + pct + ".mp4"}, {"download", ""}}));
+    EXPECT_TRUE(hasTag(tags, "a", {{"href", "./sets/avi" + pct + ".zip"}, {"download", ""}}));
     EXPECT_TRUE(hasTag(tags, "figure", {{"id", "figure" + x + "-figure"}}));
-    EXPECT_TRUE(hasTag(tags, "a", {{"href", "figures/figure" + pct + ".png"}}));
-    EXPECT_TRUE(hasTag(tags, "img", {{"src", "figures/figure" + pct + ".png"}, {"alt", "A green arrow " + x}}));
-    EXPECT_TRUE(hasTag(tags, "img", {{"src", "figures/untold" + pct + ".png"}, {"alt", "Untold " + x}}));
-    EXPECT_TRUE(hasTag(tags, "img", {{"src", "contact-sheet" + pct + ".png"}, {"alt", "Every scene " + x}}));
+    EXPECT_TRUE(hasTag(tags, "a", {{"href", "./figures/figure" + pct + ".png"}}));
+    EXPECT_TRUE(hasTag(tags, "img", {{"src", "./figures/figure" + pct + ".png"}, {"alt", "A green arrow " + x}}));
+    EXPECT_TRUE(hasTag(tags, "img", {{"src", "./figures/untold" + pct + ".png"}, {"alt", "Untold " + x}}));
+    EXPECT_TRUE(hasTag(tags, "img", {{"src", "./contact-sheet" + pct + ".png"}, {"alt", "Every scene " + x}}));
     // And the text: every title, alt and label, escaped.
     const std::string e = "&quot;&#39;&lt;&amp;&gt;";
     for (const std::string& text : {"<title>Lesson " + e + "</title>", "<h1>Lesson " + e + "</h1>", "<h3>Spin " + e + " ",

@@ -16,6 +16,11 @@ inline constexpr std::size_t kMaxSceneFileBytes = 4u << 20;  // refused before p
 // YAML nodes of a scene with every alias expanded: what the reader and the
 // evaluator walk. A 4 MiB file without aliases has fewer.
 inline constexpr std::size_t kMaxSceneNodes = 1u << 20;
+// One caption's text as written (before ${...} values): a cue is read in a
+// few seconds, and the subtitle encoders take a packet of at most 64 KiB of
+// it escaped (WebVTT writes a '<' as 4 bytes), so a longer one would pass
+// check and fail in the middle of a render.
+inline constexpr std::size_t kMaxCaptionBytes = 1000;
 // Shapes and texts one frame may draw, counting what copies draw on the way.
 inline constexpr std::size_t kMaxDrawnItemsPerFrame = 1u << 18;
 

@@ -2,7 +2,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
-#include "encode/fd_output.hpp"
+#include "encode/fd_io.hpp"
 #include "encode/ffmpeg_support.hpp"
 #include "encode/frame_sink.hpp"
 #include "encode/video_formats.hpp"
@@ -16,6 +16,7 @@ extern "C" {
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -32,15 +33,18 @@ struct Part {
     int video = -1;  // stream index
 };
 
-Part openPart(const std::string& path) {
+// A part is read as the container its name says (never probed), through
+// cgem's own descriptor, opening nothing else (openFileForDemuxer).
+Part openPart(const std::string& path, const ContainerSpec& container) {
     Part p;
     p.path = path;
-    AVFormatContext* fmt = nullptr;
-    const std::string url = "file:" + path;
-    int ret = avformat_open_input(&fmt, url.c_str(), nullptr, nullptr);
-    if (ret < 0) throw InputError("concat: cannot open " + path + ": " + avErrorText(ret));
-    p.format.reset(fmt);
-    ret = avformat_find_stream_info(fmt, nullptr);
+    try {
+        p.format = openFileForDemuxer(path, container.muxer);
+    } catch (const InputError& e) {
+        throw InputError(std::string("concat: ") + e.what());
+    }
+    AVFormatContext* fmt = p.format.get();
+    const int ret = avformat_find_stream_info(fmt, nullptr);
     if (ret < 0) throw InputError("concat: cannot read " + path + ": " + avErrorText(ret));
     p.video = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
     if (p.video < 0) throw InputError("concat: " + path + " has no video stream");
@@ -71,11 +75,38 @@ void checkLike(const Part& first, const Part& p) {
     }
 }
 
-std::string readAll(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
+// The captions beside a part, when they are a WebVTT file cgem could have
+// written: a regular file (a FIFO would block, /dev/zero never end) of at
+// most kMaxCaptionsFileBytes that starts "WEBVTT" and holds no NUL;
+// nothing (no copy) when there is none; an InputError for anything else.
+constexpr std::int64_t kMaxCaptionsFileBytes = 16 << 20;
+
+std::optional<std::string> readCaptionsBeside(const std::string& vtt) {
+    std::error_code ec;
+    const fs::file_status st = fs::status(vtt, ec);
+    if (!fs::exists(st)) return std::nullopt;
+    if (!fs::is_regular_file(st)) throw InputError("concat: " + vtt + " is not a regular file");
+    if (static_cast<std::int64_t>(fs::file_size(vtt, ec)) > kMaxCaptionsFileBytes)
+        throw InputError("concat: " + vtt + " is over " + std::to_string(kMaxCaptionsFileBytes >> 20) +
+                         " MiB: not captions cgem wrote");
+    std::ifstream in(vtt, std::ios::binary);
+    std::string text;
+    char buf[1 << 16];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+        text.append(buf, static_cast<std::size_t>(in.gcount()));
+        if (static_cast<std::int64_t>(text.size()) > kMaxCaptionsFileBytes)
+            throw InputError("concat: " + vtt + " grew past the size cap while it was read");
+    }
+    if (text.rfind("WEBVTT", 0) != 0 || text.find('\0') != std::string::npos)
+        throw InputError("concat: " + vtt + " is not a WebVTT file");
+    return text;
+}
+
+// The same file, whether or not both names exist yet.
+bool sameFile(const std::string& a, const std::string& b) {
+    std::error_code ec;
+    if (fs::equivalent(a, b, ec)) return true;
+    return fs::weakly_canonical(fs::absolute(a), ec) == fs::weakly_canonical(fs::absolute(b), ec);
 }
 
 }  // namespace
@@ -95,9 +126,17 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
     for (const std::string& path : parts) {
         if (findContainer(path) != container)
             throw InputError("concat: " + path + " is not a " + std::string(container->label) + " file like " + output);
-        opened.push_back(openPart(path));
+        if (sameFile(path, output))
+            throw InputError("concat: the output " + output + " is also a part: join into a new file");
+        if (container->captionsBeside && sameFile(captionsPathFor(path), captionsPathFor(output)))
+            throw InputError("concat: the output's captions " + captionsPathFor(output) + " are a part's: join into a new file");
+        opened.push_back(openPart(path, *container));
         if (opened.size() > 1) checkLike(opened.front(), opened.back());
     }
+
+    // Read (and checked) before anything is written.
+    const std::optional<std::string> captions =
+        container->captionsBeside ? readCaptionsBeside(captionsPathFor(parts.front())) : std::nullopt;
 
     AtomicOutputPath atomic(output);
     // The URL goes in the context too: MP4's faststart reopens it (through
@@ -197,10 +236,8 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
     atomic.commit("video");
 
     // The scene's captions beside the first part go beside the join.
-    const std::string vtt = captionsPathFor(parts.front());
-    std::error_code ec;
-    if (container->captionsBeside && fs::exists(vtt, ec)) {
-        const std::string text = readAll(vtt);
+    if (captions) {
+        const std::string& text = *captions;
         writeFileAtomically(captionsPathFor(output), reinterpret_cast<const unsigned char*>(text.data()),
                             text.size(), "captions");
         result.captionsCopied = true;

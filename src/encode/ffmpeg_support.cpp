@@ -1,7 +1,7 @@
 #include "encode/ffmpeg_support.hpp"
 
 #include "core/error.hpp"
-#include "encode/fd_output.hpp"
+#include "encode/fd_io.hpp"
 
 extern "C" {
 #include <libavutil/error.h>

@@ -46,8 +46,10 @@ struct SwsContextDeleter {
 struct OutputFormatContextDeleter {
     void operator()(AVFormatContext* f) const;
 };
-// Demuxer contexts from avformat_open_input.
+// Demuxer contexts from avformat_open_input; `io` keeps a custom
+// AVIOContext (openFileForDemuxer's) alive until the context is closed.
 struct InputFormatContextDeleter {
+    std::shared_ptr<void> io;
     void operator()(AVFormatContext* f) const { avformat_close_input(&f); }
 };
 

@@ -2,7 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/keyframes.hpp"
-#include "encode/fd_output.hpp"
+#include "encode/fd_io.hpp"
 #include "encode/palette.hpp"
 
 extern "C" {

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
@@ -239,6 +241,52 @@ TEST_F(Parts, JoinsWhatFollowsOnAndRefusesTheRest) {
     refused({path("missing.mp4")}, "cannot open");
     const Result gif = run({"concat", a, "-o", path("x.gif")});
     EXPECT_NE(gif.err.find("cannot be joined"), std::string::npos) << gif.err;
+}
+
+// Parts are input from anywhere: each is read as the container its name
+// says, through cgem's descriptor, opening nothing else; its captions only
+// when they are a WebVTT file of sane size; the output is never a part.
+TEST_F(Parts, APartIsReadAsItsExtensionSaysAndOpensNothingElse) {
+    const std::string a = part("0-19", "a.mp4"), b = part("20-39", "b.mp4");
+    auto refused = [&](std::vector<std::string> args, const std::string& out, const std::string& why) {
+        args.insert(args.begin(), "concat");
+        args.insert(args.end(), {"-o", out});
+        const Result x = run(args);
+        EXPECT_EQ(x.code, 2) << why << ": " << x.err;
+        EXPECT_NE(x.err.find(why), std::string::npos) << x.err;
+    };
+    // An HLS playlist named .mp4 that lists a local file: FFmpeg's probe
+    // would read it as HLS and join the file it names.
+    std::ofstream(path("secret.txt")) << "not for the output\n";
+    std::ofstream(path("playlist.mp4")) << "#EXTM3U\n#EXT-X-TARGETDURATION:2\n#EXTINF:2,\nfile:" << path("b.mp4")
+                                        << "\n#EXT-X-ENDLIST\n";
+    refused({a, path("playlist.mp4")}, path("joined.mp4"), "cannot read " + path("playlist.mp4") + " as mp4");
+    EXPECT_FALSE(fs::exists(path("joined.mp4")));
+    // A FIFO part: refused at once, never waited on.
+    ASSERT_EQ(::mkfifo(path("fifo.mp4").c_str(), 0644), 0);
+    refused({a, path("fifo.mp4")}, path("joined.mp4"), "not a regular file");
+    // The output is one of the parts (by another name too).
+    const std::string before = [&] {
+        std::ifstream in(b, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }();
+    refused({a, b}, b, "is also a part");
+    refused({a, b}, dir_.string() + "/./b.mp4", "is also a part");
+    std::ifstream in(b, std::ios::binary);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()), before);
+    // Captions beside the first part that are not a WebVTT file, or a link to
+    // /dev/zero: refused before anything is written.
+    fs::remove(path("a.vtt"));
+    fs::create_symlink("/dev/zero", path("a.vtt"));
+    refused({a, b}, path("ab.mp4"), "a.vtt is not a regular file");
+    fs::remove(path("a.vtt"));
+    std::ofstream(path("a.vtt")) << std::string("WEBVTT\n\n") + '\0';
+    refused({a, b}, path("ab.mp4"), "a.vtt is not a WebVTT file");
+    EXPECT_FALSE(fs::exists(path("ab.mp4")));
+    fs::remove(path("a.vtt"));
+    const Result ok = run({"concat", a, b, "-o", path("ab.mp4")});
+    EXPECT_EQ(ok.code, 0) << ok.err;
+    EXPECT_EQ(cgem::encode::test::decodeVideo(path("ab.mp4")).frames.size(), 40u);
 }
 
 }  // namespace

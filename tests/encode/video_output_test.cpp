@@ -1,6 +1,6 @@
 #include "core/error.hpp"
 #include "encode/encode_pipeline.hpp"
-#include "encode/fd_output.hpp"
+#include "encode/fd_io.hpp"
 #include "encode/ffmpeg_video_sink.hpp"
 #include "encode/frame_sink.hpp"
 #include "video_test_support.hpp"

@@ -1,5 +1,6 @@
 // Captions and alt text: how the loader reads them, what it refuses (with the
 // position), and the timed text a render gets (values at each caption's start).
+#include "core/limits.hpp"
 #include "scene/captions.hpp"
 #include "scene_test_support.hpp"
 
@@ -61,6 +62,28 @@ TEST(Captions, MistakesAreErrorsWithTheirPosition) {
         const std::string msg = loadError(sceneWith(c.yaml));
         EXPECT_NE(msg.find(c.expected), std::string::npos) << "for:\n" << c.yaml << "got: " << msg;
     }
+}
+
+// What a render could not write, or a reader not read, is refused when the
+// scene is read (check), at the text's position: an over-long caption (the
+// subtitle encoders take at most 64 KiB escaped), control characters (a NUL
+// cut the MP4 and WebM tracks short while the .vtt kept it; in alt it went
+// raw into the page). At the limit is fine; line breaks and tabs are text.
+TEST(Captions, WhatCannotBeWrittenOrReadIsRefusedWithItsPosition) {
+    const std::string atLimit(kMaxCaptionBytes, 'a');
+    WarningLog log;
+    EXPECT_EQ(load(sceneWith("captions:\n  - {at: [0, 1], text: \"" + atLimit + "\"}\n"), log).captions.size(), 1u);
+    EXPECT_EQ(load(sceneWith("captions:\n  - {at: [0, 1], text: \"two\\nlines\\tand a tab\"}\n"), log).captions.size(), 1u);
+    std::string msg = loadError(sceneWith("captions:\n  - {at: [0, 1], text: \"" + atLimit + "b\"}\n"));
+    EXPECT_NE(msg.find("test.yaml:9:24: error: this caption is 1001 bytes long; a caption holds at most 1000"),
+              std::string::npos)
+        << msg;
+    msg = loadError(sceneWith("captions:\n  - {at: [0, 1], text: \"a\\0b\"}\n"));
+    EXPECT_NE(msg.find("test.yaml:9:24: error: a caption's text holds a NUL character (U+0000)"), std::string::npos) << msg;
+    msg = loadError(sceneWith("captions:\n  - {at: [0, 1], text: \"a\\x1bb\"}\n"));
+    EXPECT_NE(msg.find("a control character (U+001B)"), std::string::npos) << msg;
+    msg = loadError(sceneWith("alt: \"an arrow\\0<script>\"\n"));
+    EXPECT_NE(msg.find("test.yaml:8:6: error: alt holds a NUL character (U+0000)"), std::string::npos) << msg;
 }
 
 TEST(Captions, DidYouMeanForAMisspelledValue) {

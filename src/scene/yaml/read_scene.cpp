@@ -8,10 +8,27 @@
 
 #include <yaml-cpp/depthguard.h>
 
+#include <cstdio>
 #include <optional>
 #include <vector>
 
 namespace cgem::scene::yaml {
+
+namespace {
+
+// "a control character (U+0001)" for the first one in text, other than a
+// line break or a tab; "" when there is none.
+std::string controlCharacterIn(const std::string& text) {
+    for (const unsigned char c : text)
+        if ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f) {
+            char code[16];
+            std::snprintf(code, sizeof code, "U+%04X", c);
+            return std::string(c == 0 ? "a NUL character (" : "a control character (") + code + ")";
+        }
+    return "";
+}
+
+}  // namespace
 
 namespace {
 // Aliases (*name) make a small file stand for a huge tree: each use is the
@@ -74,6 +91,8 @@ Scene SceneReader::read(const std::string& text) {
     if (auto alt = root["alt"]) {
         if (!alt.IsScalar() || alt.Scalar().empty())
             error(alt, "alt is the text that says what the picture shows, for readers who cannot see it");
+        else if (const std::string why = controlCharacterIn(alt.Scalar()); !why.empty())
+            error(alt, "alt holds " + why + ", which no reader can read");
         else
             scene.alt = alt.Scalar();
     }
@@ -134,6 +153,15 @@ void SceneReader::readCaptions(const YAML::Node& n, Scene& scene) {
         const YAML::Node text = item["text"];
         if (!text || !text.IsScalar() || text.Scalar().empty()) {
             error(text ? text : item, "a caption needs text: \"...\"");
+            continue;
+        }
+        if (text.Scalar().size() > kMaxCaptionBytes) {
+            error(text, "this caption is " + std::to_string(text.Scalar().size()) + " bytes long; a caption holds at most " +
+                            std::to_string(kMaxCaptionBytes) + " (split it into captions shown one after another)");
+            continue;
+        }
+        if (const std::string why = controlCharacterIn(text.Scalar()); !why.empty()) {
+            error(text, "a caption's text holds " + why + ", which no player shows (and a NUL would cut the track short)");
             continue;
         }
         c.text = readPlainText(text);

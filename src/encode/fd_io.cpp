@@ -1,5 +1,6 @@
-#include "encode/fd_output.hpp"
+#include "encode/fd_io.hpp"
 
+#include "core/error.hpp"
 #include "encode/ffmpeg_support.hpp"
 
 extern "C" {
@@ -10,6 +11,7 @@ extern "C" {
 #include <cstdint>
 #include <cstring>
 #include <fcntl.h>
+#include <memory>
 #include <new>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -161,6 +163,48 @@ void attachFdDirectory(AVFormatContext* format, int dirFd) {
     format->opaque = reinterpret_cast<void*>(static_cast<std::intptr_t>(dirFd) + 1);
     format->io_open = &openInDirectory;
     format->io_close2 = &closeForMuxer;
+}
+
+namespace {
+
+int refuseEveryName(AVFormatContext*, AVIOContext**, const char*, int, AVDictionary**) { return AVERROR(EPERM); }
+
+// What an input context's deleter must free besides itself: the AVIOContext
+// made here (avformat_close_input leaves a custom one to its owner).
+struct InputIo {
+    AVIOContext* pb = nullptr;
+    ~InputIo() { freeContext(&pb); }
+};
+
+}  // namespace
+
+InputFormatContextPtr openFileForDemuxer(const std::string& path, const char* demuxer) {
+    const AVInputFormat* format = av_find_input_format(demuxer);
+    if (!format) throw RuntimeError("this FFmpeg build has no " + std::string(demuxer) + " demuxer");
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) throw InputError("cannot open " + path + ": " + std::strerror(errno));
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        ::close(fd);
+        throw InputError("cannot open " + path + ": not a regular file");
+    }
+    auto* state = new (std::nothrow) FdState{fd, 0, true};
+    AVIOContext* pb = state ? contextOver(state, false) : nullptr;
+    if (!pb) {
+        ::close(fd);
+        delete state;
+        throw RuntimeError("cannot open " + path + ": out of memory");
+    }
+    auto io = std::make_shared<InputIo>();
+    io->pb = pb;
+    AVFormatContext* ctx = avformat_alloc_context();
+    if (!ctx) throw RuntimeError("cannot open " + path + ": out of memory");
+    ctx->pb = pb;
+    ctx->flags |= AVFMT_FLAG_CUSTOM_IO;
+    ctx->io_open = &refuseEveryName;
+    const int ret = avformat_open_input(&ctx, path.c_str(), format, nullptr);  // frees ctx on failure
+    if (ret < 0) throw InputError("cannot read " + path + " as " + demuxer + ": " + avErrorText(ret));
+    return InputFormatContextPtr(ctx, InputFormatContextDeleter{std::move(io)});
 }
 
 int closeOutputIo(AVFormatContext* format) {

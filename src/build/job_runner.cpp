@@ -7,7 +7,8 @@
 #include <csignal>
 #include <cstring>
 #include <map>
-#include <spawn.h>
+#include <fcntl.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -38,13 +39,47 @@ struct SignalScope {
     }
 };
 
+// fork and exec rather than posix_spawn, for one call between the two:
+// PR_SET_PDEATHSIG, so a build that is killed (SIGKILL: no handler runs)
+// takes its renders with it instead of leaving them running as orphans.
+// They get SIGTERM, which a render takes as a stop: it removes its
+// temporaries. exec's failure comes back through a close-on-exec pipe.
 pid_t spawn(const Job& job) {
     std::vector<char*> argv;
     for (const std::string& a : job.argv) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
-    pid_t pid = 0;
-    const int e = posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ);
-    if (e != 0) throw RuntimeError("cannot start " + job.argv[0] + ": " + std::strerror(e));
+    int report[2];
+    if (::pipe2(report, O_CLOEXEC) != 0) throw RuntimeError("cannot start " + job.argv[0] + ": pipe: " + std::strerror(errno));
+    const pid_t parent = ::getpid();
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+        const int err = errno;
+        ::close(report[0]);
+        ::close(report[1]);
+        throw RuntimeError("cannot start " + job.argv[0] + ": fork: " + std::strerror(err));
+    }
+    if (pid == 0) {  // the child: async-signal-safe calls only
+        ::close(report[0]);
+        int err = 0;
+        if (::prctl(PR_SET_PDEATHSIG, SIGTERM) != 0) err = errno;
+        else if (::getppid() != parent) ::_exit(128 + SIGTERM);  // the build died before the line above
+        else {
+            ::execve(argv[0], argv.data(), environ);
+            err = errno;
+        }
+        [[maybe_unused]] const ssize_t n = ::write(report[1], &err, sizeof err);
+        ::_exit(127);
+    }
+    ::close(report[1]);
+    int err = 0;
+    ssize_t n = 0;
+    do n = ::read(report[0], &err, sizeof err);
+    while (n < 0 && errno == EINTR);
+    ::close(report[0]);
+    if (n == static_cast<ssize_t>(sizeof err)) {
+        ::waitpid(pid, nullptr, 0);
+        throw RuntimeError("cannot start " + job.argv[0] + ": " + std::strerror(err));
+    }
     return pid;
 }
 

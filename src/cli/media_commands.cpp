@@ -10,6 +10,7 @@
 #include "encode/video_formats.hpp"
 #include "encode/webvtt.hpp"
 #include "core/atomic_file.hpp"
+#include "core/limits.hpp"
 #include "scene/captions.hpp"
 #include "imagefiles/image_files.hpp"
 #include "render/renderer.hpp"
@@ -363,6 +364,13 @@ int cmdStill(const std::vector<std::string>& inputs, std::optional<double> time,
 // One picture of a contact sheet: an image file as it is, or a scene's frame
 // (SCENE.yaml: its middle; SCENE.yaml@T or @end: that time) rendered at twice
 // the cell width, so the sheet's downscale keeps edges smooth.
+// An option whose value may not be empty ("--frames ''" rendered every
+// frame; "--out ''" made folders in the current one).
+CLI::Validator nonEmpty(const std::string& expected) {
+    return CLI::Validator([expected](std::string& value) { return value.empty() ? "expected " + expected + ", got ''" : std::string(); },
+                          "NON-EMPTY");
+}
+
 sheet::SheetItem sheetItem(const std::string& input, int cellWidth, std::unique_ptr<render::GlContext>& context,
                            WarningPrinter& warnings) {
     const SceneAt s = splitSceneAt(input);
@@ -419,7 +427,8 @@ public:
                           "stage, so a measured render runs a little slower");
         render_->add_option("--frames", framesRange_,
                             "Render frames A-B only (from 0, both included) as a part that plays on its own: "
-                            "timestamps from A; parts from `cgem plan` join with `cgem concat` into the whole render");
+                            "timestamps from A; parts from `cgem plan` join with `cgem concat` into the whole render")
+            ->check(nonEmpty("A-B, e.g. 0-59"));
         render_->add_option("--progress", progress_,
                             "auto: a live bar on a terminal, one summary line otherwise; json: one JSON line a "
                             "second on stderr (frame, frames, fps, eta_s, output) and a last one with \"done\": true")
@@ -456,8 +465,10 @@ public:
                                                      "(SCENE.yaml: its middle frame; SCENE.yaml@T or @end)");
         sheet_->add_option("inputs", sheetInputs_, "Images (.png, .jpg, ...) and scenes")->required();
         sheet_->add_option("-o,--output", sheetOut_, "The sheet image (.png, .jpg, .tif)")->required();
-        sheet_->add_option("--columns", sheetLayout_.columns, "Pictures per row")->capture_default_str();
-        sheet_->add_option("--cell-width", sheetLayout_.cellWidth, "Width of every picture, pixels")->capture_default_str();
+        sheet_->add_option("--columns", sheetLayout_.columns, "Pictures per row")->capture_default_str()->check(CLI::Range(1, 256));
+        sheet_->add_option("--cell-width", sheetLayout_.cellWidth, "Width of every picture, pixels")
+            ->capture_default_str()
+            ->check(CLI::Range(1, kMaxFrameSide));
 
         concat_ = app.add_subcommand("concat", "Join parts made with render --frames (in order) into one file by "
                                                "stream copy: .mp4, .webm or .avi");
@@ -467,7 +478,9 @@ public:
         build_ = app.add_subcommand("build", "Render every scene's outputs that changed (content keys, no mtimes) "
                                              "and record them in OUT/manifest.json");
         build_->add_option("inputs", buildOptions_.inputs, "Scene files and directories of them (default: scenes/)");
-        build_->add_option("--out", buildOptions_.outDir, "Where the outputs and manifest.json go")->capture_default_str();
+        build_->add_option("--out", buildOptions_.outDir, "Where the outputs and manifest.json go")
+            ->capture_default_str()
+            ->check(nonEmpty("a folder, e.g. out"));
         build_->add_option("-j,--jobs", buildOptions_.jobs, "Renders side by side (default: one per core)")
             ->check(CLI::Range(1, 256));
         build_->add_flag("--force", buildOptions_.force, "Render everything, whatever the manifest says");

@@ -207,6 +207,31 @@ TEST_F(CliTest, MatrixTextPrintsThreeRows) {
     EXPECT_NEAR(rows[2][2], 1, 1e-9);
 }
 
+// Options that once slipped through: an empty --frames rendered every
+// frame, --out '' made folders in the current one before a raw filesystem
+// error, and --cell-width 2e9 overflowed into "frame size -294967296x1".
+TEST_F(CliTest, EmptyAndOutOfRangeOptionsAreUsageErrors) {
+    const std::string scene = write("tiny.yaml", kTinyScene);
+    struct Case {
+        std::vector<std::string> args;
+        std::string expected;
+    };
+    const std::vector<Case> cases = {
+        {{"render", scene, "--frames", "", "-o", path("a.y4m")}, "--frames: expected A-B, e.g. 0-59, got ''"},
+        {{"build", scene, "--out", ""}, "--out: expected a folder, e.g. out, got ''"},
+        {{"sheet", scene, "-o", path("s.png"), "--cell-width", "2000000000"}, "--cell-width: Value 2000000000 not in range 1 to 16384"},
+        {{"sheet", scene, "-o", path("s.png"), "--columns", "0"}, "--columns: Value 0 not in range 1 to 256"},
+    };
+    for (const Case& c : cases) {
+        const Result r = run(c.args);
+        EXPECT_EQ(r.code, 2) << c.expected;
+        EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(path("a.y4m")));
+    EXPECT_FALSE(fs::exists(path("s.png")));
+    EXPECT_FALSE(fs::exists("figures")) << "build made folders in the current directory";
+}
+
 TEST_F(CliTest, MatrixRejectsBadInput) {
     Result zero = run({"matrix", "--axis", "0,0,0", "--angle", "1rad"});
     EXPECT_EQ(zero.code, 2);
@@ -1222,6 +1247,26 @@ TEST(CliBinary, LinksPlantedUnderTemporaryNamesAreNeverWrittenThrough) {
         "  exec \"$0\" render s.yaml -o out.mp4 -o out.webm -o out.avi -o out.gif -o out.y4m' \"$cgem\" 2>/dev/null\n"
         "echo $?; cat victim; for x in mp4 webm avi gif y4m; do [ -f out.$x ] && [ ! -L out.$x ] && echo $x; done");
     EXPECT_EQ(got, "0\nprecious\nmp4\nwebm\navi\ngif\ny4m\n");
+}
+
+// A build killed outright (SIGKILL: no handler of its own runs) takes its
+// renders with it: they are told to stop (PR_SET_PDEATHSIG) and remove
+// their temporaries, instead of running on as orphans.
+TEST(CliBinary, AKilledBuildLeavesNoRenderRunningAndNoTemporary) {
+    Shell sh;
+    std::ofstream(sh.dir / "long.yaml") << "settings: {size: [320, 240], fps: 30, duration: 120}\n"
+                                           "values:\n  t: {track: [[0, 0], [120, 3600deg]]}\n"
+                                           "  v: {rotate: [1, 0, 0], axis: [0, 0, 1], angle: t}\n"
+                                           "objects:\n  - arrow: {to: v, color: blue}\n";
+    const std::string got = sh.run(
+        "$cgem build long.yaml --out out -j 1 >/dev/null 2>&1 & b=$!\n"
+        "for i in $(seq 100); do c=$(pgrep -P $b -f 'render' | head -1); [ -n \"$c\" ] && ls -a out | grep -q tmp && break; sleep 0.1; done\n"
+        "[ -n \"$c\" ] || { echo 'no render started'; exit; }\n"
+        "kill -9 $b; wait $b 2>/dev/null\n"
+        "for i in $(seq 100); do kill -0 $c 2>/dev/null || break; sleep 0.1; done\n"
+        "kill -0 $c 2>/dev/null && { echo orphan; kill -9 $c; } || echo gone\n"
+        "ls -a out | grep -c 'tmp-' || true");
+    EXPECT_EQ(got, "gone\n0\n");
 }
 
 // ---- lint -------------------------------------------------------------------

@@ -73,7 +73,11 @@ class Linter {
 public:
     Linter(const DrawList& f, const LintSettings& s, const text::Typesetter& t)
         : f_(f), s_(s), boxes_(render::overlayBoxes(f, s.width, s.height, t)),
-          strokes_(render::screenStrokes(f, s.width, s.height, s.minOpacity)) {
+          strokes_(render::screenStrokes(f, s.width, s.height, s.minOpacity)),
+          labelsWhere_(f.whereEach(DrawnItem::Label, f.labels.size())),
+          textsWhere_(f.whereEach(DrawnItem::Text, f.texts.size())),
+          matricesWhere_(f.whereEach(DrawnItem::Matrix, f.matrices.size())),
+          primitivesWhere_(f.whereEach(DrawnItem::Primitive, f.primitives.size())) {
         boxes_.erase(std::remove_if(boxes_.begin(), boxes_.end(),
                                     [&](const render::OverlayBox& b) { return opacityOf(f, b) < s.minOpacity; }),
                      boxes_.end());
@@ -86,13 +90,35 @@ public:
         tooSmall();
         endOnArrows();
         coincidentShapes();
+        if (unlisted_ > 0)
+            out_.push_back({FindingKind::More, "", "",
+                            std::to_string(unlisted_) + " more problems in this frame are not listed (lint lists at most " +
+                                std::to_string(kMaxFindingsPerFrame) + " a frame): fix those above and lint again"});
         return std::move(out_);
     }
 
 private:
-    std::string whereBox(const render::OverlayBox& b) const { return render::drawnBy(f_, b); }
-    std::string whereStroke(const ScreenStroke& s) const { return f_.whereDrawn(DrawnItem::Primitive, s.index); }
+    // Where each box's and stroke's object is, looked up in what the
+    // constructor worked out in one pass per kind (whereDrawn scans every
+    // object: per pair of texts it made lint cubic).
+    const std::string& whereBox(const render::OverlayBox& b) const {
+        const std::vector<std::string>& of = b.of == render::OverlayBox::Of::Label  ? labelsWhere_
+                                             : b.of == render::OverlayBox::Of::Text ? textsWhere_
+                                                                                    : matricesWhere_;
+        return b.index < of.size() ? of[b.index] : kUnknown;
+    }
+    const std::string& whereStroke(const ScreenStroke& s) const {
+        return s.index < primitivesWhere_.size() ? primitivesWhere_[s.index] : kUnknown;
+    }
+    // Whether another finding is listed; counts it among the unlisted if not,
+    // before its message is built.
+    bool listing() {
+        if (out_.size() < kMaxFindingsPerFrame) return true;
+        ++unlisted_;
+        return false;
+    }
     void add(FindingKind k, std::string where, std::string other, std::string what) {
+        if (!listing()) return;
         out_.push_back({k, std::move(where), std::move(other), std::move(what)});
     }
 
@@ -101,6 +127,7 @@ private:
             for (std::size_t j = i + 1; j < boxes_.size(); ++j) {
                 const double area = overlapArea(boxes_[i], boxes_[j]);
                 if (area < 4) continue;  // touching corners are not a collision
+                if (!listing()) continue;
                 add(FindingKind::TextOverText, whereBox(boxes_[i]), whereBox(boxes_[j]),
                     std::string("the ") + itemName(boxes_[i].of) + " overlaps the " + itemName(boxes_[j].of) +
                         " drawn at " + whereBox(boxes_[j]) + " by " + num(area) + " px²");
@@ -186,7 +213,10 @@ private:
     const LintSettings& s_;
     std::vector<render::OverlayBox> boxes_;
     std::vector<ScreenStroke> strokes_;
+    std::vector<std::string> labelsWhere_, textsWhere_, matricesWhere_, primitivesWhere_;
+    static inline const std::string kUnknown;
     std::vector<Finding> out_;
+    std::size_t unlisted_ = 0;  // findings past kMaxFindingsPerFrame
 };
 
 }  // namespace
@@ -196,24 +226,28 @@ std::vector<Finding> lintFrame(const DrawList& frame, const LintSettings& settin
 }
 
 void Report::add(const std::vector<Finding>& findings, double t, bool firstFrame, bool lastFrame) {
-    std::vector<bool> seen(problems_.size(), false);
+    std::unordered_map<std::string, std::size_t> seen;  // this frame's problems, as open_
     for (const Finding& f : findings) {
-        auto same = [&](const Problem& p) {
-            return p.open && p.first.kind == f.kind && p.first.where == f.where && p.first.other == f.other;
-        };
-        auto it = std::find_if(problems_.begin(), problems_.end(), same);
-        if (it == problems_.end()) {
+        std::string key = std::to_string(static_cast<int>(f.kind));
+        key.append(1, '\0').append(f.where).append(1, '\0').append(f.other);
+        std::size_t index = 0;
+        if (const auto it = open_.find(key); it != open_.end()) {
+            index = it->second;
+            Problem& p = problems_[index];
+            p.to = t;
+            p.endHold = p.endHold || lastFrame;
+        } else if (const auto again = seen.find(key); again != seen.end()) {
+            index = again->second;  // twice in one frame: one problem
+        } else {
+            index = problems_.size();
             problems_.push_back({f, t, t, firstFrame, lastFrame, true});
-            seen.push_back(true);
-            continue;
         }
-        it->to = t;
-        it->endHold = it->endHold || lastFrame;
-        seen[static_cast<std::size_t>(it - problems_.begin())] = true;
+        seen.emplace(std::move(key), index);
     }
     // A problem not seen in this frame has ended; if it comes back it is told again.
-    for (std::size_t i = 0; i < problems_.size(); ++i)
-        if (!seen[i]) problems_[i].open = false;
+    for (const auto& [key, index] : open_)
+        if (!seen.count(key)) problems_[index].open = false;
+    open_ = std::move(seen);
 }
 
 std::vector<std::string> Report::lines() const {
@@ -241,6 +275,7 @@ const char* kindName(FindingKind kind) {
         case FindingKind::TextTooSmall: return "text too small";
         case FindingKind::EndOnArrow: return "arrow end-on";
         case FindingKind::Coincident: return "shapes coincide";
+        case FindingKind::More: return "more problems";
     }
     return "";
 }

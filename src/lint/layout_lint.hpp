@@ -9,6 +9,7 @@
 #include "text/typesetter.hpp"
 
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace cgem::lint {
@@ -22,7 +23,12 @@ struct LintSettings {
     double minOpacity = 0.15;     // fainter things (ghosts fading out) are not judged
 };
 
-enum class FindingKind { TextOverText, TextOverShape, TextClipped, ShapeClipped, TextTooSmall, EndOnArrow, Coincident };
+enum class FindingKind { TextOverText, TextOverShape, TextClipped, ShapeClipped, TextTooSmall, EndOnArrow, Coincident, More };
+
+// A frame's findings beyond this many are counted, not listed (one More
+// finding says how many): n labels that all overlap are n² findings, and a
+// scene check accepts tens of thousands of labels.
+inline constexpr std::size_t kMaxFindingsPerFrame = 256;
 
 // One problem in one frame: the object that has it, and the other one
 // involved (another text, the shape under a text, the coincident shape).
@@ -57,6 +63,10 @@ private:
         bool open = true;  // seen in the last sampled frame
     };
     std::vector<Problem> problems_;
+    // The open problem of each (kind, object, other object), by index into
+    // problems_: each finding finds its problem in constant time (a scan of
+    // every problem per finding made lint super-quadratic).
+    std::unordered_map<std::string, std::size_t> open_;
 };
 
 }  // namespace cgem::lint

@@ -132,6 +132,38 @@ TEST(Lint, CoincidentShapesButNotAThinLineInsideAnArrow) {
     EXPECT_EQ(found[0].other, "lint.yaml:5:5");
 }
 
+// n texts on one spot are n(n-1)/2 overlaps: a frame lists at most
+// lint::kMaxFindingsPerFrame and says how many more there are.
+TEST(Lint, AFramesFindingsAreCappedAndTheRestCounted) {
+    std::string yaml = "objects:\n";
+    for (int i = 0; i < 40; ++i) yaml += "  - text: {text: Hello, position: [100, 100]}\n";
+    const auto found = lintAt(yaml);
+    ASSERT_EQ(found.size(), lint::kMaxFindingsPerFrame + 1) << listed(found);
+    EXPECT_EQ(found.back().kind, FindingKind::More);
+    EXPECT_NE(found.back().what.find(std::to_string(40 * 39 / 2 - lint::kMaxFindingsPerFrame) + " more problems in this frame"),
+              std::string::npos)
+        << found.back().what;
+    for (std::size_t i = 0; i + 1 < found.size(); ++i) EXPECT_EQ(found[i].kind, FindingKind::TextOverText);
+    // Under the cap nothing is counted.
+    std::string few = "objects:\n";
+    for (int i = 0; i < 5; ++i) few += "  - text: {text: Hello, position: [100, 100]}\n";
+    EXPECT_TRUE(ofKind(lintAt(few), FindingKind::More).empty());
+}
+
+// The same problem in one frame twice is one problem; problems of many
+// objects over many frames each stay one line (found by key, not by scan).
+TEST(LintReport, ManyProblemsOverManyFramesStayOneLineEach) {
+    lint::Report r;
+    std::vector<Finding> frame;
+    for (int i = 0; i < 2000; ++i)
+        frame.push_back({FindingKind::TextOverText, "s.yaml:" + std::to_string(i + 1) + ":5", "s.yaml:1:1", "overlaps"});
+    frame.push_back(frame.front());
+    for (int k = 0; k < 50; ++k) r.add(frame, k * 0.1, k == 0, k == 49);
+    const std::vector<std::string> lines = r.lines();
+    ASSERT_EQ(lines.size(), 2000u);
+    EXPECT_NE(lines[0].find("(t = 0–4.9 s, in the start hold, in the end hold)"), std::string::npos) << lines[0];
+}
+
 TEST(LintReport, OneLinePerProblemWithItsTimesAndHolds) {
     lint::Report r;
     const Finding a{FindingKind::TextOverText, "s.yaml:3:5", "s.yaml:4:5", "the text overlaps"};

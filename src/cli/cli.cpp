@@ -59,6 +59,7 @@ int cmdCheck(const std::string& scenePath, const FrameOptions& fo, std::ostream&
     const render::RenderSettings rs = renderSettingsFor(fo, s.width, s.height);
     render::checkBufferBudget(rs);
     const long long frames = scene::frameCount(s);
+    render::checkTotalWork(s.width, s.height, frames);  // before evaluating what could be days of frames
     // Evaluate every frame and hold it to the renderer's work budget: catches
     // failures that only appear mid-animation. Text cut off by the frame's
     // edge is looked for ten times a second.

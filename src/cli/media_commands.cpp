@@ -140,6 +140,7 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     const long long frames = range.last - range.first + 1;
     const render::RenderSettings rs = renderSettingsFor(fo, s.width, s.height);
     render::checkBufferBudget(rs);  // a size too large is bad input, before any output opens
+    render::checkTotalWork(s.width, s.height, frames);
     SignalGuard signals;  // before anything is opened; also ignores SIGPIPE (a closed pipe is a write error)
     encode::VideoSettings vs;
     vs.stopRequested = [] { return gStopSignal != 0; };

@@ -11,6 +11,7 @@ extern "C" {
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <unistd.h>
 
@@ -139,6 +140,17 @@ std::unique_ptr<FrameSink> openVideoOutput(const std::string& path, const VideoS
     validate(*container, *codec, settings);
     if (!codec->ownEncoder && !avcodec_find_encoder_by_name(codec->encoder))
         throw RuntimeError("cannot write " + path + ": " + missingEncoderText(*codec));
+    if (const std::int64_t need = std::int64_t{codec->encoderBytesPerPixel} * settings.width * settings.height;
+        need > kMaxEncoderBytes) {
+        char gb[32], limit[32];
+        std::snprintf(gb, sizeof gb, "%.1f", static_cast<double>(need) / 1e9);
+        std::snprintf(limit, sizeof limit, "%.1f", static_cast<double>(kMaxEncoderBytes) / 1e9);
+        throw InputError("cannot write " + path + ": " + std::string(codec->names.front()) + " at " +
+                         std::to_string(settings.width) + "x" + std::to_string(settings.height) + " needs about " + gb +
+                         " GB of encoder memory (" + std::to_string(codec->encoderBytesPerPixel) +
+                         " bytes a pixel), over the " + limit + " GB an output may take: use a smaller --size" +
+                         (codec->encoderBytesPerPixel > 40 ? " or .mp4 (H.264 needs a fifth of it)" : ""));
+    }
     if (path == kStdoutPath && ::isatty(STDOUT_FILENO))
         throw InputError("refusing to write video to a terminal: redirect standard output or pipe it (e.g. | ffplay -)");
     return std::make_unique<FfmpegVideoSink>(path, *container, *codec, settings);

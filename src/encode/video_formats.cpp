@@ -175,6 +175,7 @@ const std::vector<ContainerSpec>& table() {
                      .pixFmt = AV_PIX_FMT_YUV420P,
                      .crf = &kX264Crf,
                      .takesBitRate = true,
+                     .encoderBytesPerPixel = 24,
                      .configure = configureX264},
                     // hvc1 rather than FFmpeg's default hev1: parameter sets
                     // only in the sample description, which Apple's players require.
@@ -186,6 +187,7 @@ const std::vector<ContainerSpec>& table() {
                      .crf = &kX265Crf,
                      .takesBitRate = true,
                      .codecTag = fourcc("hvc1"),
+                     .encoderBytesPerPixel = 28,
                      .configure = configureX265},
                 },
         },
@@ -204,6 +206,7 @@ const std::vector<ContainerSpec>& table() {
                      .pixFmt = AV_PIX_FMT_YUV420P,
                      .crf = &kVp9Crf,
                      .takesBitRate = true,
+                     .encoderBytesPerPixel = 124,
                      .configure = configureVp9},
                     {.names = {"av1", "libsvtav1", "svt-av1"},
                      .encoder = "libsvtav1",
@@ -213,6 +216,7 @@ const std::vector<ContainerSpec>& table() {
                      .crf = &kAv1Crf,
                      .takesBitRate = true,
                      .minSide = 64,  // SVT-AV1: "Source Width/Height must be at least 64"
+                     .encoderBytesPerPixel = 120,
                      .configure = configureSvtAv1},
                 },
         },

@@ -29,6 +29,11 @@ struct CrfRange {
     const char* meaning = nullptr;
 };
 
+// What one output's encoder may take, estimated from the frame size
+// (CodecSpec::encoderBytesPerPixel): a 9440x9440 VP9 output took 10.1 GB for
+// two frames. 3 GiB holds VP9 and AV1 at 4K, H.264 and HEVC past 8K.
+inline constexpr std::int64_t kMaxEncoderBytes = std::int64_t{3} << 30;
+
 struct CodecSpec {
     // What VideoSettings::codec accepts; names[0] is the one shown in messages.
     std::vector<std::string_view> names;
@@ -55,6 +60,12 @@ struct CodecSpec {
     int minSide = 0;       // width and height must be at least this
     int maxSide = 0;       // and below this
     int maxFps = 0;
+    // The encoder's own memory for a frame size, bytes a pixel, as measured
+    // (peak RSS of two 2048x2048 frames, less what a Y4M render takes):
+    // VP9 at realtime speed 5 about 121, SVT-AV1 116, x265 24, x264 20.
+    // openVideoOutput refuses a size whose estimate is over
+    // kMaxEncoderBytes before it opens anything. 0: negligible.
+    int encoderBytesPerPixel = 0;
     // GIF: frames are kept (as RGB24) until finish(), which builds one palette
     // for the clip and then encodes; at most this many bytes of them.
     std::int64_t bufferLimitBytes = 0;

@@ -139,6 +139,19 @@ void checkBufferBudget(const RenderSettings& s) {
                          " MiB (use a smaller --size or fewer --samples)");
 }
 
+void checkTotalWork(int width, int height, long long frames) {
+    const double pixels = double(width) * height * double(frames);
+    if (pixels > WorkLimits::kPixelsPerRender) {
+        char amount[64], limit[64];
+        std::snprintf(amount, sizeof amount, "%.3g", pixels);
+        std::snprintf(limit, sizeof limit, "%.3g", WorkLimits::kPixelsPerRender);
+        throw InputError(std::to_string(frames) + " frames of " + std::to_string(width) + "x" + std::to_string(height) +
+                         " are " + amount + " pixels to draw and encode; one render may have at most " + limit +
+                         " (an hour of 3840x2160 at 60 fps): use a smaller size, fewer fps, a shorter scene, or render "
+                         "it in parts (--frames)");
+    }
+}
+
 std::size_t checkFrameBudget(const DrawList& frame, const RenderSettings& settings, const text::Typesetter* typesetter) {
     checkPieces(frame);
     const double triangles = checkTriangles(frame);

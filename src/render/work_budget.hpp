@@ -20,7 +20,15 @@ struct WorkLimits {
     static constexpr double kTextPixelsPerFrame = 1 << 26;  // every text's bitmap, halo margin included
     static constexpr double kHaloWorkPerFrame = 1 << 30;    // pixel visits of the halos' dilation
     static constexpr double kFrameBufferBytes = 2.0 * (1 << 30);  // GL buffers, readback and image
+    // Pixels of every frame of one render, summed: an hour of 3840x2160 at
+    // 60 fps (1.8e12), which is already half a day of drawing and encoding
+    // here. Each limit alone allowed 16384x16384 at 240 fps for an hour.
+    static constexpr double kPixelsPerRender = 2e12;
 };
+
+// Throws InputError, with the numbers, when `frames` frames of width x height
+// are more work than kPixelsPerRender.
+void checkTotalWork(int width, int height, long long frames);
 
 // Throws InputError when frames of this size and sample count need more
 // buffer memory than the limit.

@@ -3,11 +3,15 @@
 #include "encode/fd_io.hpp"
 #include "encode/ffmpeg_video_sink.hpp"
 #include "encode/frame_sink.hpp"
+#include "encode/video_formats.hpp"
 #include "video_test_support.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <iterator>
+#include <fstream>
+#include <cmath>
 #include <fcntl.h>
 #include <string>
 #include <unistd.h>
@@ -653,6 +657,34 @@ TEST(VideoOutput, OneOutputFailingToCompleteLeavesEveryOtherOldFile) {
     EXPECT_THROW(pipeline.finish(), RuntimeError);
     EXPECT_EQ(test::readText(dir / "a.mp4"), "old a");
     EXPECT_EQ(test::readText(dir / "b.webm"), "old b");
+}
+
+// ---------------------------------------------------------------- encoder memory
+
+// An output whose encoder would take more than kMaxEncoderBytes is refused
+// before anything is opened, with the estimate: VP9 took 10.1 GB for two
+// 9440x9440 frames. (Opening one just under the limit would take gigabytes
+// here: the estimate is the codec's table row, and scenes/README says it.)
+TEST(VideoOutput, AnEncoderTooLargeForItsFrameSizeIsRefusedUpFront) {
+    TempDir dir;
+    const std::string msg = inputErrorOf([&] { openVideoOutput((dir / "big.webm").string(), settings(9440, 9440)); });
+    EXPECT_NE(msg.find("vp9 at 9440x9440 needs about 11.1 GB of encoder memory (124 bytes a pixel), over the 3.2 GB an "
+                       "output may take"),
+              std::string::npos)
+        << msg;
+    EXPECT_NE(inputErrorOf([&] {
+                  VideoSettings av1 = settings(8192, 8192);
+                  av1.codec = "av1";
+                  openVideoOutput((dir / "big.webm").string(), av1);
+              }).find("av1 at 8192x8192"),
+              std::string::npos);
+    EXPECT_TRUE(dir.entries().empty());
+
+    std::ifstream readme(std::string(CGEM_SOURCE_DIR) + "/scenes/README.md");
+    const std::string text((std::istreambuf_iterator<char>(readme)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("| one output's encoder memory (bytes a pixel by codec: VP9 124, AV1 120, HEVC 28, H.264 24) | " +
+                        std::to_string(kMaxEncoderBytes) + " bytes"),
+              std::string::npos);
 }
 
 }  // namespace

@@ -216,4 +216,24 @@ TEST(WorkBudget, TheReadmesLimitsTableMatchesTheConstants) {
     EXPECT_EQ(limit("text bitmaps in one fram"), WorkLimits::kTextPixelsPerFrame);
     EXPECT_EQ(limit("halo work in one frame"), WorkLimits::kHaloWorkPerFrame);
     EXPECT_EQ(limit("frame buffers"), WorkLimits::kFrameBufferBytes);
+    EXPECT_EQ(limit("pixels of one render"), WorkLimits::kPixelsPerRender);
+    EXPECT_EQ(limit("one caption's text"), kMaxCaptionBytes);
+}
+
+// One render's pixels summed: at the limit it passes, past it the message
+// gives the numbers and the way out (the reliability issue's scene: 9440²
+// at 240 fps for an hour passed check, 864,000 frames).
+TEST(WorkBudget, TheTotalWorkOfARenderIsBounded) {
+    EXPECT_NO_THROW(render::checkTotalWork(3840, 2160, 60 * 3600));
+    EXPECT_NO_THROW(render::checkTotalWork(1000, 1000, 2000000));  // exactly 2e12
+    try {
+        render::checkTotalWork(9440, 9440, 864000);
+        ADD_FAILURE() << "days of work passed";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("864000 frames of 9440x9440 are 7.7e+13 pixels to draw and encode; one "
+                                             "render may have at most 2e+12"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_THROW(render::checkTotalWork(1000, 1000, 2000001), InputError);
 }

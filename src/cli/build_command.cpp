@@ -269,6 +269,11 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
     const fs::path self = mediaProgram();
     std::error_code ec;
     for (const char* sub : {"figures", "posters"}) {
+        // A link there (to a folder elsewhere) would have the stills written
+        // through it, over whatever files that folder holds.
+        if (fs::is_symlink(fs::symlink_status(outDir / sub, ec)))
+            throw InputError("build: " + (outDir / sub).string() +
+                             " is a symbolic link; cgem build writes only into folders of its own there (remove the link)");
         fs::create_directories(outDir / sub, ec);
         if (ec) throw RuntimeError("build: cannot create " + (outDir / sub).string() + ": " + ec.message());
     }

@@ -362,9 +362,6 @@ int cmdStill(const std::vector<std::string>& inputs, std::optional<double> time,
 
 // ---- sheet ----------------------------------------------------------------
 
-// One picture of a contact sheet: an image file as it is, or a scene's frame
-// (SCENE.yaml: its middle; SCENE.yaml@T or @end: that time) rendered at twice
-// the cell width, so the sheet's downscale keeps edges smooth.
 // An option whose value may not be empty ("--frames ''" rendered every
 // frame; "--out ''" made folders in the current one).
 CLI::Validator nonEmpty(const std::string& expected) {
@@ -372,12 +369,17 @@ CLI::Validator nonEmpty(const std::string& expected) {
                           "NON-EMPTY");
 }
 
+// One picture of a contact sheet: an image file as it is, or a scene's frame
+// (SCENE.yaml: its middle; SCENE.yaml@T or @end: that time) rendered at twice
+// the cell width, so the sheet's downscale keeps edges smooth.
 sheet::SheetItem sheetItem(const std::string& input, int cellWidth, std::unique_ptr<render::GlContext>& context,
                            WarningPrinter& warnings) {
     const SceneAt s = splitSceneAt(input);
     const std::string ext = std::filesystem::path(s.path).extension().string();
     const std::string stem = std::filesystem::path(s.path).stem().string();
-    if (ext != ".yaml" && ext != ".yml") return {imagefiles::readImage(input), stem};
+    // Scaled to its cell as it is read: a 16384x16384 picture is held at
+    // full size only while it is scaled, not until the sheet is put together.
+    if (ext != ".yaml" && ext != ".yml") return {sheet::fitToCell(imagefiles::readImage(input), cellWidth), stem};
     scene::Scene sc = loadScene(s.path, warnings);
     const double t = timeOf(s, input, sc, sc.settings.durationSec / 2);
     const int w = std::min(sc.settings.width, 2 * cellWidth);
@@ -390,6 +392,9 @@ sheet::SheetItem sheetItem(const std::string& input, int cellWidth, std::unique_
     return {atTime(t, [&] { return renderer.render(frame); }), stem + " (t = " + exact(t) + " s)"};
 }
 
+// A sheet no larger than a frame may be holds no more than this of pictures.
+constexpr std::size_t kMaxSheetPictureBytes = std::size_t{4} * kMaxFrameSide * kMaxFrameSide;
+
 int cmdSheet(const std::vector<std::string>& inputs, const std::string& output, const sheet::SheetLayout& layout,
              std::ostream& err) {
     WarningPrinter warnings(err);
@@ -397,9 +402,17 @@ int cmdSheet(const std::vector<std::string>& inputs, const std::string& output, 
     SignalGuard signals;
     std::unique_ptr<render::GlContext> context;
     std::vector<sheet::SheetItem> items;
+    std::size_t heldBytes = 0;
     for (const std::string& input : inputs) {
         if (gStopSignal) throw Interrupted{gStopSignal};
         items.push_back(sheetItem(input, layout.cellWidth, context, warnings));
+        // What the pictures hold, scaled: the sheet's own size bound, known
+        // before every picture is read (each is at most a frame's size).
+        heldBytes += 4 * static_cast<std::size_t>(items.back().image.width()) * items.back().image.height();
+        if (heldBytes > kMaxSheetPictureBytes)
+            throw InputError("sheet: the pictures up to " + input + " take " + std::to_string(heldBytes >> 20) +
+                             " MiB scaled to their cells; a sheet holds at most " +
+                             std::to_string(kMaxSheetPictureBytes >> 20) + " MiB of them (fewer pictures or narrower cells)");
     }
     const text::Typesetter typesetter(text::Typesetter::defaultFonts());
     const ImageRGBA8 sheetImage = sheet::composeSheet(items, layout, typesetter);
@@ -469,7 +482,7 @@ public:
         sheet_->add_option("--columns", sheetLayout_.columns, "Pictures per row")->capture_default_str()->check(CLI::Range(1, 256));
         sheet_->add_option("--cell-width", sheetLayout_.cellWidth, "Width of every picture, pixels")
             ->capture_default_str()
-            ->check(CLI::Range(1, kMaxFrameSide));
+            ->check(CLI::Range(16, 4096));  // composeSheet's bounds, before 2 x cell width is worked out
 
         concat_ = app.add_subcommand("concat", "Join parts made with render --frames (in order) into one file by "
                                                "stream copy: .mp4, .webm or .avi");

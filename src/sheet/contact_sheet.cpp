@@ -23,6 +23,10 @@ void paste(ImageRGBA8& dst, const ImageRGBA8& src, int x0, int y0) {
 
 }  // namespace
 
+ImageRGBA8 fitToCell(const ImageRGBA8& image, int cellWidth) {
+    return resample(image, cellWidth, scaledHeight(image, cellWidth));
+}
+
 ImageRGBA8 composeSheet(const std::vector<SheetItem>& items, const SheetLayout& k, const text::Typesetter& typesetter) {
     if (items.empty()) throw InputError("a contact sheet needs at least one picture");
     if (k.columns < 1 || k.columns > 16) throw InputError("a contact sheet has 1..16 columns, got " + std::to_string(k.columns));

@@ -25,6 +25,11 @@ struct SheetLayout {
     Color ink{0.15f, 0.15f, 0.15f};
 };
 
+// `image` as composeSheet places it in a cell `cellWidth` wide (resampled to
+// that width, keeping its aspect): a caller that scales each picture as it
+// is read holds cells, not full-size pictures, and the sheet is the same.
+ImageRGBA8 fitToCell(const ImageRGBA8& image, int cellWidth);
+
 // Each picture is scaled to the cell width with sheet::resample.
 // Throws InputError for an empty list or a layout outside 1..16 columns and
 // 16..4096 pixels a cell, and when the sheet would be larger than a frame may be.

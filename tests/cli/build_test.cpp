@@ -471,6 +471,19 @@ TEST_F(Build, AnOutputAScenesNoLongerMakesLeavesTheManifest) {
     EXPECT_NE(cgem::build::readManifest(dir_ / "out/manifest.json").find("spun.mp4"), nullptr);
 }
 
+// A symlinked out/posters (or figures) would have the stills written
+// through it into another folder: refused, nothing there touched.
+TEST_F(Build, ALinkedSubfolderOfTheOutputIsRefused) {
+    fs::create_directories(dir_ / "elsewhere");
+    write("elsewhere/spin.png", "someone's file");
+    fs::create_directories(dir_ / "out");
+    fs::create_directory_symlink(dir_ / "elsewhere", dir_ / "out/posters");
+    const BuildRun r = build();
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find("out/posters is a symbolic link"), std::string::npos) << r.out;
+    EXPECT_EQ(bytesOf("elsewhere/spin.png"), "someone's file");
+}
+
 // A scene may write only inside --out: what it writes is listed in the manifest.
 TEST_F(Build, AnOutputOutsideTheFolderIsRefused) {
     write("scenes/spin.yaml", sceneText("red", "[elsewhere/spin.mp4]"));

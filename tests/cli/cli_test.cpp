@@ -219,7 +219,7 @@ TEST_F(CliTest, EmptyAndOutOfRangeOptionsAreUsageErrors) {
     const std::vector<Case> cases = {
         {{"render", scene, "--frames", "", "-o", path("a.y4m")}, "--frames: expected A-B, e.g. 0-59, got ''"},
         {{"build", scene, "--out", ""}, "--out: expected a folder, e.g. out, got ''"},
-        {{"sheet", scene, "-o", path("s.png"), "--cell-width", "2000000000"}, "--cell-width: Value 2000000000 not in range 1 to 16384"},
+        {{"sheet", scene, "-o", path("s.png"), "--cell-width", "2000000000"}, "--cell-width: Value 2000000000 not in range 16 to 4096"},
         {{"sheet", scene, "-o", path("s.png"), "--columns", "0"}, "--columns: Value 0 not in range 1 to 256"},
     };
     for (const Case& c : cases) {

@@ -58,6 +58,26 @@ TEST(ContactSheet, PicturesLandInTheirCellsScaledToTheCellWidth) {
     EXPECT_GT(inked(10, row2 + 100), 10);
 }
 
+// cgem sheet scales each picture to its cell as it reads it (fitToCell), so
+// it holds cells, not full-size pictures: the sheet must be the same as
+// from the pictures at full size.
+TEST(ContactSheet, PicturesScaledAsTheyAreReadGiveTheSameSheet) {
+    ImageRGBA8 gradient(640, 360);
+    for (int y = 0; y < 360; ++y)
+        for (int x = 0; x < 640; ++x)
+            gradient.set(x, y, {static_cast<std::uint8_t>(x * 255 / 639), static_cast<std::uint8_t>(y * 255 / 359),
+                                static_cast<std::uint8_t>((x ^ y) & 255), 255});
+    sheet::SheetLayout layout;
+    layout.columns = 2;
+    layout.cellWidth = 150;
+    const std::vector<sheet::SheetItem> full = {{gradient, "a"}, {solid(90, 300, {10, 200, 30, 255}), "b"}};
+    std::vector<sheet::SheetItem> fitted;
+    for (const auto& item : full) fitted.push_back({sheet::fitToCell(item.image, layout.cellWidth), item.caption});
+    EXPECT_EQ(fitted[0].image.width(), 150);
+    EXPECT_EQ(fitted[0].image.height(), 84);  // 360 * 150 / 640 = 84.4
+    EXPECT_TRUE(sheet::composeSheet(fitted, layout, typesetter()) == sheet::composeSheet(full, layout, typesetter()));
+}
+
 TEST(ContactSheet, BadLayoutsAreInputErrors) {
     const std::vector<sheet::SheetItem> one = {{solid(10, 10, {0, 0, 0, 255}), "x"}};
     sheet::SheetLayout k;

@@ -337,6 +337,12 @@ int cmdStill(const std::vector<std::string>& inputs, std::optional<double> time,
         stills.push_back({std::move(sc), rs, t, std::move(file)});
     }
     if (intoDirectory) {
+        // A file where the folder should be is the user's mistake (exit 2),
+        // not a failure of the work.
+        std::string folder = output;
+        while (folder.size() > 1 && folder.back() == '/') folder.pop_back();
+        if (std::filesystem::exists(folder, ec) && !std::filesystem::is_directory(folder, ec))
+            throw InputError("still: " + output + " names a folder, but " + folder + " is a file");
         std::filesystem::create_directories(output, ec);
         if (ec) throw RuntimeError("still: cannot create " + output + ": " + ec.message());
     }

@@ -846,6 +846,11 @@ TEST_F(CliTest, SeveralStillsAreCheckedBeforeAnyIsDrawn) {
     Result r = run({"still", a, bad, "-o", path("out") + "/"});
     EXPECT_EQ(r.code, 2);
     EXPECT_EQ(r.err.rfind(bad + ":4:", 0), 0u) << "a located error needs no 'cgem: error:' before it: " << r.err;
+    // A file where the folder is asked for: a usage error, not a failure.
+    const std::string plain = write("plain", "a file");
+    r = run({"still", a, "-o", plain + "/"});
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("still: " + plain + "/ names a folder, but " + plain + " is a file"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(path("out/a.png"))) << "a scene was drawn before the last was read";
     // Several scenes need a directory; two of one name cannot share it; a time must be one.
     r = run({"still", a, a + "@0.1", "-o", path("x.png")});

@@ -58,10 +58,14 @@ int execMedia(char** argv) {
             return 1;
         }
     }
-    std::cerr << "cgem: error: render, still and sheet need cgem-media, which is not installed beside cgem";
+    const bool help = argv[1] && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0);
+    // Help still helps without the media half: the light commands' help, and why the rest is missing.
+    const int code = help ? runProcess({argv[1]}, nullptr) : 1;
+    std::cerr << (help ? "cgem: note: " : "cgem: error: ")
+              << "render, still, sheet, build and concat need cgem-media, which is not installed beside cgem";
     if (!tried.empty()) std::cerr << " " << lookedFor(tried);
     std::cerr << "\n";
-    return 1;
+    return code;
 }
 
 }  // namespace cgem::cli

@@ -48,6 +48,10 @@ if (cd "$work" && env PATH="$tmp/prefix/bin:/usr/bin:/bin" cgem render "$tmp/pre
   fail "render worked without cgem-media"
 fi
 grep -q "libexec/cgem/cgem-media" "$work/missing.log" || { cat "$work/missing.log"; fail "the error does not say where it looked"; }
+# --help still helps: the light commands (exit 0), and a note of what is missing.
+env PATH="$tmp/prefix/bin:/usr/bin:/bin" cgem --help > "$work/help.out" 2> "$work/help.err" || fail "cgem --help failed without cgem-media"
+grep -q "check" "$work/help.out" || { cat "$work/help.out"; fail "cgem --help without cgem-media lists no commands"; }
+grep -q "note: render, still, sheet, build and concat need cgem-media" "$work/help.err" || { cat "$work/help.err"; fail "no note of the missing cgem-media"; }
 mv "$tmp/cgem-media.away" "$tmp/prefix/libexec/cgem/cgem-media"
 
 # The Debian package.

@@ -75,14 +75,16 @@ AtomicOutputPath::AtomicOutputPath(fs::path finalPath, SyncFunction sync)
                        errnoText(err));
 }
 
+bool AtomicOutputPath::nameHoldsTheFileWritten() const {
+    struct stat written {}, named {};
+    return ::fstat(fd_, &written) == 0 && ::lstat(temp_.c_str(), &named) == 0 && named.st_dev == written.st_dev &&
+           named.st_ino == written.st_ino;
+}
+
 AtomicOutputPath::~AtomicOutputPath() {
-    // Remove the temporary only while its name is still the file made here.
-    if (!committed_ && !temp_.empty()) {
-        struct stat written {}, named {};
-        if (fd_ < 0 || (::fstat(fd_, &written) == 0 && ::lstat(temp_.c_str(), &named) == 0 &&
-                        named.st_dev == written.st_dev && named.st_ino == written.st_ino))
-            ::unlink(temp_.c_str());
-    }
+    // Remove the temporary only while its name is still the file made here
+    // (after a failed rename the descriptor is closed: nothing to compare).
+    if (!committed_ && !temp_.empty() && (fd_ < 0 || nameHoldsTheFileWritten())) ::unlink(temp_.c_str());
     if (fd_ >= 0) ::close(fd_);
 }
 
@@ -96,9 +98,7 @@ void AtomicOutputPath::commit(const std::string& what) {
     // The rename goes by name: the name must still be the file written
     // through fd_, not something moved in under it since (which would land
     // under the final name in its place).
-    struct stat written {}, named {};
-    if (::fstat(fd_, &written) != 0) throw failed("fstat", errno);
-    if (::lstat(temp_.c_str(), &named) != 0 || named.st_dev != written.st_dev || named.st_ino != written.st_ino)
+    if (!nameHoldsTheFileWritten())
         throw RuntimeError("cannot write " + (what.empty() ? std::string() : what + " ") + final_.string() + ": " +
                            temp_.string() + " was replaced by another file while it was written; nothing was moved");
     const int fd = fd_;

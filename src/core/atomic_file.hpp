@@ -46,6 +46,10 @@ public:
     void commit(const std::string& what = {});
 
 private:
+    // Whether the temporary's name is still the file fd_ has open (not one
+    // moved in under it since).
+    bool nameHoldsTheFileWritten() const;
+
     std::filesystem::path final_;
     std::filesystem::path temp_;
     SyncFunction sync_;

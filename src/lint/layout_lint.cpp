@@ -240,13 +240,12 @@ void Report::add(const std::vector<Finding>& findings, double t, bool firstFrame
             index = again->second;  // twice in one frame: one problem
         } else {
             index = problems_.size();
-            problems_.push_back({f, t, t, firstFrame, lastFrame, true});
+            problems_.push_back({f, t, t, firstFrame, lastFrame});
         }
         seen.emplace(std::move(key), index);
     }
-    // A problem not seen in this frame has ended; if it comes back it is told again.
-    for (const auto& [key, index] : open_)
-        if (!seen.count(key)) problems_[index].open = false;
+    // A problem not seen in this frame has ended (it leaves open_); if it
+    // comes back it is told again.
     open_ = std::move(seen);
 }
 

@@ -60,10 +60,10 @@ private:
         Finding first;
         double from = 0, to = 0;
         bool startHold = false, endHold = false;
-        bool open = true;  // seen in the last sampled frame
     };
     std::vector<Problem> problems_;
-    // The open problem of each (kind, object, other object), by index into
+    // The open problem (seen in the last sampled frame) of each (kind,
+    // object, other object), by index into
     // problems_: each finding finds its problem in constant time (a scan of
     // every problem per finding made lint super-quadratic).
     std::unordered_map<std::string, std::size_t> open_;

@@ -19,7 +19,9 @@ std::string valueText(const scene::Value& value);
 // (which JSON cannot hold) is written as null; check scene::isFinite to warn.
 std::string valueJson(const scene::Value& value);
 
-// A JSON string literal: quotes, backslashes and control characters escaped.
+// A JSON string literal: quotes, backslashes and control characters escaped;
+// bytes that are not UTF-8 (a file name's, on Linux any bytes) each become
+// U+FFFD, so --progress json and plan --json always print valid JSON.
 std::string jsonString(const std::string& text);
 
 }  // namespace cgem::cli

@@ -414,4 +414,12 @@ TEST(ValueText, NonFiniteAndScalarsAndVectors) {
     EXPECT_EQ(cgem::cli::valueText(s), "1.5707963267948966");
     EXPECT_EQ(cgem::cli::valueJson(s), R"({"type": "number", "value": 1.5707963267948966})");
     EXPECT_EQ(cgem::cli::jsonString("a\"b\\c\n"), R"("a\"b\\c\u000a")");
+    // Valid UTF-8 passes as it is; each byte of anything else becomes U+FFFD.
+    EXPECT_EQ(cgem::cli::jsonString("θ → ∥ 𝐯"), "\"θ → ∥ 𝐯\"");
+    EXPECT_EQ(cgem::cli::jsonString("out/\xff\xfe.mp4"), R"("out/\ufffd\ufffd.mp4")");
+    EXPECT_EQ(cgem::cli::jsonString("\xc0\xaf"), R"("\ufffd\ufffd")");          // overlong '/'
+    EXPECT_EQ(cgem::cli::jsonString("\xed\xa0\x80"), R"("\ufffd\ufffd\ufffd")");  // a surrogate
+    EXPECT_EQ(cgem::cli::jsonString("\xf4\x90\x80\x80"), R"("\ufffd\ufffd\ufffd\ufffd")");  // past U+10FFFF
+    EXPECT_EQ(cgem::cli::jsonString("a\xe2\x82"), R"("a\ufffd\ufffd")");          // cut short
+    EXPECT_EQ(cgem::cli::jsonString("\xf0\x9d\x90\xaf"), "\"\xf0\x9d\x90\xaf\"");  // U+1D42F, 4 bytes
 }

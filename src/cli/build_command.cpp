@@ -529,15 +529,15 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
     }
     // Entries of scenes this build did not plan are kept while their scenes
     // exist; one this build planned something else for (its output moved)
-    // is dropped, so the manifest lists only what the scene now makes.
+    // is dropped, so the manifest lists only what the scene now makes. (The
+    // sheet, of no scene, has one path: planned whenever there is one.)
     std::set<std::string> builtScenes;
     for (const Output& o : outputs)
         if (!o.entry.scene.empty()) builtScenes.insert(o.entry.scene);
     for (const ManifestEntry& e : manifest.outputs) {
         if (planned.count(e.path) || e.kind == "page") continue;
-        if (builtScenes.count(e.scene) || (e.kind == "sheet" && withSheet)) {
-            out << "dropped   " << e.path << " (" << (e.scene.empty() ? std::string("the sheet") : e.scene)
-                << " no longer makes it)\n";
+        if (builtScenes.count(e.scene)) {
+            out << "dropped   " << e.path << " (" << e.scene << " no longer makes it)\n";
             continue;
         }
         if (e.scene.empty() || fs::exists(outDir / e.scene, ec)) next.outputs.push_back(e);

@@ -18,7 +18,6 @@ extern "C" {
 #include <map>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <utility>
 
 namespace cgem::encode {

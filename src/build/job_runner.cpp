@@ -85,7 +85,7 @@ pid_t spawn(const Job& job) {
 
 }  // namespace
 
-std::vector<JobResult> runJobs(const std::vector<Job>& jobs, int parallel,
+std::vector<JobResult> runJobs(const std::vector<Job>& jobs, int parallel, AfterFailure afterFailure,
                                const std::function<void(std::size_t, const JobResult&)>& onDone, int& stopSignal) {
     SignalScope signals;
     std::vector<JobResult> results(jobs.size());
@@ -119,7 +119,7 @@ std::vector<JobResult> runJobs(const std::vector<Job>& jobs, int parallel,
         if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
         const std::size_t index = it->second;
         running.erase(it);
-        if (!r.ok()) failed = true;
+        if (!r.ok() && afterFailure == AfterFailure::Stop) failed = true;
         onDone(index, r);
     }
     stopSignal = gSignal.load();

@@ -19,12 +19,18 @@ struct JobResult {
     bool ok() const { return started && signal == 0 && exitCode == 0; }
 };
 
-// Runs the jobs in order, at most `parallel` at once. After a failure, or a
-// SIGINT/SIGTERM to this process (passed on to the running children), no
-// more are started; the running ones are waited for. onDone is called (on
-// this thread) as each ends. `stopSignal` is set to the signal that stopped
-// the run, 0 if none.
-std::vector<JobResult> runJobs(const std::vector<Job>& jobs, int parallel,
+// What a failed job does to those not yet started.
+enum class AfterFailure {
+    Stop,       // start no more (jobs that depend on each other)
+    KeepGoing,  // start the rest (independent jobs: one scene's failure is no reason to skip another's)
+};
+
+// Runs the jobs in order, at most `parallel` at once. After a SIGINT/SIGTERM
+// to this process (passed on to the running children), and after a failure
+// when `afterFailure` says Stop, no more are started; the running ones are
+// waited for. onDone is called (on this thread) as each ends. `stopSignal`
+// is set to the signal that stopped the run, 0 if none.
+std::vector<JobResult> runJobs(const std::vector<Job>& jobs, int parallel, AfterFailure afterFailure,
                                const std::function<void(std::size_t, const JobResult&)>& onDone, int& stopSignal);
 
 }  // namespace cgem::build

@@ -482,7 +482,7 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
         else out << "render    " << o.entry.path << " (" << o.reason << ")\n";
     out.flush();
 
-    std::vector<bool> jobOk(jobs.size(), false);
+    std::vector<bool> jobOk(jobs.size(), false), jobRan(jobs.size(), false);
     auto record = [&](std::size_t job) {
         for (Output& o : outputs) {
             if (o.job != job || o.reason.empty()) continue;
@@ -496,8 +496,10 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
     auto run = [&](const std::vector<std::size_t>& which) {
         std::vector<build::Job> batch;
         for (std::size_t j : which) batch.push_back(jobs[j]);
-        build::runJobs(batch, parallel, [&](std::size_t i, const build::JobResult& r) {
+        // Every job makes other files: one that fails is no reason to skip the rest.
+        build::runJobs(batch, parallel, build::AfterFailure::KeepGoing, [&](std::size_t i, const build::JobResult& r) {
             jobOk[which[i]] = r.ok();
+            jobRan[which[i]] = true;
             if (r.ok()) record(which[i]);
         }, stopSignal);
     };
@@ -524,6 +526,8 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
             ++made;
         } else {
             if (before) next.outputs.push_back(*before);
+            out << "not made  " << o.entry.path
+                << (jobRan[o.job] ? " (its render failed)" : " (not started: the build failed or was stopped first)") << "\n";
             ++lost;
         }
     }

@@ -62,7 +62,8 @@ protected:
     void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
     BuildRun build(const std::string& args = "", const fs::path& in = {}) {
         const fs::path where = in.empty() ? dir_ : in;
-        const std::string command = "cd '" + where.string() + "' && " + CGEM_BINARY + " build -j 2 " + args + " 2>&1";
+        const std::string jobs = args.find("-j ") == std::string::npos ? " -j 2" : "";  // two unless the test says
+        const std::string command = "cd '" + where.string() + "' && " + CGEM_BINARY + " build" + jobs + " " + args + " 2>&1";
         BuildRun r;
         FILE* pipe = ::popen(command.c_str(), "r");
         char buf[4096];
@@ -325,6 +326,28 @@ namespace {
 
 // render --progress json: every stderr line that starts with '{' is one JSON
 // object; the last says done, with frame == frames.
+// One scene that fails to render stops none of the others' outputs: with
+// one job at a time the failing render runs first (the longest), and the
+// other scene's video, every poster and the figure are still made. The
+// sheet, which draws every scene, waits for a build with no failure.
+TEST_F(Build, AFailedRenderStopsNoOtherScenesOutputs) {
+    std::string turn = sceneText("blue", "[out/turn.avi]");
+    turn.replace(turn.find("[64, 48]"), 8, "[66, 48]");
+    turn.replace(turn.find("duration: 0.5"), 13, "duration: 0.9");  // more frames: it runs first
+    write("scenes/turn.yaml", turn);
+    const BuildRun r = build("-j 1");
+    EXPECT_EQ(r.code, 1) << r.out;
+    for (const char* made : {"out/spin.mp4", "out/spin.webm", "out/posters/spin.png", "out/posters/turn.png",
+                             "out/figures/figure-still.png"})
+        EXPECT_TRUE(fs::exists(dir_ / made)) << made << "\n" << r.out;
+    EXPECT_FALSE(fs::exists(dir_ / "out/turn.avi"));
+    EXPECT_FALSE(fs::exists(dir_ / "out/contact-sheet.png"));
+    EXPECT_NE(r.out.find("not made  turn.avi (its render failed)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("not made  contact-sheet.png (not started"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("2 not made"), std::string::npos) << r.out;
+    EXPECT_EQ(build("--check").code, 0) << "what the manifest lists is what is there";
+}
+
 // --fps and --size reach every job and every key: `still` (the posters)
 // was handed --fps it refuses, so every build with --fps failed; and a
 // key without the frame options would serve the old video after a change.
@@ -706,7 +729,7 @@ int mostAtOnce(int parallel, int count) {
     std::vector<cgem::build::Job> jobs;
     for (int i = 0; i < count; ++i) jobs.push_back({{"/bin/sh", "-c", script, std::to_string(i), dir.string()}});
     int stop = -1, done = 0;
-    const auto results = cgem::build::runJobs(jobs, parallel, [&](std::size_t, const cgem::build::JobResult& r) {
+    const auto results = cgem::build::runJobs(jobs, parallel, cgem::build::AfterFailure::Stop, [&](std::size_t, const cgem::build::JobResult& r) {
         EXPECT_TRUE(r.ok()) << r.exitCode << " " << r.signal;
         ++done;
     }, stop);
@@ -728,6 +751,29 @@ TEST(JobRunner, RunsAtMostNJobsAtOnce) {
     EXPECT_EQ(mostAtOnce(1, 3), 1);
     EXPECT_EQ(mostAtOnce(2, 5), 2);
     EXPECT_EQ(mostAtOnce(3, 4), 3);
+}
+
+}  // namespace
+
+namespace {
+
+// A failed job stops the rest only when asked to: build's jobs each make
+// their own files, and one scene's failure used to leave every later job
+// (other scenes' posters among them) unstarted.
+std::vector<bool> startedAfterAFailure(cgem::build::AfterFailure afterFailure) {
+    std::vector<cgem::build::Job> jobs = {{{"/bin/false"}}, {{"/bin/true"}}, {{"/bin/true"}}};
+    int stop = -1;
+    const auto results = cgem::build::runJobs(jobs, 1, afterFailure, [](std::size_t, const cgem::build::JobResult&) {}, stop);
+    EXPECT_EQ(stop, 0);
+    EXPECT_FALSE(results[0].ok());
+    std::vector<bool> started;
+    for (const auto& r : results) started.push_back(r.started);
+    return started;
+}
+
+TEST(JobRunner, AFailureStopsTheRestOnlyWhenAskedTo) {
+    EXPECT_EQ(startedAfterAFailure(cgem::build::AfterFailure::Stop), (std::vector<bool>{true, false, false}));
+    EXPECT_EQ(startedAfterAFailure(cgem::build::AfterFailure::KeepGoing), (std::vector<bool>{true, true, true}));
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include "build/fingerprint.hpp"
 #include "build/gallery.hpp"
 #include "build/job_runner.hpp"
+#include "build/leftovers.hpp"
 #include "build/manifest.hpp"
 #include "build/output_lock.hpp"
 #include "build/sha256.hpp"
@@ -250,9 +251,16 @@ int checkAgainstManifest(const fs::path& outDir, std::ostream& out, std::ostream
             ++bad;
         }
     }
-    if (bad > 0) {
-        err << "build --check: " << bad << " of " << m.outputs.size() << " files do not match "
-            << manifestFile.string() << "\n";
+    std::vector<std::string> paths;
+    for (const ManifestEntry& e : m.outputs) paths.push_back(e.path);
+    const std::vector<fs::path> leftovers = build::abandonedTemporaries(outDir, paths);
+    for (const fs::path& t : leftovers)
+        err << "stale temporary: " << relativeTo(t, outDir) << " (a killed render left it; the next cgem build removes it)\n";
+    if (bad > 0 || !leftovers.empty()) {
+        if (bad > 0)
+            err << "build --check: " << bad << " of " << m.outputs.size() << " files do not match "
+                << manifestFile.string() << "\n";
+        if (!leftovers.empty()) err << "build --check: " << leftovers.size() << " stale temporaries in " << outDir.string() << "\n";
         return 1;
     }
     out << "build --check: " << m.outputs.size() << " files match " << manifestFile.string() << "\n";
@@ -459,6 +467,16 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
     // a render runs when any of its outputs is needed (it writes them all).
     const fs::path manifestFile = outDir / kManifestName;
     build::Manifest manifest = build::readManifest(manifestFile);
+    {
+        // What a killed render left (nothing is writing it: this build holds the folder's lock).
+        std::vector<std::string> paths;
+        for (const Output& o : outputs) paths.push_back(o.entry.path);
+        for (const ManifestEntry& e : manifest.outputs) paths.push_back(e.path);
+        for (const fs::path& t : build::abandonedTemporaries(outDir, paths)) {
+            build::removeTemporary(t);
+            out << "removed   " << relativeTo(t, outDir) << " (a temporary a killed render left)\n";
+        }
+    }
     std::vector<bool> jobNeeded(jobs.size(), false);
     for (Output& o : outputs) {
         o.reason = whyRender(o, manifest.find(o.entry.path), options.force);

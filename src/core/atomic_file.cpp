@@ -9,7 +9,10 @@
 #include <cstdio>
 #include <cstring>
 #include <system_error>
+#include <cctype>
+#include <chrono>
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/random.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -50,6 +53,44 @@ std::string unpredictableTag(const char* kind) {
     return tag;
 }
 
+bool isTemporaryName(const std::string& name) {
+    constexpr std::size_t kHexDigits = 16;
+    const std::string tag = ".tmp-";
+    if (name.size() < 1 + tag.size() + kHexDigits || name[0] != '.') return false;
+    for (std::size_t at = name.find(tag, 1); at != std::string::npos; at = name.find(tag, at + 1)) {
+        const std::size_t hex = at + tag.size();
+        if (hex + kHexDigits > name.size()) return false;
+        const bool digits = std::all_of(name.begin() + static_cast<std::ptrdiff_t>(hex),
+                                        name.begin() + static_cast<std::ptrdiff_t>(hex + kHexDigits),
+                                        [](unsigned char c) { return std::isdigit(c) || (c >= 'a' && c <= 'f'); });
+        const std::size_t after = hex + kHexDigits;
+        if (digits && (after == name.size() || name[after] == '.')) return true;
+    }
+    return false;
+}
+
+void markTemporaryInUse(int fd) {
+    while (::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EINTR) {
+    }
+}
+
+bool isAbandonedTemporary(const fs::path& path, double minAgeSeconds) {
+    struct stat st {};
+    if (::lstat(path.c_str(), &st) != 0) return false;
+    const bool dir = S_ISDIR(st.st_mode);
+    if (!dir && !S_ISREG(st.st_mode)) return false;  // a link or FIFO under such a name was never cgem's
+    const auto changed = std::chrono::seconds(st.st_mtim.tv_sec) + std::chrono::nanoseconds(st.st_mtim.tv_nsec);
+    const auto now = std::chrono::system_clock::now().time_since_epoch();
+    if (std::chrono::duration<double>(now - changed).count() < minAgeSeconds) return false;
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC | (dir ? O_DIRECTORY : 0));
+    if (fd < 0) return false;
+    int r = 0;
+    do r = ::flock(fd, LOCK_EX | LOCK_NB);
+    while (r != 0 && errno == EINTR);
+    ::close(fd);
+    return r == 0;
+}
+
 AtomicOutputPath::AtomicOutputPath(fs::path finalPath, SyncFunction sync)
     : final_(std::move(finalPath)), sync_(sync ? std::move(sync) : SyncFunction(::fsync)) {
     fs::path dir = final_.parent_path();
@@ -65,7 +106,10 @@ AtomicOutputPath::AtomicOutputPath(fs::path finalPath, SyncFunction sync)
         temp_ = dir / temporaryName(final_.stem().string(), unpredictableTag(), final_.extension().string());
         // 0666 less the umask, as any new file the user makes.
         fd_ = ::open(temp_.c_str(), O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-        if (fd_ >= 0) return;
+        if (fd_ >= 0) {
+            markTemporaryInUse(fd_);
+            return;
+        }
         if (errno != EEXIST) break;
     }
     const int err = errno;
@@ -101,11 +145,21 @@ void AtomicOutputPath::commit(const std::string& what) {
     if (!nameHoldsTheFileWritten())
         throw RuntimeError("cannot write " + (what.empty() ? std::string() : what + " ") + final_.string() + ": " +
                            temp_.string() + " was replaced by another file while it was written; nothing was moved");
+    // The lock that says "in use" lives on the open file, not the
+    // descriptor: a duplicate keeps it held from the checked close to the
+    // rename, so a cleanup never takes the file in between.
+    const int holder = ::fcntl(fd_, F_DUPFD_CLOEXEC, 0);
     const int fd = fd_;
     fd_ = -1;
-    if (::close(fd) != 0) throw failed("close", errno);
-    if (::rename(temp_.c_str(), final_.c_str()) != 0)
-        throw RuntimeError("cannot move " + temp_.string() + " to " + final_.string() + ": " + errnoText(errno));
+    if (::close(fd) != 0) {
+        const int err = errno;
+        if (holder >= 0) ::close(holder);
+        throw failed("close", err);
+    }
+    const int moved = ::rename(temp_.c_str(), final_.c_str());
+    const int err = errno;
+    if (holder >= 0) ::close(holder);
+    if (moved != 0) throw RuntimeError("cannot move " + temp_.string() + " to " + final_.string() + ": " + errnoText(err));
     committed_ = true;
 }
 

@@ -16,6 +16,21 @@ std::string temporaryName(const std::string& base, const std::string& tag, const
 // of time (a predictable name is one an attacker can plant a symlink under).
 std::string unpredictableTag(const char* kind = ".tmp-");
 
+// Whether a file name is one of cgem's temporaries: "." + base + ".tmp-" +
+// 16 hex digits, then nothing or an extension.
+bool isTemporaryName(const std::string& filename);
+
+// Whether `path`, a temporary's name, is a regular file or directory nobody
+// is writing: the writer holds flock on it while it lives, so a lock this
+// call can take means the writer is gone (killed before it could remove it).
+// `minAgeSeconds` since its last change guards the instant between a
+// writer's open and its lock.
+bool isAbandonedTemporary(const std::filesystem::path& path, double minAgeSeconds = 2.0);
+
+// Takes the writer's flock on a temporary just made (see above). Best effort:
+// a file system without locks only loses the cleanup of what a kill leaves.
+void markTemporaryInUse(int fd);
+
 // Flushes a descriptor to stable storage: fsync, or a test's stand-in.
 using SyncFunction = std::function<int(int fd)>;
 

@@ -69,6 +69,7 @@ AtomicOutputDir::AtomicOutputDir(fs::path finalDir, std::string framePattern) {
         temp_.clear();
         throw RuntimeError("cannot open " + tried.string() + ": " + errnoText(err));
     }
+    markTemporaryInUse(fd_);  // held until the destructor closes it, after the rename
 }
 
 AtomicOutputDir::~AtomicOutputDir() {

@@ -2,6 +2,7 @@
 // what it skips and why, the manifest, --check, and a restored cache; and its
 // parts on their own: the gallery page's markup and the job runner's -j.
 #include "build/gallery.hpp"
+#include "core/atomic_file.hpp"
 #include "build/job_runner.hpp"
 #include "build/manifest.hpp"
 #include "build/sha256.hpp"
@@ -346,6 +347,44 @@ TEST_F(Build, AFailedRenderStopsNoOtherScenesOutputs) {
     EXPECT_NE(r.out.find("not made  contact-sheet.png (not started"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("2 not made"), std::string::npos) << r.out;
     EXPECT_EQ(build("--check").code, 0) << "what the manifest lists is what is there";
+}
+
+// A render killed with SIGKILL (no handler runs) leaves its temporary;
+// --check reports it and the next build removes it. A temporary another
+// process is still writing (here: this test, holding one) is neither.
+TEST_F(Build, TemporariesAKilledRenderLeftAreReportedThenRemoved) {
+    ASSERT_EQ(build().code, 0);
+    std::string longer = sceneText("red");
+    longer.replace(longer.find("duration: 0.5"), 13, "duration: 600");
+    write("scenes/long.yaml", longer);
+    const std::string kill = "cd '" + dir_.string() + "' && { " + CGEM_BINARY +
+                             " render scenes/long.yaml -o out/spin.mp4 2>/dev/null & pid=$!; "
+                             "for i in $(seq 200); do ls -a out | grep -q '^[.]spin[.]tmp-' && break; sleep 0.05; done; "
+                             "kill -9 $pid; wait $pid 2>/dev/null; touch -d '1 minute ago' out/.spin.tmp-*; }";
+    ASSERT_EQ(std::system(kill.c_str()), 0);
+    fs::remove(dir_ / "scenes/long.yaml");
+    std::vector<fs::path> left;
+    for (const auto& e : fs::directory_iterator(dir_ / "out"))
+        if (e.path().filename().string().rfind(".spin.tmp-", 0) == 0) left.push_back(e.path());
+    ASSERT_EQ(left.size(), 1u) << "the killed render left its temporary";
+    const std::string name = left[0].filename().string();
+
+    cgem::AtomicOutputPath live(dir_ / "out/turn.mp4");  // a render in progress
+    const std::string liveName = live.tempPath().filename().string();
+    struct timespec old[2] = {{0, 0}, {0, 0}};
+    ASSERT_EQ(::futimens(live.fd(), old), 0);  // as old as can be: only its lock says it is in use
+
+    const BuildRun check = build("--check");
+    EXPECT_EQ(check.code, 1) << check.out;
+    EXPECT_NE(check.out.find("stale temporary: " + name), std::string::npos) << check.out;
+    EXPECT_EQ(check.out.find(liveName), std::string::npos) << check.out;
+
+    const BuildRun r = build();
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("removed   " + name), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(left[0]));
+    EXPECT_TRUE(fs::exists(live.tempPath())) << "a temporary still being written is left alone";
+    EXPECT_EQ(build("--check").code, 0);
 }
 
 // --fps and --size reach every job and every key: `still` (the posters)

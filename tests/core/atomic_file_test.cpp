@@ -12,6 +12,7 @@
 #include <set>
 #include <string>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace cgem {
@@ -178,6 +179,55 @@ TEST(AtomicFile, TemporaryNamesStayWithinNameMax) {
     const std::string name = temporaryName(base, unpredictableTag(), ".mp4");
     EXPECT_EQ(name.size(), 255u);
     EXPECT_EQ(name.substr(name.size() - 4), ".mp4");
+}
+
+TEST(AtomicFile, TemporaryNamesAreRecognised) {
+    EXPECT_TRUE(isTemporaryName(temporaryName("spin", unpredictableTag(), ".mp4")));
+    EXPECT_TRUE(isTemporaryName(temporaryName("manifest", unpredictableTag(), ".json")));
+    EXPECT_TRUE(isTemporaryName(".frames.tmp-0123456789abcdef"));                    // a PNG sequence's folder
+    EXPECT_TRUE(isTemporaryName(".a.tmp-b.tmp-0123456789abcdef.mp4"));              // ".tmp-" in the name itself
+    EXPECT_FALSE(isTemporaryName("spin.mp4"));
+    EXPECT_FALSE(isTemporaryName("spin.tmp-0123456789abcdef.mp4"));                 // not hidden: a user's file
+    EXPECT_FALSE(isTemporaryName(".spin.tmp-4242-0.mp4"));                          // too short to be a tag
+    EXPECT_FALSE(isTemporaryName(".spin.tmp-0123456789abcdeg.mp4"));                // not hex
+    EXPECT_FALSE(isTemporaryName(".spin.tmp-0123456789abcdef0.mp4"));               // seventeen digits
+    EXPECT_FALSE(isTemporaryName(".spin.tmp-0123456789ABCDEF.mp4"));                // cgem writes lower case
+}
+
+// A temporary is "abandoned" once no process holds it: the writer's flock
+// goes with the writer, however it died (here, _exit: no destructor runs,
+// as under SIGKILL).
+TEST(AtomicFile, ATemporaryIsAbandonedOnlyOnceItsWriterIsGone) {
+    Scratch dir;
+    {
+        AtomicOutputPath live(dir / "live.mp4");
+        EXPECT_FALSE(isAbandonedTemporary(live.tempPath(), 0)) << "its writer holds it";
+    }
+    int report[2];
+    ASSERT_EQ(::pipe(report), 0);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        ::close(report[0]);
+        auto* left = new AtomicOutputPath(dir / "killed.mp4");  // never destroyed
+        const std::string name = left->tempPath().string();
+        [[maybe_unused]] const ssize_t n = ::write(report[1], name.data(), name.size());
+        ::_exit(0);
+    }
+    ::close(report[1]);
+    char buf[4096];
+    const ssize_t n = ::read(report[0], buf, sizeof buf);
+    ::close(report[0]);
+    ASSERT_GT(n, 0);
+    ::waitpid(child, nullptr, 0);
+    const fs::path left(std::string(buf, static_cast<std::size_t>(n)));
+    ASSERT_TRUE(fs::exists(left));
+    EXPECT_TRUE(isAbandonedTemporary(left, 0));
+    EXPECT_FALSE(isAbandonedTemporary(left, 3600)) << "changed a moment ago: a writer may be about to lock it";
+    // A link under such a name is nobody's temporary: never taken for one.
+    const fs::path link = dir / temporaryName("link", unpredictableTag(), ".mp4");
+    fs::create_symlink(left, link);
+    EXPECT_FALSE(isAbandonedTemporary(link, 0));
 }
 
 }  // namespace

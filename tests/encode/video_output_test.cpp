@@ -1,3 +1,4 @@
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "encode/encode_pipeline.hpp"
 #include "encode/fd_io.hpp"
@@ -580,6 +581,23 @@ TEST(VideoOutput, ALinkSwappedInForASequencesDirectoryReceivesNoFrame) {
     sink->finish();
     EXPECT_TRUE(fs::is_empty(dir / "elsewhere"));
     EXPECT_EQ(std::distance(fs::directory_iterator(moved), fs::directory_iterator()), 3);
+}
+
+// While a render writes, its temporaries (a file, or a sequence's folder)
+// are held, so a build's cleanup of what killed renders left never takes them.
+TEST(VideoOutput, TemporariesInUseAreNeverTakenForAbandoned) {
+    TempDir dir;
+    for (const char* out : {"a.mp4", "seq/"}) {
+        auto sink = openVideoOutput((dir / out).string(), settings());
+        int temporaries = 0;
+        for (const auto& e : fs::directory_iterator(dir.path()))
+            if (cgem::isTemporaryName(e.path().filename().string())) {
+                ++temporaries;
+                EXPECT_FALSE(cgem::isAbandonedTemporary(e.path(), 0)) << e.path();
+            }
+        EXPECT_EQ(temporaries, 1) << out;
+        sink.reset();  // abandoned: removes its temporary
+    }
 }
 
 // Nothing a muxer asks for but its own file: an AVIOContext over a

@@ -1,5 +1,6 @@
 #include "cli/media_commands.hpp"
 
+#include "build/sha256.hpp"
 #include "cli/build_command.hpp"
 #include "cli/command_support.hpp"
 #include "cli/frame_source.hpp"
@@ -17,6 +18,7 @@
 #include "render/work_budget.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/numbers.hpp"
+#include "scene/render_identity.hpp"
 #include "sheet/contact_sheet.hpp"
 
 #include <CLI/CLI.hpp>
@@ -27,6 +29,8 @@
 #include <pthread.h>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <set>
 
 namespace cgem::cli {
@@ -34,6 +38,24 @@ namespace cgem::cli {
 namespace {
 
 extern "C" void onStopSignal(int sig) { gStopSignal = sig; }
+
+// What a render's frames are of, for the part tag concat checks: the scene
+// as it decides the pictures (renderIdentity: not its outputs or comments)
+// and every option that changes frames or packets. Parts rendered from
+// other scenes or with other options never join.
+std::string renderSourceId(const std::string& scenePath, const scene::Settings& s, const FrameOptions& fo) {
+    std::ifstream in(scenePath, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    if (!in && !in.eof()) throw InputError("cannot read scene " + scenePath);
+    build::Sha256 h;
+    h.addField(scene::renderIdentity(text.str()));
+    h.addField(std::to_string(s.width) + "x" + std::to_string(s.height) + "@" + std::to_string(s.fps));
+    for (const std::string& option : {fo.quality, fo.codec, fo.crf ? std::to_string(*fo.crf) : std::string(), fo.bitrate,
+                                      fo.aa, std::to_string(fo.samples)})
+        h.addField(option);
+    return h.hex().substr(0, 16);
+}
 
 // Installed before any output is opened. Without SA_RESTART, so a write
 // blocked on a full pipe returns (EINTR) instead of ignoring the signal until
@@ -163,6 +185,7 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     }
     if (!fo.bitrate.empty()) vs.bitRate = encode::parseBitRate(fo.bitrate);
     vs.frameCount = frames;  // lets GIF refuse a clip too long to buffer before rendering it
+    vs.part = encode::PartTag{range.first, range.last, total, renderSourceId(scenePath, s, fo)};
     vs.times = measured;
     StopSignalsElsewhere signalsToEncoder;  // before any thread starts, so they all inherit it
     // Open every output before rendering, so a bad path fails in milliseconds.

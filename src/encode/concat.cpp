@@ -3,6 +3,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "encode/fd_io.hpp"
+#include "encode/part_tag.hpp"
 #include "encode/ffmpeg_support.hpp"
 #include "encode/frame_sink.hpp"
 #include "encode/video_formats.hpp"
@@ -30,6 +31,7 @@ struct Part {
     std::string path;
     InputFormatContextPtr format;
     int video = -1;  // stream index
+    std::optional<PartTag> tag;  // which frames of what it holds, where its maker said
 };
 
 // A part is read as the container its name says (never probed), through
@@ -47,7 +49,40 @@ Part openPart(const std::string& path, const ContainerSpec& container) {
     if (ret < 0) throw InputError("concat: cannot read " + path + ": " + avErrorText(ret));
     p.video = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
     if (p.video < 0) throw InputError("concat: " + path + " has no video stream");
+    if (const AVDictionaryEntry* e = av_dict_get(fmt->metadata, kPartTagKey, nullptr, 0)) p.tag = parsePartTag(e->value);
+    if (!p.tag && container.timestampsFromZero)
+        throw InputError("concat: " + path + " does not say which frames it holds (" + std::string(container.label) +
+                         " numbers every part from 0): render it again with this cgem");
     return p;
+}
+
+// The parts' tags, in order, must be of one source and follow on without a
+// gap or an overlap: checked before anything is written. The join's tag is
+// theirs put together (a single render of those frames has the same). Parts
+// of an older cgem with no tag (MP4, WebM) rely on their timestamps alone.
+std::optional<PartTag> joinedTag(const std::vector<Part>& parts) {
+    const Part& first = parts.front();
+    for (const Part& p : parts)
+        if (p.tag.has_value() != first.tag.has_value())
+            throw InputError("concat: " + (p.tag ? first.path : p.path) +
+                             " does not say which frames it holds and another part does: render it again with this cgem");
+    if (!first.tag) return std::nullopt;
+    for (std::size_t k = 1; k < parts.size(); ++k) {
+        const PartTag& before = *parts[k - 1].tag;
+        const PartTag& t = *parts[k].tag;
+        if (t.source != first.tag->source || t.total != first.tag->total)
+            throw InputError("concat: " + parts[k].path + " is a part of another scene, or of the scene rendered with " +
+                             "other options, than " + first.path + " (its frames are of " + t.source + ", " +
+                             std::to_string(t.total) + " frames; the first part's of " + first.tag->source + ", " +
+                             std::to_string(first.tag->total) + ")");
+        if (t.first != before.last + 1)
+            throw InputError("concat: " + parts[k].path + " starts at frame " + std::to_string(t.first) +
+                             " but the part before it ended at frame " + std::to_string(before.last) +
+                             (t.first > before.last + 1 ? ": a part is missing" : ": the parts overlap"));
+    }
+    PartTag joined = *first.tag;
+    joined.last = parts.back().tag->last;
+    return joined;
 }
 
 bool sameExtradata(const AVCodecParameters& a, const AVCodecParameters& b) {
@@ -116,8 +151,7 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
     const ContainerSpec* container = findContainer(output);
     if (!container || output == kStdoutPath)
         throw InputError("concat: cannot tell the format of " + output + " (join into .mp4, .webm or .avi)");
-    if (container->isDirectory() || container->codecs.front().buffersFrames() ||
-        std::string_view(container->muxer) == "yuv4mpegpipe")
+    if (!container->joinable)
         throw InputError("concat: " + std::string(container->label) +
                          " cannot be joined from parts (GIF builds one palette for the whole clip; PNG frames and Y4M "
                          "need no joining: copy or cat them); join .mp4, .webm or .avi");
@@ -137,6 +171,8 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
     const std::optional<std::string> captions =
         container->captionsBeside ? readCaptionsBeside(captionsPathFor(parts.front())) : std::nullopt;
 
+    const std::optional<PartTag> tag = joinedTag(opened);
+
     AtomicOutputPath atomic(output);
     // The URL goes in the context too: MP4's faststart reopens it (through
     // attachFdOutput's descriptor) to move the index.
@@ -145,6 +181,7 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
     avCheck(avformat_alloc_output_context2(&fmt, nullptr, container->muxer, url.c_str()), "avformat_alloc_output_context2", output);
     OutputFormatContextPtr out(fmt);
     out->flags |= AVFMT_FLAG_BITEXACT;
+    if (tag) avCheck(av_dict_set(&out->metadata, kPartTagKey, formatPartTag(*tag).c_str(), 0), "av_dict_set", output);
     const AVFormatContext& first = *opened.front().format;
     for (unsigned i = 0; i < first.nb_streams; ++i) {
         AVStream* s = avformat_new_stream(out.get(), nullptr);
@@ -221,6 +258,13 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
             avCheck(av_interleaved_write_frame(out.get(), packet.get()), "av_interleaved_write_frame", output);
         }
         if (count == 0) throw InputError("concat: " + part.path + " has no frames");
+        if (part.tag && count != part.tag->last - part.tag->first + 1)
+            throw InputError("concat: " + part.path + " holds " + std::to_string(count) + " frames but says it holds frames " +
+                             std::to_string(part.tag->first) + "-" + std::to_string(part.tag->last));
+        if (part.tag && !container->timestampsFromZero && firstFrame != part.tag->first)
+            throw InputError("concat: " + part.path + " starts at frame " + std::to_string(firstFrame) +
+                             " but says it holds frames " + std::to_string(part.tag->first) + "-" +
+                             std::to_string(part.tag->last));
         if (!container->timestampsFromZero) {
             if (lastFrame - firstFrame + 1 != count)
                 throw InputError("concat: " + part.path + " has " + std::to_string(count) + " frames for frames " +

@@ -108,6 +108,8 @@ FfmpegVideoSink::FfmpegVideoSink(const std::string& path, const ContainerSpec& c
     // No random UIDs (Matroska/WebM) and no library version strings: the same
     // frames give the same bytes.
     format_->flags |= AVFMT_FLAG_BITEXACT;
+    if (container.joinable && settings_.part)
+        check(av_dict_set(&format_->metadata, kPartTagKey, formatPartTag(*settings_.part).c_str(), 0), "av_dict_set");
 
     stream_ = avformat_new_stream(format_.get(), nullptr);
     if (!stream_) throwAvError("avformat_new_stream", AVERROR(ENOMEM), displayName_);

@@ -4,6 +4,7 @@
 #include "core/image.hpp"
 #include "core/stage_times.hpp"
 #include "core/timed_text.hpp"
+#include "encode/part_tag.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -48,6 +49,9 @@ struct VideoSettings {
     // so the packets of a part that starts on the grid are those a single
     // render makes there, and parts join into the single render (concat).
     std::int64_t firstFrame = 0;
+    // Which frames of what this output holds, written into the file where
+    // its container is joinable (see part_tag.hpp); none: no tag.
+    std::optional<PartTag> part;
     // A subtitle track in containers that have one (MP4: mov_text, WebM:
     // WebVTT); others ignore them (see captionsBesideVideo).
     Captions captions;

@@ -162,6 +162,7 @@ const std::vector<ContainerSpec>& table() {
             .label = ".mp4",
             .extensions = {".mp4"},
             .muxer = "mp4",
+            .joinable = true,
             .subtitleEncoder = "mov_text",
             .captionsBeside = true,
             // The index goes to the front so players can start before the download ends.
@@ -195,6 +196,7 @@ const std::vector<ContainerSpec>& table() {
             .label = ".webm",
             .extensions = {".webm"},
             .muxer = "webm",
+            .joinable = true,
             .subtitleEncoder = "webvtt",
             .captionsBeside = true,
             .codecs =
@@ -224,6 +226,7 @@ const std::vector<ContainerSpec>& table() {
             .label = ".avi",
             .extensions = {".avi"},
             .muxer = "avi",
+            .joinable = true,
             .captionsBeside = true,  // AVI has no text track players agree on
             .timestampsFromZero = true,
             .codecs =

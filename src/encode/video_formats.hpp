@@ -80,6 +80,10 @@ struct ContainerSpec {
     std::string_view label;                    // ".mp4", shown in messages
     std::vector<std::string_view> extensions;  // lower case, with the dot
     const char* muxer = nullptr;               // avformat short name
+    // Whether concat joins parts of it (and so renders tag the file with
+    // which frames it holds: part_tag.hpp). Not GIF (one palette for the
+    // whole clip), an image sequence or Y4M (copy or cat those).
+    bool joinable = false;
     // Captions (VideoSettings::captions) as a subtitle track, by this encoder
     // ("mov_text" in MP4, "webvtt" in WebM); null: the container has none.
     const char* subtitleEncoder = nullptr;

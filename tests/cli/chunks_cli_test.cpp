@@ -3,6 +3,7 @@
 #include "cli/chunk_plan.hpp"
 #include "cli/cli.hpp"
 #include "cli/media_commands.hpp"
+#include "encode/frame_sink.hpp"
 #include "video_test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -241,6 +242,61 @@ TEST_F(Parts, JoinsWhatFollowsOnAndRefusesTheRest) {
     refused({path("missing.mp4")}, "cannot open");
     const Result gif = run({"concat", a, "-o", path("x.gif")});
     EXPECT_NE(gif.err.find("cannot be joined"), std::string::npos) << gif.err;
+}
+
+// AVI numbers every part's frames from 0, so its timestamps cannot say
+// where a part belongs: the part tag does (part_tag.hpp). A gap, an overlap
+// and a part out of order are refused as for MP4, a part of another scene
+// in any container, and an AVI that does not say which frames it holds.
+// Joined in order, the parts are the single render, byte for byte.
+TEST_F(Parts, PartsSayWhichFramesOfWhatTheyHold) {
+    auto bytes = [](const std::string& p) {
+        std::ifstream in(p, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    };
+    auto refused = [&](std::vector<std::string> args, const std::string& out, const std::string& why) {
+        args.insert(args.begin(), "concat");
+        args.insert(args.end(), {"-o", out});
+        const Result x = run(args);
+        EXPECT_EQ(x.code, 2) << why;
+        EXPECT_NE(x.err.find(why), std::string::npos) << x.err;
+        EXPECT_FALSE(fs::exists(out));
+    };
+    const std::string a = part("0-19", "a.avi"), b = part("20-39", "b.avi"), c = part("40-59", "c.avi");
+    const std::string whole = part("0-59", "whole.avi");
+    ASSERT_EQ(run({"concat", a, b, c, "-o", path("abc.avi")}).code, 0);
+    EXPECT_EQ(bytes(path("abc.avi")), bytes(whole));
+    refused({a, c}, path("bad.avi"), "concat: " + c + " starts at frame 40 but the part before it ended at frame 19: a part is missing");
+    refused({a, b, b}, path("bad.avi"), "concat: " + b + " starts at frame 20 but the part before it ended at frame 39: the parts overlap");
+    refused({b, a}, path("bad.avi"), "concat: " + a + " starts at frame 0 but the part before it ended at frame 39: the parts overlap");
+
+    // An AVI that does not say (another program's, or an older cgem's).
+    {
+        cgem::encode::VideoSettings untagged;
+        untagged.width = 64;
+        untagged.height = 48;
+        untagged.fps = 10;
+        auto sink = cgem::encode::openVideoOutput(path("untagged.avi"), untagged);
+        for (const auto& f : cgem::encode::test::makeFrames(64, 48, 20)) sink->write(f);
+        sink->finish();
+    }
+    refused({path("untagged.avi"), b}, path("bad.avi"), path("untagged.avi") + " does not say which frames it holds");
+
+    // The same frames of another scene (one colour changed), and of this
+    // scene with another option that changes its pictures.
+    std::ofstream(path("t.yaml")) << "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 6}\n"
+                                     "values:\n  t: {track: [[0, 0], [6, 300deg]]}\n  v: {rotate: [1, 0, 0], axis: [0, 0, 1], angle: t}\n"
+                                     "objects:\n  - arrow: {to: v, color: blue}\n";
+    for (const char* ext : {".avi", ".mp4", ".webm"}) {
+        SCOPED_TRACE(ext);
+        const std::string first = part("0-19", std::string("first") + ext);
+        const std::string other = path(std::string("other") + ext);
+        ASSERT_EQ(run({"render", path("t.yaml"), "--frames", "20-39", "-o", other}).code, 0);
+        refused({first, other}, path(std::string("bad") + ext), "concat: " + other + " is a part of another scene");
+        const std::string fxaa = path(std::string("noaa") + ext);
+        ASSERT_EQ(run({"render", path("s.yaml"), "--frames", "20-39", "--aa", "none", "-o", fxaa}).code, 0);
+        refused({first, fxaa}, path(std::string("bad") + ext), "rendered with other options");
+    }
 }
 
 // Parts are input from anywhere: each is read as the container its name

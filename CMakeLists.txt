@@ -148,6 +148,12 @@ if(CGEM_FUZZ)
   add_executable(fuzz_markup tests/fuzz/markup_fuzzer.cpp)
   target_link_libraries(fuzz_markup PRIVATE cgem_scene cgem_text)
   target_link_options(fuzz_markup PRIVATE -fsanitize=fuzzer)
+  add_executable(fuzz_manifest tests/fuzz/manifest_fuzzer.cpp)
+  target_link_libraries(fuzz_manifest PRIVATE cgem_build)
+  target_link_options(fuzz_manifest PRIVATE -fsanitize=fuzzer)
+  add_executable(fuzz_concat tests/fuzz/concat_fuzzer.cpp)
+  target_link_libraries(fuzz_concat PRIVATE cgem_encode)
+  target_link_options(fuzz_concat PRIVATE -fsanitize=fuzzer)
 endif()
 
 # `cgem` is light: it runs check, lint, eval and matrix itself, loading no

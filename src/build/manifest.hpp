@@ -39,6 +39,9 @@ struct Manifest {
 // folder (see whyNotAnOutputPath): a manifest is read, hashed and linked
 // from, so it must never name /etc/shadow, ../x or //host/x.
 Manifest readManifest(const std::filesystem::path& file);
+// The same from the file's text; `where` names it in messages, `folder` is
+// the manifest's directory (for the message about a path outside it).
+Manifest parseManifest(const std::string& text, const std::string& where, const std::string& folder);
 
 // Why `path` cannot name an output inside the folder ("" when it can): it
 // must be relative, '/'-separated, with no empty, "." or ".." component
@@ -51,6 +54,8 @@ std::string whyNotAnOutputPath(const std::string& path);
 // NotARegularFile, never followed or opened.
 enum class OutputFileState { Missing, RegularFile, NotARegularFile };
 OutputFileState outputFileState(const std::filesystem::path& dir, const std::string& path);
+// The manifest's JSON text, sorted by path (what writeManifest writes).
+std::string manifestText(Manifest manifest);
 // Sorted by path, written through a temporary file and renamed into place.
 void writeManifest(const std::filesystem::path& file, Manifest manifest);
 

@@ -10,6 +10,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/helper_paths.hpp"
+#include "core/utf8.hpp"
 #include "encode/frame_sink.hpp"
 #include "encode/video_formats.hpp"
 #include "scene/load_yaml.hpp"
@@ -351,6 +352,12 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
                 throw InputError(scenePath.string() + ": cgem build writes inside " + outDir.string() + " only; output " +
                                  file.string() + " is not in it");
             e.scene = relativeTo(scenePath, outDir);
+            // The manifest and the page are UTF-8 text: a name that is not
+            // could be neither written nor linked as it is.
+            for (const std::string& name : {e.path, e.scene})
+                if (!isValidUtf8(name))
+                    throw InputError("build: " + name + " is not a UTF-8 name; the manifest and gallery are UTF-8 "
+                                     "text (rename the scene, or its settings.output)");
             e.kind = kind;
             e.codec = codec;
             e.width = s.width;

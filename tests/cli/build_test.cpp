@@ -3,6 +3,7 @@
 // parts on their own: the gallery page's markup and the job runner's -j.
 #include "build/gallery.hpp"
 #include "core/atomic_file.hpp"
+#include "core/error.hpp"
 #include "build/job_runner.hpp"
 #include "build/manifest.hpp"
 #include "build/sha256.hpp"
@@ -21,6 +22,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -385,6 +387,18 @@ TEST_F(Build, TemporariesAKilledRenderLeftAreReportedThenRemoved) {
     EXPECT_FALSE(fs::exists(left[0]));
     EXPECT_TRUE(fs::exists(live.tempPath())) << "a temporary still being written is left alone";
     EXPECT_EQ(build("--check").code, 0);
+}
+
+// The manifest and the page are UTF-8: a scene whose file name is not is
+// refused before anything renders, naming it (the manifest once lost such
+// names, so --check then said the files it had just made were missing).
+TEST_F(Build, ASceneNameThatIsNotUtf8IsRefusedBeforeAnyRender) {
+    fs::copy_file(dir_ / "scenes/spin.yaml", dir_ / "scenes/bad\xffname.yaml");
+    const BuildRun r = build();
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find("bad\xffname.mp4 is not a UTF-8 name"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir_ / "out/spin.mp4"));
+    EXPECT_FALSE(fs::exists(dir_ / "out/manifest.json"));
 }
 
 // --fps and --size reach every job and every key: `still` (the posters)
@@ -813,6 +827,49 @@ std::vector<bool> startedAfterAFailure(cgem::build::AfterFailure afterFailure) {
 TEST(JobRunner, AFailureStopsTheRestOnlyWhenAskedTo) {
     EXPECT_EQ(startedAfterAFailure(cgem::build::AfterFailure::Stop), (std::vector<bool>{true, false, false}));
     EXPECT_EQ(startedAfterAFailure(cgem::build::AfterFailure::KeepGoing), (std::vector<bool>{true, true, true}));
+}
+
+}  // namespace
+
+namespace {
+
+// The manifest is input: whatever its numbers say, reading it gives a
+// manifest or an InputError naming the entry and field, never a number
+// converted out of its range (undefined behaviour) or another exception;
+// what it reads it writes back the same.
+TEST(Manifest, NumbersAndShapesThatAreNotAManifestsAreInputErrors) {
+    const std::string entry = R"({"path": "a.mp4", "scene": "s.yaml", "kind": "video", "codec": "h264", "width": 64,
+        "height": 48, "fps": 10, "frames": 5, "duration": 0.5, "bytes": 100, "sha256": "ab", "key": "cd"})";
+    auto parse = [](const std::string& text) { return cgem::build::parseManifest(text, "m.json", "out"); };
+    const cgem::build::Manifest m = parse(R"({"format": 1, "outputs": [)" + entry + "]}");
+    ASSERT_EQ(m.outputs.size(), 1u);
+    EXPECT_EQ(m.outputs[0].width, 64);
+    EXPECT_EQ(cgem::build::manifestText(parse(cgem::build::manifestText(m))), cgem::build::manifestText(m));
+    for (const auto& [from, to, why] : std::vector<std::tuple<std::string, std::string, std::string>>{
+             {"\"width\": 64", "\"width\": 1e30", "outputs[0]: \"width\" is not a whole number"},
+             {"\"width\": 64", "\"width\": 2.5", "outputs[0]: \"width\" is not a whole number"},
+             {"\"width\": 64", "\"width\": 4294967296", "outputs[0]: \"width\" is out of range"},
+             {"\"width\": 64", "\"width\": -4294967296", "outputs[0]: \"width\" is out of range"},
+             {"\"bytes\": 100", "\"bytes\": 18446744073709551615", "outputs[0]: \"bytes\" is out of range"},
+             {"\"fps\": 10", "\"fps\": \"10\"", "outputs[0]: \"fps\" is not a whole number"},
+             {"\"duration\": 0.5", "\"duration\": []", "outputs[0]: \"duration\" has the wrong type"},
+             {"\"frames\": 5, ", "", "outputs[0]: missing \"frames\""}}) {
+        std::string bad = entry;
+        bad.replace(bad.find(from), from.size(), to);
+        try {
+            parse(R"({"format": 1, "outputs": [)" + bad + "]}");
+            ADD_FAILURE() << "accepted " << to;
+        } catch (const cgem::InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("m.json: " + why), std::string::npos) << e.what();
+        }
+    }
+    for (const std::string& bad : {std::string(R"({"format": "1", "outputs": []})"), std::string(R"({"format": 1.0, "outputs": []})"),
+                                   std::string(R"({"outputs": []})"), std::string(R"({"format": 1, "outputs": [3]})"),
+                                   std::string(R"([1])"), std::string("{\"format\": 1, \"outputs\": [], \"x\": \"\xff\"}"),
+                                   std::string(R"({"format": 1, "outputs": [], "x": 961e638})"),  // found by fuzz_manifest
+                                   R"({"format": 1, "outputs": [)" + entry + "," + entry + "]}"}) {
+        EXPECT_THROW(parse(bad), cgem::InputError) << bad;
+    }
 }
 
 }  // namespace

@@ -517,6 +517,8 @@ public:
                                                "stream copy: .mp4, .webm or .avi");
         concat_->add_option("parts", concatParts_, "The parts, in order")->required();
         concat_->add_option("-o,--output", concatOut_, "The joined file")->required();
+        concat_->add_flag("--whole", concatWhole_,
+                          "The parts must be the whole clip, first frame to last (a missing part is an error)");
 
         build_ = app.add_subcommand("build", "Render every scene's outputs that changed (content keys, no mtimes) "
                                              "and record them in OUT/manifest.json");
@@ -542,7 +544,7 @@ public:
         if (*sheet_) return cmdSheet(sheetInputs_, sheetOut_, sheetLayout_, err);
         if (*build_) return cmdBuild(buildOptions_, out, err);
         if (*concat_) {
-            const encode::ConcatResult r = encode::concatParts(concatParts_, concatOut_);
+            const encode::ConcatResult r = encode::concatParts(concatParts_, concatOut_, concatWhole_);
             err << "wrote " << concatOut_ << " (" << concatParts_.size() << " parts, " << r.frames << " frames"
                 << (r.captionsCopied ? ", captions beside" : "") << ")\n";
             return 0;
@@ -567,6 +569,7 @@ private:
     CLI::App* concat_ = nullptr;
     std::vector<std::string> concatParts_;
     std::string concatOut_;
+    bool concatWhole_ = false;
     BuildOptions buildOptions_;
 };
 

@@ -2,6 +2,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/limits.hpp"
 #include "encode/fd_io.hpp"
 #include "encode/part_tag.hpp"
 #include "encode/ffmpeg_support.hpp"
@@ -19,6 +20,7 @@ extern "C" {
 #include <map>
 #include <optional>
 #include <set>
+#include <string_view>
 #include <utility>
 
 namespace cgem::encode {
@@ -136,6 +138,18 @@ std::optional<std::string> readCaptionsBeside(const std::string& vtt) {
     return text;
 }
 
+// MP4's demuxer hands a caption track's sample entry on whole, with the
+// 'btrt' (bit rate) box the muxer appended, and the muxer appends its own:
+// the join would hold two and differ from the single render. Keep the one
+// the muxer writes.
+void dropTrailingBitRateBox(AVCodecParameters& par) {
+    constexpr int kBoxSize = 20;  // size, 'btrt', buffer size, max and average bit rate
+    if (par.codec_id != AV_CODEC_ID_MOV_TEXT || par.extradata_size < kBoxSize) return;
+    const std::uint8_t* box = par.extradata + par.extradata_size - kBoxSize;
+    const std::uint8_t header[8] = {0, 0, 0, kBoxSize, 'b', 't', 'r', 't'};
+    if (std::memcmp(box, header, sizeof header) == 0) par.extradata_size -= kBoxSize;
+}
+
 // The same file, whether or not both names exist yet.
 bool sameFile(const std::string& a, const std::string& b) {
     std::error_code ec;
@@ -145,7 +159,7 @@ bool sameFile(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-ConcatResult concatParts(const std::vector<std::string>& parts, const std::string& output) {
+ConcatResult concatParts(const std::vector<std::string>& parts, const std::string& output, bool whole) {
     quietFfmpegLogging();
     if (parts.empty()) throw InputError("concat: no parts given");
     const ContainerSpec* container = findContainer(output);
@@ -172,6 +186,15 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
         container->captionsBeside ? readCaptionsBeside(captionsPathFor(parts.front())) : std::nullopt;
 
     const std::optional<PartTag> tag = joinedTag(opened);
+    if (whole) {
+        if (!tag) throw InputError("concat --whole: " + parts.front() + " does not say which frames it holds");
+        auto missing = [&](std::int64_t from, std::int64_t to, const std::string& where) {
+            return InputError("concat --whole: frames " + std::to_string(from) + "-" + std::to_string(to) + " of 0-" +
+                              std::to_string(tag->total - 1) + " are missing (" + where + ")");
+        };
+        if (tag->first > 0) throw missing(0, tag->first - 1, "a part before " + parts.front());
+        if (tag->last < tag->total - 1) throw missing(tag->last + 1, tag->total - 1, "a part after " + parts.back());
+    }
 
     AtomicOutputPath atomic(output);
     // The URL goes in the context too: MP4's faststart reopens it (through
@@ -187,6 +210,11 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
         AVStream* s = avformat_new_stream(out.get(), nullptr);
         if (!s) throwAvError("avformat_new_stream", AVERROR(ENOMEM), output);
         avCheck(avcodec_parameters_copy(s->codecpar, first.streams[i]->codecpar), "avcodec_parameters_copy", output);
+        dropTrailingBitRateBox(*s->codecpar);
+        // MP4's 'btrt' says max(the stream's bit rate, the average): the
+        // demuxer's bit rate is the first part's, the encoder's (CRF) none.
+        // Without it the muxer's figure is the join's own, as the single render's.
+        if (std::string_view(container->muxer) == "mp4") s->codecpar->bit_rate = 0;
         s->time_base = first.streams[i]->time_base;
         s->avg_frame_rate = first.streams[i]->avg_frame_rate;
         s->sample_aspect_ratio = first.streams[i]->sample_aspect_ratio;
@@ -199,6 +227,9 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
     // Frames in the stream's time base: what one frame lasts.
     const AVStream* v0 = first.streams[opened.front().video];
     const AVRational frameRate = v0->avg_frame_rate.num > 0 ? v0->avg_frame_rate : v0->r_frame_rate;
+    if (frameRate.num <= 0 || frameRate.den <= 0 || av_q2d(frameRate) > kMaxFps)
+        throw InputError("concat: " + opened.front().path + " has no frame rate cgem renders at (" +
+                         std::to_string(frameRate.num) + "/" + std::to_string(frameRate.den) + ")");
     auto frameOf = [&](std::int64_t ts, AVRational tb) { return av_rescale_q(ts, tb, av_inv_q(frameRate)); };
 
     PacketPtr packet(av_packet_alloc());
@@ -222,7 +253,14 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
                     av_packet_unref(packet.get());
                     continue;
                 }
-                const std::int64_t f = frameOf(packet->pts, is->time_base);
+                // A frame index no scene can have (a timestamp missing or
+                // absurd) says the file is not a part: never computed with.
+                constexpr auto kMostFrames = static_cast<std::int64_t>(kMaxFps * kMaxDurationSec);
+                const std::int64_t f = packet->pts == AV_NOPTS_VALUE ? -1 : frameOf(packet->pts, is->time_base);
+                if (f < 0 || f >= kMostFrames)
+                    throw InputError("concat: " + part.path + " has a frame at " +
+                                     (packet->pts == AV_NOPTS_VALUE ? std::string("no time") : "frame " + std::to_string(f)) +
+                                     ": not a part cgem rendered");
                 // A part opens with its keyframe, the lowest frame it holds:
                 // it must be where the part before ended, checked before
                 // anything of it is written.
@@ -247,7 +285,12 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
                 const std::pair<std::int64_t, std::string> key{
                     t, std::string(reinterpret_cast<const char*>(packet->data), static_cast<std::size_t>(packet->size))};
                 const bool earlier = lastCaptionMs.count(packet->stream_index) && t < lastCaptionMs[packet->stream_index];
-                if (earlier || !captionsSeen.insert(key).second) {
+                // MP4's empty samples (a 2-byte text length of 0) are the
+                // muxer's own gap fill: it writes them again where the join
+                // needs them, so a copied one would come twice.
+                const bool muxersFill = is->codecpar->codec_id == AV_CODEC_ID_MOV_TEXT && packet->size == 2 &&
+                                        packet->data[0] == 0 && packet->data[1] == 0;
+                if (earlier || muxersFill || !captionsSeen.insert(key).second) {
                     av_packet_unref(packet.get());
                     continue;
                 }

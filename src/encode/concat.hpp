@@ -21,6 +21,10 @@ struct ConcatResult {
 // PNG sequences and Y4M cannot be joined this way. The output is written
 // through a temporary: a failed join leaves nothing. A .vtt beside the first
 // part (the scene's captions) is copied beside the output.
-ConcatResult concatParts(const std::vector<std::string>& parts, const std::string& output);
+//
+// With `whole`, the parts must also be all of the clip, its first frame to
+// its last (a scheduler's join, where a missing last part would otherwise
+// give a shorter video): what is missing is an InputError naming the frames.
+ConcatResult concatParts(const std::vector<std::string>& parts, const std::string& output, bool whole = false);
 
 }  // namespace cgem::encode

@@ -299,6 +299,56 @@ TEST_F(Parts, PartsSayWhichFramesOfWhatTheyHold) {
     }
 }
 
+// With a caption track too, the join is the single render byte for byte
+// (MP4's demuxer hands the caption track's sample entry on with the 'btrt'
+// box the muxer writes again: two of them, 20 bytes more, until concat
+// dropped the copied one).
+TEST_F(Parts, PartsWithCaptionsJoinIntoTheSingleRenderByteForByte) {
+    std::ofstream(path("c.yaml")) << "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 6}\n"
+                                     "values:\n  t: {track: [[0, 0], [6, 300deg]]}\n  v: {rotate: [1, 0, 0], axis: [0, 0, 1], angle: t}\n"
+                                     "captions:\n  - {at: [0, 2.5], text: \"v turns\"}\n  - {at: [2.5, 6], text: \"and on\"}\n"
+                                     "objects:\n  - arrow: {to: v, color: red}\n";
+    auto bytes = [](const std::string& p) {
+        std::ifstream in(p, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    };
+    for (const char* ext : {".mp4", ".webm", ".avi"}) {
+        SCOPED_TRACE(ext);
+        std::vector<std::string> args = {"concat", "--whole"};
+        for (const char* range : {"0-19", "20-39", "40-59"}) {
+            const std::string p = path(std::string("c") + range + ext);
+            ASSERT_EQ(run({"render", path("c.yaml"), "--frames", range, "-o", p}).code, 0);
+            args.push_back(p);
+        }
+        const std::string whole = path(std::string("whole") + ext), joined = path(std::string("joined") + ext);
+        ASSERT_EQ(run({"render", path("c.yaml"), "-o", whole}).code, 0);
+        args.insert(args.end(), {"-o", joined});
+        ASSERT_EQ(run(args).code, 0);
+        EXPECT_EQ(bytes(joined), bytes(whole));
+    }
+}
+
+// --whole: a scheduler's join must be the whole clip; without it a join of
+// the parts that exist would be a shorter video when the last is missing.
+TEST_F(Parts, WholeRefusesAJoinThatIsNotTheWholeClip) {
+    const std::string a = part("0-19", "a.mp4"), b = part("20-39", "b.mp4"), c = part("40-59", "c.mp4");
+    for (const auto& [parts, why] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+             {{a, b}, "concat --whole: frames 40-59 of 0-59 are missing (a part after " + b + ")"},
+             {{b, c}, "concat --whole: frames 0-19 of 0-59 are missing (a part before " + b + ")"}}) {
+        std::vector<std::string> args = {"concat", "--whole"};
+        args.insert(args.end(), parts.begin(), parts.end());
+        args.insert(args.end(), {"-o", path("j.mp4")});
+        const Result r = run(args);
+        EXPECT_EQ(r.code, 2) << why;
+        EXPECT_NE(r.err.find(why), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(path("j.mp4")));
+        args.erase(args.begin() + 1);  // without --whole: a join of what is there
+        EXPECT_EQ(run(args).code, 0);
+        fs::remove(path("j.mp4"));
+    }
+    EXPECT_EQ(run({"concat", "--whole", a, b, c, "-o", path("j.mp4")}).code, 0);
+}
+
 // Parts are input from anywhere: each is read as the container its name
 // says, through cgem's descriptor, opening nothing else; its captions only
 // when they are a WebVTT file of sane size; the output is never a part.

@@ -214,6 +214,14 @@ if(CGEM_BUILD_TESTS)
   add_test(NAME chunks.lesson COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/chunks/chunks_test.sh $<TARGET_FILE:cgem> ${CMAKE_CURRENT_SOURCE_DIR})
   # The gallery page in headless Chromium, served from a scratch cgem build.
   add_test(NAME gallery.chromium COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/gallery/gallery_test.sh $<TARGET_FILE:cgem>)
+  # The real distributed engines: a one-node Slurm and an sshd, started by
+  # the tests (root; scripts/test-system.sh installs them and runs these).
+  # Label "system": not in the normal lanes (ctest -LE system).
+  foreach(engine slurm ssh)
+    add_test(NAME system.${engine} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/system/${engine}_test.sh
+             ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(system.${engine} PROPERTIES LABELS system RUN_SERIAL TRUE TIMEOUT 600)
+  endforeach()
 endif()
 
 # ---- install and package ---------------------------------------------------

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian packages cgem needs to build, test and render. Idempotent:
 # installs only what is missing, runs `apt-get update` only when something is.
+#   scripts/install-deps.sh            what building, the tests and rendering need
+#   scripts/install-deps.sh --system   and what the system tests start (tests/system/:
+#                                      a one-node Slurm with munge, an sshd)
 set -euo pipefail
 
 packages=(
@@ -20,6 +23,12 @@ packages=(
   python3 chromium               # the gallery test: a local HTTP server and a headless browser
   parallel                       # render-parallel.sh: GNU parallel runs a scene's parts (here or over ssh)
 )
+if [ "${1:-}" = "--system" ]; then
+  packages+=(
+    slurm-wlm munge              # tests/system/slurm_test.sh: the documented job array on a one-node cluster
+    openssh-server openssh-client  # tests/system/ssh_test.sh: render-parallel.sh --sshlogin to a local sshd
+  )
+fi
 
 missing=()
 for p in "${packages[@]}"; do

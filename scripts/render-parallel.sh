@@ -54,12 +54,20 @@ for i in "${!outputs[@]}"; do
   part_args+=(-o "${prefix}$parts/part_{#}_$i.${paths[$i]##*.}")
 done
 echo "render-parallel: $(basename "$scene") in ${#ranges[@]} parts (${ranges[*]}), $jobs at a time" >&2
-printf '%s\n' "${ranges[@]}" |
-  parallel --will-cite --halt now,fail=1 -j "$jobs" -q "${parallel_opts[@]}" \
-    "$cgem" render "$scene" --frames {} "${frame_opts[@]}" "${render_opts[@]}" "${part_args[@]}"
+# A part that fails (after parallel's --retries, if given) stops the rest:
+# each failed part is named from parallel's job log and nothing is joined.
+if ! printf '%s\n' "${ranges[@]}" |
+  parallel --will-cite --halt now,fail=1 --joblog "$parts/joblog" -j "$jobs" -q "${parallel_opts[@]}" \
+    "$cgem" render "$scene" --frames {} "${frame_opts[@]}" "${render_opts[@]}" "${part_args[@]}"; then
+  awk -F'\t' 'NR > 1 && ($7 != 0 || $8 != 0) {
+      match($9, /--frames [0-9]+-[0-9]+/); range = substr($9, RSTART + 9, RLENGTH - 9)
+      printf "render-parallel: part %s failed (exit %s, signal %s, on %s)\n", range, $7, $8, $2 }' "$parts/joblog" >&2
+  echo "render-parallel: nothing joined; ${paths[*]} left as they were" >&2
+  exit 1
+fi
 
 for i in "${!outputs[@]}"; do
   pieces=()
   for k in $(seq 1 ${#ranges[@]}); do pieces+=("$parts/part_${k}_$i.${paths[$i]##*.}"); done
-  "$cgem" concat "${pieces[@]}" -o "${paths[$i]}"
+  "$cgem" concat --whole "${pieces[@]}" -o "${paths[$i]}"
 done

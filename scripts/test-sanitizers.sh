@@ -15,4 +15,4 @@ cd "$build"
 # Leak checking is off: this lane is for memory errors and undefined behaviour;
 # leaks (e.g. in the GL and codec libraries) have not been examined yet.
 ASAN_OPTIONS=detect_leaks=0:halt_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-  ctest --output-on-failure -j"$(nproc)" --timeout 900
+  ctest --output-on-failure -j"$(nproc)" --timeout 900 -LE system

@@ -5,4 +5,5 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh"
 cd "${CGEM_BUILD_DIR:-$root/build}"
-ctest --output-on-failure -j"$(nproc)"
+# The system tests start daemons as root: scripts/test-system.sh runs them.
+ctest --output-on-failure -j"$(nproc)" -LE system

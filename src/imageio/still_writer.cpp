@@ -4,6 +4,8 @@
 #include "core/error.hpp"
 #include "core/limits.hpp"
 
+#include <algorithm>
+
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
@@ -46,22 +48,28 @@ ImageRGBA8 readImage(const std::string& path) {
                          std::to_string(spec.nchannels) + " channels; images of 1.." + std::to_string(kMaxFrameSide) +
                          " a side are read");
     ImageRGBA8 image(spec.width, spec.height);
-    // Ask for 4 channels; OIIO fills missing alpha... it does not, so read what exists and expand.
-    std::vector<unsigned char> raw(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
-    if (!reader->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, raw.data()))
-        throw RuntimeError("OpenImageIO could not read " + path + ": " + reader->geterror());
-    reader->close();
+    // Read in bands of rows, each expanded to RGBA as it comes: the file's
+    // own channels are never held whole beside the image (a 16384x16384 RGB
+    // picture would take 768 MiB more at its peak).
     const int n = spec.nchannels;
-    for (int y = 0; y < spec.height; ++y)
-        for (int x = 0; x < spec.width; ++x) {
-            const unsigned char* p = &raw[(static_cast<size_t>(y) * spec.width + x) * n];
-            Rgba8 c;
-            c.r = p[0];
-            c.g = n > 1 ? p[1] : p[0];
-            c.b = n > 2 ? p[2] : p[0];
-            c.a = n > 3 ? p[3] : 255;
-            image.set(x, y, c);
-        }
+    constexpr int kBandRows = 64;
+    std::vector<unsigned char> band(static_cast<size_t>(spec.width) * kBandRows * n);
+    for (int y0 = 0; y0 < spec.height; y0 += kBandRows) {
+        const int y1 = std::min(spec.height, y0 + kBandRows);
+        if (!reader->read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, n, OIIO::TypeDesc::UINT8, band.data()))
+            throw RuntimeError("OpenImageIO could not read " + path + ": " + reader->geterror());
+        for (int y = y0; y < y1; ++y)
+            for (int x = 0; x < spec.width; ++x) {
+                const unsigned char* p = &band[(static_cast<size_t>(y - y0) * spec.width + x) * n];
+                Rgba8 c;
+                c.r = p[0];
+                c.g = n > 1 ? p[1] : p[0];
+                c.b = n > 2 ? p[2] : p[0];
+                c.a = n > 3 ? p[3] : 255;
+                image.set(x, y, c);
+            }
+    }
+    reader->close();
     return image;
 }
 

@@ -15,7 +15,8 @@ std::string loadedLibrariesFingerprint() {
     std::vector<std::string> names;
     dl_iterate_phdr(
         [](dl_phdr_info* info, std::size_t, void* out) {
-            if (info->dlpi_name && *info->dlpi_name) static_cast<std::vector<std::string>*>(out)->push_back(info->dlpi_name);
+            if (info->dlpi_name && *info->dlpi_name)
+                static_cast<std::vector<std::string>*>(out)->push_back(info->dlpi_name);
             return 0;
         },
         &names);

@@ -215,8 +215,9 @@ std::string galleryHtml(const Gallery& g) {
             for (const GalleryLink& s : v.sources)
                 h += "<source src=\"" + url(s.path) + "\" type=\"" + mimeOf(s.path) + "\">\n";
             if (!v.captions.empty())
-                h += "<track kind=\"captions\" src=\"" + url(v.captions) + "\" srclang=\"en\" label=\"English\" default data-cues=\"" +
-                     std::to_string(v.captionCount) + "\">\n";
+                h += "<track kind=\"captions\" src=\"" + url(v.captions) +
+                     "\" srclang=\"en\" label=\"English\" default data-cues=\"" + std::to_string(v.captionCount) +
+                     "\">\n";
             h += "</video>\n<figcaption>\n<h3>" + esc(v.title) + " <span class=\"duration\" id=\"" + esc(v.id) +
                  "-duration\">" + clock(v.durationSec) + "</span></h3>\n";
             if (!v.alt.empty()) h += "<p id=\"" + esc(v.id) + "-alt\">" + esc(v.alt) + "</p>\n";
@@ -232,7 +233,8 @@ std::string galleryHtml(const Gallery& g) {
     }
     auto images = [&](const char* id, const char* heading, const std::vector<GalleryImage>& list, const char* cls) {
         if (list.empty()) return;
-        h += "<section id=\"" + std::string(id) + "\" class=\"" + cls + "\">\n<h2>" + heading + "</h2>\n<div class=\"grid\">\n";
+        h += "<section id=\"" + std::string(id) + "\" class=\"" + cls + "\">\n<h2>" + heading +
+             "</h2>\n<div class=\"grid\">\n";
         for (const GalleryImage& i : list) {
             h += "<figure id=\"" + esc(i.id) + "-figure\">\n<a href=\"" + url(i.path) + "\"><img src=\"" + url(i.path) +
                  "\" alt=\"" + esc(i.alt.empty() ? i.title : i.alt) + "\" width=\"" + std::to_string(i.width) +
@@ -244,7 +246,8 @@ std::string galleryHtml(const Gallery& g) {
     };
     images("figures", "Figures", g.figures, "figures");
     images("sheet", "Contact sheet", g.sheets, "sheet");
-    h += "<pre id=\"selftest\" hidden></pre>\n</main>\n<script>" + std::string(kScript) + "</script>\n</body>\n</html>\n";
+    h += "<pre id=\"selftest\" hidden></pre>\n</main>\n<script>" + std::string(kScript) +
+         "</script>\n</body>\n</html>\n";
     return h;
 }
 

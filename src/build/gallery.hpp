@@ -11,17 +11,17 @@ namespace cgem::build {
 
 struct GalleryLink {
     std::string label;  // "MP4", "Cinepak AVI"
-    std::string path;   // relative to the page
+    std::string path;  // relative to the page
 };
 
 struct GalleryVideo {
-    std::string id;     // the scene's name, unique on the page
+    std::string id;  // the scene's name, unique on the page
     std::string title;
     std::string alt;
     std::vector<GalleryLink> sources;  // played in this order (label unused); type from the extension
-    std::string poster;                // "" for none
-    std::string captions;              // WebVTT, "" for none
-    int captionCount = 0;              // its cues, for the self-test
+    std::string poster;  // "" for none
+    std::string captions;  // WebVTT, "" for none
+    int captionCount = 0;  // its cues, for the self-test
     double durationSec = 0;
     int width = 0, height = 0;
     std::vector<GalleryLink> downloads;
@@ -40,7 +40,7 @@ struct Gallery {
     std::vector<GalleryVideo> videos;
     std::vector<GalleryImage> figures;
     std::vector<GalleryImage> sheets;  // the contact sheet
-    std::vector<GalleryLink> sets;     // whole download sets (the AVI zips), where they exist
+    std::vector<GalleryLink> sets;  // whole download sets (the AVI zips), where they exist
 };
 
 // The page. With "?selftest" in its URL it also checks itself once loaded:

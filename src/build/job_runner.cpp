@@ -6,8 +6,8 @@
 #include <cerrno>
 #include <csignal>
 #include <cstring>
-#include <map>
 #include <fcntl.h>
+#include <map>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -24,7 +24,8 @@ extern "C" void onSignal(int sig) { gSignal = sig; }
 // SIGINT/SIGTERM set gSignal instead of ending the build, so it can stop the
 // children and still record what finished; restored on the way out.
 struct SignalScope {
-    struct sigaction oldInt {}, oldTerm {};
+    struct sigaction oldInt {
+    }, oldTerm{};
     SignalScope() {
         gSignal = 0;
         struct sigaction sa {};
@@ -49,7 +50,8 @@ pid_t spawn(const Job& job) {
     for (const std::string& a : job.argv) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
     int report[2];
-    if (::pipe2(report, O_CLOEXEC) != 0) throw RuntimeError("cannot start " + job.argv[0] + ": pipe: " + std::strerror(errno));
+    if (::pipe2(report, O_CLOEXEC) != 0)
+        throw RuntimeError("cannot start " + job.argv[0] + ": pipe: " + std::strerror(errno));
     const pid_t parent = ::getpid();
     const pid_t pid = ::fork();
     if (pid < 0) {
@@ -61,8 +63,10 @@ pid_t spawn(const Job& job) {
     if (pid == 0) {  // the child: async-signal-safe calls only
         ::close(report[0]);
         int err = 0;
-        if (::prctl(PR_SET_PDEATHSIG, SIGTERM) != 0) err = errno;
-        else if (::getppid() != parent) ::_exit(128 + SIGTERM);  // the build died before the line above
+        if (::prctl(PR_SET_PDEATHSIG, SIGTERM) != 0)
+            err = errno;
+        else if (::getppid() != parent)
+            ::_exit(128 + SIGTERM);  // the build died before the line above
         else {
             ::execve(argv[0], argv.data(), environ);
             err = errno;

@@ -14,14 +14,14 @@ struct Job {
 
 struct JobResult {
     bool started = false;
-    int exitCode = -1;   // when it exited
-    int signal = 0;      // when a signal ended it
+    int exitCode = -1;  // when it exited
+    int signal = 0;  // when a signal ended it
     bool ok() const { return started && signal == 0 && exitCode == 0; }
 };
 
 // What a failed job does to those not yet started.
 enum class AfterFailure {
-    Stop,       // start no more (jobs that depend on each other)
+    Stop,  // start no more (jobs that depend on each other)
     KeepGoing,  // start the rest (independent jobs: one scene's failure is no reason to skip another's)
 };
 

@@ -25,8 +25,10 @@ std::vector<fs::path> abandonedTemporaries(const fs::path& outDir, const std::ve
 
 void removeTemporary(const fs::path& temporary) {
     std::error_code ec;
-    if (fs::is_directory(fs::symlink_status(temporary, ec))) fs::remove_all(temporary, ec);
-    else fs::remove(temporary, ec);
+    if (fs::is_directory(fs::symlink_status(temporary, ec)))
+        fs::remove_all(temporary, ec);
+    else
+        fs::remove(temporary, ec);
     if (ec) throw RuntimeError("build: cannot remove " + temporary.string() + ": " + ec.message());
 }
 

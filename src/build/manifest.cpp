@@ -91,7 +91,8 @@ OutputFileState outputFileState(const std::filesystem::path& dir, const std::str
         at /= path.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
         struct stat st {};
         if (::lstat(at.c_str(), &st) != 0) return OutputFileState::Missing;
-        if (slash == std::string::npos) return S_ISREG(st.st_mode) ? OutputFileState::RegularFile : OutputFileState::NotARegularFile;
+        if (slash == std::string::npos)
+            return S_ISREG(st.st_mode) ? OutputFileState::RegularFile : OutputFileState::NotARegularFile;
         if (!S_ISDIR(st.st_mode)) return OutputFileState::NotARegularFile;  // a link or a file on the way
         start = slash + 1;
     }
@@ -127,8 +128,9 @@ Manifest parseManifest(const std::string& text, const std::string& where, const 
     if (!j.is_object() || !j.contains("outputs") || !j["outputs"].is_array())
         throw InputError(where + ": not a manifest (no \"outputs\" list)");
     if (!j.contains("format") || !j["format"].is_number_integer() || j["format"].get<std::int64_t>() != kFormat)
-        throw InputError(where + ": manifest format " + (j.contains("format") ? j["format"].dump() : std::string("missing")) +
-                         ", this cgem reads " + std::to_string(kFormat) + " (delete it to rebuild everything)");
+        throw InputError(where + ": manifest format " +
+                         (j.contains("format") ? j["format"].dump() : std::string("missing")) + ", this cgem reads " +
+                         std::to_string(kFormat) + " (delete it to rebuild everything)");
     std::size_t index = 0;
     for (const json& o : j["outputs"]) {
         const std::string at = where + ": outputs[" + std::to_string(index++) + "]";

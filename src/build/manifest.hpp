@@ -12,11 +12,11 @@
 namespace cgem::build {
 
 struct ManifestEntry {
-    std::string path;   // relative to the manifest's directory, '/'-separated
+    std::string path;  // relative to the manifest's directory, '/'-separated
     std::string scene;  // the scene file, relative to the manifest's directory ("" for none)
-    std::string kind;   // "video", "figure", "captions", "sheet"
+    std::string kind;  // "video", "figure", "captions", "sheet"
     std::string codec;  // "h264", "png", "webvtt", ...
-    std::string alt;    // the scene's alt text ("" when it has none)
+    std::string alt;  // the scene's alt text ("" when it has none)
     int width = 0, height = 0, fps = 0;
     std::int64_t frames = 0;  // captions: how many
     double durationSec = 0;

@@ -41,10 +41,11 @@ constexpr const char* kPageName = "index.html";
 struct Output {
     fs::path file;  // where the child writes it
     fs::path outDir;  // the build's --out, which entry.path is relative to
-    std::vector<std::string> arguments;  // what its job adds for it: a render's ("-o", "h264:PATH"), a still's SCENE[@T]
+    std::vector<std::string>
+        arguments;  // what its job adds for it: a render's ("-o", "h264:PATH"), a still's SCENE[@T]
     ManifestEntry entry;  // what the manifest will say (sha256 and bytes once made)
     std::size_t job = 0;  // which render makes it
-    std::string reason;   // why it is rendered; empty: skipped
+    std::string reason;  // why it is rendered; empty: skipped
 };
 
 std::string readFile(const fs::path& p) {
@@ -132,7 +133,8 @@ std::string whyRender(const Output& o, const ManifestEntry* before, bool force) 
         case build::OutputFileState::RegularFile: break;
     }
     std::error_code ec;
-    if (static_cast<std::int64_t>(fs::file_size(o.file, ec)) != before->bytes || build::sha256OfFile(o.file) != before->sha256)
+    if (static_cast<std::int64_t>(fs::file_size(o.file, ec)) != before->bytes ||
+        build::sha256OfFile(o.file) != before->sha256)
         return "file differs from the manifest";
     return "";
 }
@@ -161,12 +163,14 @@ build::Gallery galleryOf(const build::Manifest& m, const fs::path& outDir) {
     std::vector<std::string> sceneOrder;
     for (const ManifestEntry& e : m.outputs) {
         if (e.kind == "figure") {
-            g.figures.push_back({fs::path(e.scene).stem().string(), build::titleFromName(fs::path(e.scene).stem().string()),
-                                 e.alt, e.path, e.width, e.height});
+            g.figures.push_back({fs::path(e.scene).stem().string(),
+                                 build::titleFromName(fs::path(e.scene).stem().string()), e.alt, e.path, e.width,
+                                 e.height});
         } else if (e.kind == "sheet") {
-            g.sheets.push_back({"contact-sheet", "Every animation's middle frame and every figure",
-                                "A grid of every animation's middle frame and every figure, each captioned with its scene's name",
-                                e.path, e.width, e.height});
+            g.sheets.push_back(
+                {"contact-sheet", "Every animation's middle frame and every figure",
+                 "A grid of every animation's middle frame and every figure, each captioned with its scene's name",
+                 e.path, e.width, e.height});
         } else if (!e.scene.empty()) {
             if (!byScene.count(e.scene)) sceneOrder.push_back(e.scene);
             byScene[e.scene].push_back(&e);
@@ -186,7 +190,8 @@ build::Gallery galleryOf(const build::Manifest& m, const fs::path& outDir) {
                 }
         for (const ManifestEntry* e : byScene[scene]) {
             if (e->kind == "video") v.downloads.push_back({downloadLabel(e->codec, e->path), e->path});
-            if (e->kind == "captions" && v.captions.empty()) v.captions = e->path, v.captionCount = static_cast<int>(e->frames);
+            if (e->kind == "captions" && v.captions.empty())
+                v.captions = e->path, v.captionCount = static_cast<int>(e->frames);
             if (e->kind == "poster") v.poster = e->path;
             if (!e->alt.empty()) v.alt = e->alt;
         }
@@ -256,12 +261,14 @@ int checkAgainstManifest(const fs::path& outDir, std::ostream& out, std::ostream
     for (const ManifestEntry& e : m.outputs) paths.push_back(e.path);
     const std::vector<fs::path> leftovers = build::abandonedTemporaries(outDir, paths);
     for (const fs::path& t : leftovers)
-        err << "stale temporary: " << relativeTo(t, outDir) << " (a killed render left it; the next cgem build removes it)\n";
+        err << "stale temporary: " << relativeTo(t, outDir)
+            << " (a killed render left it; the next cgem build removes it)\n";
     if (bad > 0 || !leftovers.empty()) {
         if (bad > 0)
             err << "build --check: " << bad << " of " << m.outputs.size() << " files do not match "
                 << manifestFile.string() << "\n";
-        if (!leftovers.empty()) err << "build --check: " << leftovers.size() << " stale temporaries in " << outDir.string() << "\n";
+        if (!leftovers.empty())
+            err << "build --check: " << leftovers.size() << " stale temporaries in " << outDir.string() << "\n";
         return 1;
     }
     out << "build --check: " << m.outputs.size() << " files match " << manifestFile.string() << "\n";
@@ -281,8 +288,9 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
         // A link there (to a folder elsewhere) would have the stills written
         // through it, over whatever files that folder holds.
         if (fs::is_symlink(fs::symlink_status(outDir / sub, ec)))
-            throw InputError("build: " + (outDir / sub).string() +
-                             " is a symbolic link; cgem build writes only into folders of its own there (remove the link)");
+            throw InputError(
+                "build: " + (outDir / sub).string() +
+                " is a symbolic link; cgem build writes only into folders of its own there (remove the link)");
         fs::create_directories(outDir / sub, ec);
         if (ec) throw RuntimeError("build: cannot create " + (outDir / sub).string() + ": " + ec.message());
     }
@@ -349,14 +357,15 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
             ManifestEntry& e = o.entry;
             e.path = relativeTo(file, outDir);
             if (const std::string why = build::whyNotAnOutputPath(e.path); !why.empty())
-                throw InputError(scenePath.string() + ": cgem build writes inside " + outDir.string() + " only; output " +
-                                 file.string() + " is not in it");
+                throw InputError(scenePath.string() + ": cgem build writes inside " + outDir.string() +
+                                 " only; output " + file.string() + " is not in it");
             e.scene = relativeTo(scenePath, outDir);
             // The manifest and the page are UTF-8 text: a name that is not
             // could be neither written nor linked as it is.
             for (const std::string& name : {e.path, e.scene})
                 if (!isValidUtf8(name))
-                    throw InputError("build: " + name + " is not a UTF-8 name; the manifest and gallery are UTF-8 "
+                    throw InputError("build: " + name +
+                                     " is not a UTF-8 name; the manifest and gallery are UTF-8 "
                                      "text (rename the scene, or its settings.output)");
             e.kind = kind;
             e.codec = codec;
@@ -414,7 +423,8 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
             const std::string vtt = encode::captionsPathFor(r.path);
             if (!sc.captions.empty() && encode::captionsBesideVideo(r.path) && captionFiles.insert(vtt).second) {
                 const std::vector<std::string> videoArguments = outputs.back().arguments;
-                addOutput(vtt, "webvtt", "captions", {"captions"}, sc.settings, static_cast<long long>(sc.captions.size()));
+                addOutput(vtt, "webvtt", "captions", {"captions"}, sc.settings,
+                          static_cast<long long>(sc.captions.size()));
                 outputs.back().entry.durationSec = sc.settings.durationSec;
                 outputs.back().arguments = videoArguments;
                 outputs.back().job = jobs.size();
@@ -468,7 +478,8 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
     std::set<std::string> seen;
     for (const Output& o : outputs)
         if (!seen.insert(o.entry.path).second)
-            throw InputError("build: two outputs write " + o.entry.path + " (give the scenes different settings.output)");
+            throw InputError("build: two outputs write " + o.entry.path +
+                             " (give the scenes different settings.output)");
 
     // What to make: an output whose key, file and manifest agree is skipped;
     // a render runs when any of its outputs is needed (it writes them all).
@@ -501,10 +512,13 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
     std::vector<std::size_t> order;
     for (std::size_t j = 0; j < jobs.size(); ++j)
         if (jobNeeded[j] && !(withSheet && j == sheetJob)) order.push_back(j);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return jobFrames[a] > jobFrames[b]; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return jobFrames[a] > jobFrames[b]; });
     for (const Output& o : outputs)
-        if (o.reason.empty()) out << "unchanged " << o.entry.path << "\n";
-        else out << "render    " << o.entry.path << " (" << o.reason << ")\n";
+        if (o.reason.empty())
+            out << "unchanged " << o.entry.path << "\n";
+        else
+            out << "render    " << o.entry.path << " (" << o.reason << ")\n";
     out.flush();
 
     std::vector<bool> jobOk(jobs.size(), false), jobRan(jobs.size(), false);
@@ -516,17 +530,21 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
             if (o.entry.kind == "sheet") std::tie(o.entry.width, o.entry.height) = pngSize(o.file);
         }
     };
-    const int parallel = options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int parallel =
+        options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     int stopSignal = 0;
     auto run = [&](const std::vector<std::size_t>& which) {
         std::vector<build::Job> batch;
         for (std::size_t j : which) batch.push_back(jobs[j]);
         // Every job makes other files: one that fails is no reason to skip the rest.
-        build::runJobs(batch, parallel, build::AfterFailure::KeepGoing, [&](std::size_t i, const build::JobResult& r) {
-            jobOk[which[i]] = r.ok();
-            jobRan[which[i]] = true;
-            if (r.ok()) record(which[i]);
-        }, stopSignal);
+        build::runJobs(
+            batch, parallel, build::AfterFailure::KeepGoing,
+            [&](std::size_t i, const build::JobResult& r) {
+                jobOk[which[i]] = r.ok();
+                jobRan[which[i]] = true;
+                if (r.ok()) record(which[i]);
+            },
+            stopSignal);
     };
     run(order);
     bool failed = false;
@@ -552,7 +570,8 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
         } else {
             if (before) next.outputs.push_back(*before);
             out << "not made  " << o.entry.path
-                << (jobRan[o.job] ? " (its render failed)" : " (not started: the build failed or was stopped first)") << "\n";
+                << (jobRan[o.job] ? " (its render failed)" : " (not started: the build failed or was stopped first)")
+                << "\n";
             ++lost;
         }
     }
@@ -597,8 +616,8 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
     }
     build::writeManifest(manifestFile, next);
 
-    out << "build: " << made << " rendered, " << kept << " unchanged, " << lost << " not made; " << manifestFile.string()
-        << "\n";
+    out << "build: " << made << " rendered, " << kept << " unchanged, " << lost << " not made; "
+        << manifestFile.string() << "\n";
     if (stopSignal != 0) return reportInterrupted(err, stopSignal);
     if (lost > 0) {
         err << "build: a render failed (see above)\n";

@@ -2,11 +2,11 @@
 
 #include "cli/chunk_plan.hpp"
 #include "cli/command_support.hpp"
-#include "core/keyframes.hpp"
 #include "cli/frame_source.hpp"
 #include "cli/value_text.hpp"
 #include "cli/warnings.hpp"
 #include "core/error.hpp"
+#include "core/keyframes.hpp"
 #include "lint/layout_lint.hpp"
 #include "math/rotation.hpp"
 #include "render/overlay.hpp"
@@ -118,15 +118,15 @@ int cmdLint(const std::string& scenePath, const std::vector<std::string>& sizes,
         problems += lines.size();
     }
     warnings.flush();
-    err << scenePath << ": " << (problems ? std::to_string(problems) + " layout problem" + (problems == 1 ? "" : "s") : "lint clean")
+    err << scenePath << ": "
+        << (problems ? std::to_string(problems) + " layout problem" + (problems == 1 ? "" : "s") : "lint clean")
         << "\n";
     return problems ? 1 : 0;
 }
 
 // ---- eval -----------------------------------------------------------------
 
-int cmdEval(const std::string& scenePath, std::optional<double> time, bool json, std::ostream& out,
-            std::ostream& err) {
+int cmdEval(const std::string& scenePath, std::optional<double> time, bool json, std::ostream& out, std::ostream& err) {
     WarningPrinter warnings(err);
     scene::Scene sc = loadScene(scenePath, warnings);
     const double t = checkedTime(time.value_or(0.0), sc.settings);
@@ -192,8 +192,9 @@ int cmdMatrix(const std::string& axisText, const std::string& angleText, bool js
     const math::Mat3 m = math::rotationMatrix(checked.unitAxis, angle);
     if (json) {
         const math::Vec3& a = checked.unitAxis;
-        out << "{\"axis\": [" << exact(a.x) << ", " << exact(a.y) << ", " << exact(a.z) << "], \"axis_length\": "
-            << exact(checked.length) << ", \"angle_rad\": " << exact(angle) << ", \"matrix\": [";
+        out << "{\"axis\": [" << exact(a.x) << ", " << exact(a.y) << ", " << exact(a.z)
+            << "], \"axis_length\": " << exact(checked.length) << ", \"angle_rad\": " << exact(angle)
+            << ", \"matrix\": [";
         for (int r = 0; r < 3; ++r)
             out << (r ? ", " : "") << "[" << exact(m[0][r]) << ", " << exact(m[1][r]) << ", " << exact(m[2][r]) << "]";
         out << "]}\n";
@@ -245,8 +246,8 @@ int cmdPlan(const std::string& scenePath, int chunks, bool json, const FrameOpti
     out << "{\"scene\": " << jsonString(scenePath) << ", \"frames\": " << frames << ", \"fps\": " << sc.settings.fps
         << ", \"keyframe_interval\": " << keyframeInterval(sc.settings.fps) << ", \"chunks\": [";
     for (std::size_t i = 0; i < plan.size(); ++i)
-        out << (i ? ", " : "") << "{\"index\": " << i << ", \"first\": " << plan[i].first << ", \"last\": " << plan[i].last
-            << ", \"frames\": \"" << plan[i].first << "-" << plan[i].last << "\"}";
+        out << (i ? ", " : "") << "{\"index\": " << i << ", \"first\": " << plan[i].first
+            << ", \"last\": " << plan[i].last << ", \"frames\": \"" << plan[i].first << "-" << plan[i].last << "\"}";
     out << "]}\n";
     return 0;
 }
@@ -271,14 +272,18 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
 
     std::vector<std::string> lintSizes;
     double lintEvery = 0.1;
-    auto* lintCmd = app.add_subcommand("lint", "Find what a paused frame would show wrong: text over text or shapes, "
-                                               "text or shapes cut off, text too small, arrows end-on, shapes on top "
-                                               "of each other (no GL needed); exit 1 when it finds any");
+    auto* lintCmd = app.add_subcommand("lint",
+                                       "Find what a paused frame would show wrong: text over text or shapes, "
+                                       "text or shapes cut off, text too small, arrows end-on, shapes on top "
+                                       "of each other (no GL needed); exit 1 when it finds any");
     lintCmd->add_option("scene", scenePath, "Scene file (YAML)")->required();
-    lintCmd->add_option("--size", lintSizes, "Frame size WxH to lint at; give it again for more (default: the scene's)");
-    lintCmd->add_option("--every", lintEvery, "Seconds between the frames looked at (default 0.1; the last frame always)");
+    lintCmd->add_option("--size", lintSizes,
+                        "Frame size WxH to lint at; give it again for more (default: the scene's)");
+    lintCmd->add_option("--every", lintEvery,
+                        "Seconds between the frames looked at (default 0.1; the last frame always)");
 
-    auto* eval = app.add_subcommand("eval", "Print every named value of a scene at a time, as the file lists them (no GL needed)");
+    auto* eval = app.add_subcommand(
+        "eval", "Print every named value of a scene at a time, as the file lists them (no GL needed)");
     eval->add_option("scene", scenePath, "Scene file (YAML)")->required();
     eval->add_option("-t,--time", timeSec, "Time in seconds, within 0..the scene's duration (default: 0)");
     eval->add_flag("--json", json,
@@ -286,8 +291,9 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
                    "(matrices by rows; a non-finite number is null, with a warning)");
 
     int planChunksWanted = 1;
-    auto* plan = app.add_subcommand("plan", "Cut a scene's frames into parts on the 2 s keyframe grid, for "
-                                            "render --frames on several machines and concat: one A-B a line");
+    auto* plan = app.add_subcommand("plan",
+                                    "Cut a scene's frames into parts on the 2 s keyframe grid, for "
+                                    "render --frames on several machines and concat: one A-B a line");
     plan->add_option("scene", scenePath, "Scene file (YAML)")->required();
     plan->add_option("--chunks", planChunksWanted, "How many parts (fewer when the scene has fewer 2 s segments)")
         ->check(CLI::Range(1, 100000))

@@ -16,12 +16,13 @@ int reportInterrupted(std::ostream& err, int signal) {
     return 128 + signal;
 }
 
-
 void addFrameOptions(CLI::App* cmd, FrameOptions& o, bool withFps) {
     cmd->add_option("-q,--quality", o.quality, "Preset: l 854x480@15, m 1280x720@30, h 1920x1080@60, k 3840x2160@60")
         ->check(CLI::IsMember({"l", "m", "h", "k"}));
     cmd->add_option("--size", o.size, "Frame size WxH (overrides the scene and -q)");
-    if (withFps) cmd->add_option("--fps", o.fps, "Frames per second (overrides the scene and -q)")->check(CLI::Range(1, kMaxFps));
+    if (withFps)
+        cmd->add_option("--fps", o.fps, "Frames per second (overrides the scene and -q)")
+            ->check(CLI::Range(1, kMaxFps));
     cmd->add_option("--aa", o.aa,
                     "Edge smoothing: fxaa (one sample and a post pass; the default), msaa (several samples per "
                     "pixel, see --samples), none")
@@ -64,8 +65,8 @@ void applyFrameOptions(const FrameOptions& o, scene::Settings& s) {
 
 FrameRange parseFrameRange(const std::string& text, long long total) {
     const auto bad = [&] {
-        return InputError("--frames: expected A-B, frame numbers from 0 with 0 <= A <= B <= " + std::to_string(total - 1) +
-                          " (the scene has " + std::to_string(total) + " frames), e.g. 0-" +
+        return InputError("--frames: expected A-B, frame numbers from 0 with 0 <= A <= B <= " +
+                          std::to_string(total - 1) + " (the scene has " + std::to_string(total) + " frames), e.g. 0-" +
                           std::to_string(std::max(0LL, total / 2 - 1)) + "; got '" + text + "'");
     };
     const auto dash = text.find('-');

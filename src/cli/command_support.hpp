@@ -38,8 +38,8 @@ struct FrameOptions {
     std::optional<int> crf;
     std::string bitrate;
     std::string quality;
-    std::string aa;    // --aa: "fxaa", "msaa" or "none"; empty: the default (fxaa, or msaa when --samples is given)
-    int samples = 0;   // --samples: MSAA samples per pixel; 0: not given (4 for msaa)
+    std::string aa;  // --aa: "fxaa", "msaa" or "none"; empty: the default (fxaa, or msaa when --samples is given)
+    int samples = 0;  // --samples: MSAA samples per pixel; 0: not given (4 for msaa)
 };
 
 void addFrameOptions(CLI::App* cmd, FrameOptions& o, bool withFps);

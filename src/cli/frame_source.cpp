@@ -32,8 +32,7 @@ DrawList FrameSource::at(double t) {
             try {
                 DrawList step = scene::evaluate(scene_, g, quiet);
                 placer_->place(step, true);
-            } catch (const InputError&) {
-            }
+            } catch (const InputError&) {}
         }
     }
     DrawList frame = scene::evaluate(scene_, t, warn_);

@@ -23,8 +23,7 @@ public:
     static constexpr long long kLeadInSec = 2;
 
     // Without a typesetter (a scene with no text) frames are only evaluated.
-    FrameSource(const scene::Scene& scene, int width, int height, const text::Typesetter* typesetter,
-                WarningSink warn);
+    FrameSource(const scene::Scene& scene, int width, int height, const text::Typesetter* typesetter, WarningSink warn);
 
     // Times asked for in increasing order cost one grid step per 1/30 s
     // (and a lead-in per epoch); an earlier time replays its epoch.
@@ -37,7 +36,7 @@ private:
     const scene::Scene& scene_;
     WarningSink warn_;
     std::optional<render::LabelPlacer> placer_;
-    long long epoch_ = -1;    // the epoch the placer's memory belongs to
+    long long epoch_ = -1;  // the epoch the placer's memory belongs to
     long long nextStep_ = 0;  // the first grid time (in steps) not yet remembered
     double lastTime_ = 0;
     long long stepsTaken_ = 0;

@@ -5,17 +5,17 @@
 #include "cli/command_support.hpp"
 #include "cli/frame_source.hpp"
 #include "cli/progress.hpp"
+#include "core/atomic_file.hpp"
+#include "core/limits.hpp"
 #include "encode/concat.hpp"
 #include "encode/encode_pipeline.hpp"
 #include "encode/frame_sink.hpp"
 #include "encode/video_formats.hpp"
 #include "encode/webvtt.hpp"
-#include "core/atomic_file.hpp"
-#include "core/limits.hpp"
-#include "scene/captions.hpp"
 #include "imagefiles/image_files.hpp"
 #include "render/renderer.hpp"
 #include "render/work_budget.hpp"
+#include "scene/captions.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/numbers.hpp"
 #include "scene/render_identity.hpp"
@@ -26,12 +26,12 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
-#include <pthread.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <pthread.h>
 #include <set>
+#include <sstream>
 
 namespace cgem::cli {
 
@@ -51,8 +51,8 @@ std::string renderSourceId(const std::string& scenePath, const scene::Settings& 
     build::Sha256 h;
     h.addField(scene::renderIdentity(text.str()));
     h.addField(std::to_string(s.width) + "x" + std::to_string(s.height) + "@" + std::to_string(s.fps));
-    for (const std::string& option : {fo.quality, fo.codec, fo.crf ? std::to_string(*fo.crf) : std::string(), fo.bitrate,
-                                      fo.aa, std::to_string(fo.samples)})
+    for (const std::string& option : {fo.quality, fo.codec, fo.crf ? std::to_string(*fo.crf) : std::string(),
+                                      fo.bitrate, fo.aa, std::to_string(fo.samples)})
         h.addField(option);
     return h.hex().substr(0, 16);
 }
@@ -61,7 +61,8 @@ std::string renderSourceId(const std::string& scenePath, const scene::Settings& 
 // blocked on a full pipe returns (EINTR) instead of ignoring the signal until
 // the reader goes away.
 struct SignalGuard {
-    struct sigaction oldInt {}, oldTerm {}, oldPipe {};
+    struct sigaction oldInt {
+    }, oldTerm{}, oldPipe{};
     SignalGuard() {
         gStopSignal = 0;
         struct sigaction stop {};
@@ -210,8 +211,7 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     for (std::size_t k = 0; k < requests.size(); ++k)
         if (requests[k].path == "-") pipeOutput = k;
     encode::EncodePipeline pipeline(std::move(sinks), s.width, s.height,
-                                    encode::EncodePipeline::buffersFor(s.width, s.height),
-                                    [pipeOutput](std::size_t k) {
+                                    encode::EncodePipeline::buffersFor(s.width, s.height), [pipeOutput](std::size_t k) {
                                         if (pipeOutput == SIZE_MAX || k == pipeOutput)
                                             StopSignalsElsewhere::takeStopSignals();
                                     });
@@ -242,8 +242,10 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
         }
         // In a hold the frame equals the one before: the same pixels, sent again.
         if (drawn == 0 || !(frame == drawnFrame)) {
-            if (inFlight) handOn(&frame, t);
-            else atTime(t, [&] { renderer.draw(frame); });
+            if (inFlight)
+                handOn(&frame, t);
+            else
+                atTime(t, [&] { renderer.draw(frame); });
             drawnFrame = std::move(frame);
             drawnAt = t;
             inFlight = true;
@@ -276,8 +278,7 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     std::set<std::string> captionFiles;
     if (!allCaptions.empty())
         for (const auto& r : requests)
-            if (encode::captionsBesideVideo(r.path))
-                captionFiles.insert(encode::captionsPathFor(r.path));
+            if (encode::captionsBesideVideo(r.path)) captionFiles.insert(encode::captionsPathFor(r.path));
     const std::string vtt = encode::webvttText(allCaptions);
     for (const std::string& file : captionFiles) {
         writeFileAtomically(file, reinterpret_cast<const unsigned char*>(vtt.data()), vtt.size(), "captions");
@@ -319,8 +320,10 @@ SceneAt splitSceneAt(const std::string& input) {
 double timeOf(const SceneAt& s, const std::string& input, const scene::Scene& sc, double fallback) {
     double t = fallback;
     if (s.when) {
-        if (*s.when == "end") t = sc.settings.durationSec;
-        else if (!scene::parseNumber(*s.when, t)) throw InputError(input + ": expected SCENE@SECONDS or SCENE@end");
+        if (*s.when == "end")
+            t = sc.settings.durationSec;
+        else if (!scene::parseNumber(*s.when, t))
+            throw InputError(input + ": expected SCENE@SECONDS or SCENE@end");
     }
     return checkedTime(t, sc.settings);
 }
@@ -333,7 +336,8 @@ int cmdStill(const std::vector<std::string>& inputs, std::optional<double> time,
     std::error_code ec;
     const bool intoDirectory = (!output.empty() && output.back() == '/') || std::filesystem::is_directory(output, ec);
     if (inputs.size() > 1 && !intoDirectory)
-        throw InputError("still: " + std::to_string(inputs.size()) + " scenes need -o DIR/ (each is written to DIR/NAME.png), not " + output);
+        throw InputError("still: " + std::to_string(inputs.size()) +
+                         " scenes need -o DIR/ (each is written to DIR/NAME.png), not " + output);
     struct Still {
         scene::Scene sc;
         render::RenderSettings rs;
@@ -377,14 +381,14 @@ int cmdStill(const std::vector<std::string>& inputs, std::optional<double> time,
         const auto typesetter = typesetterFor(sc);
         render::Renderer renderer(*context, still.rs, typesetter.get());
         renderer.stopWhen([] { return gStopSignal != 0; });
-        const DrawList frame = FrameSource(sc, sc.settings.width, sc.settings.height, typesetter.get(), warnings.sink())
-                                   .at(still.timeSec);
+        const DrawList frame =
+            FrameSource(sc, sc.settings.width, sc.settings.height, typesetter.get(), warnings.sink()).at(still.timeSec);
         const ImageRGBA8 image = atTime(still.timeSec, [&] { return renderer.render(frame); });
         if (gStopSignal) throw Interrupted{gStopSignal};  // asked to stop: write nothing more
         imagefiles::writeStill(still.file, image);
         warnings.flush();
-        err << "wrote " << still.file << " (" << sc.settings.width << "x" << sc.settings.height << ", t = "
-            << still.timeSec << " s)\n";
+        err << "wrote " << still.file << " (" << sc.settings.width << "x" << sc.settings.height
+            << ", t = " << still.timeSec << " s)\n";
     }
     return 0;
 }
@@ -394,8 +398,9 @@ int cmdStill(const std::vector<std::string>& inputs, std::optional<double> time,
 // An option whose value may not be empty ("--frames ''" rendered every
 // frame; "--out ''" made folders in the current one).
 CLI::Validator nonEmpty(const std::string& expected) {
-    return CLI::Validator([expected](std::string& value) { return value.empty() ? "expected " + expected + ", got ''" : std::string(); },
-                          "NON-EMPTY");
+    return CLI::Validator(
+        [expected](std::string& value) { return value.empty() ? "expected " + expected + ", got ''" : std::string(); },
+        "NON-EMPTY");
 }
 
 // One picture of a contact sheet: an image file as it is, or a scene's frame
@@ -441,7 +446,8 @@ int cmdSheet(const std::vector<std::string>& inputs, const std::string& output, 
         if (heldBytes > kMaxSheetPictureBytes)
             throw InputError("sheet: the pictures up to " + input + " take " + std::to_string(heldBytes >> 20) +
                              " MiB scaled to their cells; a sheet holds at most " +
-                             std::to_string(kMaxSheetPictureBytes >> 20) + " MiB of them (fewer pictures or narrower cells)");
+                             std::to_string(kMaxSheetPictureBytes >> 20) +
+                             " MiB of them (fewer pictures or narrower cells)");
     }
     const text::Typesetter typesetter(text::Typesetter::defaultFonts());
     const ImageRGBA8 sheetImage = sheet::composeSheet(items, layout, typesetter);
@@ -460,21 +466,23 @@ public:
             "render", "Render a scene to video (.mp4, .webm, .avi, .gif, DIR/ for PNGs, .y4m, or - for y4m on stdout)");
         render_->add_option("scene", args.scenePath, "Scene file (YAML)")->required();
         render_->add_option("-o,--output", outputs_,
-                           "Output: FILE.mp4|.webm|.avi|.gif|.y4m, DIR/ (PNG sequence) or - (y4m on stdout); "
-                           "CODEC:OUTPUT picks that output's codec (e.g. divx:out.avi); repeat for several outputs "
-                           "from one render (default: the scene's settings.output)");
+                            "Output: FILE.mp4|.webm|.avi|.gif|.y4m, DIR/ (PNG sequence) or - (y4m on stdout); "
+                            "CODEC:OUTPUT picks that output's codec (e.g. divx:out.avi); repeat for several outputs "
+                            "from one render (default: the scene's settings.output)");
         addFrameOptions(render_, args.fo, true);
         render_->add_flag("--timings", timings_,
                           "After rendering, print where the time went: ms per frame for each stage (evaluate, "
                           "tessellate, draw, antialias, readback, overlay, convert, encode); finishes GL after each "
                           "stage, so a measured render runs a little slower");
-        render_->add_option("--frames", framesRange_,
-                            "Render frames A-B only (from 0, both included) as a part that plays on its own: "
-                            "timestamps from A; parts from `cgem plan` join with `cgem concat` into the whole render")
+        render_
+            ->add_option("--frames", framesRange_,
+                         "Render frames A-B only (from 0, both included) as a part that plays on its own: "
+                         "timestamps from A; parts from `cgem plan` join with `cgem concat` into the whole render")
             ->check(nonEmpty("A-B, e.g. 0-59"));
-        render_->add_option("--progress", progress_,
-                            "auto: a live bar on a terminal, one summary line otherwise; json: one JSON line a "
-                            "second on stderr (frame, frames, fps, eta_s, output) and a last one with \"done\": true")
+        render_
+            ->add_option("--progress", progress_,
+                         "auto: a live bar on a terminal, one summary line otherwise; json: one JSON line a "
+                         "second on stderr (frame, frames, fps, eta_s, output) and a last one with \"done\": true")
             ->check(CLI::IsMember({"auto", "json"}))
             ->capture_default_str();
         // The names come from src/encode's format table, so a codec added there shows up here.
@@ -484,44 +492,54 @@ public:
                              encode::codecChoicesText())
             ->check(CLI::Validator(
                 [](std::string& name) {
-                    return encode::isCodecName(name) ? std::string()
-                                                     : "unknown codec '" + name + "'; codecs: " + encode::codecChoicesText();
+                    return encode::isCodecName(name)
+                               ? std::string()
+                               : "unknown codec '" + name + "'; codecs: " + encode::codecChoicesText();
                 },
                 "CODEC"));
         render_->add_option("--crf", args.fo.crf,
-                           "Constant quality where the codec has one: h264 0..51 (default 18), hevc 0..51 (22), "
-                           "vp9 0..63 (31), av1 1..63 (32), msmpeg4v3 and divx quantizer 1..31 (3)");
+                            "Constant quality where the codec has one: h264 0..51 (default 18), hevc 0..51 (22), "
+                            "vp9 0..63 (31), av1 1..63 (32), msmpeg4v3 and divx quantizer 1..31 (3)");
         render_->add_option("--bitrate", args.fo.bitrate,
-                           "Average bit rate instead of constant quality, e.g. 2500k or 2.5M (h264, hevc, vp9, av1, "
-                           "msmpeg4v3, divx)");
+                            "Average bit rate instead of constant quality, e.g. 2500k or 2.5M (h264, hevc, vp9, av1, "
+                            "msmpeg4v3, divx)");
 
-        still_ = app.add_subcommand("still", "Render one frame of a scene to an image (.png; .tif, .jpg and .exr work too), "
-                                             "or of several scenes into a directory");
+        still_ = app.add_subcommand("still",
+                                    "Render one frame of a scene to an image (.png; .tif, .jpg and .exr work too), "
+                                    "or of several scenes into a directory");
         still_->add_option("scenes", stillScenes_, "Scene files (YAML); SCENE.yaml@T or @end gives one its own time")
             ->required();
-        still_->add_option("-t,--time", args.timeSec, "Time in seconds (default: the end of the scene, where figures settle)");
-        still_->add_option("-o,--output", stillOut_, "Output image; for several scenes a directory, DIR/: DIR/NAME.png each")
+        still_->add_option("-t,--time", args.timeSec,
+                           "Time in seconds (default: the end of the scene, where figures settle)");
+        still_
+            ->add_option("-o,--output", stillOut_,
+                         "Output image; for several scenes a directory, DIR/: DIR/NAME.png each")
             ->required();
         addFrameOptions(still_, args.fo, false);
 
-        sheet_ = app.add_subcommand("sheet", "Put pictures in one grid, each captioned: image files, or scenes "
-                                                     "(SCENE.yaml: its middle frame; SCENE.yaml@T or @end)");
+        sheet_ = app.add_subcommand("sheet",
+                                    "Put pictures in one grid, each captioned: image files, or scenes "
+                                    "(SCENE.yaml: its middle frame; SCENE.yaml@T or @end)");
         sheet_->add_option("inputs", sheetInputs_, "Images (.png, .jpg, ...) and scenes")->required();
         sheet_->add_option("-o,--output", sheetOut_, "The sheet image (.png, .jpg, .tif)")->required();
-        sheet_->add_option("--columns", sheetLayout_.columns, "Pictures per row")->capture_default_str()->check(CLI::Range(1, 256));
+        sheet_->add_option("--columns", sheetLayout_.columns, "Pictures per row")
+            ->capture_default_str()
+            ->check(CLI::Range(1, 256));
         sheet_->add_option("--cell-width", sheetLayout_.cellWidth, "Width of every picture, pixels")
             ->capture_default_str()
             ->check(CLI::Range(16, 4096));  // composeSheet's bounds, before 2 x cell width is worked out
 
-        concat_ = app.add_subcommand("concat", "Join parts made with render --frames (in order) into one file by "
-                                               "stream copy: .mp4, .webm or .avi");
+        concat_ = app.add_subcommand("concat",
+                                     "Join parts made with render --frames (in order) into one file by "
+                                     "stream copy: .mp4, .webm or .avi");
         concat_->add_option("parts", concatParts_, "The parts, in order")->required();
         concat_->add_option("-o,--output", concatOut_, "The joined file")->required();
         concat_->add_flag("--whole", concatWhole_,
                           "The parts must be the whole clip, first frame to last (a missing part is an error)");
 
-        build_ = app.add_subcommand("build", "Render every scene's outputs that changed (content keys, no mtimes) "
-                                             "and record them in OUT/manifest.json");
+        build_ = app.add_subcommand("build",
+                                    "Render every scene's outputs that changed (content keys, no mtimes) "
+                                    "and record them in OUT/manifest.json");
         build_->add_option("inputs", buildOptions_.inputs, "Scene files and directories of them (default: scenes/)");
         build_->add_option("--out", buildOptions_.outDir, "Where the outputs and manifest.json go")
             ->capture_default_str()
@@ -539,7 +557,8 @@ public:
     }
 
     std::optional<int> runChosen(const ParsedArgs& args, std::ostream& out, std::ostream& err) override {
-        if (*render_) return cmdRender(args.scenePath, outputs_, args.fo, timings_, progress_ == "json", framesRange_, err);
+        if (*render_)
+            return cmdRender(args.scenePath, outputs_, args.fo, timings_, progress_ == "json", framesRange_, err);
         if (*still_) return cmdStill(stillScenes_, args.timeSec, stillOut_, args.fo, err);
         if (*sheet_) return cmdSheet(sheetInputs_, sheetOut_, sheetLayout_, err);
         if (*build_) return cmdBuild(buildOptions_, out, err);

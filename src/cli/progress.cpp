@@ -8,8 +8,12 @@
 namespace cgem::cli {
 
 Progress::Progress(std::string label, long long total, std::FILE* out)
-    : label_(std::move(label)), total_(total), out_(out), live_(interactive(out)),
-      start_(std::chrono::steady_clock::now()), lastDraw_(start_) {}
+    : label_(std::move(label)),
+      total_(total),
+      out_(out),
+      live_(interactive(out)),
+      start_(std::chrono::steady_clock::now()),
+      lastDraw_(start_) {}
 
 Progress::Progress(std::string label, long long total, Mode mode, std::vector<std::string> outputs, std::FILE* out)
     : Progress(std::move(label), total, out) {

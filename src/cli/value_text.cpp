@@ -11,9 +11,7 @@ namespace cgem::cli {
 namespace {
 
 // A number as JSON has it: null for what JSON cannot say.
-std::string jsonNumber(double v) {
-    return std::isfinite(v) ? exact(v) : "null";
-}
+std::string jsonNumber(double v) { return std::isfinite(v) ? exact(v) : "null"; }
 
 template <class Number>
 std::string vectorText(const glm::dvec3& v, Number number) {

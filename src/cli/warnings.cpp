@@ -102,7 +102,8 @@ void WarningPrinter::flush() {
                     break;
                 }
                 const auto [file, lineColumn] = splitPosition(g.positions[i]);
-                err_ << (i > 1 ? ", " : "") << terminalSafe(!file.empty() && file == firstFile ? lineColumn : g.positions[i]);
+                err_ << (i > 1 ? ", " : "")
+                     << terminalSafe(!file.empty() && file == firstFile ? lineColumn : g.positions[i]);
             }
             err_ << ")";
         }

@@ -41,7 +41,7 @@ public:
 
 private:
     struct Group {
-        std::string text;                    // after "warning: "; the whole message when it has no position
+        std::string text;  // after "warning: "; the whole message when it has no position
         std::vector<std::string> positions;  // "file:line:column", not yet printed
     };
     void add(const std::string& message);
@@ -49,7 +49,7 @@ private:
     std::ostream& err_;
     std::vector<Group> groups_;
     std::map<std::string, std::size_t> groupOf_;  // text -> index in groups_
-    std::set<std::string> seen_;                  // every message added so far
+    std::set<std::string> seen_;  // every message added so far
 };
 
 // The fix for a warning text, or "" when there is none to suggest; for a

@@ -4,17 +4,17 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cerrno>
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <system_error>
-#include <cctype>
-#include <chrono>
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/random.h>
 #include <sys/stat.h>
+#include <system_error>
 #include <unistd.h>
 
 namespace cgem {
@@ -41,7 +41,8 @@ std::string unpredictableTag(const char* kind) {
     while (got < bytes.size()) {
         const ssize_t n = ::getrandom(bytes.data() + got, bytes.size() - got, 0);
         if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) throw RuntimeError(std::string("cannot draw a random temporary name: getrandom: ") + errnoText(errno));
+        if (n <= 0)
+            throw RuntimeError(std::string("cannot draw a random temporary name: getrandom: ") + errnoText(errno));
         got += static_cast<std::size_t>(n);
     }
     std::string tag = kind;
@@ -70,8 +71,7 @@ bool isTemporaryName(const std::string& name) {
 }
 
 void markTemporaryInUse(int fd) {
-    while (::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EINTR) {
-    }
+    while (::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EINTR) {}
 }
 
 bool isAbandonedTemporary(const fs::path& path, double minAgeSeconds) {
@@ -98,8 +98,7 @@ AtomicOutputPath::AtomicOutputPath(fs::path finalPath, SyncFunction sync)
     std::error_code ec;
     if (!fs::is_directory(dir, ec))
         throw InputError("output directory does not exist: " + dir.string() + " (for " + final_.string() + ")");
-    if (fs::is_directory(final_, ec))
-        throw InputError("output path is a directory: " + final_.string());
+    if (fs::is_directory(final_, ec)) throw InputError("output path is a directory: " + final_.string());
     // A name that is taken (by chance, or planted) is never reused: draw again.
     for (int attempt = 0; attempt < 16; ++attempt) {
         // Keep the extension last so libraries that pick a format by name still can.
@@ -120,7 +119,8 @@ AtomicOutputPath::AtomicOutputPath(fs::path finalPath, SyncFunction sync)
 }
 
 bool AtomicOutputPath::nameHoldsTheFileWritten() const {
-    struct stat written {}, named {};
+    struct stat written {
+    }, named{};
     return ::fstat(fd_, &written) == 0 && ::lstat(temp_.c_str(), &named) == 0 && named.st_dev == written.st_dev &&
            named.st_ino == written.st_ino;
 }
@@ -135,10 +135,11 @@ AtomicOutputPath::~AtomicOutputPath() {
 void AtomicOutputPath::commit(const std::string& what) {
     if (committed_) return;
     auto failed = [&](const char* step, int err) {
-        return RuntimeError("cannot write " + (what.empty() ? std::string() : what + " ") + final_.string() + ": " + step +
-                            " " + temp_.string() + ": " + errnoText(err));
+        return RuntimeError("cannot write " + (what.empty() ? std::string() : what + " ") + final_.string() + ": " +
+                            step + " " + temp_.string() + ": " + errnoText(err));
     };
-    if (sync_(fd_) != 0 && errno != EINVAL) throw failed("fsync", errno);  // EINVAL: a file system that cannot sync (fine)
+    if (sync_(fd_) != 0 && errno != EINVAL)
+        throw failed("fsync", errno);  // EINVAL: a file system that cannot sync (fine)
     // The rename goes by name: the name must still be the file written
     // through fd_, not something moved in under it since (which would land
     // under the final name in its place).
@@ -159,7 +160,8 @@ void AtomicOutputPath::commit(const std::string& what) {
     const int moved = ::rename(temp_.c_str(), final_.c_str());
     const int err = errno;
     if (holder >= 0) ::close(holder);
-    if (moved != 0) throw RuntimeError("cannot move " + temp_.string() + " to " + final_.string() + ": " + errnoText(err));
+    if (moved != 0)
+        throw RuntimeError("cannot move " + temp_.string() + " to " + final_.string() + ": " + errnoText(err));
     committed_ = true;
 }
 

@@ -151,11 +151,11 @@ using Primitive =
 // arrow's tail), the label sits beyond the anchor on the screen, continuing the
 // line awayFrom -> anchor; otherwise it is centred on the anchor plus offsetPx.
 struct LabelPrim {
-    std::string markup;             // see text/markup.hpp: **v**_⊥, *θ*, ...
+    std::string markup;  // see text/markup.hpp: **v**_⊥, *θ*, ...
     glm::dvec3 anchor{0};
     glm::dvec3 awayFrom{0};
-    glm::dvec2 offsetPx{0, 0};      // x right, y down, in pixels at 720 rows
-    double sizePx = 30;             // em size in pixels at 720 rows; scales with the frame
+    glm::dvec2 offsetPx{0, 0};  // x right, y down, in pixels at 720 rows
+    double sizePx = 30;  // em size in pixels at 720 rows; scales with the frame
     Material material;
     // An automatic label may be moved around its anchor by label placement
     // (render/label_placement.hpp), which writes where its centre goes,

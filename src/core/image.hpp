@@ -26,7 +26,8 @@ class ImageRGBA8 {
 public:
     ImageRGBA8() = default;
     ImageRGBA8(int width, int height)
-        : width_(width), height_(height),
+        : width_(width),
+          height_(height),
           pixels_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0) {}
 
     int width() const { return width_; }
@@ -44,7 +45,10 @@ public:
     }
     void set(int x, int y, Rgba8 c) {
         std::uint8_t* p = &pixels_[offset(x, y)];
-        p[0] = c.r; p[1] = c.g; p[2] = c.b; p[3] = c.a;
+        p[0] = c.r;
+        p[1] = c.g;
+        p[2] = c.b;
+        p[3] = c.a;
     }
 
     friend bool operator==(const ImageRGBA8&, const ImageRGBA8&) = default;

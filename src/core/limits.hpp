@@ -9,9 +9,9 @@ namespace cgem {
 inline constexpr double kPi = std::numbers::pi;
 inline constexpr double kRadPerDeg = kPi / 180.0;
 
-inline constexpr int kMaxFrameSide = 16384;           // pixels per side of a frame
-inline constexpr int kMaxFps = 240;                   // frames per second
-inline constexpr double kMaxDurationSec = 3600.0;     // one scene's length
+inline constexpr int kMaxFrameSide = 16384;  // pixels per side of a frame
+inline constexpr int kMaxFps = 240;  // frames per second
+inline constexpr double kMaxDurationSec = 3600.0;  // one scene's length
 inline constexpr std::size_t kMaxSceneFileBytes = 4u << 20;  // refused before parsing
 // YAML nodes of a scene with every alias expanded: what the reader and the
 // evaluator walk. A 4 MiB file without aliases has fewer.

@@ -11,14 +11,14 @@
 namespace cgem {
 
 enum class Stage : std::size_t {
-    Evaluate,    // scene evaluation and label placement
+    Evaluate,  // scene evaluation and label placement
     Tessellate,  // shapes into triangles, the frame's vertex upload
-    Draw,        // GL drawing, finished
-    AntiAlias,   // the multisample resolve, or FXAA
-    Readback,    // glReadPixels (the frame is drawn upside down: no row flip)
-    Overlay,     // labels, screen text and matrices composited on the CPU
-    Convert,     // RGBA to the codec's pixel format (swscale)
-    Encode,      // the codec and the muxer
+    Draw,  // GL drawing, finished
+    AntiAlias,  // the multisample resolve, or FXAA
+    Readback,  // glReadPixels (the frame is drawn upside down: no row flip)
+    Overlay,  // labels, screen text and matrices composited on the CPU
+    Convert,  // RGBA to the codec's pixel format (swscale)
+    Encode,  // the codec and the muxer
     Count
 };
 

@@ -13,7 +13,8 @@ std::size_t utf8SequenceAt(const std::string& text, std::size_t i) {
         return byte(1) >= lo && byte(1) <= hi && continuation(2) ? 3 : 0;
     }
     if (c >= 0xF0 && c <= 0xF4) {
-        const unsigned lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;  // no overlongs, nothing past U+10FFFF
+        const unsigned lo = c == 0xF0 ? 0x90 : 0x80,
+                       hi = c == 0xF4 ? 0x8F : 0xBF;  // no overlongs, nothing past U+10FFFF
         return byte(1) >= lo && byte(1) <= hi && continuation(2) && continuation(3) ? 4 : 0;
     }
     return 0;

@@ -19,10 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string errnoText(int err) {
-    return std::error_code(err, std::generic_category()).message();
-}
-
+std::string errnoText(int err) { return std::error_code(err, std::generic_category()).message(); }
 
 }  // namespace
 
@@ -33,7 +30,8 @@ AtomicOutputDir::AtomicOutputDir(fs::path finalDir, std::string framePattern) {
     final_ = text;
     const std::string name = final_.filename().string();
     if (name.empty() || name == "." || name == ".." || text == "/")
-        throw InputError("cannot use \"" + finalDir.string() + "\" as an image sequence directory: name a new or "
+        throw InputError("cannot use \"" + finalDir.string() +
+                         "\" as an image sequence directory: name a new or "
                          "dedicated directory, e.g. out/frames/");
 
     // The pattern is PREFIX%0NdSUFFIX.

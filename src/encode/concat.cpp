@@ -4,9 +4,9 @@
 #include "core/error.hpp"
 #include "core/limits.hpp"
 #include "encode/fd_io.hpp"
-#include "encode/part_tag.hpp"
 #include "encode/ffmpeg_support.hpp"
 #include "encode/frame_sink.hpp"
+#include "encode/part_tag.hpp"
 #include "encode/video_formats.hpp"
 
 extern "C" {
@@ -51,7 +51,8 @@ Part openPart(const std::string& path, const ContainerSpec& container) {
     if (ret < 0) throw InputError("concat: cannot read " + path + ": " + avErrorText(ret));
     p.video = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
     if (p.video < 0) throw InputError("concat: " + path + " has no video stream");
-    if (const AVDictionaryEntry* e = av_dict_get(fmt->metadata, kPartTagKey, nullptr, 0)) p.tag = parsePartTag(e->value);
+    if (const AVDictionaryEntry* e = av_dict_get(fmt->metadata, kPartTagKey, nullptr, 0))
+        p.tag = parsePartTag(e->value);
     if (!p.tag && container.timestampsFromZero)
         throw InputError("concat: " + path + " does not say which frames it holds (" + std::string(container.label) +
                          " numbers every part from 0): render it again with this cgem");
@@ -66,16 +67,18 @@ std::optional<PartTag> joinedTag(const std::vector<Part>& parts) {
     const Part& first = parts.front();
     for (const Part& p : parts)
         if (p.tag.has_value() != first.tag.has_value())
-            throw InputError("concat: " + (p.tag ? first.path : p.path) +
-                             " does not say which frames it holds and another part does: render it again with this cgem");
+            throw InputError(
+                "concat: " + (p.tag ? first.path : p.path) +
+                " does not say which frames it holds and another part does: render it again with this cgem");
     if (!first.tag) return std::nullopt;
     for (std::size_t k = 1; k < parts.size(); ++k) {
         const PartTag& before = *parts[k - 1].tag;
         const PartTag& t = *parts[k].tag;
         if (t.source != first.tag->source || t.total != first.tag->total)
-            throw InputError("concat: " + parts[k].path + " is a part of another scene, or of the scene rendered with " +
-                             "other options, than " + first.path + " (its frames are of " + t.source + ", " +
-                             std::to_string(t.total) + " frames; the first part's of " + first.tag->source + ", " +
+            throw InputError("concat: " + parts[k].path +
+                             " is a part of another scene, or of the scene rendered with " + "other options, than " +
+                             first.path + " (its frames are of " + t.source + ", " + std::to_string(t.total) +
+                             " frames; the first part's of " + first.tag->source + ", " +
                              std::to_string(first.tag->total) + ")");
         if (t.first != before.last + 1)
             throw InputError("concat: " + parts[k].path + " starts at frame " + std::to_string(t.first) +
@@ -89,7 +92,8 @@ std::optional<PartTag> joinedTag(const std::vector<Part>& parts) {
 
 bool sameExtradata(const AVCodecParameters& a, const AVCodecParameters& b) {
     return a.extradata_size == b.extradata_size &&
-           (a.extradata_size == 0 || std::memcmp(a.extradata, b.extradata, static_cast<std::size_t>(a.extradata_size)) == 0);
+           (a.extradata_size == 0 ||
+            std::memcmp(a.extradata, b.extradata, static_cast<std::size_t>(a.extradata_size)) == 0);
 }
 
 // Part k must hold the streams part 0 holds, with the same parameters.
@@ -176,7 +180,8 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
         if (sameFile(path, output))
             throw InputError("concat: the output " + output + " is also a part: join into a new file");
         if (container->captionsBeside && sameFile(captionsPathFor(path), captionsPathFor(output)))
-            throw InputError("concat: the output's captions " + captionsPathFor(output) + " are a part's: join into a new file");
+            throw InputError("concat: the output's captions " + captionsPathFor(output) +
+                             " are a part's: join into a new file");
         opened.push_back(openPart(path, *container));
         if (opened.size() > 1) checkLike(opened.front(), opened.back());
     }
@@ -201,7 +206,8 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
     // attachFdOutput's descriptor) to move the index.
     const std::string url = "file:" + atomic.tempPath().string();
     AVFormatContext* fmt = nullptr;
-    avCheck(avformat_alloc_output_context2(&fmt, nullptr, container->muxer, url.c_str()), "avformat_alloc_output_context2", output);
+    avCheck(avformat_alloc_output_context2(&fmt, nullptr, container->muxer, url.c_str()),
+            "avformat_alloc_output_context2", output);
     OutputFormatContextPtr out(fmt);
     out->flags |= AVFMT_FLAG_BITEXACT;
     if (tag) avCheck(av_dict_set(&out->metadata, kPartTagKey, formatPartTag(*tag).c_str(), 0), "av_dict_set", output);
@@ -235,7 +241,7 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
     PacketPtr packet(av_packet_alloc());
     if (!packet) throwAvError("av_packet_alloc", AVERROR(ENOMEM), output);
     std::set<std::pair<std::int64_t, std::string>> captionsSeen;  // (ms, bytes) written
-    std::map<int, std::int64_t> lastCaptionMs;                    // per caption stream
+    std::map<int, std::int64_t> lastCaptionMs;  // per caption stream
     ConcatResult result;
     std::int64_t nextFrame = -1;  // the frame the next part must start at
     std::int64_t frameShift = 0;  // AVI: parts count from 0, the join from the first part
@@ -258,9 +264,10 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
                 constexpr auto kMostFrames = static_cast<std::int64_t>(kMaxFps * kMaxDurationSec);
                 const std::int64_t f = packet->pts == AV_NOPTS_VALUE ? -1 : frameOf(packet->pts, is->time_base);
                 if (f < 0 || f >= kMostFrames)
-                    throw InputError("concat: " + part.path + " has a frame at " +
-                                     (packet->pts == AV_NOPTS_VALUE ? std::string("no time") : "frame " + std::to_string(f)) +
-                                     ": not a part cgem rendered");
+                    throw InputError(
+                        "concat: " + part.path + " has a frame at " +
+                        (packet->pts == AV_NOPTS_VALUE ? std::string("no time") : "frame " + std::to_string(f)) +
+                        ": not a part cgem rendered");
                 // A part opens with its keyframe, the lowest frame it holds:
                 // it must be where the part before ended, checked before
                 // anything of it is written.
@@ -283,8 +290,10 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
                 // and not earlier than what was written.
                 const std::int64_t t = av_rescale_q(packet->pts, is->time_base, AVRational{1, 1000});
                 const std::pair<std::int64_t, std::string> key{
-                    t, std::string(reinterpret_cast<const char*>(packet->data), static_cast<std::size_t>(packet->size))};
-                const bool earlier = lastCaptionMs.count(packet->stream_index) && t < lastCaptionMs[packet->stream_index];
+                    t,
+                    std::string(reinterpret_cast<const char*>(packet->data), static_cast<std::size_t>(packet->size))};
+                const bool earlier =
+                    lastCaptionMs.count(packet->stream_index) && t < lastCaptionMs[packet->stream_index];
                 // MP4's empty samples (a 2-byte text length of 0) are the
                 // muxer's own gap fill: it writes them again where the join
                 // needs them, so a copied one would come twice.
@@ -302,8 +311,9 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
         }
         if (count == 0) throw InputError("concat: " + part.path + " has no frames");
         if (part.tag && count != part.tag->last - part.tag->first + 1)
-            throw InputError("concat: " + part.path + " holds " + std::to_string(count) + " frames but says it holds frames " +
-                             std::to_string(part.tag->first) + "-" + std::to_string(part.tag->last));
+            throw InputError("concat: " + part.path + " holds " + std::to_string(count) +
+                             " frames but says it holds frames " + std::to_string(part.tag->first) + "-" +
+                             std::to_string(part.tag->last));
         if (part.tag && !container->timestampsFromZero && firstFrame != part.tag->first)
             throw InputError("concat: " + part.path + " starts at frame " + std::to_string(firstFrame) +
                              " but says it holds frames " + std::to_string(part.tag->first) + "-" +
@@ -311,7 +321,8 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
         if (!container->timestampsFromZero) {
             if (lastFrame - firstFrame + 1 != count)
                 throw InputError("concat: " + part.path + " has " + std::to_string(count) + " frames for frames " +
-                                 std::to_string(firstFrame) + "-" + std::to_string(lastFrame) + ": not a part cgem rendered");
+                                 std::to_string(firstFrame) + "-" + std::to_string(lastFrame) +
+                                 ": not a part cgem rendered");
             nextFrame = lastFrame + 1;
         }
         frameShift += count;
@@ -324,8 +335,8 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
     // The scene's captions beside the first part go beside the join.
     if (captions) {
         const std::string& text = *captions;
-        writeFileAtomically(captionsPathFor(output), reinterpret_cast<const unsigned char*>(text.data()),
-                            text.size(), "captions");
+        writeFileAtomically(captionsPathFor(output), reinterpret_cast<const unsigned char*>(text.data()), text.size(),
+                            "captions");
         result.captionsCopied = true;
     }
     return result;

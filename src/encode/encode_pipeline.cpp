@@ -116,8 +116,10 @@ void EncodePipeline::run(std::size_t k) {
         try {
             // The outputs only read a queued buffer; the drawing side waits
             // for its use count to drop before lending it again.
-            if (next.repeat) sink.writeRepeat(*image);
-            else sink.write(*image);
+            if (next.repeat)
+                sink.writeRepeat(*image);
+            else
+                sink.write(*image);
         } catch (...) {
             {
                 std::lock_guard lock(mutex_);
@@ -159,7 +161,8 @@ void EncodePipeline::finish() {
 }
 
 std::size_t EncodePipeline::buffersFor(int width, int height, std::size_t budgetBytes) {
-    const std::size_t frameBytes = 4 * static_cast<std::size_t>(std::max(width, 1)) * static_cast<std::size_t>(std::max(height, 1));
+    const std::size_t frameBytes =
+        4 * static_cast<std::size_t>(std::max(width, 1)) * static_cast<std::size_t>(std::max(height, 1));
     return std::clamp<std::size_t>(budgetBytes / frameBytes, 3, 24);
 }
 

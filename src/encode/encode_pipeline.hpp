@@ -65,7 +65,7 @@ public:
     void finish();
 
     std::size_t buffersInUse() const;  // for tests: never more than were made
-    std::size_t buffersMade() const;   // for tests: grows with the queue's depth, up to `buffers`
+    std::size_t buffersMade() const;  // for tests: grows with the queue's depth, up to `buffers`
 
 private:
     void run(std::size_t sink);
@@ -76,19 +76,19 @@ private:
     std::vector<std::unique_ptr<FrameSink>> sinks_;
     int width_, height_;
     std::size_t maxBuffers_;
-    std::deque<ImageRGBA8> buffers_;   // grows up to maxBuffers_; a deque keeps lent references valid
-    std::vector<int> uses_;            // per buffer: queued or being encoded
+    std::deque<ImageRGBA8> buffers_;  // grows up to maxBuffers_; a deque keeps lent references valid
+    std::vector<int> uses_;  // per buffer: queued or being encoded
     struct Queued {
         std::size_t buffer;
         bool repeat;  // the frame before, again: FrameSink::writeRepeat
     };
-    std::deque<Queued> queue_;         // in frame order, until every output has written the frame
-    std::uint64_t queueBase_ = 0;      // frame number of queue_.front()
+    std::deque<Queued> queue_;  // in frame order, until every output has written the frame
+    std::uint64_t queueBase_ = 0;  // frame number of queue_.front()
     std::vector<std::uint64_t> next_;  // per output: the frame number it writes next
-    std::size_t lent_ = SIZE_MAX;      // given by nextBuffer(), not yet submitted
-    std::size_t last_ = SIZE_MAX;      // submitted last (kept for repeat())
-    bool closing_ = false;             // no more frames: the thread ends when the queue is empty
-    bool abandon_ = false;             // the thread ends now
+    std::size_t lent_ = SIZE_MAX;  // given by nextBuffer(), not yet submitted
+    std::size_t last_ = SIZE_MAX;  // submitted last (kept for repeat())
+    bool closing_ = false;  // no more frames: the thread ends when the queue is empty
+    bool abandon_ = false;  // the thread ends now
     std::exception_ptr failure_;
     mutable std::mutex mutex_;
     std::condition_variable changed_;

@@ -35,7 +35,7 @@ constexpr int kBufferSize = 1 << 16;
 struct FdState {
     int fd = -1;
     std::int64_t readPos = -1;  // -1: this context writes
-    bool ownsFd = false;        // a frame file of a sequence, closed with its context
+    bool ownsFd = false;  // a frame file of a sequence, closed with its context
 };
 
 int writePacket(void* opaque, WriteBuffer buf, int size) {
@@ -75,9 +75,12 @@ std::int64_t seekTo(void* opaque, std::int64_t offset, int whence) {
         return at < 0 ? AVERROR(errno) : static_cast<std::int64_t>(at);
     }
     std::int64_t base = 0;
-    if (whence == SEEK_CUR) base = state->readPos;
-    else if (whence == SEEK_END) base = seekTo(opaque, 0, AVSEEK_SIZE);
-    else if (whence != SEEK_SET) return AVERROR(EINVAL);
+    if (whence == SEEK_CUR)
+        base = state->readPos;
+    else if (whence == SEEK_END)
+        base = seekTo(opaque, 0, AVSEEK_SIZE);
+    else if (whence != SEEK_SET)
+        return AVERROR(EINVAL);
     if (base < 0) return base;
     if (base + offset < 0) return AVERROR(EINVAL);
     state->readPos = base + offset;

@@ -63,11 +63,13 @@ constexpr int kTransparentIndex = 255;
 // (B-frames): libx264 says so in has_b_frames; libx265 (FFmpeg 5) leaves it 0,
 // and the decoder reads it from the stream's parameter sets.
 int reorderDelay(const AVCodecContext& encoder) {
-    if (encoder.has_b_frames > 0 || encoder.codec_id != AV_CODEC_ID_HEVC || encoder.extradata_size <= 0) return encoder.has_b_frames;
+    if (encoder.has_b_frames > 0 || encoder.codec_id != AV_CODEC_ID_HEVC || encoder.extradata_size <= 0)
+        return encoder.has_b_frames;
     const AVCodec* decoder = avcodec_find_decoder(encoder.codec_id);
     CodecContextPtr probe(decoder ? avcodec_alloc_context3(decoder) : nullptr);
     if (!probe) return 0;
-    probe->extradata = static_cast<std::uint8_t*>(av_mallocz(static_cast<std::size_t>(encoder.extradata_size) + AV_INPUT_BUFFER_PADDING_SIZE));
+    probe->extradata = static_cast<std::uint8_t*>(
+        av_mallocz(static_cast<std::size_t>(encoder.extradata_size) + AV_INPUT_BUFFER_PADDING_SIZE));
     if (!probe->extradata) return 0;
     std::memcpy(probe->extradata, encoder.extradata, static_cast<std::size_t>(encoder.extradata_size));
     probe->extradata_size = encoder.extradata_size;
@@ -103,7 +105,8 @@ FfmpegVideoSink::FfmpegVideoSink(const std::string& path, const ContainerSpec& c
     }
 
     AVFormatContext* fmt = nullptr;
-    check(avformat_alloc_output_context2(&fmt, nullptr, container.muxer, url.c_str()), "avformat_alloc_output_context2");
+    check(avformat_alloc_output_context2(&fmt, nullptr, container.muxer, url.c_str()),
+          "avformat_alloc_output_context2");
     format_.reset(fmt);
     // No random UIDs (Matroska/WebM) and no library version strings: the same
     // frames give the same bytes.
@@ -148,12 +151,14 @@ FfmpegVideoSink::FfmpegVideoSink(const std::string& path, const ContainerSpec& c
     else if (atomicDir_)
         attachFdDirectory(format_.get(), atomicDir_->fd());
     else if (!(format_->oformat->flags & AVFMT_NOFILE))  // standard output
-        check(avio_open2(&format_->pb, url.c_str(), AVIO_FLAG_WRITE, &format_->interrupt_callback, nullptr), "avio_open2");
+        check(avio_open2(&format_->pb, url.c_str(), AVIO_FLAG_WRITE, &format_->interrupt_callback, nullptr),
+              "avio_open2");
 
     Dictionary muxOpts;
     check(av_dict_parse_string(&muxOpts.d, container.muxerOptions, "=", ":", 0), "av_dict_parse_string");
     // A part's PNGs are numbered by their frame index, as the whole render's.
-    if (container.isDirectory()) check(av_dict_set_int(&muxOpts.d, "start_number", settings_.firstFrame, 0), "av_dict_set_int");
+    if (container.isDirectory())
+        check(av_dict_set_int(&muxOpts.d, "start_number", settings_.firstFrame, 0), "av_dict_set_int");
     check(avformat_write_header(format_.get(), &muxOpts.d), "avformat_write_header");
     rejectUnused(muxOpts.d, "avformat_write_header", displayName_);
 
@@ -255,13 +260,20 @@ constexpr const char* kAssHeader =
 std::string assEvent(const std::string& text, bool forWebvtt) {
     std::string out = "0,0,Default,,0,0,0,,";
     for (const char c : text) {
-        if (c == '\n') out += "\\N";
-        else if (c == '{') out += '(';
-        else if (c == '}') out += ')';
-        else if (forWebvtt && c == '&') out += "&amp;";
-        else if (forWebvtt && c == '<') out += "&lt;";
-        else if (forWebvtt && c == '>') out += "&gt;";
-        else if (c != '\r') out += c;
+        if (c == '\n')
+            out += "\\N";
+        else if (c == '{')
+            out += '(';
+        else if (c == '}')
+            out += ')';
+        else if (forWebvtt && c == '&')
+            out += "&amp;";
+        else if (forWebvtt && c == '<')
+            out += "&lt;";
+        else if (forWebvtt && c == '>')
+            out += "&gt;";
+        else if (c != '\r')
+            out += c;
     }
     return out;
 }
@@ -270,7 +282,8 @@ std::string assEvent(const std::string& text, bool forWebvtt) {
 
 void FfmpegVideoSink::openCaptionTrack(const char* encoderName) {
     const AVCodec* encoder = avcodec_find_encoder_by_name(encoderName);
-    if (!encoder) throw RuntimeError(displayName_ + ": this FFmpeg build has no " + encoderName + " encoder for captions");
+    if (!encoder)
+        throw RuntimeError(displayName_ + ": this FFmpeg build has no " + encoderName + " encoder for captions");
     captionCodec_.reset(avcodec_alloc_context3(encoder));
     if (!captionCodec_) throwAvError("avcodec_alloc_context3", AVERROR(ENOMEM), displayName_);
     AVCodecContext& c = *captionCodec_;
@@ -306,8 +319,9 @@ void FfmpegVideoSink::writeCaptions() {
         const std::int64_t startMs = std::llround(caption.startSec * 1000.0);
         const std::int64_t endMs = std::llround(caption.endSec * 1000.0);
         sub.end_display_time = static_cast<std::uint32_t>(endMs - startMs);
-        const int size = check(avcodec_encode_subtitle(captionCodec_.get(), buffer.data(), static_cast<int>(buffer.size()), &sub),
-                               "avcodec_encode_subtitle");
+        const int size =
+            check(avcodec_encode_subtitle(captionCodec_.get(), buffer.data(), static_cast<int>(buffer.size()), &sub),
+                  "avcodec_encode_subtitle");
         check(av_new_packet(packet_.get(), size), "av_new_packet");
         std::memcpy(packet_->data, buffer.data(), static_cast<std::size_t>(size));
         packet_->pts = packet_->dts = startMs;
@@ -367,16 +381,18 @@ void FfmpegVideoSink::write(const ImageRGBA8& image) {
     if (state_ == State::Failed) throw RuntimeError(displayName_ + ": the video output already failed");
     if (image.width() != settings_.width || image.height() != settings_.height)
         throw InputError(displayName_ + ": frame is " + std::to_string(image.width()) + "x" +
-                         std::to_string(image.height()) + " but the video is " + std::to_string(settings_.width) +
-                         "x" + std::to_string(settings_.height));
+                         std::to_string(image.height()) + " but the video is " + std::to_string(settings_.width) + "x" +
+                         std::to_string(settings_.height));
 
     state_ = State::Failed;  // until this frame is fully handed over
     if (keepLimitBytes_ > 0) {
         const std::size_t pixels = static_cast<std::size_t>(image.width()) * static_cast<std::size_t>(image.height());
         if (static_cast<std::int64_t>((kept_.size() + 1) * pixels * 3) > keepLimitBytes_)
-            throw InputError(displayName_ + ": GIF output keeps every frame until the end to build the clip's "
-                             "palette, at most " + std::to_string(keepLimitBytes_ >> 20) + " MiB (" +
-                             std::to_string(kept_.size()) + " frames of this size); use a smaller --size or --fps, "
+            throw InputError(displayName_ +
+                             ": GIF output keeps every frame until the end to build the clip's "
+                             "palette, at most " +
+                             std::to_string(keepLimitBytes_ >> 20) + " MiB (" + std::to_string(kept_.size()) +
+                             " frames of this size); use a smaller --size or --fps, "
                              "a shorter clip, or .mp4/.webm");
         std::vector<std::uint8_t> rgb(pixels * 3);
         const std::uint8_t* src = image.data();
@@ -466,7 +482,8 @@ void FfmpegVideoSink::restartEncoder() {
     // sets; a fresh encoder with the same settings must make the same.
     const AVCodecParameters& par = *stream_->codecpar;
     if (codec_->extradata_size != par.extradata_size ||
-        (par.extradata_size > 0 && std::memcmp(codec_->extradata, par.extradata, static_cast<std::size_t>(par.extradata_size)) != 0))
+        (par.extradata_size > 0 &&
+         std::memcmp(codec_->extradata, par.extradata, static_cast<std::size_t>(par.extradata_size)) != 0))
         throw RuntimeError(displayName_ + ": " + codecSpec_->encoder +
                            " made different stream parameters when restarted at frame " + std::to_string(frameIndex()));
 }
@@ -498,7 +515,8 @@ void FfmpegVideoSink::complete() {
         check(av_write_trailer(format_.get()), "av_write_trailer");
     }
     if (!(format_->oformat->flags & AVFMT_NOFILE))
-        check(settings_.closeOutput ? settings_.closeOutput(format_.get()) : closeOutputIo(format_.get()), "closing the output");
+        check(settings_.closeOutput ? settings_.closeOutput(format_.get()) : closeOutputIo(format_.get()),
+              "closing the output");
     stopIfAsked();  // the last moment: after this the file is the user's
     state_ = State::Completed;
 }

@@ -8,15 +8,15 @@
 #include "core/atomic_file.hpp"
 #include "encode/atomic_dir.hpp"
 #include "encode/ffmpeg_support.hpp"
-#include "encode/rgb_to_yuv.hpp"
 #include "encode/frame_sink.hpp"
+#include "encode/rgb_to_yuv.hpp"
 #include "encode/video_formats.hpp"
 
 #include <cstdint>
 #include <memory>
 #include <optional>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cgem::encode {
@@ -91,8 +91,8 @@ private:
     std::string displayName_;  // the user's path, for messages
     VideoSettings settings_;
     const CodecSpec* codecSpec_ = nullptr;  // a row of the static format table
-    std::int64_t segmentFrames_ = 1;        // the keyframe grid: 2 s of frames
-    bool timestampsFromZero_ = false;       // ContainerSpec::timestampsFromZero
+    std::int64_t segmentFrames_ = 1;  // the keyframe grid: 2 s of frames
+    bool timestampsFromZero_ = false;  // ContainerSpec::timestampsFromZero
     ColourTags colour_;
     State state_ = State::Failed;  // Open once the constructor succeeds
     std::int64_t framesWritten_ = 0;
@@ -109,14 +109,14 @@ private:
     std::int64_t nextDts_ = AV_NOPTS_VALUE;
 
     // Declared before the FFmpeg state so it is destroyed after the file is closed.
-    std::unique_ptr<AtomicOutputPath> atomic_;    // null when writing to stdout or a directory
+    std::unique_ptr<AtomicOutputPath> atomic_;  // null when writing to stdout or a directory
     std::unique_ptr<AtomicOutputDir> atomicDir_;  // image sequences only
     OutputFormatContextPtr format_;
     AVStream* stream_ = nullptr;  // owned by format_
-    CodecContextPtr codec_;                 // FFmpeg's encoder, or
+    CodecContextPtr codec_;  // FFmpeg's encoder, or
     std::unique_ptr<PacketEncoder> own_;  // ours (CodecSpec::ownEncoder)
-    CodecContextPtr captionCodec_;        // null: no caption track
-    AVStream* captionStream_ = nullptr;   // owned by format_
+    CodecContextPtr captionCodec_;  // null: no caption track
+    AVStream* captionStream_ = nullptr;  // owned by format_
     FramePtr frame_;
     bool frameHoldsLastWrite_ = false;  // frame_ has the last write()'s converted picture
     PacketPtr packet_;

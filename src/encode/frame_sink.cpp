@@ -21,13 +21,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string sizeText(int w, int h) {
-    return std::to_string(w) + "x" + std::to_string(h);
-}
+std::string sizeText(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
-std::string mebibytes(std::int64_t bytes) {
-    return std::to_string(bytes >> 20) + " MiB";
-}
+std::string mebibytes(std::int64_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
 
 // Everything the user can get wrong is caught here, before a file is created.
 void validate(const ContainerSpec& container, const CodecSpec& codec, const VideoSettings& s) {
@@ -40,9 +36,10 @@ void validate(const ContainerSpec& container, const CodecSpec& codec, const Vide
         const int stepW = 1 << d->log2_chroma_w;
         const int stepH = 1 << d->log2_chroma_h;
         if (s.width % stepW != 0 || s.height % stepH != 0) {
-            const std::string need = stepW == 2 && stepH == 2 ? std::string("even width and height")
-                                     : "width a multiple of " + std::to_string(stepW) +
-                                           " and height a multiple of " + std::to_string(stepH);
+            const std::string need = stepW == 2 && stepH == 2
+                                         ? std::string("even width and height")
+                                         : "width a multiple of " + std::to_string(stepW) +
+                                               " and height a multiple of " + std::to_string(stepH);
             throw InputError(what + " output uses " + av_get_pix_fmt_name(codec.pixFmt) + ", which needs " + need +
                              "; got " + sizeText(s.width, s.height));
         }
@@ -63,14 +60,15 @@ void validate(const ContainerSpec& container, const CodecSpec& codec, const Vide
                          std::to_string(s.fps) + ": use --fps " + std::to_string(codec.maxFps) + " or less, " +
                          "ideally one that divides 100 (10, 20, 25, 50)");
     if (codec.buffersFrames() && s.firstFrame != 0)
-        throw InputError(what + " output builds one palette from the whole clip, so it cannot be rendered in parts "
+        throw InputError(what +
+                         " output builds one palette from the whole clip, so it cannot be rendered in parts "
                          "(--frames): render it whole, or render parts as .mp4, .webm or .avi");
     if (codec.buffersFrames() && s.frameCount) {
         const std::int64_t bytes = *s.frameCount * s.width * s.height * 3;
         if (bytes > codec.bufferLimitBytes)
             throw InputError(what + " output keeps every frame until the end to build the clip's palette, at most " +
-                             mebibytes(codec.bufferLimitBytes) + "; " + std::to_string(*s.frameCount) +
-                             " frames of " + sizeText(s.width, s.height) + " need " + mebibytes(bytes) +
+                             mebibytes(codec.bufferLimitBytes) + "; " + std::to_string(*s.frameCount) + " frames of " +
+                             sizeText(s.width, s.height) + " need " + mebibytes(bytes) +
                              ": use a smaller --size or --fps, or .mp4/.webm");
     }
 
@@ -79,17 +77,17 @@ void validate(const ContainerSpec& container, const CodecSpec& codec, const Vide
             throw InputError(what + " output has no quality (--crf) setting" +
                              (codec.takesBitRate ? std::string("; it takes a bit rate") : std::string()));
         if (*s.crf < codec.crf->min || *s.crf > codec.crf->max)
-            throw InputError("crf for " + what +
-                             (codec.crf->meaning ? std::string(", which sets its ") + codec.crf->meaning + ","
-                                                 : std::string()) +
-                             " must be in " + std::to_string(codec.crf->min) + ".." + std::to_string(codec.crf->max) +
-                             ", got " + std::to_string(*s.crf));
+            throw InputError(
+                "crf for " + what +
+                (codec.crf->meaning ? std::string(", which sets its ") + codec.crf->meaning + "," : std::string()) +
+                " must be in " + std::to_string(codec.crf->min) + ".." + std::to_string(codec.crf->max) + ", got " +
+                std::to_string(*s.crf));
     }
     if (s.bitRate) {
         if (!codec.takesBitRate) throw InputError(what + " output takes no bit rate");
         if (s.crf) throw InputError(what + ": give either a crf or a bit rate, not both");
-        if (*s.bitRate < 1000) throw InputError("bit rate must be at least 1000 bits per second, got " +
-                                                 std::to_string(*s.bitRate));
+        if (*s.bitRate < 1000)
+            throw InputError("bit rate must be at least 1000 bits per second, got " + std::to_string(*s.bitRate));
     }
 }
 
@@ -125,16 +123,16 @@ std::unique_ptr<FrameSink> openVideoOutput(const std::string& path, const VideoS
     if (!container) {
         const std::string ext = std::filesystem::path(path).extension().string();
         throw InputError("cannot write video to \"" + path + "\": " +
-                         (ext.empty() ? std::string("no file extension") : "unknown extension \"" + ext + "\"") +
-                         "; " + supportedOutputsText());
+                         (ext.empty() ? std::string("no file extension") : "unknown extension \"" + ext + "\"") + "; " +
+                         supportedOutputsText());
     }
     const CodecSpec* codec = findCodec(*container, settings.codec);
     if (!codec) {
         const std::string elsewhere = containersTaking(settings.codec);
-        throw InputError("codec \"" + settings.codec + "\" is not available for " + std::string(container->label) +
-                         " output; supported: " + supportedCodecsText(*container) +
-                         (elsewhere.empty() ? "; " + supportedOutputsText()
-                                            : "; \"" + settings.codec + "\" is for " + elsewhere));
+        throw InputError(
+            "codec \"" + settings.codec + "\" is not available for " + std::string(container->label) +
+            " output; supported: " + supportedCodecsText(*container) +
+            (elsewhere.empty() ? "; " + supportedOutputsText() : "; \"" + settings.codec + "\" is for " + elsewhere));
     }
     checkCodecLikePrefix(path, *container);
     validate(*container, *codec, settings);
@@ -152,7 +150,8 @@ std::unique_ptr<FrameSink> openVideoOutput(const std::string& path, const VideoS
                          (codec->encoderBytesPerPixel > 40 ? " or .mp4 (H.264 needs a fifth of it)" : ""));
     }
     if (path == kStdoutPath && ::isatty(STDOUT_FILENO))
-        throw InputError("refusing to write video to a terminal: redirect standard output or pipe it (e.g. | ffplay -)");
+        throw InputError(
+            "refusing to write video to a terminal: redirect standard output or pipe it (e.g. | ffplay -)");
     return std::make_unique<FfmpegVideoSink>(path, *container, *codec, settings);
 }
 
@@ -165,9 +164,7 @@ std::string captionsPathFor(const std::string& videoPath) {
     return std::filesystem::path(videoPath).replace_extension(".vtt").string();
 }
 
-bool isVideoPath(const std::string& path) {
-    return findContainer(path) != nullptr;
-}
+bool isVideoPath(const std::string& path) { return findContainer(path) != nullptr; }
 
 OutputRequest parseOutputArgument(const std::string& argument) {
     const auto colon = argument.find(':');
@@ -191,8 +188,10 @@ std::int64_t parseBitRate(const std::string& text) {
     if (ptr != end) {
         if (ptr + 1 != end) throw bad();
         switch (*ptr) {
-            case 'k': case 'K': scale = 1e3; break;
-            case 'm': case 'M': scale = 1e6; break;
+            case 'k':
+            case 'K': scale = 1e3; break;
+            case 'm':
+            case 'M': scale = 1e6; break;
             default: throw bad();
         }
     }

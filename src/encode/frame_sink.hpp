@@ -8,9 +8,9 @@
 
 #include <cstdint>
 #include <functional>
-#include <stdexcept>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -22,8 +22,8 @@ struct VideoSettings {
     int width = 0;
     int height = 0;
     int fps = 30;
-    std::string codec;                 // empty: the container's default codec
-    std::optional<int> crf;            // quality override where the codec has one
+    std::string codec;  // empty: the container's default codec
+    std::optional<int> crf;  // quality override where the codec has one
     std::optional<std::int64_t> bitRate;  // bits per second, where the codec takes one
     // How many frames the caller will write, when it knows: outputs that keep
     // frames until finish() (GIF) refuse a clip that would not fit up front

@@ -14,9 +14,7 @@ constexpr std::size_t kColours = std::size_t{1} << 24;
 constexpr int kPlanCacheBits = 18;
 constexpr std::size_t kPlanCacheSize = std::size_t{1} << kPlanCacheBits;
 
-int channel(PackedRgb c, int i) {
-    return static_cast<int>((c >> (16 - 8 * i)) & 0xFF);
-}
+int channel(PackedRgb c, int i) { return static_cast<int>((c >> (16 - 8 * i)) & 0xFF); }
 
 PackedRgb pack(int r, int g, int b) {
     return static_cast<PackedRgb>(r) << 16 | static_cast<PackedRgb>(g) << 8 | static_cast<PackedRgb>(b);
@@ -33,8 +31,8 @@ struct Box {
     std::size_t end = 0;
     std::uint64_t weight = 0;
     std::array<std::uint64_t, 3> sum{};  // sum of count * channel
-    double error = 0;                    // total squared distance to the mean
-    int axis = 0;                        // channel with the largest error
+    double error = 0;  // total squared distance to the mean
+    int axis = 0;  // channel with the largest error
 
     PackedRgb mean() const {
         std::array<int, 3> m{};
@@ -72,9 +70,9 @@ Box makeBox(const std::vector<Entry>& entries, std::size_t begin, std::size_t en
 
 // The classic 8x8 ordered-dither matrix, values 0..63.
 constexpr std::uint8_t kBayer[8][8] = {
-    {0, 32, 8, 40, 2, 34, 10, 42},   {48, 16, 56, 24, 50, 18, 58, 26}, {12, 44, 4, 36, 14, 46, 6, 38},
-    {60, 28, 52, 20, 62, 30, 54, 22}, {3, 35, 11, 43, 1, 33, 9, 41},   {51, 19, 59, 27, 49, 17, 57, 25},
-    {15, 47, 7, 39, 13, 45, 5, 37},  {63, 31, 55, 23, 61, 29, 53, 21},
+    {0, 32, 8, 40, 2, 34, 10, 42},    {48, 16, 56, 24, 50, 18, 58, 26}, {12, 44, 4, 36, 14, 46, 6, 38},
+    {60, 28, 52, 20, 62, 30, 54, 22}, {3, 35, 11, 43, 1, 33, 9, 41},    {51, 19, 59, 27, 49, 17, 57, 25},
+    {15, 47, 7, 39, 13, 45, 5, 37},   {63, 31, 55, 23, 61, 29, 53, 21},
 };
 
 template <class T>
@@ -141,13 +139,12 @@ std::vector<PackedRgb> PaletteBuilder::build(std::size_t maxColours) const {
     return palette;
 }
 
-PaletteMapper::PaletteMapper(std::vector<PackedRgb> palette)
-    : palette_(std::move(palette)), cache_(kPlanCacheSize, 0) {
+PaletteMapper::PaletteMapper(std::vector<PackedRgb> palette) : palette_(std::move(palette)), cache_(kPlanCacheSize, 0) {
     if (palette_.empty() || palette_.size() > 256)
         throw std::invalid_argument("PaletteMapper: a palette has 1..256 colours");
     for (std::size_t i = 0; i < palette_.size(); ++i)
-        byGreen_.push_back({{channel(palette_[i], 0), channel(palette_[i], 1), channel(palette_[i], 2)},
-                            static_cast<int>(i)});
+        byGreen_.push_back(
+            {{channel(palette_[i], 0), channel(palette_[i], 1), channel(palette_[i], 2)}, static_cast<int>(i)});
     std::sort(byGreen_.begin(), byGreen_.end(), [](const detail::PaletteEntry& a, const detail::PaletteEntry& b) {
         return a.c[1] != b.c[1] ? a.c[1] < b.c[1] : a.index < b.index;
     });

@@ -52,7 +52,7 @@ public:
 
 private:
     detail::ColourTable<std::uint32_t> counts_;  // occurrences per colour
-    std::vector<PackedRgb> seen_;                // the colours with a count, in order of appearance
+    std::vector<PackedRgb> seen_;  // the colours with a count, in order of appearance
 };
 
 class PaletteMapper {

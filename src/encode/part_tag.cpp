@@ -35,8 +35,8 @@ std::optional<PartTag> parsePartTag(const std::string& s) {
     std::size_t at = 0;
     PartTag tag;
     std::optional<std::int64_t> first, last, total;
-    if (!literal(s, at, "cgem frames ") || !(first = number(s, at)) || !literal(s, at, "-") || !(last = number(s, at)) ||
-        !literal(s, at, " of ") || !(total = number(s, at)) || !literal(s, at, ", source "))
+    if (!literal(s, at, "cgem frames ") || !(first = number(s, at)) || !literal(s, at, "-") ||
+        !(last = number(s, at)) || !literal(s, at, " of ") || !(total = number(s, at)) || !literal(s, at, ", source "))
         return std::nullopt;
     tag.source = s.substr(at);
     if (tag.source.empty() || tag.source.size() > 64) return std::nullopt;

@@ -15,7 +15,7 @@ struct PartTag {
     std::int64_t first = 0;  // frame indices, inclusive
     std::int64_t last = 0;
     std::int64_t total = 0;  // frames in the whole clip
-    std::string source;      // hex digits
+    std::string source;  // hex digits
 
     bool operator==(const PartTag& o) const {
         return first == o.first && last == o.last && total == o.total && source == o.source;

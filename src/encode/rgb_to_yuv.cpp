@@ -25,12 +25,14 @@ Coefficients coefficientsFor(YuvMatrix m) {
     auto fixed = [](double v) { return static_cast<std::int32_t>(std::lround(v * (1 << kShift))); };
     const double ub = c * 0.5, ur = -c * 0.5 * kr / (1 - kb), ug = -c * 0.5 * kg / (1 - kb);
     const double vr = c * 0.5, vg = -c * 0.5 * kg / (1 - kr), vb = -c * 0.5 * kb / (1 - kr);
-    return {fixed(y * kr), fixed(y * kg), fixed(y * kb), fixed(ur), fixed(ug), fixed(ub), fixed(vr), fixed(vg), fixed(vb)};
+    return {fixed(y * kr), fixed(y * kg), fixed(y * kb), fixed(ur), fixed(ug),
+            fixed(ub),     fixed(vr),     fixed(vg),     fixed(vb)};
 }
 
 std::uint8_t clampByte(std::int32_t v) { return static_cast<std::uint8_t>(std::clamp(v, 0, 255)); }
 
-inline __attribute__((always_inline)) void lumaRow(const std::uint8_t* __restrict rgba, std::uint8_t* __restrict y, int width, const Coefficients& k) {
+inline __attribute__((always_inline)) void lumaRow(const std::uint8_t* __restrict rgba, std::uint8_t* __restrict y,
+                                                   int width, const Coefficients& k) {
     constexpr std::int32_t offset = (16 << kShift) + (1 << (kShift - 1));
     for (int x = 0; x < width; ++x) {
         const std::int32_t r = rgba[4 * x], g = rgba[4 * x + 1], b = rgba[4 * x + 2];
@@ -77,8 +79,8 @@ int flatFromRight(const std::uint8_t* a, const std::uint8_t* b, int w, int stop,
 
 // Integer arithmetic: the AVX2 clone gives the same bytes as the baseline one.
 __attribute__((target_clones("avx2", "default"))) void rgbaToYuv420(const ImageRGBA8& image, YuvMatrix matrix,
-                                                                   ChromaSiting siting, std::uint8_t* const planes[3],
-                                                                   const int strides[3]) {
+                                                                    ChromaSiting siting, std::uint8_t* const planes[3],
+                                                                    const int strides[3]) {
     const Coefficients k = coefficientsFor(matrix);
     const int w = image.width(), h = image.height();
     if (w <= 0 || h <= 0) return;
@@ -93,7 +95,8 @@ __attribute__((target_clones("avx2", "default"))) void rgbaToYuv420(const ImageR
     const bool left = siting == ChromaSiting::Left;
     const int weightShift = left ? 3 : 2;  // total weight 8 or 4
     // 128 and a half step, in the sums' fixed point.
-    const std::int32_t kCentre = (std::int32_t{128} << (kShift + weightShift)) + (std::int32_t{1} << (kShift + weightShift - 1));
+    const std::int32_t kCentre =
+        (std::int32_t{128} << (kShift + weightShift)) + (std::int32_t{1} << (kShift + weightShift - 1));
     std::vector<std::int32_t> cbRow(static_cast<std::size_t>(w)), crRow(static_cast<std::size_t>(w));
     // Numerators of columns [from, to).
     auto rowNumerators = [&](const std::uint8_t* __restrict a, const std::uint8_t* __restrict b, int from, int to) {
@@ -101,7 +104,8 @@ __attribute__((target_clones("avx2", "default"))) void rgbaToYuv420(const ImageR
         std::int32_t* __restrict cr = crRow.data();
         for (int x = from; x < to; ++x) {
             // Each numerator stays below 2 x 255 x 0.44 x 2^16 < 2^31.
-            const std::int32_t r = a[4 * x] + b[4 * x], g = a[4 * x + 1] + b[4 * x + 1], bl = a[4 * x + 2] + b[4 * x + 2];
+            const std::int32_t r = a[4 * x] + b[4 * x], g = a[4 * x + 1] + b[4 * x + 1],
+                               bl = a[4 * x + 2] + b[4 * x + 2];
             cb[x] = k.ur * r + k.ug * g + k.ub * bl;
             cr[x] = k.vr * r + k.vg * g + k.vb * bl;
         }

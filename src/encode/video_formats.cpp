@@ -424,8 +424,8 @@ std::string supportedCodecsText(const ContainerSpec& container) {
 
 std::string missingEncoderText(const CodecSpec& codec) {
     const std::string debianLibavcodec = "libavcodec" + std::to_string(LIBAVCODEC_VERSION_MAJOR);
-    std::string msg = "this FFmpeg (libavcodec " + versionText(avcodec_version()) + ") has no \"" + codec.encoder +
-                      "\" encoder; ";
+    std::string msg =
+        "this FFmpeg (libavcodec " + versionText(avcodec_version()) + ") has no \"" + codec.encoder + "\" encoder; ";
     if (codec.library) {
         msg += "Debian 12's " + debianLibavcodec + " has it, built with " + codec.library + " (package " +
                codec.debianPackage + "): install " + debianLibavcodec + " and " + codec.debianPackage +

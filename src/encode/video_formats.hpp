@@ -57,8 +57,8 @@ struct CodecSpec {
     AVChromaLocation chromaLocation = AVCHROMA_LOC_LEFT;
     // Size rules beyond the pixel format's chroma subsampling (0: none).
     int sizeMultiple = 0;  // width and height must be multiples of this
-    int minSide = 0;       // width and height must be at least this
-    int maxSide = 0;       // and below this
+    int minSide = 0;  // width and height must be at least this
+    int maxSide = 0;  // and below this
     int maxFps = 0;
     // The encoder's own memory for a frame size, bytes a pixel, as measured
     // (peak RSS of two 2048x2048 frames, less what a Y4M render takes):
@@ -77,9 +77,9 @@ struct CodecSpec {
 };
 
 struct ContainerSpec {
-    std::string_view label;                    // ".mp4", shown in messages
+    std::string_view label;  // ".mp4", shown in messages
     std::vector<std::string_view> extensions;  // lower case, with the dot
-    const char* muxer = nullptr;               // avformat short name
+    const char* muxer = nullptr;  // avformat short name
     // Whether concat joins parts of it (and so renders tag the file with
     // which frames it holds: part_tag.hpp). Not GIF (one palette for the
     // whole clip), an image sequence or Y4M (copy or cat those).

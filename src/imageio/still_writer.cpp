@@ -20,8 +20,7 @@ void writeStill(const std::string& path, const ImageRGBA8& image) {
     OIIO::Filesystem::IOVecOutput memory;
     auto writer = OIIO::ImageOutput::create(path, &memory);  // chooses the format by the final name
     if (!writer)
-        throw InputError("cannot write still '" + path + "': " + OIIO::geterror() +
-                         " (use .png, .tif, .jpg or .exr)");
+        throw InputError("cannot write still '" + path + "': " + OIIO::geterror() + " (use .png, .tif, .jpg or .exr)");
     if (!writer->supports("ioproxy"))
         throw InputError("cannot write still '" + path + "': OpenImageIO's " + writer->format_name() +
                          " writer cannot encode to memory (use .png, .tif, .jpg or .exr)");
@@ -44,9 +43,9 @@ ImageRGBA8 readImage(const std::string& path) {
     const OIIO::ImageSpec& spec = reader->spec();
     if (spec.width < 1 || spec.height < 1 || spec.width > kMaxFrameSide || spec.height > kMaxFrameSide ||
         spec.nchannels < 1 || spec.nchannels > 16)
-        throw InputError(path + ": a " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " image with " +
-                         std::to_string(spec.nchannels) + " channels; images of 1.." + std::to_string(kMaxFrameSide) +
-                         " a side are read");
+        throw InputError(path + ": a " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                         " image with " + std::to_string(spec.nchannels) + " channels; images of 1.." +
+                         std::to_string(kMaxFrameSide) + " a side are read");
     ImageRGBA8 image(spec.width, spec.height);
     // Read in bands of rows, each expanded to RGBA as it comes: the file's
     // own channels are never held whole beside the image (a 16384x16384 RGB

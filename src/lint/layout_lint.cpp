@@ -72,7 +72,9 @@ bool coincident(const ScreenStroke& a, const ScreenStroke& b) {
 class Linter {
 public:
     Linter(const DrawList& f, const LintSettings& s, const text::Typesetter& t)
-        : f_(f), s_(s), boxes_(render::overlayBoxes(f, s.width, s.height, t)),
+        : f_(f),
+          s_(s),
+          boxes_(render::overlayBoxes(f, s.width, s.height, t)),
           strokes_(render::screenStrokes(f, s.width, s.height, s.minOpacity)),
           labelsWhere_(f.whereEach(DrawnItem::Label, f.labels.size())),
           textsWhere_(f.whereEach(DrawnItem::Text, f.texts.size())),
@@ -92,7 +94,8 @@ public:
         coincidentShapes();
         if (unlisted_ > 0)
             out_.push_back({FindingKind::More, "", "",
-                            std::to_string(unlisted_) + " more problems in this frame are not listed (lint lists at most " +
+                            std::to_string(unlisted_) +
+                                " more problems in this frame are not listed (lint lists at most " +
                                 std::to_string(kMaxFindingsPerFrame) + " a frame): fix those above and lint again"});
         return std::move(out_);
     }
@@ -139,8 +142,8 @@ private:
             const std::vector<glm::dvec2>& samples = s.samples;
             for (const render::OverlayBox& b : boxes_) {
                 if (labels(f_, b, s) || whereBox(b) == whereStroke(s)) continue;  // its own shape
-                const auto hit = std::count_if(samples.begin(), samples.end(),
-                                               [&](glm::dvec2 p) { return inside(b, p, 1.0); });
+                const auto hit =
+                    std::count_if(samples.begin(), samples.end(), [&](glm::dvec2 p) { return inside(b, p, 1.0); });
                 if (hit == 0) continue;
                 add(FindingKind::TextOverShape, whereBox(b), whereStroke(s),
                     std::string("the ") + itemName(b.of) + " lies over the " + s.name + " drawn at " + whereStroke(s));
@@ -160,8 +163,7 @@ private:
         }
         for (const ScreenStroke& s : strokes_) {
             double out = 0;
-            for (glm::dvec2 p : s.samples)
-                out = std::max({out, -p.x, -p.y, p.x - s_.width, p.y - s_.height});
+            for (glm::dvec2 p : s.samples) out = std::max({out, -p.x, -p.y, p.x - s_.width, p.y - s_.height});
             if (out > 1)
                 add(FindingKind::ShapeClipped, whereStroke(s), "",
                     std::string("the ") + s.name + " runs " + num(out) + " px off the frame");
@@ -174,8 +176,8 @@ private:
             if (opacity < s_.minOpacity || sizePx * scale >= s_.minTextPx) return;
             add(FindingKind::TextTooSmall, f_.whereDrawn(item, i), "",
                 std::string("the ") + name + " is " + num(sizePx * scale, "%.1f") + " px at " +
-                    std::to_string(s_.height) + " rows; text is legible from " + num(s_.minTextPx) +
-                    " px (`size` " + num(std::ceil(s_.minTextPx / scale)) + " or more)");
+                    std::to_string(s_.height) + " rows; text is legible from " + num(s_.minTextPx) + " px (`size` " +
+                    num(std::ceil(s_.minTextPx / scale)) + " or more)");
         };
         for (std::size_t i = 0; i < f_.labels.size(); ++i)
             check(f_.labels[i].sizePx, f_.labels[i].material.opacity, DrawnItem::Label, i, "label");
@@ -221,7 +223,8 @@ private:
 
 }  // namespace
 
-std::vector<Finding> lintFrame(const DrawList& frame, const LintSettings& settings, const text::Typesetter& typesetter) {
+std::vector<Finding> lintFrame(const DrawList& frame, const LintSettings& settings,
+                               const text::Typesetter& typesetter) {
     return Linter(frame, settings, typesetter).run();
 }
 
@@ -252,15 +255,16 @@ void Report::add(const std::vector<Finding>& findings, double t, bool firstFrame
 std::vector<std::string> Report::lines() const {
     std::vector<const Problem*> order;
     for (const Problem& p : problems_) order.push_back(&p);
-    std::stable_sort(order.begin(), order.end(), [](const Problem* a, const Problem* b) { return a->first.where < b->first.where; });
+    std::stable_sort(order.begin(), order.end(),
+                     [](const Problem* a, const Problem* b) { return a->first.where < b->first.where; });
     std::vector<std::string> out;
     for (const Problem* p : order) {
         std::string when = p->from == p->to ? "t = " + num(p->from, "%g") + " s"
                                             : "t = " + num(p->from, "%g") + "–" + num(p->to, "%g") + " s";
         if (p->startHold) when += ", in the start hold";
         if (p->endHold) when += ", in the end hold";
-        out.push_back((p->first.where.empty() ? std::string("?") : p->first.where) + ": lint: " +
-                      kindName(p->first.kind) + ": " + p->first.what + " (" + when + ")");
+        out.push_back((p->first.where.empty() ? std::string("?") : p->first.where) +
+                      ": lint: " + kindName(p->first.kind) + ": " + p->first.what + " (" + when + ")");
     }
     return out;
 }

@@ -17,13 +17,22 @@ namespace cgem::lint {
 struct LintSettings {
     int width = 1280;
     int height = 720;
-    double safeMargin = 0.02;     // of each side: text must stay this far inside the frame
-    double minTextPx = 12;        // em size in this frame's pixels below which text is unreadable
-    double endOnDegrees = 15;     // an arrow this close to the line of sight reads as a ball
-    double minOpacity = 0.15;     // fainter things (ghosts fading out) are not judged
+    double safeMargin = 0.02;  // of each side: text must stay this far inside the frame
+    double minTextPx = 12;  // em size in this frame's pixels below which text is unreadable
+    double endOnDegrees = 15;  // an arrow this close to the line of sight reads as a ball
+    double minOpacity = 0.15;  // fainter things (ghosts fading out) are not judged
 };
 
-enum class FindingKind { TextOverText, TextOverShape, TextClipped, ShapeClipped, TextTooSmall, EndOnArrow, Coincident, More };
+enum class FindingKind {
+    TextOverText,
+    TextOverShape,
+    TextClipped,
+    ShapeClipped,
+    TextTooSmall,
+    EndOnArrow,
+    Coincident,
+    More
+};
 
 // A frame's findings beyond this many are counted, not listed (one More
 // finding says how many): n labels that all overlap are n² findings, and a
@@ -36,7 +45,7 @@ struct Finding {
     FindingKind kind;
     std::string where;  // file:line:column of the object ("" when the frame does not say)
     std::string other;  // the other object's position, or ""
-    std::string what;   // a sentence: what is wrong and by how much
+    std::string what;  // a sentence: what is wrong and by how much
 };
 
 std::vector<Finding> lintFrame(const DrawList& frame, const LintSettings& settings, const text::Typesetter& typesetter);

@@ -25,8 +25,7 @@ std::string formatVec(const Vec3& v) {
 // digits until the printed value visibly differs from 1.
 std::string formatLength(double length) {
     std::string text = formatNumber(length);
-    for (int precision = 7; text == "1" && precision <= 17; ++precision)
-        text = formatNumber(length, precision);
+    for (int precision = 7; text == "1" && precision <= 17; ++precision) text = formatNumber(length, precision);
     return text;
 }
 
@@ -34,17 +33,14 @@ std::string formatLength(double length) {
 
 CheckedAxis checkAxis(const Vec3& axis, const std::string& what) {
     if (!std::isfinite(axis.x) || !std::isfinite(axis.y) || !std::isfinite(axis.z))
-        throw InputError(what + " " + formatVec(axis) +
-                         " is not finite (it has a NaN or infinite component)");
-    if (axis == Vec3(0.0))
-        throw InputError(what + " is the zero vector (0, 0, 0); a rotation axis needs a direction");
+        throw InputError(what + " " + formatVec(axis) + " is not finite (it has a NaN or infinite component)");
+    if (axis == Vec3(0.0)) throw InputError(what + " is the zero vector (0, 0, 0); a rotation axis needs a direction");
 
     // hypot avoids the overflow/underflow of squaring very large or small components.
     const double length = std::hypot(axis.x, axis.y, axis.z);
     if (length < kMinAxisLength)
         throw InputError(what + " " + formatVec(axis) + " has length " + formatNumber(length) +
-                         ", too close to zero to normalize (need at least " +
-                         formatNumber(kMinAxisLength) + ")");
+                         ", too close to zero to normalize (need at least " + formatNumber(kMinAxisLength) + ")");
 
     // Dividing by the largest component first keeps the normalization finite even
     // when the length itself overflows.
@@ -63,18 +59,13 @@ std::string nonUnitAxisWarning(const CheckedAxis& checked, const std::string& wh
            formatVec(checked.unitAxis);
 }
 
-Vec3 parallelPart(const Vec3& v, const Vec3& unitAxis) {
-    return glm::dot(unitAxis, v) * unitAxis;
-}
+Vec3 parallelPart(const Vec3& v, const Vec3& unitAxis) { return glm::dot(unitAxis, v) * unitAxis; }
 
-Vec3 perpendicularPart(const Vec3& v, const Vec3& unitAxis) {
-    return v - parallelPart(v, unitAxis);
-}
+Vec3 perpendicularPart(const Vec3& v, const Vec3& unitAxis) { return v - parallelPart(v, unitAxis); }
 
 Vec3 rotatePerpendicularPart(const Vec3& v, const Vec3& unitAxis, double angleRad) {
     // The handout's basis of the perpendicular plane: v_perp and a x v (= a x v_perp).
-    return std::cos(angleRad) * perpendicularPart(v, unitAxis) +
-           std::sin(angleRad) * glm::cross(unitAxis, v);
+    return std::cos(angleRad) * perpendicularPart(v, unitAxis) + std::sin(angleRad) * glm::cross(unitAxis, v);
 }
 
 Vec3 rotateAbout(const Vec3& v, const Vec3& unitAxis, double angleRad) {
@@ -97,8 +88,8 @@ Mat3 closedFormMatrixUnchecked(const Vec3& axis, double angleRad) {
     const double s = std::sin(angleRad);
     const Vec3& a = axis;
     // [a]x, the matrix of v -> a x v (GLM constructors take columns).
-    const Mat3 cross(0.0, a.z, -a.y,   // column 0
-                     -a.z, 0.0, a.x,   // column 1
+    const Mat3 cross(0.0, a.z, -a.y,  // column 0
+                     -a.z, 0.0, a.x,  // column 1
                      a.y, -a.x, 0.0);  // column 2
     return c * Mat3(1.0) + (1.0 - c) * glm::outerProduct(a, a) + s * cross;
 }

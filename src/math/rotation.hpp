@@ -23,7 +23,7 @@ inline constexpr double kUnitTolerance = 1e-9;
 
 // The result of checking a user-supplied axis.
 struct CheckedAxis {
-    Vec3 unitAxis;        // the normalized axis
+    Vec3 unitAxis;  // the normalized axis
     double length = 1.0;  // the length the user gave
     bool wasUnit = true;  // false: it was normalized, and the caller must warn
 };
@@ -38,7 +38,7 @@ CheckedAxis checkAxis(const Vec3& axis, const std::string& what = "axis");
 std::string nonUnitAxisWarning(const CheckedAxis& checked, const std::string& what = "axis");
 
 // Decomposition; unitAxis must be unit length (the names say so).
-Vec3 parallelPart(const Vec3& v, const Vec3& unitAxis);       // v_par
+Vec3 parallelPart(const Vec3& v, const Vec3& unitAxis);  // v_par
 Vec3 perpendicularPart(const Vec3& v, const Vec3& unitAxis);  // v_perp
 // R(v_perp) = cos(theta) v_perp + sin(theta) (a x v)
 Vec3 rotatePerpendicularPart(const Vec3& v, const Vec3& unitAxis, double angleRad);

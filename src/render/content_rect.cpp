@@ -50,7 +50,8 @@ void fillOutside(ImageRGBA8& image, const PixelRect& keep, Rgba8 colour) {
     // speed without type punning.
     auto fill = [&](int y, int from, int to) {
         if (to <= from) return;
-        std::uint8_t* start = image.data() + static_cast<std::size_t>(y) * image.rowBytes() + 4 * static_cast<std::size_t>(from);
+        std::uint8_t* start =
+            image.data() + static_cast<std::size_t>(y) * image.rowBytes() + 4 * static_cast<std::size_t>(from);
         const std::size_t total = 4 * static_cast<std::size_t>(to - from);
         std::memcpy(start, pixel, 4);
         for (std::size_t done = 4; done < total;) {

@@ -14,9 +14,9 @@
 namespace cgem::render {
 
 struct EndOnMark {
-    glm::dvec2 center;    // pixels
+    glm::dvec2 center;  // pixels
     double radiusPx;
-    bool towardViewer;    // ⊙; otherwise ⊗
+    bool towardViewer;  // ⊙; otherwise ⊗
     Color color;
     double opacity;
     std::size_t primitive;  // the arrow, in frame.primitives

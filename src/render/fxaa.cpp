@@ -24,7 +24,8 @@ constexpr int kSearchReach = [] {
 
 // Luma in 8 bits (Rec. 601 weights / 256), as FXAA itself keeps it. Integer
 // arithmetic: the AVX2 clone gives the same bytes.
-__attribute__((target_clones("avx2", "default"))) void lumaOf(const std::uint8_t* __restrict rgba, std::uint8_t* __restrict luma, std::size_t pixels) {
+__attribute__((target_clones("avx2", "default"))) void lumaOf(const std::uint8_t* __restrict rgba,
+                                                              std::uint8_t* __restrict luma, std::size_t pixels) {
     for (std::size_t i = 0; i < pixels; ++i)
         luma[i] = static_cast<std::uint8_t>((77u * rgba[4 * i] + 150u * rgba[4 * i + 1] + 29u * rgba[4 * i + 2]) >> 8);
 }
@@ -60,7 +61,9 @@ std::uint8_t mixChannel(std::uint8_t a, std::uint8_t b, float t) {
 
 }  // namespace
 
-void applyFxaa(ImageRGBA8& image, FxaaScratch& scratch) { applyFxaa(image, scratch, {0, 0, image.width(), image.height()}); }
+void applyFxaa(ImageRGBA8& image, FxaaScratch& scratch) {
+    applyFxaa(image, scratch, {0, 0, image.width(), image.height()});
+}
 
 void applyFxaa(ImageRGBA8& image, FxaaScratch& scratch, const PixelRect& region) {
     const PixelRect r{std::max(region.x0, 0), std::max(region.y0, 0), std::min(region.x1, image.width()),
@@ -74,9 +77,11 @@ void applyFxaa(ImageRGBA8& image, FxaaScratch& scratch, const PixelRect& region)
     std::vector<std::uint8_t>& luma = scratch.luma;
     luma.resize(pixels);
     for (int y = 0; y < h; ++y)
-        lumaOf(px + static_cast<std::size_t>(y) * stride, &luma[static_cast<std::size_t>(y) * static_cast<std::size_t>(w)],
-               static_cast<std::size_t>(w));
-    auto at = [&](int x, int y) { return static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x); };
+        lumaOf(px + static_cast<std::size_t>(y) * stride,
+               &luma[static_cast<std::size_t>(y) * static_cast<std::size_t>(w)], static_cast<std::size_t>(w));
+    auto at = [&](int x, int y) {
+        return static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
+    };
     auto pixelAt = [&](int x, int y) { return static_cast<std::size_t>(y) * stride + 4 * static_cast<std::size_t>(x); };
 
     scratch.changes.clear();
@@ -111,8 +116,10 @@ void applyFxaa(ImageRGBA8& image, FxaaScratch& scratch, const PixelRect& region)
 
             // A horizontal edge: luma changes going up or down.
             // (second differences up-down, weighted to the middle column, against left-right).
-            const float edgeH = std::abs(lNW + lSW - 2 * lW) + 2 * std::abs(lN + lS - 2 * lM) + std::abs(lNE + lSE - 2 * lE);
-            const float edgeV = std::abs(lNW + lNE - 2 * lN) + 2 * std::abs(lW + lE - 2 * lM) + std::abs(lSW + lSE - 2 * lS);
+            const float edgeH =
+                std::abs(lNW + lSW - 2 * lW) + 2 * std::abs(lN + lS - 2 * lM) + std::abs(lNE + lSE - 2 * lE);
+            const float edgeV =
+                std::abs(lNW + lNE - 2 * lN) + 2 * std::abs(lW + lE - 2 * lM) + std::abs(lSW + lSE - 2 * lS);
             const bool horizontal = edgeH >= edgeV;
             const float lBefore = horizontal ? lN : lW, lAfter = horizontal ? lS : lE;
             const float gBefore = std::abs(lBefore - lM), gAfter = std::abs(lAfter - lM);
@@ -162,9 +169,9 @@ void applyFxaa(ImageRGBA8& image, FxaaScratch& scratch, const PixelRect& region)
             const int ny = horizontal ? std::clamp(y + step, 0, h - 1) : y;
             const std::uint8_t* a = px + pixelAt(x, y);
             const std::uint8_t* b = px + pixelAt(nx, ny);
-            scratch.changes.push_back({pixelAt(x, y),
-                                       Rgba8{mixChannel(a[0], b[0], offset), mixChannel(a[1], b[1], offset),
-                                             mixChannel(a[2], b[2], offset), a[3]}});
+            scratch.changes.push_back(
+                {pixelAt(x, y), Rgba8{mixChannel(a[0], b[0], offset), mixChannel(a[1], b[1], offset),
+                                      mixChannel(a[2], b[2], offset), a[3]}});
         }
     }
     // Written after the pass, which must read the picture as drawn.

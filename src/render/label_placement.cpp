@@ -3,8 +3,8 @@
 #include "render/end_on_marks.hpp"
 #include "render/overlay.hpp"
 #include "render/projection.hpp"
-#include "render/screen_strokes.hpp"
 #include "render/renderer.hpp"  // RenderSettings, plain data
+#include "render/screen_strokes.hpp"
 #include "render/work_budget.hpp"
 
 #include "core/error.hpp"
@@ -85,7 +85,8 @@ public:
         std::size_t k = 0;
         for (std::size_t s = 0; s < strokes.size(); ++s)
             for (glm::dvec2 p : strokes[s].samples)
-                if (const std::size_t cell = cellOf[k++]; cell != kOffScreen) samples_[count[cell]++] = {p, static_cast<int>(s)};
+                if (const std::size_t cell = cellOf[k++]; cell != kOffScreen)
+                    samples_[count[cell]++] = {p, static_cast<int>(s)};
     }
     template <class Weight>
     double weigh(const Box& b, Weight&& weight) const {
@@ -257,7 +258,13 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
         if (!anchor.visible) continue;
         const Extent e = boxOf(label);
         const ScreenPoint away = projectToScreen(frame.camera, label.awayFrom, width_, height_);
-        Placing p{i, key, where, anchor.px, e.width, e.height, label.sizePx * scale,
+        Placing p{i,
+                  key,
+                  where,
+                  anchor.px,
+                  e.width,
+                  e.height,
+                  label.sizePx * scale,
                   candidatesFor(label, anchor, away, e.width, e.height, scale, sideOf(label, sideStrokes))};
         if (auto it = chosen_.find(key); it != chosen_.end() && it->second < static_cast<int>(p.candidates.size()))
             p.previous = it->second;
@@ -272,8 +279,8 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
     // A ⊙ or ⊗ is read as a shape, so no text covers it, its own arrow's label included.
     for (const EndOnMark& m : endOnMarks(frame, width_, height_))
         if (m.opacity >= kMinObstacleOpacity)
-            fixed.push_back({m.center.x - m.radiusPx, m.center.y - m.radiusPx, m.center.x + m.radiusPx,
-                             m.center.y + m.radiusPx});
+            fixed.push_back(
+                {m.center.x - m.radiusPx, m.center.y - m.radiusPx, m.center.x + m.radiusPx, m.center.y + m.radiusPx});
 
     const std::vector<std::string> primitiveWhere = frame.whereEach(DrawnItem::Primitive, frame.primitives.size());
     std::vector<std::string> strokeWhere;
@@ -336,9 +343,9 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
         // Hysteresis: leaving a clear spot costs the full amount, so a label
         // stays put while it can; leaving a spot that has become blocked costs
         // little, so it does not stay over what it should avoid.
-        const double leaving = p.previous < 0                   ? 0
+        const double leaving = p.previous < 0                     ? 0
                                : cost(n, p.previous).blocked <= 0 ? settings_.hysteresis
-                                                                 : std::min(kLeavingBlocked, settings_.hysteresis);
+                                                                  : std::min(kLeavingBlocked, settings_.hysteresis);
         int best = 0;
         double bestCost = std::numeric_limits<double>::infinity();
         for (int c = 0; c < count; ++c) {

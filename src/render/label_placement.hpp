@@ -22,7 +22,7 @@ namespace cgem::render {
 struct PlacementSettings {
     double safeMargin = 0.02;  // of each side, as the layout lint's title-safe margin
     std::size_t maxLabels = 512;  // a frame with more automatic labels keeps them where the rule puts them
-    double hysteresis = 8;      // what leaving the position a label had costs (a crossed 2-px stroke sample costs 4)
+    double hysteresis = 8;  // what leaving the position a label had costs (a crossed 2-px stroke sample costs 4)
 };
 
 class LabelPlacer {
@@ -51,8 +51,8 @@ private:
     int width_, height_;
     const text::Typesetter& typesetter_;
     PlacementSettings settings_;
-    std::map<std::string, int> chosen_;                  // label key -> candidate it had
-    std::unordered_map<std::string, Extent> extents_;    // typeset sizes, by markup and pixel size
+    std::map<std::string, int> chosen_;  // label key -> candidate it had
+    std::unordered_map<std::string, Extent> extents_;  // typeset sizes, by markup and pixel size
 };
 
 }  // namespace cgem::render

@@ -123,30 +123,34 @@ void MeshBuilder::addPlaced(const Placement& placement, Tessellate&& tessellate)
     tessellate();
 }
 
-void MeshBuilder::addPlacedTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-                                    const glm::dvec3& na, const glm::dvec3& nb, const glm::dvec3& nc) {
+void MeshBuilder::addPlacedTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& na,
+                                    const glm::dvec3& nb, const glm::dvec3& nc) {
     const ActivePlacement& p = *placement_;
     const glm::dvec3 pa = p.map.point(a), pb = p.map.point(b), pc = p.map.point(c);
     const glm::dvec3 ma = unitOrUp(p.normalMap * na), mb = unitOrUp(p.normalMap * nb), mc = unitOrUp(p.normalMap * nc);
-    if (p.mirrored) emitTriangle(pa, pc, pb, ma, mc, mb);
-    else emitTriangle(pa, pb, pc, ma, mb, mc);
+    if (p.mirrored)
+        emitTriangle(pa, pc, pb, ma, mc, mb);
+    else
+        emitTriangle(pa, pb, pc, ma, mb, mc);
 }
 
-void MeshBuilder::addTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-                              const glm::dvec3& na, const glm::dvec3& nb, const glm::dvec3& nc) {
-    if (placement_) addPlacedTriangle(a, b, c, na, nb, nc);
-    else emitTriangle(a, b, c, na, nb, nc);
+void MeshBuilder::addTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& na,
+                              const glm::dvec3& nb, const glm::dvec3& nc) {
+    if (placement_)
+        addPlacedTriangle(a, b, c, na, nb, nc);
+    else
+        emitTriangle(a, b, c, na, nb, nc);
 }
 
-void MeshBuilder::emitTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-                               const glm::dvec3& na, const glm::dvec3& nb, const glm::dvec3& nc) {
+void MeshBuilder::emitTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& na,
+                               const glm::dvec3& nb, const glm::dvec3& nc) {
     vertices_.push_back({glm::vec3(a), glm::vec3(na)});
     vertices_.push_back({glm::vec3(b), glm::vec3(nb)});
     vertices_.push_back({glm::vec3(c), glm::vec3(nc)});
 }
 
-void MeshBuilder::addFrustum(const glm::dvec3& p0, double r0, const glm::dvec3& p1, double r1, int sides,
-                             bool capStart, bool capEnd) {
+void MeshBuilder::addFrustum(const glm::dvec3& p0, double r0, const glm::dvec3& p1, double r1, int sides, bool capStart,
+                             bool capEnd) {
     const glm::dvec3 axisVec = p1 - p0;
     const double len = glm::length(axisVec);
     if (len <= 0) return;
@@ -192,7 +196,8 @@ void MeshBuilder::add(const ArrowPrim& arrow) {
     const double headRadius = kHeadRadiusPerShaft * r;
     const glm::dvec3 headBase = arrow.to - headLen * dir;
     // One count for shaft and head, so the head's base meets the shaft's cap.
-    const int sides = sidesFor(headRadius, eyeDistanceToSegment(arrow.from, arrow.to) - headRadius, kMinArrowSides, kArrowSides);
+    const int sides =
+        sidesFor(headRadius, eyeDistanceToSegment(arrow.from, arrow.to) - headRadius, kMinArrowSides, kArrowSides);
     addFrustum(arrow.from, r, headBase, r, sides, true, false);
     addFrustum(headBase, headRadius, arrow.to, 0.0, sides, true, false);
 }
@@ -224,12 +229,11 @@ void MeshBuilder::addConeUnplaced(const ConeSurfacePrim& cone) {
     const glm::dvec3 a = cone.unitAxis;
     // The rim's circle; the whole surface lies within |edge| of the apex.
     const double rimRadius = glm::length(cone.startEdge - glm::dot(cone.startEdge, a) * a);
-    const int n = sweepSegmentsFor(cone.sweepRad, rimRadius,
-                                   glm::length(detail_.eye - cone.apex) - glm::length(cone.startEdge));
+    const int n =
+        sweepSegmentsFor(cone.sweepRad, rimRadius, glm::length(detail_.eye - cone.apex) - glm::length(cone.startEdge));
     // Rim points follow the exact rotation the scene describes.
     std::vector<glm::dvec3> rim(n + 1);
-    for (int i = 0; i <= n; ++i)
-        rim[i] = cone.apex + math::rotateAbout(cone.startEdge, a, cone.sweepRad * i / n);
+    for (int i = 0; i <= n; ++i) rim[i] = cone.apex + math::rotateAbout(cone.startEdge, a, cone.sweepRad * i / n);
     // Shading normal of the exact cone at each rim point: perpendicular to the
     // generator and to the tangent of the rim circle.
     const double sign = cone.sweepRad >= 0 ? 1.0 : -1.0;
@@ -335,7 +339,8 @@ void MeshBuilder::add(const PointPrim& point) {
     const double nearest = glm::length(detail_.eye - point.position) - point.radius;
     const int slices = sidesFor(point.radius, nearest, kMinPointSlices, kPointSlices);
     // Stacks span half a turn: about half the slices, in proportion to the full detail's.
-    const int stacks = std::clamp((slices * kPointStacks + kPointSlices - 1) / kPointSlices, kMinPointStacks, kPointStacks);
+    const int stacks =
+        std::clamp((slices * kPointStacks + kPointSlices - 1) / kPointSlices, kMinPointStacks, kPointStacks);
     auto at = [&](int i, int j) {
         const double phi = kPi * i / stacks, lam = 2 * kPi * j / slices;
         return glm::dvec3(std::sin(phi) * std::cos(lam), std::sin(phi) * std::sin(lam), std::cos(phi));

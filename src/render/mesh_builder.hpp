@@ -12,7 +12,7 @@ namespace cgem::render {
 
 struct Vertex {
     glm::vec3 position;  // world space
-    glm::vec3 normal;    // world space, unit
+    glm::vec3 normal;  // world space, unit
 };
 
 // Triangles (every three vertices one triangle, counter-clockwise seen from
@@ -69,7 +69,7 @@ private:
     struct ActivePlacement {
         Placement map;
         glm::dmat3 normalMap;  // positive multiple of the inverse transpose (the cofactor matrix)
-        bool mirrored;         // det < 0: winding reversed so front faces stay outward
+        bool mirrored;  // det < 0: winding reversed so front faces stay outward
     };
     // Runs `tessellate` with its triangles mapped by `placement`; the
     // identity is skipped, so unplaced surfaces stay bit-identical.
@@ -79,14 +79,14 @@ private:
     void addArcUnplaced(const ArcPrim& arc);
     void addDiskUnplaced(const DiskPrim& disk);
     // A capped or open frustum from p0 (radius r0) to p1 (radius r1).
-    void addFrustum(const glm::dvec3& p0, double r0, const glm::dvec3& p1, double r1, int sides,
-                    bool capStart, bool capEnd);
-    void addTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-                     const glm::dvec3& na, const glm::dvec3& nb, const glm::dvec3& nc);
-    void addPlacedTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-                           const glm::dvec3& na, const glm::dvec3& nb, const glm::dvec3& nc);
-    void emitTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-                      const glm::dvec3& na, const glm::dvec3& nb, const glm::dvec3& nc);
+    void addFrustum(const glm::dvec3& p0, double r0, const glm::dvec3& p1, double r1, int sides, bool capStart,
+                    bool capEnd);
+    void addTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& na,
+                     const glm::dvec3& nb, const glm::dvec3& nc);
+    void addPlacedTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& na,
+                           const glm::dvec3& nb, const glm::dvec3& nc);
+    void emitTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& na,
+                      const glm::dvec3& nb, const glm::dvec3& nc);
 
     // Segments for an arc or cone sweep of `sweepRad` on a circle of `radius`
     // whose nearest point is `distance` from the eye.

@@ -29,11 +29,16 @@ class OsMesaContext final : public GlContext {
 public:
     OsMesaContext() {
         const int attribs[] = {
-            OSMESA_FORMAT, OSMESA_RGBA,
-            OSMESA_DEPTH_BITS, 0,  // depth lives in the renderer's own framebuffers
-            OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-            OSMESA_CONTEXT_MAJOR_VERSION, 4,
-            OSMESA_CONTEXT_MINOR_VERSION, 5,
+            OSMESA_FORMAT,
+            OSMESA_RGBA,
+            OSMESA_DEPTH_BITS,
+            0,  // depth lives in the renderer's own framebuffers
+            OSMESA_PROFILE,
+            OSMESA_CORE_PROFILE,
+            OSMESA_CONTEXT_MAJOR_VERSION,
+            4,
+            OSMESA_CONTEXT_MINOR_VERSION,
+            5,
             0,
         };
         ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);

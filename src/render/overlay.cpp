@@ -22,7 +22,8 @@ double placeOnAxis(double v, int extent, double scale) { return v < 0 ? extent +
 }  // namespace
 
 double boxReach(glm::dvec2 u, double w, double h) {
-    return std::min(std::abs(u.x) > 1e-9 ? w / 2 / std::abs(u.x) : 1e9, std::abs(u.y) > 1e-9 ? h / 2 / std::abs(u.y) : 1e9);
+    return std::min(std::abs(u.x) > 1e-9 ? w / 2 / std::abs(u.x) : 1e9,
+                    std::abs(u.y) > 1e-9 ? h / 2 / std::abs(u.y) : 1e9);
 }
 
 glm::dvec2 labelRuleCenter(const LabelPrim& label, const ScreenPoint& anchor, const ScreenPoint& away, double boxW,
@@ -117,9 +118,7 @@ void drawText(ImageRGBA8& image, const ScreenText& t, Color background, const te
                     t.material.opacity);
 }
 
-bool hasText(const DrawList& frame) {
-    return !frame.labels.empty() || !frame.texts.empty() || !frame.matrices.empty();
-}
+bool hasText(const DrawList& frame) { return !frame.labels.empty() || !frame.texts.empty() || !frame.matrices.empty(); }
 
 // A matrix block's measures, in overlay units, all from its text size.
 struct MatrixMetrics {
@@ -167,12 +166,15 @@ void addBrackets(MatrixLayout& out, glm::dvec2 topLeft, const MatrixMetrics& k, 
 void addEntries(MatrixLayout& out, const ScreenMatrix& matrix, glm::dvec2 topLeft, const MatrixMetrics& k) {
     for (size_t c = 0; c < 3; ++c) {
         const Material cm{matrix.columnColors[c], matrix.material.opacity};
-        const double right = topLeft.x + k.bracketW + k.pad + static_cast<double>(c + 1) * k.cellW +
-                             static_cast<double>(c) * k.gap;
+        const double right =
+            topLeft.x + k.bracketW + k.pad + static_cast<double>(c + 1) * k.cellW + static_cast<double>(c) * k.gap;
         for (size_t r = 0; r < 3; ++r)
             out.texts.push_back(ScreenText{matrix.entries[r][c],
                                            {right, topLeft.y + k.pad / 2 + (static_cast<double>(r) + 0.5) * k.rowH},
-                                           HAlign::Right, VAlign::Middle, matrix.sizePx, cm});
+                                           HAlign::Right,
+                                           VAlign::Middle,
+                                           matrix.sizePx,
+                                           cm});
     }
 }
 
@@ -188,16 +190,21 @@ MatrixLayout layoutMatrix(const ScreenMatrix& matrix) {
     addBrackets(out, topLeft, k, matrix.material);
     addEntries(out, matrix, topLeft, k);
     if (!matrix.label.empty())
-        out.texts.push_back(ScreenText{matrix.label, {topLeft.x - matrix.sizePx * 0.4, topLeft.y + k.height / 2},
-                                       HAlign::Right, VAlign::Middle, matrix.sizePx, matrix.material});
+        out.texts.push_back(ScreenText{matrix.label,
+                                       {topLeft.x - matrix.sizePx * 0.4, topLeft.y + k.height / 2},
+                                       HAlign::Right,
+                                       VAlign::Middle,
+                                       matrix.sizePx,
+                                       matrix.material});
     return out;
 }
 
 void drawOverlays(ImageRGBA8& image, const DrawList& frame, const text::Typesetter* typesetter,
                   const std::function<bool()>& stopRequested) {
     if (hasText(frame) && !typesetter)
-        throw RuntimeError("the frame has text (labels, screen text or matrices) but the renderer was given no "
-                           "typesetter");
+        throw RuntimeError(
+            "the frame has text (labels, screen text or matrices) but the renderer was given no "
+            "typesetter");
     auto stopIfAsked = [&] {
         if (stopRequested && stopRequested()) throw Stopped();
     };
@@ -226,7 +233,11 @@ void drawOverlays(ImageRGBA8& image, const DrawList& frame, const text::Typesett
 namespace {
 // The ink box of a placed text: the bitmap without its halo margin.
 OverlayBox inkBox(OverlayBox::Of of, std::size_t index, const PlacedText& p) {
-    return {of, index, double(p.x + p.halo), double(p.y + p.halo), double(p.x + p.bitmap.width - p.halo),
+    return {of,
+            index,
+            double(p.x + p.halo),
+            double(p.y + p.halo),
+            double(p.x + p.bitmap.width - p.halo),
             double(p.y + p.bitmap.height - p.halo)};
 }
 }  // namespace
@@ -237,9 +248,10 @@ std::vector<OverlayBox> overlayBoxes(const DrawList& frame, int width, int heigh
     for (std::size_t i = 0; i < frame.labels.size(); ++i)
         if (labels == OverlayLabels::All || !frame.labels[i].autoPlace)
             if (auto p = placeLabel(frame.labels[i], frame, width, height, typesetter))
-            out.push_back(inkBox(OverlayBox::Of::Label, i, *p));
+                out.push_back(inkBox(OverlayBox::Of::Label, i, *p));
     for (std::size_t i = 0; i < frame.texts.size(); ++i)
-        if (auto p = placeText(frame.texts[i], width, height, typesetter)) out.push_back(inkBox(OverlayBox::Of::Text, i, *p));
+        if (auto p = placeText(frame.texts[i], width, height, typesetter))
+            out.push_back(inkBox(OverlayBox::Of::Text, i, *p));
     for (std::size_t i = 0; i < frame.matrices.size(); ++i) {
         if (frame.matrices[i].material.opacity <= 0) continue;
         const MatrixLayout layout = layoutMatrix(frame.matrices[i]);

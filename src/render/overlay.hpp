@@ -17,7 +17,7 @@ namespace cgem::render {
 // layout checks can read where each part lands.
 struct MatrixLayout {
     std::vector<ScreenRect> brackets;  // per side: the bar, the top serif, the bottom serif
-    std::vector<ScreenText> texts;     // entries column by column, top to bottom; then the label, if any
+    std::vector<ScreenText> texts;  // entries column by column, top to bottom; then the label, if any
 };
 MatrixLayout layoutMatrix(const ScreenMatrix& matrix);
 

@@ -3,9 +3,9 @@
 #include "core/error.hpp"
 #include "core/limits.hpp"
 #include "math/camera.hpp"
-#include "render/gl.hpp"
 #include "render/content_rect.hpp"
 #include "render/fxaa.hpp"
+#include "render/gl.hpp"
 #include "render/gl_program.hpp"
 #include "render/mesh_builder.hpp"
 #include "render/overlay.hpp"
@@ -72,7 +72,7 @@ struct DrawItem {
     GLsizei count = 0;
     Material material;
     bool twoSided = false;  // open surfaces (cone, disk, ...) are seen from both sides
-    double viewDepth = 0;   // distance of the slice's centroid from the eye, for sorting
+    double viewDepth = 0;  // distance of the slice's centroid from the eye, for sorting
 };
 
 double centroidDistance(const std::vector<Vertex>& vertices, std::size_t first, std::size_t count,
@@ -108,14 +108,15 @@ struct Renderer::Impl {
     GLuint msaaFbo = 0, msaaColor = 0, msaaDepth = 0;
     GLuint resolveFbo = 0, resolveColor = 0;
     int targetWidth = 0, targetHeight = 0;  // the framebuffers' size: the part of the frame drawn, rounded up
-    PixelRect drawnPart;                     // of the frame draw() drew last
+    PixelRect drawnPart;  // of the frame draw() drew last
     GLint locClipFromWorld = -1, locViewFromWorld = -1, locBaseColor = -1, locOpacity = -1, locTwoSided = -1;
     MeshBuilder mesh;
     FxaaScratch fxaaScratch;
     std::function<bool()> stopRequested;
     StageTimes* times = nullptr;
 
-    Impl(GlContext& ctx, const RenderSettings& s, const text::Typesetter* t) : context(ctx), settings(s), typesetter(t) {
+    Impl(GlContext& ctx, const RenderSettings& s, const text::Typesetter* t)
+        : context(ctx), settings(s), typesetter(t) {
         context.makeCurrent();
         try {
             createResources();
@@ -169,7 +170,8 @@ struct Renderer::Impl {
         constexpr int kTile = 64;  // llvmpipe's tile
         auto rounded = [](int n, int limit) { return std::min(limit, (n + kTile - 1) / kTile * kTile); };
         const int w = rounded(needWidth, settings.width), h = rounded(needHeight, settings.height);
-        if (targetWidth >= needWidth && targetHeight >= needHeight && targetWidth <= w + kTile && targetHeight <= h + kTile)
+        if (targetWidth >= needWidth && targetHeight >= needHeight && targetWidth <= w + kTile &&
+            targetHeight <= h + kTile)
             return;
         releaseFramebuffers();
         createFramebuffers(w, h);
@@ -181,8 +183,10 @@ struct Renderer::Impl {
         // Multisampled colour + depth to draw into...
         // One sample means plain storage: Mesa rounds a multisample request of 1 up to 4.
         auto storage = [&](GLenum format) {
-            if (samples > 1) glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, w, h);
-            else glRenderbufferStorage(GL_RENDERBUFFER, format, w, h);
+            if (samples > 1)
+                glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, w, h);
+            else
+                glRenderbufferStorage(GL_RENDERBUFFER, format, w, h);
         };
         glGenRenderbuffers(1, &msaaColor);
         glBindRenderbuffer(GL_RENDERBUFFER, msaaColor);
@@ -292,7 +296,8 @@ struct Renderer::Impl {
     // rows bottom-up, gives the picture's rows top-down with no flip pass;
     // the mirror turns front faces clockwise on screen.
     glm::mat4 clipMatrix(const DrawList& frame) const {
-        const glm::dmat4 flipY(glm::dvec4(1, 0, 0, 0), glm::dvec4(0, -1, 0, 0), glm::dvec4(0, 0, 1, 0), glm::dvec4(0, 0, 0, 1));
+        const glm::dmat4 flipY(glm::dvec4(1, 0, 0, 0), glm::dvec4(0, -1, 0, 0), glm::dvec4(0, 0, 1, 0),
+                               glm::dvec4(0, 0, 0, 1));
         return glm::mat4(flipY * clipFromWorld(frame.camera, static_cast<double>(settings.width) / settings.height));
     }
 
@@ -362,8 +367,10 @@ struct Renderer::Impl {
         // ones halves what llvmpipe rasterizes and shades, same pixels.
         glCullFace(GL_BACK);
         for (const DrawItem& item : opaque) {
-            if (item.twoSided) glDisable(GL_CULL_FACE);
-            else glEnable(GL_CULL_FACE);
+            if (item.twoSided)
+                glDisable(GL_CULL_FACE);
+            else
+                glEnable(GL_CULL_FACE);
             draw(item);
         }
         glDisable(GL_CULL_FACE);
@@ -441,16 +448,21 @@ struct Renderer::Impl {
         // A pixel of the background ring on a side that stops short of the
         // frame's edge: the clear colour exactly as GL stored it.
         Rgba8 background;
-        if (drawn.x0 > 0) background = image.at(drawn.x0, drawn.y0);
-        else if (drawn.x1 < w) background = image.at(drawn.x1 - 1, drawn.y0);
-        else if (drawn.y0 > 0) background = image.at(drawn.x0, drawn.y0);
-        else background = image.at(drawn.x0, drawn.y1 - 1);
+        if (drawn.x0 > 0)
+            background = image.at(drawn.x0, drawn.y0);
+        else if (drawn.x1 < w)
+            background = image.at(drawn.x1 - 1, drawn.y0);
+        else if (drawn.y0 > 0)
+            background = image.at(drawn.x0, drawn.y0);
+        else
+            background = image.at(drawn.x0, drawn.y1 - 1);
         fillOutside(image, drawn, background);
     }
 };
 
 Renderer::Renderer(GlContext& context, const RenderSettings& settings, const text::Typesetter* typesetter) {
-    if (settings.width <= 0 || settings.height <= 0 || settings.width > kMaxFrameSide || settings.height > kMaxFrameSide)
+    if (settings.width <= 0 || settings.height <= 0 || settings.width > kMaxFrameSide ||
+        settings.height > kMaxFrameSide)
         throw InputError("frame size " + std::to_string(settings.width) + "x" + std::to_string(settings.height) +
                          " is out of range (1.." + std::to_string(kMaxFrameSide) + " per side)");
     checkBufferBudget(settings);

@@ -66,7 +66,8 @@ std::vector<ScreenStroke> screenStrokes(const DrawList& frame, int width, int he
 bool labelNames(const LabelPrim& label, const ScreenStroke& s) {
     const double scale = std::max(1.0, glm::length(s.points.back() - s.points.front()));
     const double tolerance = 1e-6 * scale;
-    if (glm::length(label.anchor - s.points.back()) < tolerance || glm::length(label.anchor - s.points.front()) < tolerance)
+    if (glm::length(label.anchor - s.points.back()) < tolerance ||
+        glm::length(label.anchor - s.points.front()) < tolerance)
         return true;
     // Anchored on a straight stroke (a side's midpoint, as a textbook names a
     // parallelogram's sides), it names that stroke too.

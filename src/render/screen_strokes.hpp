@@ -14,12 +14,12 @@
 namespace cgem::render {
 
 struct ScreenStroke {
-    const char* name;                 // "arrow", "line", "point", "arc"
-    std::size_t index;                // into frame.primitives
-    std::vector<glm::dvec3> points;   // the centre line, world space
-    double radius;                    // world units
+    const char* name;  // "arrow", "line", "point", "arc"
+    std::size_t index;  // into frame.primitives
+    std::vector<glm::dvec3> points;  // the centre line, world space
+    double radius;  // world units
     double opacity;
-    const ArrowPrim* arrow = nullptr; // set for arrows (the end-on check reads it)
+    const ArrowPrim* arrow = nullptr;  // set for arrows (the end-on check reads it)
     std::vector<glm::dvec2> samples;  // the visible centre line on a width x height screen
 };
 

@@ -41,8 +41,9 @@ void checkPieces(const DrawList& frame) {
         if (const auto* cone = std::get_if<ConeSurfacePrim>(&p)) sweep = cone->sweepRad;
         const double segments = MeshBuilder::sweepSegments(sweep);
         if (segments > WorkLimits::kSegmentsPerSweep)
-            over(where(), std::string("the ") + shape + "'s angle of " + num(sweep) + " rad needs " + count(segments) + " segments; the limit is " +
-                              count(WorkLimits::kSegmentsPerSweep) + " per arc or cone (91 turns)");
+            over(where(), std::string("the ") + shape + "'s angle of " + num(sweep) + " rad needs " + count(segments) +
+                              " segments; the limit is " + count(WorkLimits::kSegmentsPerSweep) +
+                              " per arc or cone (91 turns)");
         if (const auto* line = std::get_if<SegmentPrim>(&p)) {
             const double dashes = MeshBuilder::dashCount(*line);
             if (dashes > WorkLimits::kDashesPerLine)
@@ -84,7 +85,8 @@ std::vector<TextItem> textItems(const DrawList& frame, int height) {
     const double scale = height / 720.0;
     std::vector<TextItem> out;
     for (std::size_t i = 0; i < frame.labels.size(); ++i)
-        out.push_back({&frame.labels[i].markup, frame.labels[i].sizePx * scale, labelHaloPx(height), DrawnItem::Label, i});
+        out.push_back(
+            {&frame.labels[i].markup, frame.labels[i].sizePx * scale, labelHaloPx(height), DrawnItem::Label, i});
     for (std::size_t i = 0; i < frame.texts.size(); ++i)
         out.push_back({&frame.texts[i].markup, frame.texts[i].sizePx * scale, textHaloPx(height), DrawnItem::Text, i});
     return out;
@@ -152,7 +154,8 @@ void checkTotalWork(int width, int height, long long frames) {
     }
 }
 
-std::size_t checkFrameBudget(const DrawList& frame, const RenderSettings& settings, const text::Typesetter* typesetter) {
+std::size_t checkFrameBudget(const DrawList& frame, const RenderSettings& settings,
+                             const text::Typesetter* typesetter) {
     checkPieces(frame);
     const double triangles = checkTriangles(frame);
     checkText(frame, settings.width, settings.height, typesetter);

@@ -14,11 +14,11 @@ namespace cgem::render {
 struct RenderSettings;
 
 struct WorkLimits {
-    static constexpr double kSegmentsPerSweep = 16384;      // one arc or cone: 91 turns
+    static constexpr double kSegmentsPerSweep = 16384;  // one arc or cone: 91 turns
     static constexpr double kDashesPerLine = 16384;
-    static constexpr double kTrianglesPerFrame = 1 << 21;   // about 150 MB of vertices
+    static constexpr double kTrianglesPerFrame = 1 << 21;  // about 150 MB of vertices
     static constexpr double kTextPixelsPerFrame = 1 << 26;  // every text's bitmap, halo margin included
-    static constexpr double kHaloWorkPerFrame = 1 << 30;    // pixel visits of the halos' dilation
+    static constexpr double kHaloWorkPerFrame = 1 << 30;  // pixel visits of the halos' dilation
     static constexpr double kFrameBufferBytes = 2.0 * (1 << 30);  // GL buffers, readback and image
     // Pixels of every frame of one render, summed: an hour of 3840x2160 at
     // 60 fps (1.8e12), which is already half a day of drawing and encoding

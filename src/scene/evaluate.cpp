@@ -20,9 +20,12 @@ namespace {
 
 std::string describe(const Value& v) {
     char buf[96];
-    if (v.type == ValueType::Scalar) std::snprintf(buf, sizeof buf, "%g", v.scalar);
-    else if (v.type == ValueType::Vector) std::snprintf(buf, sizeof buf, "(%g, %g, %g)", v.vector.x, v.vector.y, v.vector.z);
-    else std::snprintf(buf, sizeof buf, "a matrix with a non-finite entry");
+    if (v.type == ValueType::Scalar)
+        std::snprintf(buf, sizeof buf, "%g", v.scalar);
+    else if (v.type == ValueType::Vector)
+        std::snprintf(buf, sizeof buf, "(%g, %g, %g)", v.vector.x, v.vector.y, v.vector.z);
+    else
+        std::snprintf(buf, sizeof buf, "a matrix with a non-finite entry");
     return buf;
 }
 
@@ -66,8 +69,8 @@ TrackSegment segmentAt(const std::vector<Keyframe>& keys, double t) {
     if (t <= keys.front().timeSec) return {&keys.front(), &keys.front(), 0.0};
     if (t >= keys.back().timeSec) return {&keys.back(), &keys.back(), 0.0};
     // First key strictly after t; keys are sorted by the loader.
-    auto next = std::upper_bound(keys.begin(), keys.end(), t,
-                                 [](double time, const Keyframe& k) { return time < k.timeSec; });
+    auto next =
+        std::upper_bound(keys.begin(), keys.end(), t, [](double time, const Keyframe& k) { return time < k.timeSec; });
     const Keyframe& b = *next;
     const Keyframe& a = *(next - 1);
     const double span = b.timeSec - a.timeSec;
@@ -193,8 +196,8 @@ EvaluatedView evaluateView(const ViewDef& v, const Environment& env, double t, c
 CameraView evaluateCamera(const CameraDef& cam, const Environment& env, double t, const WarningSink& warn) {
     // The keys around t; before the first and after the last the view holds.
     const auto& keys = cam.keys;
-    auto next = std::upper_bound(keys.begin(), keys.end(), t,
-                                 [](double time, const CameraKey& k) { return time < k.timeSec; });
+    auto next =
+        std::upper_bound(keys.begin(), keys.end(), t, [](double time, const CameraKey& k) { return time < k.timeSec; });
     EvaluatedView view;
     if (next == keys.begin() || next == keys.end()) {
         view = evaluateView((next == keys.end() ? keys.back() : keys.front()).view, env, t, warn);
@@ -228,8 +231,8 @@ CameraView evaluateCamera(const CameraDef& cam, const Environment& env, double t
     out.upHint = frame.up;  // exact: the renderer's lookAt keeps it
     out.fovYDeg = evaluateExpr(cam.fovYRad, env, t, warn).scalar * 180.0 / kPi;
     if (!(out.fovYDeg > 0 && out.fovYDeg < 180))
-        fail(cam.fovYRad.loc, "camera fov must be between 0 and 180 degrees, got " + describe(Value::of(out.fovYDeg)) +
-                                  " degrees");
+        fail(cam.fovYRad.loc,
+             "camera fov must be between 0 and 180 degrees, got " + describe(Value::of(out.fovYDeg)) + " degrees");
     return out;
 }
 
@@ -239,7 +242,10 @@ namespace {
 struct DrawCounts {
     std::size_t primitives, labels, texts, rects, matrices;
     explicit DrawCounts(const DrawList& d)
-        : primitives(d.primitives.size()), labels(d.labels.size()), texts(d.texts.size()), rects(d.rects.size()),
+        : primitives(d.primitives.size()),
+          labels(d.labels.size()),
+          texts(d.texts.size()),
+          rects(d.rects.size()),
           matrices(d.matrices.size()) {}
 };
 
@@ -279,7 +285,13 @@ class FrameBuilder : public Builder {
 public:
     FrameBuilder(DrawList& out, DrawList& frame, const Scene& scene, std::map<double, Environment>& envs,
                  const WarningSink& warn, FrameTally& tally, int depth = 0, const ObjectDef* copier = nullptr)
-        : Builder(out), frame_(frame), scene_(scene), envs_(envs), warn_(warn), tally_(tally), depth_(depth),
+        : Builder(out),
+          frame_(frame),
+          scene_(scene),
+          envs_(envs),
+          warn_(warn),
+          tally_(tally),
+          depth_(depth),
           copier_(copier) {}
 
     void draw(const ObjectDef& def, double t, DrawList& into, double opacityScale) const override {
@@ -291,12 +303,13 @@ public:
         const Environment& env = environmentAt(t);
         const Props props(def, env, t, warn_);
         const DrawCounts before(into);
-        FrameBuilder b(into, frame_, scene_, envs_, warn_, tally_, depth_ + 1, copier_ || !drawsAnother(def) ? copier_ : &def);
+        FrameBuilder b(into, frame_, scene_, envs_, warn_, tally_, depth_ + 1,
+                       copier_ || !drawsAnother(def) ? copier_ : &def);
         def.kind->build(props, b);
         tally_.items += itemsAddedSince(into, before);
         if (&into == &frame_)
-            frame_.drawnBy.push_back(
-                {def.loc.str(), frame_.primitives.size(), frame_.labels.size(), frame_.texts.size(), frame_.matrices.size()});
+            frame_.drawnBy.push_back({def.loc.str(), frame_.primitives.size(), frame_.labels.size(),
+                                      frame_.texts.size(), frame_.matrices.size()});
         if (tally_.items > kMaxDrawnItemsPerFrame) {
             const ObjectDef& blame = copier_ ? *copier_ : def;
             throw InputError(blame.loc.str() + ": error: " + blame.kind->name + " makes the frame draw more than " +

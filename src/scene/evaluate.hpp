@@ -12,8 +12,6 @@
 
 namespace cgem::scene {
 
-
-
 // Easing curve on u in [0, 1], mapping 0 to 0 and 1 to 1.
 double ease(Easing easing, double u);
 

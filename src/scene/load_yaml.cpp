@@ -40,8 +40,8 @@ Scene loadSceneFile(const std::string& path, const WarningSink& warn) {
         text.append(chunk, static_cast<std::size_t>(in.gcount()));
     if (in.bad()) throw InputError(path + ": error: cannot read scene file: " + std::strerror(errno));
     if (text.size() > kMaxSceneFileBytes)
-        throw InputError(path + ": error: scene file is larger than the limit of " + std::to_string(kMaxSceneFileBytes) +
-                         " bytes");
+        throw InputError(path + ": error: scene file is larger than the limit of " +
+                         std::to_string(kMaxSceneFileBytes) + " bytes");
     return loadSceneString(text, path, warn);
 }
 

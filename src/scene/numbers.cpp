@@ -47,8 +47,10 @@ bool parseNumber(const std::string& raw, double& out) {
     if (s.size() >= 2 && s.compare(s.size() - 2, 2, "pi") == 0) {
         factor = kPi;
         s = trim(s.substr(0, s.size() - 2));
-        if (s.empty() || s == "+") s = "1";
-        else if (s == "-") s = "-1";
+        if (s.empty() || s == "+")
+            s = "1";
+        else if (s == "-")
+            s = "-1";
     }
     double value;
     if (!parseDecimal(s, value)) return false;

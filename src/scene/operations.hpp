@@ -21,15 +21,15 @@ struct Expr;
 enum class OperandForm { Single, List, Fields };
 
 struct OperandSpec {
-    const char* key;     // Single: extra keys after the first (the first is the op's key); Fields: the field
+    const char* key;  // Single: extra keys after the first (the first is the op's key); Fields: the field
     TypeSet accepts;
-    const char* role;    // for messages: "the axis", "the angle"
+    const char* role;  // for messages: "the axis", "the angle"
     bool unitAxis = false;  // a vector used as an axis: checked unit (normalized with a warning)
 };
 
 enum class ResultRule {
-    Fixed,          // always `resultType`
-    SameAsFirst,    // the first operand's type (add, scale, ...)
+    Fixed,  // always `resultType`
+    SameAsFirst,  // the first operand's type (add, scale, ...)
 };
 
 // What an evaluation function gets: the operands' values and where each was written.
@@ -42,7 +42,7 @@ public:
     double number(std::size_t i) const { return values_[i].scalar; }
     const glm::dvec3& vector(std::size_t i) const { return values_[i].vector; }
     const glm::dmat3& matrix(std::size_t i) const { return values_[i].matrix; }
-    [[noreturn]] void fail(const std::string& message) const;             // at the operation
+    [[noreturn]] void fail(const std::string& message) const;  // at the operation
     [[noreturn]] void failAt(std::size_t i, const std::string& message) const;  // at operand i
     void warnAt(std::size_t i, const std::string& message) const;
     const Expr& expr() const { return expr_; }
@@ -61,8 +61,8 @@ struct Operation {
     ResultRule rule = ResultRule::Fixed;
     ValueType resultType = ValueType::Vector;
     bool sameTypes = false;  // every operand has the first one's type (add, subtract)
-    const char* syntax;      // how it is written, for messages and the README
-    const char* meaning;     // what it computes, for the README
+    const char* syntax;  // how it is written, for messages and the README
+    const char* meaning;  // what it computes, for the README
     Value (*evaluate)(const OperandValues& operands);
 };
 

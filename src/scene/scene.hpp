@@ -25,8 +25,8 @@ enum class Easing { Linear, EaseIn, EaseOut, EaseInOut, Cubic, Hold };
 // from the previous one.
 struct Keyframe {
     double timeSec = 0;
-    double value = 0;         // a number track's value
-    glm::dvec3 vector{0};     // a vector track's value
+    double value = 0;  // a number track's value
+    glm::dvec3 vector{0};  // a vector track's value
     Easing easing = Easing::EaseInOut;
     SourceLoc loc;
 };
@@ -38,12 +38,12 @@ struct Expr {
     Kind kind = Kind::Number;
     double number = 0;
     glm::dvec3 vector{0};
-    glm::dmat3 matrix{1.0};       // Kind::Matrix: a literal, rows as written
-    std::string ref;              // Kind::Ref: the named value
+    glm::dmat3 matrix{1.0};  // Kind::Matrix: a literal, rows as written
+    std::string ref;  // Kind::Ref: the named value
     const Operation* op = nullptr;  // Kind::Op: its row in the operation table (scene/operations.hpp)
-    std::vector<Expr> args;       // Kind::Op operands, in the order of the row's operands
-    std::vector<Keyframe> keys;   // Kind::Track, sorted by time
-    bool vectorTrack = false;     // Kind::Track: keys hold vectors (positions; rotations animate an angle)
+    std::vector<Expr> args;  // Kind::Op operands, in the order of the row's operands
+    std::vector<Keyframe> keys;  // Kind::Track, sorted by time
+    bool vectorTrack = false;  // Kind::Track: keys hold vectors (positions; rotations animate an angle)
     SourceLoc loc;
 };
 
@@ -81,10 +81,10 @@ struct TextDef {
 // property's type in its kind's schema (scene/objects/schema.hpp).
 struct PropertyDef {
     bool given = false;
-    Expr expr;                   // Number, Vector, Axis, Matrix
-    std::vector<Expr> exprs;     // Vectors3
+    Expr expr;  // Number, Vector, Axis, Matrix
+    std::vector<Expr> exprs;  // Vectors3
     std::vector<TextDef> texts;  // Text (one), Texts3 (three, or none)
-    Fixed fixed;                 // every other type
+    Fixed fixed;  // every other type
     SourceLoc loc;
 };
 
@@ -107,15 +107,19 @@ struct ObjectDef {
     std::vector<PropertyDef> props;  // one per kind->props entry
     Color color;
     std::vector<Keyframe> colorKeys;  // a colour track (rgb in `vector`); empty: `color` throughout
-    Expr opacity;                     // Kind::Number with the kind's default unless given
+    Expr opacity;  // Kind::Number with the kind's default unless given
     Timeline show;
     std::vector<ObjectDef> children;  // a group's objects
     SourceLoc loc;
 
     template <class T>
-    const PropertyDef& operator[](Prop<T> p) const { return props[p.index]; }
+    const PropertyDef& operator[](Prop<T> p) const {
+        return props[p.index];
+    }
     template <class T>
-    bool given(Prop<T> p) const { return props[p.index].given; }
+    bool given(Prop<T> p) const {
+        return props[p.index].given;
+    }
 };
 
 // One camera view, as the scene describes it; its expressions are evaluated at
@@ -123,16 +127,16 @@ struct ObjectDef {
 struct ViewDef {
     enum class Kind { Orbit, LookAlong, LookAt };
     Kind kind = Kind::Orbit;
-    Expr azimuthRad;    // orbit: about the pole, from the reference direction
+    Expr azimuthRad;  // orbit: about the pole, from the reference direction
     Expr elevationRad;  // orbit: above the plane perpendicular to the pole
-    Expr about;         // orbit: the pole (z unless given)
+    Expr about;  // orbit: the pole (z unless given)
     bool aboutGiven = false;
-    Expr along;         // look along: the axis seen end-on, pointing at the viewer
-    Expr right;         // look along: this vector's perpendicular part points right
-    Expr eye;           // look at: where the camera is...
-    Expr up;            // ...and which way is up (z unless given)
-    Expr distance;      // orbit, look along: from the target
-    Expr target;        // vector
+    Expr along;  // look along: the axis seen end-on, pointing at the viewer
+    Expr right;  // look along: this vector's perpendicular part points right
+    Expr eye;  // look at: where the camera is...
+    Expr up;  // ...and which way is up (z unless given)
+    Expr distance;  // orbit, look along: from the target
+    Expr target;  // vector
     SourceLoc loc;
 };
 
@@ -142,13 +146,13 @@ struct CameraKey {
     double timeSec = 0;
     ViewDef view;
     Easing easing = Easing::EaseInOut;  // shapes the move arriving at this key
-    bool level = false;                 // the move arriving here keeps the horizon level (no roll)
+    bool level = false;  // the move arriving here keeps the horizon level (no roll)
     SourceLoc loc;
 };
 
 struct CameraDef {
     std::vector<CameraKey> keys;  // at least one, sorted by time
-    Expr fovYRad;                 // vertical field of view
+    Expr fovYRad;  // vertical field of view
 };
 
 struct Settings {

@@ -60,7 +60,9 @@ std::string fillTemplate(const std::string& text, const std::vector<Value>& valu
     for (std::size_t i = 0; i < fields.size(); ++i) {
         const Value& v = values.at(i);
         auto number = [&](double x) { return formatNumber(x, fields[i], defaultDecimals); };
-        auto triple = [&](const glm::dvec3& x) { return "(" + number(x.x) + ", " + number(x.y) + ", " + number(x.z) + ")"; };
+        auto triple = [&](const glm::dvec3& x) {
+            return "(" + number(x.x) + ", " + number(x.y) + ", " + number(x.z) + ")";
+        };
         out.append(text, copied, fields[i].begin - copied);
         switch (v.type) {
             case ValueType::Scalar: out += number(v.scalar); break;

@@ -29,7 +29,8 @@ using Environment = std::map<std::string, Value>;
 inline bool isFinite(const Value& v) {
     switch (v.type) {
         case ValueType::Scalar: return std::isfinite(v.scalar);
-        case ValueType::Vector: return std::isfinite(v.vector.x) && std::isfinite(v.vector.y) && std::isfinite(v.vector.z);
+        case ValueType::Vector:
+            return std::isfinite(v.vector.x) && std::isfinite(v.vector.y) && std::isfinite(v.vector.z);
         case ValueType::Matrix:
             for (int c = 0; c < 3; ++c)
                 for (int r = 0; r < 3; ++r)

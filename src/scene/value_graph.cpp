@@ -79,8 +79,8 @@ private:
             collectRefs(e, refs);
             for (const Expr* r : refs)
                 if (!index.count(r->ref) && !builtinValues().count(r->ref))
-                    error(r->loc, "'" + r->ref + "' is not defined" + didYouMean(r->ref, known) +
-                                      " (define it under values:)");
+                    error(r->loc,
+                          "'" + r->ref + "' is not defined" + didYouMean(r->ref, known) + " (define it under values:)");
         };
         for (const auto& v : scene_.values) checkDefined(v.expr);
         for (const TypedExpr& t : exprs_) checkDefined(*t.expr);
@@ -172,10 +172,13 @@ private:
     void expect(const Expr& e, ValueType want, const std::string& what) {
         const auto t = typeOf(e);
         if (t && *t != want) {
-            std::string msg = what + " must be a " + (want == ValueType::Vector ? std::string("vector [x, y, z]")
-                                                                                  : std::string(typeName(want)));
-            if (e.kind == Expr::Kind::Ref) msg += ", but '" + e.ref + "' is a " + typeName(*t);
-            else msg += std::string(", got a ") + typeName(*t);
+            std::string msg =
+                what + " must be a " +
+                (want == ValueType::Vector ? std::string("vector [x, y, z]") : std::string(typeName(want)));
+            if (e.kind == Expr::Kind::Ref)
+                msg += ", but '" + e.ref + "' is a " + typeName(*t);
+            else
+                msg += std::string(", got a ") + typeName(*t);
             error(e.loc, msg);
         }
     }
@@ -188,8 +191,10 @@ private:
             types_[v.name] = t;
         }
         for (const TypedExpr& t : exprs_) {
-            if (t.type) expect(*t.expr, *t.type, t.what);
-            else typeOf(*t.expr);
+            if (t.type)
+                expect(*t.expr, *t.type, t.what);
+            else
+                typeOf(*t.expr);
         }
     }
 };

@@ -29,7 +29,8 @@ ImageRGBA8 fitToCell(const ImageRGBA8& image, int cellWidth) {
 
 ImageRGBA8 composeSheet(const std::vector<SheetItem>& items, const SheetLayout& k, const text::Typesetter& typesetter) {
     if (items.empty()) throw InputError("a contact sheet needs at least one picture");
-    if (k.columns < 1 || k.columns > 16) throw InputError("a contact sheet has 1..16 columns, got " + std::to_string(k.columns));
+    if (k.columns < 1 || k.columns > 16)
+        throw InputError("a contact sheet has 1..16 columns, got " + std::to_string(k.columns));
     if (k.cellWidth < 16 || k.cellWidth > 4096)
         throw InputError("a contact sheet's cells are 16..4096 pixels wide, got " + std::to_string(k.cellWidth));
     const int columns = std::min<int>(k.columns, static_cast<int>(items.size()));
@@ -65,7 +66,8 @@ ImageRGBA8 composeSheet(const std::vector<SheetItem>& items, const SheetLayout& 
         paste(out, resample(item.image, k.cellWidth, h), left, top);
         // The caption, centred under the picture on the row's common line, set as plain text.
         const int pictureRowH = rowHeights[static_cast<std::size_t>(row)] - captionH;
-        const std::vector<text::Run> runs{{text::decodeUtf8(item.caption), text::Style::Regular, text::Shift::Baseline}};
+        const std::vector<text::Run> runs{
+            {text::decodeUtf8(item.caption), text::Style::Regular, text::Shift::Baseline}};
         const text::TextBitmap caption = typesetter.layout(runs, k.captionPx, 2);
         const int cx = left + (k.cellWidth - caption.width) / 2;
         const int cy = top + pictureRowH + (captionH - caption.height) / 2;

@@ -19,8 +19,8 @@ struct SheetItem {
 struct SheetLayout {
     int columns = 4;
     int cellWidth = 480;  // every picture is scaled to this width, keeping its aspect
-    int gap = 24;         // between cells and around the sheet, pixels
-    int captionPx = 22;   // caption em size
+    int gap = 24;  // between cells and around the sheet, pixels
+    int captionPx = 22;  // caption em size
     Color background{1, 1, 1};
     Color ink{0.15f, 0.15f, 0.15f};
 };

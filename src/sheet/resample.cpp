@@ -17,7 +17,8 @@ constexpr double kPi = 3.14159265358979323846;
 double blackmanHarris(double x) {
     if (x <= -1 || x >= 1) return 0;
     const double u = (x + 1) * 0.5;
-    return 0.35875 - 0.48829 * std::cos(2 * kPi * u) + 0.14128 * std::cos(4 * kPi * u) - 0.01168 * std::cos(6 * kPi * u);
+    return 0.35875 - 0.48829 * std::cos(2 * kPi * u) + 0.14128 * std::cos(4 * kPi * u) -
+           0.01168 * std::cos(6 * kPi * u);
 }
 
 // Lanczos, three lobes: sinc(x) sinc(x / 3) over [-3, 3].

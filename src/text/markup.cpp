@@ -40,7 +40,8 @@ std::vector<Run> parseMarkup(const std::string& markup) {
     auto emit = [&](char32_t c, Shift shift) {
         // Greek in mathematics is italic unless bold.
         const Style style = styleOf(bold, italic || (!bold && isLowerGreek(c)));
-        if (runs.empty() || runs.back().style != style || runs.back().shift != shift) runs.push_back({{}, style, shift});
+        if (runs.empty() || runs.back().style != style || runs.back().shift != shift)
+            runs.push_back({{}, style, shift});
         runs.back().text.push_back(c);
     };
     auto fail = [&](const std::string& why) { throw InputError("label \"" + markup + "\": " + why); };
@@ -59,7 +60,8 @@ std::vector<Run> parseMarkup(const std::string& markup) {
             }
         } else if (c == U'_' || c == U'^') {
             const Shift shift = c == U'_' ? Shift::Subscript : Shift::Superscript;
-            if (i + 1 >= in.size()) fail(std::string("ends with '") + (c == U'_' ? "_" : "^") + "' and nothing to shift");
+            if (i + 1 >= in.size())
+                fail(std::string("ends with '") + (c == U'_' ? "_" : "^") + "' and nothing to shift");
             if (in[i + 1] == U'{' || in[i + 1] == U'*') {
                 // A {group}, or a *styled* or **styled** run, all shifted.
                 const bool group = in[i + 1] == U'{';
@@ -67,7 +69,8 @@ std::vector<Run> parseMarkup(const std::string& markup) {
                 const std::u32string closer = group ? U"}" : std::u32string(marks, U'*');
                 const size_t open = i + 1 + (group ? 1 : marks);
                 const size_t close = in.find(closer, open);
-                if (close == std::u32string::npos) fail(group ? "unclosed '{'" : "unclosed '*' after a sub/superscript mark");
+                if (close == std::u32string::npos)
+                    fail(group ? "unclosed '{'" : "unclosed '*' after a sub/superscript mark");
                 if (!group) (marks == 2 ? bold : italic) = !(marks == 2 ? bold : italic);
                 for (size_t k = open; k < close; ++k) {
                     if (group && in[k] == U'*' && k + 1 < close && in[k + 1] == U'*') {

@@ -17,8 +17,8 @@ namespace cgem::text {
 
 namespace {
 
-constexpr double kScriptScale = 0.7;       // sub/superscripts, relative to the em
-constexpr double kSubscriptDrop = 0.22;    // em below the baseline
+constexpr double kScriptScale = 0.7;  // sub/superscripts, relative to the em
+constexpr double kSubscriptDrop = 0.22;  // em below the baseline
 constexpr double kSuperscriptRise = 0.42;  // em above the baseline
 
 std::string ftError(FT_Error e) {
@@ -69,7 +69,8 @@ FontPaths Typesetter::defaultFonts() {
                  dir + "STIXGeneral-BoldItalic.otf"}};
     for (const auto& f : p.byStyle)
         if (!std::filesystem::exists(f))
-            throw RuntimeError("label font " + f + " is missing (install Debian's fonts-stix: scripts/install-deps.sh)");
+            throw RuntimeError("label font " + f +
+                               " is missing (install Debian's fonts-stix: scripts/install-deps.sh)");
     return p;
 }
 
@@ -124,7 +125,7 @@ TextBitmap Typesetter::layoutUncached(const std::vector<Run>& runs, double sizeP
     FT_Face previousFace = nullptr;
     for (const Run& run : runs) {
         const double scale = run.shift == Shift::Baseline ? 1.0 : kScriptScale;
-        const double shiftEm = run.shift == Shift::Subscript ? -kSubscriptDrop
+        const double shiftEm = run.shift == Shift::Subscript     ? -kSubscriptDrop
                                : run.shift == Shift::Superscript ? kSuperscriptRise
                                                                  : 0.0;
         const int px = std::max(1, static_cast<int>(std::lround(sizePx * scale)));
@@ -154,7 +155,8 @@ TextBitmap Typesetter::layoutUncached(const std::vector<Run>& runs, double sizeP
             pg.h = static_cast<int>(g->bitmap.rows);
             pg.pixels.resize(static_cast<size_t>(pg.w) * pg.h);
             for (int r = 0; r < pg.h; ++r)
-                std::copy_n(g->bitmap.buffer + r * g->bitmap.pitch, pg.w, pg.pixels.data() + static_cast<size_t>(r) * pg.w);
+                std::copy_n(g->bitmap.buffer + r * g->bitmap.pitch, pg.w,
+                            pg.pixels.data() + static_cast<size_t>(r) * pg.w);
             glyphs.push_back(std::move(pg));
             pen += g->advance.x / 64.0;
             previous = index;
@@ -162,7 +164,8 @@ TextBitmap Typesetter::layoutUncached(const std::vector<Run>& runs, double sizeP
         }
     }
     // Bounds of all glyphs, and at least the em box, so empty labels still work.
-    int minX = 0, maxX = static_cast<int>(std::ceil(pen)), minY = -static_cast<int>(std::lround(0.7 * sizePx)), maxY = 0;
+    int minX = 0, maxX = static_cast<int>(std::ceil(pen)), minY = -static_cast<int>(std::lround(0.7 * sizePx)),
+        maxY = 0;
     for (const auto& g : glyphs) {
         minX = std::min(minX, g.x);
         maxX = std::max(maxX, g.x + g.w);
@@ -178,7 +181,8 @@ TextBitmap Typesetter::layoutUncached(const std::vector<Run>& runs, double sizeP
     for (const auto& g : glyphs)
         for (int r = 0; r < g.h; ++r)
             for (int c = 0; c < g.w; ++c) {
-                auto& dst = out.coverage[static_cast<size_t>(out.baselineY + g.y + r) * out.width + out.originX + g.x + c];
+                auto& dst =
+                    out.coverage[static_cast<size_t>(out.baselineY + g.y + r) * out.width + out.originX + g.x + c];
                 dst = std::max(dst, g.pixels[static_cast<size_t>(r) * g.w + c]);
             }
     return out;
@@ -188,7 +192,7 @@ Typesetter::Extent Typesetter::bound(const std::vector<Run>& runs, double sizePx
     double width = 0, above = 0.7 * sizePx, below = 0, overhang = 0;
     for (const Run& run : runs) {
         const double scale = run.shift == Shift::Baseline ? 1.0 : kScriptScale;
-        const double shiftEm = run.shift == Shift::Subscript ? -kSubscriptDrop
+        const double shiftEm = run.shift == Shift::Subscript     ? -kSubscriptDrop
                                : run.shift == Shift::Superscript ? kSuperscriptRise
                                                                  : 0.0;
         const double px = std::max(1.0, std::round(sizePx * scale));

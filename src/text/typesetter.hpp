@@ -18,7 +18,7 @@ namespace cgem::text {
 struct TextBitmap {
     int width = 0;
     int height = 0;
-    int originX = 0;    // pixel column of the pen's start
+    int originX = 0;  // pixel column of the pen's start
     int baselineY = 0;  // pixel row of the baseline
     std::vector<std::uint8_t> coverage;
     // The coverage dilated by a disc of haloRadius (dilateByDisc over the

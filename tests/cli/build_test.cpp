@@ -2,11 +2,11 @@
 // what it skips and why, the manifest, --check, and a restored cache; and its
 // parts on their own: the gallery page's markup and the job runner's -j.
 #include "build/gallery.hpp"
-#include "core/atomic_file.hpp"
-#include "core/error.hpp"
 #include "build/job_runner.hpp"
 #include "build/manifest.hpp"
 #include "build/sha256.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
 #include "video_test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -22,9 +22,9 @@
 #include <set>
 #include <sstream>
 #include <string>
-#include <tuple>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <tuple>
 #include <unistd.h>
 
 namespace {
@@ -66,7 +66,8 @@ protected:
     BuildRun build(const std::string& args = "", const fs::path& in = {}) {
         const fs::path where = in.empty() ? dir_ : in;
         const std::string jobs = args.find("-j ") == std::string::npos ? " -j 2" : "";  // two unless the test says
-        const std::string command = "cd '" + where.string() + "' && " + CGEM_BINARY + " build" + jobs + " " + args + " 2>&1";
+        const std::string command =
+            "cd '" + where.string() + "' && " + CGEM_BINARY + " build" + jobs + " " + args + " 2>&1";
         BuildRun r;
         FILE* pipe = ::popen(command.c_str(), "r");
         char buf[4096];
@@ -94,8 +95,10 @@ protected:
 };
 
 // What the build makes of the three scenes (the page, index.html, is listed apart).
-const std::set<std::string> kAll = {"contact-sheet.png", "figures/figure-still.png", "posters/spin.png", "posters/turn.png",
-                                    "spin.mp4", "spin.webm", "turn.mp4", "turn.webm"};
+const std::set<std::string> kAll = {"contact-sheet.png", "figures/figure-still.png",
+                                    "posters/spin.png",  "posters/turn.png",
+                                    "spin.mp4",          "spin.webm",
+                                    "turn.mp4",          "turn.webm"};
 
 TEST_F(Build, RendersEverythingOnceThenNothing) {
     const BuildRun first = build();
@@ -187,13 +190,20 @@ TEST_F(Build, FiguresAndPostersAreDrawnTogetherButOnlyWhereTheyChanged) {
     EXPECT_EQ(fs::last_write_time(dir_ / "out/posters/turn.png"), turnPosterTime);
     // The figure as `still --aa msaa` draws it, and the poster as `still --time` of the middle frame.
     const std::string cgem = CGEM_BINARY, d = dir_.string();
-    ASSERT_EQ(std::system((cgem + " still '" + d + "/scenes/figure-still.yaml' --aa msaa -o '" + d + "/f.png' 2>/dev/null").c_str()), 0);
+    ASSERT_EQ(
+        std::system(
+            (cgem + " still '" + d + "/scenes/figure-still.yaml' --aa msaa -o '" + d + "/f.png' 2>/dev/null").c_str()),
+        0);
     EXPECT_EQ(bytesOf("f.png"), bytesOf("out/figures/figure-still.png"));
     const cgem::build::Manifest m = cgem::build::readManifest(dir_ / "out/manifest.json");
     ASSERT_NE(m.find("spin.mp4"), nullptr);
     char middle[40];
-    std::snprintf(middle, sizeof middle, "%.17g", static_cast<double>(m.find("spin.mp4")->frames / 2) / m.find("spin.mp4")->fps);
-    ASSERT_EQ(std::system((cgem + " still '" + d + "/scenes/spin.yaml' --time " + middle + " -o '" + d + "/p.png' 2>/dev/null").c_str()), 0);
+    std::snprintf(middle, sizeof middle, "%.17g",
+                  static_cast<double>(m.find("spin.mp4")->frames / 2) / m.find("spin.mp4")->fps);
+    ASSERT_EQ(std::system(
+                  (cgem + " still '" + d + "/scenes/spin.yaml' --time " + middle + " -o '" + d + "/p.png' 2>/dev/null")
+                      .c_str()),
+              0);
     EXPECT_EQ(bytesOf("p.png"), bytesOf("out/posters/spin.png"));
     EXPECT_EQ(build("--check").code, 0);
 }
@@ -275,8 +285,12 @@ TEST_F(Build, CaptionsGoBesideTheVideoAndIntoTheManifest) {
     write("scenes/spin.yaml", scene);
     const BuildRun r = build();
     ASSERT_EQ(r.code, 0) << r.out;
-    EXPECT_EQ(bytesOf("out/c.vtt"),
-              "WEBVTT\n\n1\n00:00:00.000 --> 00:00:00.200\nfirst\n\n2\n00:00:00.300 --> 00:00:00.500\nat 58.3°\n");  // theta eases: 90° x smoothstep(0.6)
+    EXPECT_EQ(
+        bytesOf("out/c.vtt"),
+        "WEBVTT\n\n1\n00:00:00.000 --> 00:00:00.200\nfirst\n\n2\n00:00:00.300 --> 00:00:00.500\nat 58.3°\n");  // theta
+                                                                                                               // eases:
+                                                                                                               // 90° x
+                                                                                                               // smoothstep(0.6)
     const cgem::build::Manifest m = cgem::build::readManifest(dir_ / "out/manifest.json");
     const cgem::build::ManifestEntry* vtt = m.find("c.vtt");
     ASSERT_NE(vtt, nullptr);
@@ -311,7 +325,8 @@ TEST_F(Build, ABrokenSceneStopsTheBuildBeforeAnyRender) {
 TEST_F(Build, AFailedRenderKeepsTheRestAndSaysSo) {
     ASSERT_EQ(build().code, 0);
     // Loads fine, fails to render: a size the codec refuses.
-    write("scenes/turn.yaml", sceneText("blue", "[out/turn.avi]").replace(sceneText("blue", "[out/turn.avi]").find("[64, 48]"), 8, "[66, 48]"));
+    write("scenes/turn.yaml", sceneText("blue", "[out/turn.avi]")
+                                  .replace(sceneText("blue", "[out/turn.avi]").find("[64, 48]"), 8, "[66, 48]"));
     write("scenes/spin.yaml", sceneText("orange"));
     const BuildRun r = build();
     EXPECT_EQ(r.code, 1) << r.out;
@@ -359,10 +374,11 @@ TEST_F(Build, TemporariesAKilledRenderLeftAreReportedThenRemoved) {
     std::string longer = sceneText("red");
     longer.replace(longer.find("duration: 0.5"), 13, "duration: 600");
     write("scenes/long.yaml", longer);
-    const std::string kill = "cd '" + dir_.string() + "' && { " + CGEM_BINARY +
-                             " render scenes/long.yaml -o out/spin.mp4 2>/dev/null & pid=$!; "
-                             "for i in $(seq 200); do ls -a out | grep -q '^[.]spin[.]tmp-' && break; sleep 0.05; done; "
-                             "kill -9 $pid; wait $pid 2>/dev/null; touch -d '1 minute ago' out/.spin.tmp-*; }";
+    const std::string kill =
+        "cd '" + dir_.string() + "' && { " + CGEM_BINARY +
+        " render scenes/long.yaml -o out/spin.mp4 2>/dev/null & pid=$!; "
+        "for i in $(seq 200); do ls -a out | grep -q '^[.]spin[.]tmp-' && break; sleep 0.05; done; "
+        "kill -9 $pid; wait $pid 2>/dev/null; touch -d '1 minute ago' out/.spin.tmp-*; }";
     ASSERT_EQ(std::system(kill.c_str()), 0);
     fs::remove(dir_ / "scenes/long.yaml");
     std::vector<fs::path> left;
@@ -418,7 +434,8 @@ TEST_F(Build, FrameOptionsReachEveryJobAndChangeTheKeys) {
     const BuildRun fps = build("--fps 20");
     ASSERT_EQ(fps.code, 0) << fps.out;
     std::map<std::string, std::string> v = verdicts(fps.out);
-    for (const char* video : {"spin.mp4", "spin.webm", "turn.mp4", "posters/spin.png"}) EXPECT_EQ(v[video], "render") << video;
+    for (const char* video : {"spin.mp4", "spin.webm", "turn.mp4", "posters/spin.png"})
+        EXPECT_EQ(v[video], "render") << video;
     EXPECT_EQ(v["figures/figure-still.png"], "unchanged") << fps.out;  // a figure has no frame rate
     EXPECT_EQ(cgem::encode::test::decodeVideo(dir_ / "out/spin.mp4").frames.size(), 10u);
     EXPECT_EQ(cgem::build::readManifest(dir_ / "out/manifest.json").find("spin.mp4")->fps, 20);
@@ -434,11 +451,15 @@ TEST_F(Build, FrameOptionsReachEveryJobAndChangeTheKeys) {
 // folder's lock (here the test holds it), and says so.
 TEST_F(Build, ABuildWaitsForAnotherIntoTheSameFolder) {
     fs::create_directories(dir_ / "out");
-    const std::string script = "cd '" + dir_.string() + "' || exit; exec 9>out/.cgem-build.lock; flock 9 || exit; "
-                               "{ " + std::string(CGEM_BINARY) + " build scenes/spin.yaml -j 2 >log.txt 2>&1 9>&-; "
-                               "echo $? >rc.txt; } & sleep 2; "
-                               "if [ -e rc.txt ]; then echo early; fi; grep -c 'waiting for another cgem build' log.txt; "
-                               "flock -u 9; exec 9>&-; wait; cat rc.txt";
+    const std::string script =
+        "cd '" + dir_.string() +
+        "' || exit; exec 9>out/.cgem-build.lock; flock 9 || exit; "
+        "{ " +
+        std::string(CGEM_BINARY) +
+        " build scenes/spin.yaml -j 2 >log.txt 2>&1 9>&-; "
+        "echo $? >rc.txt; } & sleep 2; "
+        "if [ -e rc.txt ]; then echo early; fi; grep -c 'waiting for another cgem build' log.txt; "
+        "flock -u 9; exec 9>&-; wait; cat rc.txt";
     FILE* p = ::popen(("bash -c \"" + script + "\"").c_str(), "r");
     std::string got;
     char buf[256];
@@ -454,8 +475,8 @@ TEST_F(Build, TwoBuildsAtOnceLeaveAManifestThatMatchesTheFiles) {
     fs::remove(dir_ / "scenes/turn.yaml");
     fs::remove(dir_ / "scenes/figure-still.yaml");
     const std::string cgem = CGEM_BINARY;
-    const std::string script = "cd '" + dir_.string() + "' && { " + cgem + " build --size 160x120 >a.txt 2>&1 & " + cgem +
-                               " build --size 320x240 >b.txt 2>&1 & wait; }";
+    const std::string script = "cd '" + dir_.string() + "' && { " + cgem + " build --size 160x120 >a.txt 2>&1 & " +
+                               cgem + " build --size 320x240 >b.txt 2>&1 & wait; }";
     ASSERT_EQ(std::system(("bash -c \"" + script + "\"").c_str()), 0);
     const BuildRun check = build("--check");
     EXPECT_EQ(check.code, 0) << check.out << bytesOf("a.txt") << bytesOf("b.txt");
@@ -463,8 +484,9 @@ TEST_F(Build, TwoBuildsAtOnceLeaveAManifestThatMatchesTheFiles) {
     const auto* e = m.find("spin.mp4");
     ASSERT_NE(e, nullptr);
     EXPECT_EQ(cgem::encode::test::decodeVideo(dir_ / "out/spin.mp4").width, e->width);
-    EXPECT_EQ(build("--size " + std::to_string(e->width) + "x" + std::to_string(e->height)).out.find("render    spin.mp4"),
-              std::string::npos);
+    EXPECT_EQ(
+        build("--size " + std::to_string(e->width) + "x" + std::to_string(e->height)).out.find("render    spin.mp4"),
+        std::string::npos);
 }
 
 // The manifest is input: a path that leaves the folder, names another host
@@ -472,7 +494,8 @@ TEST_F(Build, TwoBuildsAtOnceLeaveAManifestThatMatchesTheFiles) {
 TEST_F(Build, AManifestNamingFilesOutsideTheFolderIsRefused) {
     ASSERT_EQ(build("scenes/spin.yaml").code, 0);
     const std::string good = bytesOf("out/manifest.json");
-    for (const char* hostile : {"../scenes/spin.yaml", "/etc/passwd", "//evil.example/x.mp4", "a/./b.mp4", "x\u0001.mp4"}) {
+    for (const char* hostile :
+         {"../scenes/spin.yaml", "/etc/passwd", "//evil.example/x.mp4", "a/./b.mp4", "x\u0001.mp4"}) {
         SCOPED_TRACE(hostile);
         std::string text = good;
         const std::string from = "\"path\": \"spin.mp4\"";
@@ -491,7 +514,8 @@ TEST_F(Build, AManifestNamingFilesOutsideTheFolderIsRefused) {
     write("out/manifest.json", good);
     fs::remove(dir_ / "out/spin.mp4");
     ASSERT_EQ(::mkfifo((dir_ / "out/spin.mp4").c_str(), 0644), 0);
-    const std::string timed = "cd '" + dir_.string() + "' && timeout 20 " + std::string(CGEM_BINARY) + " build --check 2>&1";
+    const std::string timed =
+        "cd '" + dir_.string() + "' && timeout 20 " + std::string(CGEM_BINARY) + " build --check 2>&1";
     FILE* p = ::popen(timed.c_str(), "r");
     std::string got;
     char buf[512];
@@ -534,7 +558,8 @@ TEST_F(Build, AnOutputAScenesNoLongerMakesLeavesTheManifest) {
     write("scenes/spin.yaml", sceneText("red", "[out/spun.mp4]"));
     const BuildRun moved = build();
     ASSERT_EQ(moved.code, 0) << moved.out;
-    EXPECT_NE(moved.out.find("dropped   spin.mp4 (../scenes/spin.yaml no longer makes it)"), std::string::npos) << moved.out;
+    EXPECT_NE(moved.out.find("dropped   spin.mp4 (../scenes/spin.yaml no longer makes it)"), std::string::npos)
+        << moved.out;
     const cgem::build::Manifest m = cgem::build::readManifest(dir_ / "out/manifest.json");
     EXPECT_EQ(m.find("spin.mp4"), nullptr);
     EXPECT_NE(m.find("spun.mp4"), nullptr);
@@ -565,7 +590,8 @@ TEST_F(Build, AnOutputOutsideTheFolderIsRefused) {
     write("scenes/spin.yaml", sceneText("red", "[elsewhere/spin.mp4]"));
     const BuildRun r = build();
     EXPECT_EQ(r.code, 2) << r.out;
-    EXPECT_NE(r.out.find("cgem build writes inside out only; output elsewhere/spin.mp4 is not in it"), std::string::npos)
+    EXPECT_NE(r.out.find("cgem build writes inside out only; output elsewhere/spin.mp4 is not in it"),
+              std::string::npos)
         << r.out;
 }
 
@@ -744,10 +770,11 @@ TEST(Gallery, EveryAttributeAndTextIsEscaped) {
     // Each value reads back as what was given (paths percent-encoded first,
     // and linked as files beside the page: "./PATH").
     EXPECT_TRUE(hasTag(tags, "figure", {{"id", "spin" + x + "-figure"}}));
-    EXPECT_TRUE(hasTag(tags, "video", {{"id", "spin" + x},
-                                       {"poster", "./posters/spin" + pct + ".png"},
-                                       {"aria-describedby", "spin" + x + "-alt"},
-                                       {"data-duration", "1.5"}}));
+    EXPECT_TRUE(hasTag(tags, "video",
+                       {{"id", "spin" + x},
+                        {"poster", "./posters/spin" + pct + ".png"},
+                        {"aria-describedby", "spin" + x + "-alt"},
+                        {"data-duration", "1.5"}}));
     EXPECT_TRUE(hasTag(tags, "source", {{"src", "./spin" + pct + ".webm"}, {"type", "video/webm"}}));
     EXPECT_TRUE(hasTag(tags, "source", {{"src", "./spin" + pct + ".mp4"}, {"type", "video/mp4"}}));
     EXPECT_TRUE(hasTag(tags, "track", {{"src", "./spin" + pct + ".vtt"}, {"data-cues", "2"}}));
@@ -762,10 +789,10 @@ TEST(Gallery, EveryAttributeAndTextIsEscaped) {
     EXPECT_TRUE(hasTag(tags, "img", {{"src", "./contact-sheet" + pct + ".png"}, {"alt", "Every scene " + x}}));
     // And the text: every title, alt and label, escaped.
     const std::string e = "&quot;&#39;&lt;&amp;&gt;";
-    for (const std::string& text : {"<title>Lesson " + e + "</title>", "<h1>Lesson " + e + "</h1>", "<h3>Spin " + e + " ",
-                                    ">A red arrow " + e + "</p>", ">MP4 " + e + "</a>", ">AVI set " + e + "</a>",
-                                    "<h3>Figure " + e + "</h3>", "<p>A green arrow " + e + "</p>",
-                                    "<h3>Untold " + e + "</h3>", "<p>Every scene " + e + "</p>"})
+    for (const std::string& text :
+         {"<title>Lesson " + e + "</title>", "<h1>Lesson " + e + "</h1>", "<h3>Spin " + e + " ",
+          ">A red arrow " + e + "</p>", ">MP4 " + e + "</a>", ">AVI set " + e + "</a>", "<h3>Figure " + e + "</h3>",
+          "<p>A green arrow " + e + "</p>", "<h3>Untold " + e + "</h3>", "<p>Every scene " + e + "</p>"})
         EXPECT_NE(html.find(text), std::string::npos) << text;
 }
 
@@ -775,17 +802,22 @@ TEST(Gallery, EveryAttributeAndTextIsEscaped) {
 // each marks itself running, waits, counts the marks, then unmarks itself
 // before it exits (so a job started only after another ended never sees it).
 int mostAtOnce(int parallel, int count) {
-    const fs::path dir = fs::temp_directory_path() / ("cgem_jobs_" + std::to_string(::getpid()) + "_" + std::to_string(parallel));
+    const fs::path dir =
+        fs::temp_directory_path() / ("cgem_jobs_" + std::to_string(::getpid()) + "_" + std::to_string(parallel));
     fs::remove_all(dir);
     fs::create_directories(dir / "running");
-    const std::string script = "touch \"$1/running/$0\"; sleep 0.5; ls \"$1/running\" | wc -l > \"$1/seen.$0\"; rm \"$1/running/$0\"";
+    const std::string script =
+        "touch \"$1/running/$0\"; sleep 0.5; ls \"$1/running\" | wc -l > \"$1/seen.$0\"; rm \"$1/running/$0\"";
     std::vector<cgem::build::Job> jobs;
     for (int i = 0; i < count; ++i) jobs.push_back({{"/bin/sh", "-c", script, std::to_string(i), dir.string()}});
     int stop = -1, done = 0;
-    const auto results = cgem::build::runJobs(jobs, parallel, cgem::build::AfterFailure::Stop, [&](std::size_t, const cgem::build::JobResult& r) {
-        EXPECT_TRUE(r.ok()) << r.exitCode << " " << r.signal;
-        ++done;
-    }, stop);
+    const auto results = cgem::build::runJobs(
+        jobs, parallel, cgem::build::AfterFailure::Stop,
+        [&](std::size_t, const cgem::build::JobResult& r) {
+            EXPECT_TRUE(r.ok()) << r.exitCode << " " << r.signal;
+            ++done;
+        },
+        stop);
     EXPECT_EQ(stop, 0);
     EXPECT_EQ(done, count);
     int most = 0;
@@ -816,7 +848,8 @@ namespace {
 std::vector<bool> startedAfterAFailure(cgem::build::AfterFailure afterFailure) {
     std::vector<cgem::build::Job> jobs = {{{"/bin/false"}}, {{"/bin/true"}}, {{"/bin/true"}}};
     int stop = -1;
-    const auto results = cgem::build::runJobs(jobs, 1, afterFailure, [](std::size_t, const cgem::build::JobResult&) {}, stop);
+    const auto results = cgem::build::runJobs(
+        jobs, 1, afterFailure, [](std::size_t, const cgem::build::JobResult&) {}, stop);
     EXPECT_EQ(stop, 0);
     EXPECT_FALSE(results[0].ok());
     std::vector<bool> started;
@@ -863,11 +896,12 @@ TEST(Manifest, NumbersAndShapesThatAreNotAManifestsAreInputErrors) {
             EXPECT_NE(std::string(e.what()).find("m.json: " + why), std::string::npos) << e.what();
         }
     }
-    for (const std::string& bad : {std::string(R"({"format": "1", "outputs": []})"), std::string(R"({"format": 1.0, "outputs": []})"),
-                                   std::string(R"({"outputs": []})"), std::string(R"({"format": 1, "outputs": [3]})"),
-                                   std::string(R"([1])"), std::string("{\"format\": 1, \"outputs\": [], \"x\": \"\xff\"}"),
-                                   std::string(R"({"format": 1, "outputs": [], "x": 961e638})"),  // found by fuzz_manifest
-                                   R"({"format": 1, "outputs": [)" + entry + "," + entry + "]}"}) {
+    for (const std::string& bad :
+         {std::string(R"({"format": "1", "outputs": []})"), std::string(R"({"format": 1.0, "outputs": []})"),
+          std::string(R"({"outputs": []})"), std::string(R"({"format": 1, "outputs": [3]})"), std::string(R"([1])"),
+          std::string("{\"format\": 1, \"outputs\": [], \"x\": \"\xff\"}"),
+          std::string(R"({"format": 1, "outputs": [], "x": 961e638})"),  // found by fuzz_manifest
+          R"({"format": 1, "outputs": [)" + entry + "," + entry + "]}"}) {
         EXPECT_THROW(parse(bad), cgem::InputError) << bad;
     }
 }

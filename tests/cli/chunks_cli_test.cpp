@@ -40,16 +40,17 @@ TEST(ChunkPlan, CoversEveryFrameOnTheKeyframeGrid) {
         for (const int fps : {10, 24, 30, 60})
             for (const int chunks : {1, 2, 3, 7, 100}) {
                 const auto plan = cgem::cli::planChunks(frames, fps, chunks);
-                SCOPED_TRACE(std::to_string(frames) + " frames at " + std::to_string(fps) + " fps in " + std::to_string(chunks));
+                SCOPED_TRACE(std::to_string(frames) + " frames at " + std::to_string(fps) + " fps in " +
+                             std::to_string(chunks));
                 const long long grid = 2LL * fps, segments = (frames + grid - 1) / grid;
                 ASSERT_EQ(static_cast<long long>(plan.size()), std::min<long long>(chunks, segments));
                 long long next = 0, smallest = frames, largest = 0;
                 for (const FrameRange& r : plan) {
-                    EXPECT_EQ(r.first, next);          // in order, no gap, no overlap
-                    EXPECT_EQ(r.first % grid, 0);      // each starts on a keyframe
+                    EXPECT_EQ(r.first, next);  // in order, no gap, no overlap
+                    EXPECT_EQ(r.first % grid, 0);  // each starts on a keyframe
                     EXPECT_LE(r.first, r.last);
                     next = r.last + 1;
-                    if (r.last + 1 < frames) {        // all but the last: whole segments
+                    if (r.last + 1 < frames) {  // all but the last: whole segments
                         smallest = std::min(smallest, (r.last + 1 - r.first) / grid);
                         largest = std::max(largest, (r.last + 1 - r.first) / grid);
                     }
@@ -66,26 +67,30 @@ TEST(ChunkPlan, TheCommandPrintsRangesAndJson) {
     const fs::path dir = fs::temp_directory_path() / "cgem_plan_test";
     fs::create_directories(dir);
     const std::string scene = (dir / "s.yaml").string();
-    std::ofstream(scene) << "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 7}\nobjects:\n  - arrow: {to: [1, 0, 0]}\n";
+    std::ofstream(scene)
+        << "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 7}\nobjects:\n  - arrow: {to: [1, 0, 0]}\n";
     Result r = run({"plan", scene, "--chunks", "3"});
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.out, "0-19\n20-39\n40-69\n");  // 4 segments of 20 frames (the last 10): 1, 1, 2
     r = run({"plan", scene, "--chunks", "2", "--json", "--fps", "20"});
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("\"frames\": 140, \"fps\": 20, \"keyframe_interval\": 40"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("{\"index\": 1, \"first\": 80, \"last\": 139, \"frames\": \"80-139\"}"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("{\"index\": 1, \"first\": 80, \"last\": 139, \"frames\": \"80-139\"}"), std::string::npos)
+        << r.out;
     fs::remove_all(dir);
 }
 
 class Parts : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("cgem_parts_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        dir_ = fs::temp_directory_path() /
+               ("cgem_parts_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
         fs::remove_all(dir_);
         fs::create_directories(dir_);
-        std::ofstream(path("s.yaml")) << "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 6}\n"
-                                         "values:\n  t: {track: [[0, 0], [6, 300deg]]}\n  v: {rotate: [1, 0, 0], axis: [0, 0, 1], angle: t}\n"
-                                         "objects:\n  - arrow: {to: v, color: red}\n";
+        std::ofstream(path("s.yaml"))
+            << "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 6}\n"
+               "values:\n  t: {track: [[0, 0], [6, 300deg]]}\n  v: {rotate: [1, 0, 0], axis: [0, 0, 1], angle: t}\n"
+               "objects:\n  - arrow: {to: v, color: red}\n";
     }
     void TearDown() override { fs::remove_all(dir_); }
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
@@ -154,7 +159,8 @@ TEST_F(Parts, APartOffTheGridRestartsOnTheWholeRendersGrid) {
                 EXPECT_EQ(std::count(keys.begin(), keys.end(), grid), grid == 0 || grid > last ? 0 : 1) << grid;
             auto fromTheGrid = [&](const std::vector<std::int64_t>& all) {
                 std::vector<std::int64_t> kept;
-                std::copy_if(all.begin(), all.end(), std::back_inserter(kept), [&](std::int64_t f) { return f >= 20 && f <= last; });
+                std::copy_if(all.begin(), all.end(), std::back_inserter(kept),
+                             [&](std::int64_t f) { return f >= 20 && f <= last; });
                 return kept;
             };
             EXPECT_EQ(fromTheGrid(keys), fromTheGrid(whole));
@@ -232,9 +238,12 @@ TEST_F(Parts, JoinsWhatFollowsOnAndRefusesTheRest) {
     refused({a, c}, "starts at frame 40 but the part before it ended at frame 19: a part is missing");
     refused({a, b, b}, "the parts overlap");
     // One frame off either way is refused as well, naming the part.
-    const std::string late = part("21-39", "late.mp4"), to15 = part("0-15", "to15.mp4"), from15 = part("15-39", "from15.mp4");
-    refused({a, late}, "concat: " + late + " starts at frame 21 but the part before it ended at frame 19: a part is missing");
-    refused({to15, from15}, "concat: " + from15 + " starts at frame 15 but the part before it ended at frame 15: the parts overlap");
+    const std::string late = part("21-39", "late.mp4"), to15 = part("0-15", "to15.mp4"),
+                      from15 = part("15-39", "from15.mp4");
+    refused({a, late},
+            "concat: " + late + " starts at frame 21 but the part before it ended at frame 19: a part is missing");
+    refused({to15, from15},
+            "concat: " + from15 + " starts at frame 15 but the part before it ended at frame 15: the parts overlap");
     part("0-19", "a.webm");
     refused({a, path("a.webm")}, "is not a .mp4 file");
     ASSERT_EQ(run({"render", path("s.yaml"), "--frames", "20-39", "--size", "96x64", "-o", path("big.mp4")}).code, 0);
@@ -266,9 +275,12 @@ TEST_F(Parts, PartsSayWhichFramesOfWhatTheyHold) {
     const std::string whole = part("0-59", "whole.avi");
     ASSERT_EQ(run({"concat", a, b, c, "-o", path("abc.avi")}).code, 0);
     EXPECT_EQ(bytes(path("abc.avi")), bytes(whole));
-    refused({a, c}, path("bad.avi"), "concat: " + c + " starts at frame 40 but the part before it ended at frame 19: a part is missing");
-    refused({a, b, b}, path("bad.avi"), "concat: " + b + " starts at frame 20 but the part before it ended at frame 39: the parts overlap");
-    refused({b, a}, path("bad.avi"), "concat: " + a + " starts at frame 0 but the part before it ended at frame 39: the parts overlap");
+    refused({a, c}, path("bad.avi"),
+            "concat: " + c + " starts at frame 40 but the part before it ended at frame 19: a part is missing");
+    refused({a, b, b}, path("bad.avi"),
+            "concat: " + b + " starts at frame 20 but the part before it ended at frame 39: the parts overlap");
+    refused({b, a}, path("bad.avi"),
+            "concat: " + a + " starts at frame 0 but the part before it ended at frame 39: the parts overlap");
 
     // An AVI that does not say (another program's, or an older cgem's).
     {
@@ -284,9 +296,10 @@ TEST_F(Parts, PartsSayWhichFramesOfWhatTheyHold) {
 
     // The same frames of another scene (one colour changed), and of this
     // scene with another option that changes its pictures.
-    std::ofstream(path("t.yaml")) << "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 6}\n"
-                                     "values:\n  t: {track: [[0, 0], [6, 300deg]]}\n  v: {rotate: [1, 0, 0], axis: [0, 0, 1], angle: t}\n"
-                                     "objects:\n  - arrow: {to: v, color: blue}\n";
+    std::ofstream(path("t.yaml"))
+        << "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 6}\n"
+           "values:\n  t: {track: [[0, 0], [6, 300deg]]}\n  v: {rotate: [1, 0, 0], axis: [0, 0, 1], angle: t}\n"
+           "objects:\n  - arrow: {to: v, color: blue}\n";
     for (const char* ext : {".avi", ".mp4", ".webm"}) {
         SCOPED_TRACE(ext);
         const std::string first = part("0-19", std::string("first") + ext);
@@ -304,10 +317,11 @@ TEST_F(Parts, PartsSayWhichFramesOfWhatTheyHold) {
 // box the muxer writes again: two of them, 20 bytes more, until concat
 // dropped the copied one).
 TEST_F(Parts, PartsWithCaptionsJoinIntoTheSingleRenderByteForByte) {
-    std::ofstream(path("c.yaml")) << "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 6}\n"
-                                     "values:\n  t: {track: [[0, 0], [6, 300deg]]}\n  v: {rotate: [1, 0, 0], axis: [0, 0, 1], angle: t}\n"
-                                     "captions:\n  - {at: [0, 2.5], text: \"v turns\"}\n  - {at: [2.5, 6], text: \"and on\"}\n"
-                                     "objects:\n  - arrow: {to: v, color: red}\n";
+    std::ofstream(path("c.yaml"))
+        << "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 6}\n"
+           "values:\n  t: {track: [[0, 0], [6, 300deg]]}\n  v: {rotate: [1, 0, 0], axis: [0, 0, 1], angle: t}\n"
+           "captions:\n  - {at: [0, 2.5], text: \"v turns\"}\n  - {at: [2.5, 6], text: \"and on\"}\n"
+           "objects:\n  - arrow: {to: v, color: red}\n";
     auto bytes = [](const std::string& p) {
         std::ifstream in(p, std::ios::binary);
         return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());

@@ -12,14 +12,14 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <regex>
 #include <sstream>
+#include <sys/wait.h>
 #include <tuple>
+#include <unistd.h>
 #include <utility>
 
 namespace fs = std::filesystem;
@@ -219,7 +219,8 @@ TEST_F(CliTest, EmptyAndOutOfRangeOptionsAreUsageErrors) {
     const std::vector<Case> cases = {
         {{"render", scene, "--frames", "", "-o", path("a.y4m")}, "--frames: expected A-B, e.g. 0-59, got ''"},
         {{"build", scene, "--out", ""}, "--out: expected a folder, e.g. out, got ''"},
-        {{"sheet", scene, "-o", path("s.png"), "--cell-width", "2000000000"}, "--cell-width: Value 2000000000 not in range 16 to 4096"},
+        {{"sheet", scene, "-o", path("s.png"), "--cell-width", "2000000000"},
+         "--cell-width: Value 2000000000 not in range 16 to 4096"},
         {{"sheet", scene, "-o", path("s.png"), "--columns", "0"}, "--columns: Value 0 not in range 1 to 256"},
     };
     for (const Case& c : cases) {
@@ -369,7 +370,8 @@ TEST_F(CliTest, StillRejectsNegativeTimesIncludingMinusOne) {
     for (const char* t : {"-1", "-0.25", "-1e-9", "0.50001", "nan"}) {
         Result r = run({"still", scene, "--time", t, "-o", path("f.png")});
         EXPECT_EQ(r.code, 2) << t << ": " << r.err;
-        EXPECT_NE(r.err.find(": must be within the scene's duration, 0..0.5 s"), std::string::npos) << t << ": " << r.err;
+        EXPECT_NE(r.err.find(": must be within the scene's duration, 0..0.5 s"), std::string::npos)
+            << t << ": " << r.err;
         EXPECT_FALSE(fs::exists(path("f.png"))) << t;
     }
     Result minusOne = run({"still", scene, "--time", "-1", "-o", path("f.png")});
@@ -393,7 +395,8 @@ TEST_F(CliTest, SizeAndFpsLimitsAreTheSharedOnes) {
     Result fast = run({"render", scene, "-o", path("x.y4m"), "--fps", std::to_string(cgem::kMaxFps + 1)});
     EXPECT_EQ(fast.code, 2);
     EXPECT_NE(fast.err.find("--fps"), std::string::npos) << fast.err;
-    Result fastest = run({"render", scene, "-o", path("y.y4m"), "--fps", std::to_string(cgem::kMaxFps), "--size", "16x16"});
+    Result fastest =
+        run({"render", scene, "-o", path("y.y4m"), "--fps", std::to_string(cgem::kMaxFps), "--size", "16x16"});
     EXPECT_EQ(fastest.code, 0) << fastest.err;
     EXPECT_NE(fastest.err.find(std::to_string(cgem::kMaxFps / 2) + " frames"), std::string::npos) << fastest.err;
 }
@@ -414,13 +417,15 @@ TEST_F(CliTest, NonUnitAxisInSceneWarnsOnceWithPosition) {
 // A scene whose values use the non-unit axis literal [1, 2, 2] `uses` times,
 // one per line; positions gets each literal's "line:column".
 std::string sceneWithAxisUses(int uses, std::vector<std::string>& positions) {
-    std::string text = "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 0.5}\nvalues:\n"
-                       "  theta: {track: [[0, 0], [0.5, 90deg]]}\n";
+    std::string text =
+        "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 0.5}\nvalues:\n"
+        "  theta: {track: [[0, 0], [0.5, 90deg]]}\n";
     int line = 5;
     for (int i = 0; i < uses; ++i, ++line) {
         // Alternate the operation so the columns differ too.
-        const std::string row = i % 2 ? "  p" + std::to_string(i) + ": {parallel: [1, 1, 0], axis: [1, 2, 2]}\n"
-                                      : "  r" + std::to_string(i) + ": {rotate: [1, 0, 0], axis: [1, 2, 2], angle: theta}\n";
+        const std::string row =
+            i % 2 ? "  p" + std::to_string(i) + ": {parallel: [1, 1, 0], axis: [1, 2, 2]}\n"
+                  : "  r" + std::to_string(i) + ": {rotate: [1, 0, 0], axis: [1, 2, 2], angle: theta}\n";
         positions.push_back(std::to_string(line) + ":" + std::to_string(row.find("[1, 2, 2]") + 1));
         text += row;
     }
@@ -439,17 +444,18 @@ TEST_F(CliTest, OneNonUnitAxisAtSeveralPlacesIsOneWarningWithCountPositionsAndFi
     std::vector<std::string> at;
     const std::string scene = write("axes.yaml", sceneWithAxisUses(4, at));
     // render evaluates every frame too: still one line.
-    for (const std::vector<std::string>& args : {std::vector<std::string>{"check", scene},
-                                                 std::vector<std::string>{"render", scene, "-o", path("x.y4m")}}) {
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"check", scene}, std::vector<std::string>{"render", scene, "-o", path("x.y4m")}}) {
         Result r = run(args);
         ASSERT_EQ(r.code, 0) << r.err;
         const std::vector<std::string> warnings = linesWith(r.err, "warning:");
         ASSERT_EQ(warnings.size(), 1u) << args[0] << ":\n" << r.err;
-        EXPECT_EQ(warnings[0], scene + ":" + at[0] +
-                                   ": warning: axis has length 3, not 1; normalized to (0.333333, 0.666667, "
-                                   "0.666667) (and 3 more uses, at " +
-                                   at[1] + ", " + at[2] + ", " + at[3] +
-                                   "); to normalize on purpose, write the axis as {normalize: ...}, which does not warn")
+        EXPECT_EQ(warnings[0],
+                  scene + ":" + at[0] +
+                      ": warning: axis has length 3, not 1; normalized to (0.333333, 0.666667, "
+                      "0.666667) (and 3 more uses, at " +
+                      at[1] + ", " + at[2] + ", " + at[3] +
+                      "); to normalize on purpose, write the axis as {normalize: ...}, which does not warn")
             << args[0];
     }
 }
@@ -472,11 +478,14 @@ TEST_F(CliTest, ManyUsesOfOneAxisListAFewPositionsThenDots) {
 TEST_F(CliTest, WarningsBeforeALoadErrorArePrintedFirst) {
     // The axis is (1, 2, 2) at t = 0 (a warning) and zero at the end (an error).
     const std::string use = "  r: {rotate: [1, 0, 0], axis: ax, angle: 1rad}\n";
-    const std::string scene = write("late.yaml", "settings: {duration: 1}\nvalues:\n"
-                                                 "  ax: {track: [[0, [1, 2, 2]], [1, [0, 0, 0]]]}\n" + use);
+    const std::string scene = write("late.yaml",
+                                    "settings: {duration: 1}\nvalues:\n"
+                                    "  ax: {track: [[0, [1, 2, 2]], [1, [0, 0, 0]]]}\n" +
+                                        use);
     Result r = run({"check", scene});
     EXPECT_EQ(r.code, 2) << r.err;
-    const auto warning = r.err.find(scene + ":4:" + std::to_string(use.find("ax,") + 1) + ": warning: axis has length 3");
+    const auto warning =
+        r.err.find(scene + ":4:" + std::to_string(use.find("ax,") + 1) + ": warning: axis has length 3");
     const auto error = r.err.find("zero vector");
     ASSERT_NE(warning, std::string::npos) << r.err;
     ASSERT_NE(error, std::string::npos) << r.err;
@@ -497,9 +506,10 @@ TEST(WarningPrinter, BuffersUntilFlushAndGroupsByText) {
         sink("no position here");
         EXPECT_EQ(err.str(), "") << "printed before flush";
         p.flush();
-        EXPECT_EQ(err.str(), "a.yaml:3:4: warning: something odd (and 2 more uses, at 5:6, b.yaml:7:8)\n"
-                             "a.yaml:9:1: warning: another thing\n"
-                             "no position here\n");
+        EXPECT_EQ(err.str(),
+                  "a.yaml:3:4: warning: something odd (and 2 more uses, at 5:6, b.yaml:7:8)\n"
+                  "a.yaml:9:1: warning: another thing\n"
+                  "no position here\n");
         err.str("");
         sink("a.yaml:5:6: warning: something odd");  // reported already
         p.flush();
@@ -511,7 +521,8 @@ TEST(WarningPrinter, BuffersUntilFlushAndGroupsByText) {
 
 TEST_F(CliTest, CodecPrefixPicksEachOutputsCodecFromOneRender) {
     const std::string scene = write("tiny.yaml", kTinyScene);
-    Result r = run({"render", scene, "-o", "cinepak:" + path("a.avi"), "-o", "divx:" + path("b.avi"), "--size", "64x48"});
+    Result r =
+        run({"render", scene, "-o", "cinepak:" + path("a.avi"), "-o", "divx:" + path("b.avi"), "--size", "64x48"});
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.err.find("wrote " + path("a.avi")), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find("cinepak:"), std::string::npos) << "the prefix is not part of the name:\n" << r.err;
@@ -572,8 +583,8 @@ TEST_F(CliTest, CheckWarnsOfTextCutOffByTheFrameOnceWithItsPosition) {
     ASSERT_EQ(r.code, 0) << r.err;
     const std::vector<std::string> warnings = linesWith(r.err, "warning:");
     ASSERT_EQ(warnings.size(), 1u) << r.err;
-    EXPECT_EQ(warnings[0].rfind(scene + ":4:5: warning: the text is cut off by the frame's edge at t = 0 s (640x360)", 0),
-              0u)
+    EXPECT_EQ(
+        warnings[0].rfind(scene + ":4:5: warning: the text is cut off by the frame's edge at t = 0 s (640x360)", 0), 0u)
         << warnings[0];
 
     const std::string clean = write("fits.yaml",
@@ -672,7 +683,8 @@ TEST(CliBinary, WithoutCgemMediaBesideItRenderSaysWhatIsMissing) {
     EXPECT_NE(text.find("cgem-media"), std::string::npos) << text;
     EXPECT_NE(text.find((dir / "cgem-media").string()), std::string::npos) << "names where it looked: " << text;
     // The light commands still work alone.
-    EXPECT_EQ(std::system(("'" + (dir / "cgem").string() + "' matrix --axis 0,0,1 --angle 90deg >/dev/null").c_str()), 0);
+    EXPECT_EQ(std::system(("'" + (dir / "cgem").string() + "' matrix --axis 0,0,1 --angle 90deg >/dev/null").c_str()),
+              0);
     fs::remove_all(dir);
 }
 
@@ -723,7 +735,7 @@ namespace {
 TEST_F(CliTest, LongestFileNamesStillRenderAtomically) {
     const std::string scene = write("tiny.yaml", kTinyScene);
     const std::string file = std::string(251, 'n') + ".mp4";  // 255 bytes
-    const std::string dir = std::string(255, 'd');              // a PNG sequence directory
+    const std::string dir = std::string(255, 'd');  // a PNG sequence directory
     Result r = run({"render", scene, "-o", path(file), "-o", path(dir) + "/"});
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_GT(fs::file_size(path(file)), 0u);
@@ -741,7 +753,8 @@ namespace {
 TEST_F(CliTest, SceneInputIsReadWithABound) {
     Result zero = run({"check", "/dev/zero"});
     EXPECT_EQ(zero.code, 2);
-    EXPECT_NE(zero.err.find("/dev/zero: error: scene file is larger than the limit of 4194304 bytes"), std::string::npos)
+    EXPECT_NE(zero.err.find("/dev/zero: error: scene file is larger than the limit of 4194304 bytes"),
+              std::string::npos)
         << zero.err;
     Result dir = run({"check", path("")});
     EXPECT_EQ(dir.code, 2);
@@ -842,7 +855,8 @@ objects:
 
 TEST_F(CliTest, SeveralStillsAreCheckedBeforeAnyIsDrawn) {
     const std::string a = write("a.yaml", kTinyScene);
-    const std::string bad = write("bad.yaml", "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 1}\nobjects:\n  - arrow: {to: [1, 0]}\n");
+    const std::string bad = write(
+        "bad.yaml", "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 1}\nobjects:\n  - arrow: {to: [1, 0]}\n");
     Result r = run({"still", a, bad, "-o", path("out") + "/"});
     EXPECT_EQ(r.code, 2);
     EXPECT_EQ(r.err.rfind(bad + ":4:", 0), 0u) << "a located error needs no 'cgem: error:' before it: " << r.err;
@@ -850,7 +864,8 @@ TEST_F(CliTest, SeveralStillsAreCheckedBeforeAnyIsDrawn) {
     const std::string plain = write("plain", "a file");
     r = run({"still", a, "-o", plain + "/"});
     EXPECT_EQ(r.code, 2) << r.err;
-    EXPECT_NE(r.err.find("still: " + plain + "/ names a folder, but " + plain + " is a file"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("still: " + plain + "/ names a folder, but " + plain + " is a file"), std::string::npos)
+        << r.err;
     EXPECT_FALSE(fs::exists(path("out/a.png"))) << "a scene was drawn before the last was read";
     // Several scenes need a directory; two of one name cannot share it; a time must be one.
     r = run({"still", a, a + "@0.1", "-o", path("x.png")});
@@ -896,9 +911,7 @@ TEST(CliBinary, AStillThatCannotBeWrittenLeavesTheOldFileAndExitsOne) {
     const fs::path dir = fs::temp_directory_path() / ("cgem-full-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     const std::string scene = (dir / "s.yaml").string();
-    {
-        std::ofstream(scene) << kTinyScene;
-    }
+    { std::ofstream(scene) << kTinyScene; }
     const std::string cgem = CGEM_BINARY;
     for (const char* ext : {".png", ".jpg"}) {
         const std::string out = (dir / (std::string("keep") + ext)).string();
@@ -960,7 +973,8 @@ TEST(CliBinary, SignalsStopARenderAtOnceEvenWhenAWriteIsBlocked) {
     // its handler, so the signal is sent once the outputs' temporaries exist.
     const std::string interrupted = runScript(cgem + " render " + scene + " -o " + out + " -o " + seq +
                                               "/ 2>/dev/null & pid=$!\n"
-                                              "for i in $(seq 200); do ls -a " + dir.string() +
+                                              "for i in $(seq 200); do ls -a " +
+                                              dir.string() +
                                               " | grep -q '^\\.clip\\.tmp-' && break; sleep 0.05; done\n"
                                               "kill -INT $pid; wait $pid; echo $?\n");
     EXPECT_EQ(std::atoi(interrupted.c_str()), 130) << interrupted;
@@ -1004,7 +1018,8 @@ TEST_F(CliTest, CheckAcceptsOnlyWhatRenderAndStillCanDoAndRenderRefusesTheRest) 
             return run(args);
         };
         const Result check = with({"check", scene.string()});
-        ASSERT_TRUE(check.code == 0 || check.code == 2) << "check exits 0 or 2, got " << check.code << ": " << check.err;
+        ASSERT_TRUE(check.code == 0 || check.code == 2)
+            << "check exits 0 or 2, got " << check.code << ": " << check.err;
         if (check.code == 2) {
             ++refused;
             // Refused with a position in the file, never a bare failure.
@@ -1033,9 +1048,10 @@ TEST_F(CliTest, CheckAcceptsOnlyWhatRenderAndStillCanDoAndRenderRefusesTheRest) 
 
 TEST_F(CliTest, CheckHoldsTheSceneToTheBudgetAtTheSizeGiven) {
     // Fine at 720 rows; at 16384 rows the same text is over the text limit.
-    const std::string scene = write("big.yaml", "settings: {duration: 1, size: [1280, 720]}\nobjects:\n"
-                                                "  - text: {position: [10, 10], text: \"" +
-                                                    std::string(400, 'W') + "\", size: 60}\n");
+    const std::string scene = write("big.yaml",
+                                    "settings: {duration: 1, size: [1280, 720]}\nobjects:\n"
+                                    "  - text: {position: [10, 10], text: \"" +
+                                        std::string(400, 'W') + "\", size: 60}\n");
     EXPECT_EQ(run({"check", scene}).code, 0);
     const Result tall = run({"check", scene, "--size", "1024x16384", "--samples", "1"});
     EXPECT_EQ(tall.code, 2);
@@ -1095,7 +1111,8 @@ struct Shell {
 // user's old file kept, no temporary.
 TEST(CliBinary, AFullDiskFailsEveryOutputKindAndKeepsTheOldFile) {
     Shell sh;
-    for (const std::string out : {"keep.mp4", "keep.webm", "keep.avi", "keep.gif", "keep.y4m", "keep.png", "keep.jpg"}) {
+    for (const std::string out :
+         {"keep.mp4", "keep.webm", "keep.avi", "keep.gif", "keep.y4m", "keep.png", "keep.jpg"}) {
         SCOPED_TRACE(out);
         std::ofstream(sh.dir / out) << "the user's old file";
         const bool still = out == "keep.png" || out == "keep.jpg";
@@ -1126,10 +1143,13 @@ TEST(CliBinary, AReadOnlyFolderIsAnErrorBeforeRendering) {
     if (root && std::system(("chattr +i '" + (sh.dir / "ro").string() + "' 2>/dev/null").c_str()) != 0)
         GTEST_SKIP() << "running as root on a file system without chattr +i";
     if (!root) fs::permissions(sh.dir / "ro", fs::perms::owner_read | fs::perms::owner_exec);
-    const std::string got = sh.run("$cgem render s.yaml -o ro/keep.mp4 2>&1; echo \"rc=$?\"; "
-                                   "$cgem still s.yaml -o ro/x.png 2>&1; echo \"rc=$?\"");
-    if (root) std::system(("chattr -i '" + (sh.dir / "ro").string() + "'").c_str());
-    else fs::permissions(sh.dir / "ro", fs::perms::owner_all);
+    const std::string got = sh.run(
+        "$cgem render s.yaml -o ro/keep.mp4 2>&1; echo \"rc=$?\"; "
+        "$cgem still s.yaml -o ro/x.png 2>&1; echo \"rc=$?\"");
+    if (root)
+        std::system(("chattr -i '" + (sh.dir / "ro").string() + "'").c_str());
+    else
+        fs::permissions(sh.dir / "ro", fs::perms::owner_all);
     EXPECT_NE(got.find("rc=1"), std::string::npos) << got;
     EXPECT_EQ(got.find("rc=0"), std::string::npos) << got;
     EXPECT_NE(got.find("ro/keep.mp4"), std::string::npos) << got;
@@ -1142,8 +1162,9 @@ TEST(CliBinary, AReadOnlyFolderIsAnErrorBeforeRendering) {
 // it into place, so the file is one whole video, never a mix.
 TEST(CliBinary, TwoRendersToOneFileLeaveOneWholeVideo) {
     Shell sh;
-    const std::string got = sh.run("$cgem render s.yaml -o same.y4m 2>/dev/null & $cgem render s.yaml -o same.y4m "
-                                   "2>/dev/null; a=$?; wait $!; echo \"$a $?\"");
+    const std::string got = sh.run(
+        "$cgem render s.yaml -o same.y4m 2>/dev/null & $cgem render s.yaml -o same.y4m "
+        "2>/dev/null; a=$?; wait $!; echo \"$a $?\"");
     EXPECT_EQ(got, "0 0\n");
     EXPECT_EQ(sh.hidden(), std::vector<std::string>{});
     EXPECT_EQ(cgem::encode::test::decodeVideo(sh.dir / "same.y4m").frames.size(), 5u);
@@ -1163,9 +1184,10 @@ TEST(CliBinary, ASignalMidFrameOrMidGifStopsAtOnceLeavingNothing) {
     for (int i = 0; i < 4000; ++i)
         heavy << "  - point: {at: [" << (i % 63) / 30.0 - 1 << ", " << (i / 63) / 30.0 - 1 << ", 0], radius: 0.2}\n";
     heavy.close();
-    const std::string got = sh.run("$cgem still heavy.yaml --samples 8 -o x.png 2>/dev/null & pid=$!\n"
-                                   "sleep 2; t0=$(date +%s%N); kill -TERM $pid; wait $pid; rc=$?\n"
-                                   "echo \"$rc $(( ($(date +%s%N) - t0) / 1000000 ))\"");
+    const std::string got = sh.run(
+        "$cgem still heavy.yaml --samples 8 -o x.png 2>/dev/null & pid=$!\n"
+        "sleep 2; t0=$(date +%s%N); kill -TERM $pid; wait $pid; rc=$?\n"
+        "echo \"$rc $(( ($(date +%s%N) - t0) / 1000000 ))\"");
     int rc = -1, ms = -1;
     ASSERT_EQ(std::sscanf(got.c_str(), "%d %d", &rc, &ms), 2) << got;
     EXPECT_EQ(rc, 143);
@@ -1182,9 +1204,10 @@ TEST(CliBinary, ASignalMidFrameOrMidGifStopsAtOnceLeavingNothing) {
     std::ofstream(sh.dir / "long.yaml") << "settings: {size: [480, 360], fps: 20, duration: 100}\n"
                                            "values:\n  theta: {track: [[0, 0], [100, 20pi]]}\n"
                                            "objects:\n  - arrow: {to: {rotate: [1, 0, 0], axis: z, angle: theta}}\n";
-    const std::string gif = sh.run("$cgem render long.yaml -o clip.gif 2>/dev/null & pid=$!\n"
-                                   "for i in $(seq 200); do ls -a | grep -q '^\\.clip\\.tmp-' && break; sleep 0.05; done\n"
-                                   "sleep 0.2; kill -INT $pid; wait $pid; echo $?");
+    const std::string gif = sh.run(
+        "$cgem render long.yaml -o clip.gif 2>/dev/null & pid=$!\n"
+        "for i in $(seq 200); do ls -a | grep -q '^\\.clip\\.tmp-' && break; sleep 0.05; done\n"
+        "sleep 0.2; kill -INT $pid; wait $pid; echo $?");
     EXPECT_EQ(gif, "130\n");
     EXPECT_FALSE(fs::exists(sh.dir / "clip.gif"));
     EXPECT_EQ(sh.hidden(), std::vector<std::string>{});
@@ -1265,7 +1288,8 @@ TEST(CliBinary, AKilledBuildLeavesNoRenderRunningAndNoTemporary) {
                                            "objects:\n  - arrow: {to: v, color: blue}\n";
     const std::string got = sh.run(
         "$cgem build long.yaml --out out -j 1 >/dev/null 2>&1 & b=$!\n"
-        "for i in $(seq 100); do c=$(pgrep -P $b -f 'render' | head -1); [ -n \"$c\" ] && ls -a out | grep -q tmp && break; sleep 0.1; done\n"
+        "for i in $(seq 100); do c=$(pgrep -P $b -f 'render' | head -1); [ -n \"$c\" ] && ls -a out | grep -q tmp && "
+        "break; sleep 0.1; done\n"
         "[ -n \"$c\" ] || { echo 'no render started'; exit; }\n"
         "kill -9 $b; wait $b 2>/dev/null\n"
         "for i in $(seq 100); do kill -0 $c 2>/dev/null || break; sleep 0.1; done\n"
@@ -1277,10 +1301,11 @@ TEST(CliBinary, AKilledBuildLeavesNoRenderRunningAndNoTemporary) {
 // ---- lint -------------------------------------------------------------------
 
 TEST_F(CliTest, LintExitsOneListingEachProblemWithItsTimesAndSizes) {
-    const std::string bad = write("bad.yaml", "settings: {duration: 1, fps: 10}\n"
-                                              "objects:\n"
-                                              "  - text: {text: Hello, position: [100, 100]}\n"
-                                              "  - text: {text: World, position: [110, 104], show: [0.5, end]}\n");
+    const std::string bad = write("bad.yaml",
+                                  "settings: {duration: 1, fps: 10}\n"
+                                  "objects:\n"
+                                  "  - text: {text: Hello, position: [100, 100]}\n"
+                                  "  - text: {text: World, position: [110, 104], show: [0.5, end]}\n");
     const Result r = run({"lint", bad, "--size", "1280x720", "--size", "640x480"});
     EXPECT_EQ(r.code, 1) << r.err;
     EXPECT_NE(r.out.find(bad + ":3:5: lint: text over text: the text overlaps the text drawn at " + bad + ":4:5"),
@@ -1290,8 +1315,9 @@ TEST_F(CliTest, LintExitsOneListingEachProblemWithItsTimesAndSizes) {
     EXPECT_NE(r.out.find("[640x480]"), std::string::npos) << r.out;
     EXPECT_NE(r.err.find("2 layout problems"), std::string::npos) << r.err;
 
-    const std::string clean = write("clean.yaml", "settings: {duration: 1}\nobjects:\n"
-                                                  "  - text: {text: Hello, position: [100, 100]}\n");
+    const std::string clean = write("clean.yaml",
+                                    "settings: {duration: 1}\nobjects:\n"
+                                    "  - text: {text: Hello, position: [100, 100]}\n");
     const Result ok = run({"lint", clean});
     EXPECT_EQ(ok.code, 0) << ok.out;
     EXPECT_EQ(ok.out, "");

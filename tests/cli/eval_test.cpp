@@ -108,7 +108,7 @@ struct Json {
     enum Kind { Null, Bool, Number, String, Array, Object } kind = Null;
     double number = 0;
     std::string text;
-    std::vector<Json> items;                            // Array
+    std::vector<Json> items;  // Array
     std::vector<std::pair<std::string, Json>> members;  // Object, in order
     const Json& at(const std::string& key) const {
         for (const auto& [k, v] : members)
@@ -195,8 +195,10 @@ private:
             const std::size_t start = i_;
             if (s_[i_] == '-') ++i_;
             if (!digit()) fail("not a value");
-            if (s_[i_] == '0') ++i_;
-            else while (digit()) ++i_;
+            if (s_[i_] == '0')
+                ++i_;
+            else
+                while (digit()) ++i_;
             if (i_ < s_.size() && s_[i_] == '.') {
                 ++i_;
                 if (!digit()) fail("digits after '.'");
@@ -285,7 +287,7 @@ TEST_F(EvalTest, DefaultTimeIsZero) {
     Result zero = run({"eval", scene_, "--time", "0"});
     EXPECT_EQ(r.out, zero.out);
     const auto rows = assignments(r.out);
-    EXPECT_EQ(rows[1].second, "0");                 // theta at t = 0
+    EXPECT_EQ(rows[1].second, "0");  // theta at t = 0
     EXPECT_EQ(rows[0].second, "(0.3, -1.2, 2.5)");  // R(v) by 0 is v exactly
 }
 
@@ -352,7 +354,8 @@ TEST_F(EvalTest, NonUnitAxisWarnsOnceAtEvalToo) {
     ASSERT_EQ(r.code, 0) << r.err;
     std::istringstream in(r.err);
     int lines = 0;
-    for (std::string line; std::getline(in, line);) lines += line.find("warning: axis has length 3") != std::string::npos;
+    for (std::string line; std::getline(in, line);)
+        lines += line.find("warning: axis has length 3") != std::string::npos;
     EXPECT_EQ(lines, 1) << r.err;
 }
 
@@ -417,9 +420,9 @@ TEST(ValueText, NonFiniteAndScalarsAndVectors) {
     // Valid UTF-8 passes as it is; each byte of anything else becomes U+FFFD.
     EXPECT_EQ(cgem::cli::jsonString("θ → ∥ 𝐯"), "\"θ → ∥ 𝐯\"");
     EXPECT_EQ(cgem::cli::jsonString("out/\xff\xfe.mp4"), R"("out/\ufffd\ufffd.mp4")");
-    EXPECT_EQ(cgem::cli::jsonString("\xc0\xaf"), R"("\ufffd\ufffd")");          // overlong '/'
+    EXPECT_EQ(cgem::cli::jsonString("\xc0\xaf"), R"("\ufffd\ufffd")");  // overlong '/'
     EXPECT_EQ(cgem::cli::jsonString("\xed\xa0\x80"), R"("\ufffd\ufffd\ufffd")");  // a surrogate
     EXPECT_EQ(cgem::cli::jsonString("\xf4\x90\x80\x80"), R"("\ufffd\ufffd\ufffd\ufffd")");  // past U+10FFFF
-    EXPECT_EQ(cgem::cli::jsonString("a\xe2\x82"), R"("a\ufffd\ufffd")");          // cut short
+    EXPECT_EQ(cgem::cli::jsonString("a\xe2\x82"), R"("a\ufffd\ufffd")");  // cut short
     EXPECT_EQ(cgem::cli::jsonString("\xf0\x9d\x90\xaf"), "\"\xf0\x9d\x90\xaf\"");  // U+1D42F, 4 bytes
 }

@@ -229,7 +229,8 @@ TEST(LabelPlacement, MoreAutomaticLabelsThanTheLimitAreLeftWhereTheRulePutsThem)
     few.maxLabels = 10;
     render::LabelPlacer enough(640, 360, typesetter(), few);
     enough.place(f, true);
-    EXPECT_TRUE(std::all_of(f.labels.begin(), f.labels.end(), [](const LabelPrim& l) { return l.placedPx.has_value(); }));
+    EXPECT_TRUE(
+        std::all_of(f.labels.begin(), f.labels.end(), [](const LabelPrim& l) { return l.placedPx.has_value(); }));
 }
 
 TEST(LabelPlacement, ALabelBeyondTheFrameEdgeComesBackInside) {
@@ -264,7 +265,7 @@ TEST(LabelPlacement, ALabelInTheTitleSafeBandComesInsideIt) {
     struct Side {
         const char* name;
         glm::dvec3 direction;  // of the anchor from the middle
-        double from, to;        // how far along it, in units
+        double from, to;  // how far along it, in units
     };
     // At distance 5 with a 30° field of view a unit is 180 / (5 tan 15°) = 134 px.
     for (const Side& side : {Side{"bottom", {0, -1, 0}, 0.9, 1.6}, Side{"top", {0, 1, 0}, 0.9, 1.6},

@@ -45,7 +45,9 @@ std::string readText(const fs::path& p) {
 
 void writeText(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
-void writeAll(int fd, const std::string& text) { ASSERT_EQ(::write(fd, text.data(), text.size()), static_cast<ssize_t>(text.size())); }
+void writeAll(int fd, const std::string& text) {
+    ASSERT_EQ(::write(fd, text.data(), text.size()), static_cast<ssize_t>(text.size()));
+}
 
 TEST(AtomicFile, TemporaryNamesCannotBeGuessed) {
     Scratch dir;
@@ -70,7 +72,8 @@ TEST(AtomicFile, TemporaryNamesCannotBeGuessed) {
 TEST(AtomicFile, TheTemporaryIsMadeNewAndHeldOpen) {
     Scratch dir;
     AtomicOutputPath out(dir / "a.png");
-    struct stat named {}, held {};
+    struct stat named {
+    }, held{};
     ASSERT_EQ(::lstat(out.tempPath().c_str(), &named), 0);
     ASSERT_EQ(::fstat(out.fd(), &held), 0);
     EXPECT_TRUE(S_ISREG(named.st_mode));
@@ -116,8 +119,8 @@ TEST(AtomicFile, TheFileIsSyncedCompleteBeforeTheRename) {
         ++syncs;
         struct stat st {};
         EXPECT_EQ(::fstat(fd, &st), 0);
-        EXPECT_EQ(st.st_size, 8);                   // everything written
-        EXPECT_FALSE(fs::exists(path));             // and not yet renamed
+        EXPECT_EQ(st.st_size, 8);  // everything written
+        EXPECT_FALSE(fs::exists(path));  // and not yet renamed
         return ::fsync(fd);
     });
     EXPECT_EQ(syncs, 1);
@@ -184,14 +187,14 @@ TEST(AtomicFile, TemporaryNamesStayWithinNameMax) {
 TEST(AtomicFile, TemporaryNamesAreRecognised) {
     EXPECT_TRUE(isTemporaryName(temporaryName("spin", unpredictableTag(), ".mp4")));
     EXPECT_TRUE(isTemporaryName(temporaryName("manifest", unpredictableTag(), ".json")));
-    EXPECT_TRUE(isTemporaryName(".frames.tmp-0123456789abcdef"));                    // a PNG sequence's folder
-    EXPECT_TRUE(isTemporaryName(".a.tmp-b.tmp-0123456789abcdef.mp4"));              // ".tmp-" in the name itself
+    EXPECT_TRUE(isTemporaryName(".frames.tmp-0123456789abcdef"));  // a PNG sequence's folder
+    EXPECT_TRUE(isTemporaryName(".a.tmp-b.tmp-0123456789abcdef.mp4"));  // ".tmp-" in the name itself
     EXPECT_FALSE(isTemporaryName("spin.mp4"));
-    EXPECT_FALSE(isTemporaryName("spin.tmp-0123456789abcdef.mp4"));                 // not hidden: a user's file
-    EXPECT_FALSE(isTemporaryName(".spin.tmp-4242-0.mp4"));                          // too short to be a tag
-    EXPECT_FALSE(isTemporaryName(".spin.tmp-0123456789abcdeg.mp4"));                // not hex
-    EXPECT_FALSE(isTemporaryName(".spin.tmp-0123456789abcdef0.mp4"));               // seventeen digits
-    EXPECT_FALSE(isTemporaryName(".spin.tmp-0123456789ABCDEF.mp4"));                // cgem writes lower case
+    EXPECT_FALSE(isTemporaryName("spin.tmp-0123456789abcdef.mp4"));  // not hidden: a user's file
+    EXPECT_FALSE(isTemporaryName(".spin.tmp-4242-0.mp4"));  // too short to be a tag
+    EXPECT_FALSE(isTemporaryName(".spin.tmp-0123456789abcdeg.mp4"));  // not hex
+    EXPECT_FALSE(isTemporaryName(".spin.tmp-0123456789abcdef0.mp4"));  // seventeen digits
+    EXPECT_FALSE(isTemporaryName(".spin.tmp-0123456789ABCDEF.mp4"));  // cgem writes lower case
 }
 
 // A temporary is "abandoned" once no process holds it: the writer's flock

@@ -29,7 +29,7 @@ TEST(WebVtt, CuesTimesAndEscapes) {
 struct Track {
     AVCodecID codec = AV_CODEC_ID_NONE;
     std::vector<std::pair<std::int64_t, std::int64_t>> timesMs;  // start, end
-    std::vector<std::string> texts;                              // as the decoder gives them (ASS events)
+    std::vector<std::string> texts;  // as the decoder gives them (ASS events)
 };
 
 // The first subtitle stream of a file, decoded; codec NONE when there is none.

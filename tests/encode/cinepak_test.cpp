@@ -100,8 +100,9 @@ ImageRGBA8 drawnFrame(int w, int h, int index) {
             if (along > 0 && along < 0.45 * w) blend(2.5 - across, 255, 140, 0);
             blend(1.5 - std::abs(std::hypot(px, py) - 0.3 * h), 0, 200, 255);
             if (x > 4 && x < 4 + w / 5 && y > 4 && y < 10) blend(((x / 2 + y) % 3) == 0 ? 1.0 : 0.2, 255, 255, 255);
-            img.set(x, y, {static_cast<std::uint8_t>(std::lround(r)), static_cast<std::uint8_t>(std::lround(g)),
-                           static_cast<std::uint8_t>(std::lround(b)), 255});
+            img.set(x, y,
+                    {static_cast<std::uint8_t>(std::lround(r)), static_cast<std::uint8_t>(std::lround(g)),
+                     static_cast<std::uint8_t>(std::lround(b)), 255});
         }
     return img;
 }
@@ -111,8 +112,9 @@ ImageRGBA8 noiseFrame(int w, int h, unsigned seed) {
     ImageRGBA8 img(w, h);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-            img.set(x, y, {static_cast<std::uint8_t>(rng()), static_cast<std::uint8_t>(rng()),
-                           static_cast<std::uint8_t>(rng()), 255});
+            img.set(x, y,
+                    {static_cast<std::uint8_t>(rng()), static_cast<std::uint8_t>(rng()),
+                     static_cast<std::uint8_t>(rng()), 255});
     return img;
 }
 
@@ -178,11 +180,14 @@ TEST(Cinepak, QuantizedEntryIsNearItsPoint) {
         std::array<std::array<std::uint8_t, 3>, 4> px{};
         const int base[3] = {int(40 + rng() % 170), int(40 + rng() % 170), int(40 + rng() % 170)};
         for (auto& p : px)
-            for (int c = 0; c < 3; ++c) p[static_cast<std::size_t>(c)] = static_cast<std::uint8_t>(base[c] + int(rng() % 9) - 4);
+            for (int c = 0; c < 3; ++c)
+                p[static_cast<std::size_t>(c)] = static_cast<std::uint8_t>(base[c] + int(rng() % 9) - 4);
         // Same chroma on all four (what one entry can show), luma varying.
         const int dy[4] = {0, 6, -5, 3};
         for (int k = 0; k < 4; ++k)
-            for (int c = 0; c < 3; ++c) px[static_cast<std::size_t>(k)][static_cast<std::size_t>(c)] = static_cast<std::uint8_t>(base[c] + dy[k]);
+            for (int c = 0; c < 3; ++c)
+                px[static_cast<std::size_t>(k)][static_cast<std::size_t>(c)] =
+                    static_cast<std::uint8_t>(base[c] + dy[k]);
         const DecodedEntry d = decode(quantize(pointOf({px[0].data(), px[1].data(), px[2].data(), px[3].data()})));
         for (int k = 0; k < 4; ++k)
             for (int c = 0; c < 3; ++c)
@@ -206,7 +211,8 @@ TEST(Cinepak, FfmpegDecodesWhatTheEncoderReconstructs) {
     options.stripRows = 24;  // three strips
     const Encoded e = encodeAndDecode(frames, options);
     expectDecoderAgrees(e);
-    EXPECT_EQ(e.keyframes, (std::vector<bool>{true, false, false, false, false, true, false, false, false, false, true}));
+    EXPECT_EQ(e.keyframes,
+              (std::vector<bool>{true, false, false, false, false, true, false, false, false, false, true}));
     // The reconstruction is a real picture of the input, not just consistent.
     std::vector<Rgb> sources;
     for (const ImageRGBA8& f : frames) sources.push_back(rgbOf(f));
@@ -214,7 +220,8 @@ TEST(Cinepak, FfmpegDecodesWhatTheEncoderReconstructs) {
 }
 
 TEST(Cinepak, OddSizesAndOneStripPerFourRows) {
-    for (const auto [w, h, rows] : {std::array{4, 4, 4}, std::array{8, 12, 4}, std::array{200, 8, 160}, std::array{12, 200, 8}}) {
+    for (const auto [w, h, rows] :
+         {std::array{4, 4, 4}, std::array{8, 12, 4}, std::array{200, 8, 160}, std::array{12, 200, 8}}) {
         SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
         std::vector<ImageRGBA8> frames = {drawnFrame(w, h, 0), drawnFrame(w, h, 1), noiseFrame(w, h, 5)};
         EncoderOptions options;
@@ -282,7 +289,8 @@ TEST(Cinepak, UnchangedPicturesCostAlmostNothing) {
     // A keyframe's codebooks and indices, then only headers and skip bits:
     // 10 + 12 per strip + 4 + 1200 blocks of one bit, in 32-bit words.
     EXPECT_GT(e.sizes[0], 2000u);
-    for (std::size_t i = 1; i < e.sizes.size(); ++i) EXPECT_EQ(e.sizes[i], 10u + 12 + 4 + (1200 + 31) / 32 * 4) << "frame " << i;
+    for (std::size_t i = 1; i < e.sizes.size(); ++i)
+        EXPECT_EQ(e.sizes[i], 10u + 12 + 4 + (1200 + 31) / 32 * 4) << "frame " << i;
     EXPECT_EQ(e.decoded[3], e.decoded[0]);
 }
 
@@ -321,13 +329,14 @@ std::vector<Rgb> ffmpegEncodeDecode(const std::vector<ImageRGBA8>& frames, std::
         const Rgb rgb = rgbOf(frames[i]);
         for (int y = 0; y < h; ++y)
             std::memcpy(frame->data[0] + static_cast<std::ptrdiff_t>(y) * frame->linesize[0],
-                        &rgb[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) * 3], static_cast<std::size_t>(w) * 3);
+                        &rgb[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) * 3],
+                        static_cast<std::size_t>(w) * 3);
         frame->pts = static_cast<std::int64_t>(i);
         avCheck(avcodec_send_frame(ctx.get(), frame.get()), "avcodec_send_frame", "ffmpeg cinepak");
         avCheck(avcodec_receive_packet(ctx.get(), packet.get()), "avcodec_receive_packet", "ffmpeg cinepak");
         bytes += static_cast<std::size_t>(packet->size);
-        out.push_back(decoder.decode({packet->data, static_cast<std::size_t>(packet->size),
-                                      (packet->flags & AV_PKT_FLAG_KEY) != 0}));
+        out.push_back(decoder.decode(
+            {packet->data, static_cast<std::size_t>(packet->size), (packet->flags & AV_PKT_FLAG_KEY) != 0}));
         av_packet_unref(packet.get());
     }
     return out;

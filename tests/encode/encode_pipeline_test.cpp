@@ -1,5 +1,5 @@
-#include "core/error.hpp"
 #include "encode/encode_pipeline.hpp"
+#include "core/error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,14 +20,15 @@ namespace {
 // finish() calls.
 struct Log {
     std::vector<int> firstPixels;  // read once the writing thread has ended
-    std::atomic<int> written{0};   // readable while it runs
+    std::atomic<int> written{0};  // readable while it runs
     std::atomic<int> completed{0};
     std::atomic<int> finished{0};  // committed
 };
 
 class RecordingSink final : public FrameSink {
 public:
-    RecordingSink(Log& log, int failAt = -1, std::chrono::milliseconds delay = {}, const std::atomic<bool>* gate = nullptr)
+    RecordingSink(Log& log, int failAt = -1, std::chrono::milliseconds delay = {},
+                  const std::atomic<bool>* gate = nullptr)
         : log_(log), failAt_(failAt), delay_(delay), gate_(gate) {}
     void write(const ImageRGBA8& frame) override {
         while (gate_ && !*gate_) std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -209,8 +210,8 @@ TEST(EncodePipeline, TheQueueHoldsWhatItsByteBudgetAllowsWithinBounds) {
     EXPECT_EQ(EncodePipeline::buffersFor(1280, 720), EncodePipeline::kQueueBudgetBytes / frame720);
     EXPECT_EQ(EncodePipeline::buffersFor(1280, 720, 10 * frame720), 10u);
     EXPECT_EQ(EncodePipeline::buffersFor(7680, 4320), 3u);  // never fewer than three
-    EXPECT_EQ(EncodePipeline::buffersFor(64, 48), 24u);     // nor more than 24
-    EXPECT_EQ(EncodePipeline::buffersFor(0, 0), 24u);       // a degenerate size is not a division by zero
+    EXPECT_EQ(EncodePipeline::buffersFor(64, 48), 24u);  // nor more than 24
+    EXPECT_EQ(EncodePipeline::buffersFor(0, 0), 24u);  // a degenerate size is not a division by zero
 }
 
 TEST(EncodePipeline, MisuseIsAnError) {

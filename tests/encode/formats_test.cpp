@@ -15,8 +15,8 @@ extern "C" {
 #include <map>
 #include <optional>
 #include <pthread.h>
-#include <set>
 #include <sched.h>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -42,9 +42,9 @@ VideoSettings settings(int w, int h, const std::string& codec = "", int fps = kF
 }
 
 struct Format {
-    std::string name;    // test label
-    std::string file;    // output name inside the temp dir ("frames/" for a sequence)
-    std::string codec;   // VideoSettings::codec ("" = the container's default)
+    std::string name;  // test label
+    std::string file;  // output name inside the temp dir ("frames/" for a sequence)
+    std::string codec;  // VideoSettings::codec ("" = the container's default)
     int width = 64;
     int height = 48;
     // What libavformat must report when it reads the file back.
@@ -58,9 +58,7 @@ struct Format {
     int maxAbs = 0;
 };
 
-std::ostream& operator<<(std::ostream& os, const Format& f) {
-    return os << f.name;
-}
+std::ostream& operator<<(std::ostream& os, const Format& f) { return os << f.name; }
 
 const std::vector<Format>& formats() {
     // Tolerances fit each codec at its default quality on makeFrame's smooth
@@ -90,7 +88,8 @@ fs::path readBackPath(const TempDir& dir, const Format& f) {
 class EachFormat : public ::testing::TestWithParam<Format> {};
 
 // Outputs a and b (NAME + ext, or NAME/ holding `frames` PNGs) hold the same bytes.
-void expectSameBytes(const TempDir& dir, const std::string& a, const std::string& b, const std::string& ext, int frames) {
+void expectSameBytes(const TempDir& dir, const std::string& a, const std::string& b, const std::string& ext,
+                     int frames) {
     if (ext != "/") {
         EXPECT_EQ(test::readBytes(dir / (a + ext)), test::readBytes(dir / (b + ext)));
         return;
@@ -155,8 +154,10 @@ TEST_P(EachFormat, ARepeatedFrameGivesTheBytesOfWritingItAgain) {
         auto sink = openVideoOutput((dir / (name + ext)).string(), settings(w, h, f.codec));
         for (std::size_t i = 0; i < order.size(); ++i) {
             const bool repeat = std::string(name) == "repeated" && i > 0 && order[i] == order[i - 1];
-            if (repeat) sink->writeRepeat(frames[static_cast<std::size_t>(order[i])]);
-            else sink->write(frames[static_cast<std::size_t>(order[i])]);
+            if (repeat)
+                sink->writeRepeat(frames[static_cast<std::size_t>(order[i])]);
+            else
+                sink->write(frames[static_cast<std::size_t>(order[i])]);
         }
         sink->finish();
     }
@@ -176,8 +177,10 @@ TEST(Formats, AnH264RepeatReusesTheConvertedPicture) {
     for (const char* name : {"a.mp4", "b.mp4"}) {
         auto sink = openVideoOutput((dir / name).string(), settings(128, 96));
         sink->write(frames[0]);
-        if (std::string(name) == "a.mp4") sink->write(frames[0]);
-        else sink->writeRepeat(frames[2]);  // not the frame before: must not be read
+        if (std::string(name) == "a.mp4")
+            sink->write(frames[0]);
+        else
+            sink->writeRepeat(frames[2]);  // not the frame before: must not be read
         sink->write(frames[1]);
         sink->finish();
     }
@@ -259,7 +262,8 @@ TEST(Formats, GifWithFewColoursIsExact) {
         for (int y = 0; y < 30; ++y)
             for (int x = 0; x < 40; ++x) {
                 const bool square = x >= 3 * i && x < 3 * i + 10 && y >= 5 && y < 15;
-                img.set(x, y, square ? Rgba8{200, 30, 30, 255} : Rgba8{static_cast<std::uint8_t>(x * 6), 250, 250, 255});
+                img.set(x, y,
+                        square ? Rgba8{200, 30, 30, 255} : Rgba8{static_cast<std::uint8_t>(x * 6), 250, 250, 255});
             }
         frames.push_back(img);
     }
@@ -327,11 +331,12 @@ TEST(Formats, PngSequenceRefusesADirectoryWithOtherFiles) {
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"mine"});
 
     test::writeText(dir / "file", "a file");
-    EXPECT_NE(inputErrorOf([&] { openVideoOutput((dir / "file/").string(), settings(32, 24)); }).find("not a directory"),
-              std::string::npos);
-    EXPECT_NE(inputErrorOf([&] { openVideoOutput((dir / "no/such/").string(), settings(32, 24)); })
-                  .find("does not exist"),
-              std::string::npos);
+    EXPECT_NE(
+        inputErrorOf([&] { openVideoOutput((dir / "file/").string(), settings(32, 24)); }).find("not a directory"),
+        std::string::npos);
+    EXPECT_NE(
+        inputErrorOf([&] { openVideoOutput((dir / "no/such/").string(), settings(32, 24)); }).find("does not exist"),
+        std::string::npos);
 }
 
 TEST(Formats, AbandonedOutputsLeaveNothingBehind) {
@@ -397,7 +402,8 @@ TEST(Formats, CodecChoicesTextIsTheTable) {
         ASSERT_NE(c, nullptr) << label;
         EXPECT_EQ(c->label, label);
         std::string expected;
-        for (const CodecSpec& codec : c->codecs) expected += (expected.empty() ? "" : "|") + std::string(codec.names.front());
+        for (const CodecSpec& codec : c->codecs)
+            expected += (expected.empty() ? "" : "|") + std::string(codec.names.front());
         EXPECT_EQ(item.substr(space + 1), expected) << label;
     }
     EXPECT_EQ(labels.size(), pathFor.size()) << text;
@@ -445,39 +451,48 @@ TEST(Formats, QualityAndBitRateWhereTheyApply) {
         const char* codec;
         int fine, coarse;
     };
-    for (const Case& c : {Case{"q.avi", "msmpeg4v3", 2, 25}, Case{"q.avi", "divx", 2, 25}, Case{"q.mp4", "hevc", 10, 45},
-                          Case{"q.webm", "vp9", 10, 60}, Case{"q.webm", "av1", 10, 60}}) {
-        encodeTo((dir / ("fine-" + std::string(c.file))).string(), with(settings(64, 64, c.codec), c.fine, std::nullopt), frames);
-        encodeTo((dir / ("coarse-" + std::string(c.file))).string(), with(settings(64, 64, c.codec), c.coarse, std::nullopt),
-                 frames);
+    for (const Case& c :
+         {Case{"q.avi", "msmpeg4v3", 2, 25}, Case{"q.avi", "divx", 2, 25}, Case{"q.mp4", "hevc", 10, 45},
+          Case{"q.webm", "vp9", 10, 60}, Case{"q.webm", "av1", 10, 60}}) {
+        encodeTo((dir / ("fine-" + std::string(c.file))).string(),
+                 with(settings(64, 64, c.codec), c.fine, std::nullopt), frames);
+        encodeTo((dir / ("coarse-" + std::string(c.file))).string(),
+                 with(settings(64, 64, c.codec), c.coarse, std::nullopt), frames);
         EXPECT_GT(fs::file_size(dir / ("fine-" + std::string(c.file))),
                   fs::file_size(dir / ("coarse-" + std::string(c.file))))
             << c.codec << " " << c.fine << " vs " << c.coarse;
-        encodeTo((dir / ("abr-" + std::string(c.file))).string(), with(settings(64, 64, c.codec), std::nullopt, 300'000),
-                 frames);
+        encodeTo((dir / ("abr-" + std::string(c.file))).string(),
+                 with(settings(64, 64, c.codec), std::nullopt, 300'000), frames);
         EXPECT_EQ(test::decodeVideo(dir / ("abr-" + std::string(c.file))).frames.size(), frames.size()) << c.codec;
     }
     // ...refused where there is none, and out of range.
     const std::string avi = (dir / "r.avi").string();
     EXPECT_NE(inputErrorOf([&] { openVideoOutput(avi, with(settings(64, 48), 10, std::nullopt)); }).find("no quality"),
               std::string::npos);
-    EXPECT_NE(inputErrorOf([&] { openVideoOutput(avi, with(settings(64, 48), std::nullopt, 500'000)); }).find("no bit rate"),
-              std::string::npos);
-    EXPECT_NE(inputErrorOf([&] { openVideoOutput(avi, with(settings(64, 48, "divx"), 32, std::nullopt)); }).find("1..31"),
-              std::string::npos);
-    EXPECT_NE(inputErrorOf([&] { openVideoOutput(avi, with(settings(64, 48, "divx"), 0, std::nullopt)); }).find("quantizer"),
-              std::string::npos);
     EXPECT_NE(
-        inputErrorOf([&] { openVideoOutput((dir / "r.webm").string(), with(settings(64, 48), 64, std::nullopt)); }).find("0..63"),
+        inputErrorOf([&] { openVideoOutput(avi, with(settings(64, 48), std::nullopt, 500'000)); }).find("no bit rate"),
         std::string::npos);
-    EXPECT_NE(inputErrorOf([&] { openVideoOutput((dir / "r.webm").string(), with(settings(64, 64, "av1"), 0, std::nullopt)); })
-                  .find("1..63"),
+    EXPECT_NE(
+        inputErrorOf([&] { openVideoOutput(avi, with(settings(64, 48, "divx"), 32, std::nullopt)); }).find("1..31"),
+        std::string::npos);
+    EXPECT_NE(
+        inputErrorOf([&] { openVideoOutput(avi, with(settings(64, 48, "divx"), 0, std::nullopt)); }).find("quantizer"),
+        std::string::npos);
+    EXPECT_NE(inputErrorOf([&] {
+                  openVideoOutput((dir / "r.webm").string(), with(settings(64, 48), 64, std::nullopt));
+              }).find("0..63"),
               std::string::npos);
-    EXPECT_NE(inputErrorOf([&] { openVideoOutput((dir / "r.gif").string(), with(settings(64, 48), 10, std::nullopt)); })
-                  .find("no quality"),
+    EXPECT_NE(inputErrorOf([&] {
+                  openVideoOutput((dir / "r.webm").string(), with(settings(64, 64, "av1"), 0, std::nullopt));
+              }).find("1..63"),
               std::string::npos);
-    EXPECT_NE(inputErrorOf([&] { openVideoOutput((dir / "r/").string(), with(settings(64, 48), std::nullopt, 10'000)); })
-                  .find("no bit rate"),
+    EXPECT_NE(inputErrorOf([&] {
+                  openVideoOutput((dir / "r.gif").string(), with(settings(64, 48), 10, std::nullopt));
+              }).find("no quality"),
+              std::string::npos);
+    EXPECT_NE(inputErrorOf([&] {
+                  openVideoOutput((dir / "r/").string(), with(settings(64, 48), std::nullopt, 10'000));
+              }).find("no bit rate"),
               std::string::npos);
     for (const auto& e : fs::directory_iterator(dir.path()))
         EXPECT_NE(e.path().filename().string().rfind("r.", 0), 0u) << e.path();
@@ -485,8 +500,7 @@ TEST(Formats, QualityAndBitRateWhereTheyApply) {
 
 TEST(Formats, SizeAndRateRulesPerCodec) {
     TempDir dir;
-    std::string msg =
-        inputErrorOf([&] { openVideoOutput((dir / "x.avi").string(), settings(66, 48, "cinepak")); });
+    std::string msg = inputErrorOf([&] { openVideoOutput((dir / "x.avi").string(), settings(66, 48, "cinepak")); });
     EXPECT_NE(msg.find("multiples of 4"), std::string::npos) << msg;
     EXPECT_NE(msg.find("66x48"), std::string::npos) << msg;
     // The MPEG-4 family only needs 4:2:0's even sides; GIF and PNG take any size.
@@ -562,9 +576,9 @@ TEST(Formats, OutputArgumentsMayNameTheirCodec) {
     is("DivX:x.avi", "x.avi", "divx");
     is("png:frames/", "frames/", "png");
     is("rawvideo:-", "-", "rawvideo");
-    is("a:b/x.y4m", "a:b/x.y4m", "");        // not a codec name: part of the path
+    is("a:b/x.y4m", "a:b/x.y4m", "");  // not a codec name: part of the path
     is("./h264:x.mp4", "./h264:x.mp4", "");  // how to write a file named "h264:x.mp4"
-    is("h264:", "h264:", "");                // nothing after the colon
+    is("h264:", "h264:", "");  // nothing after the colon
     is("-", "-", "");
 }
 

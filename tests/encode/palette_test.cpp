@@ -21,9 +21,7 @@ std::vector<std::uint8_t> rgbOf(const std::vector<PackedRgb>& pixels) {
     return out;
 }
 
-int channel(PackedRgb c, int i) {
-    return static_cast<int>((c >> (16 - 8 * i)) & 0xFF);
-}
+int channel(PackedRgb c, int i) { return static_cast<int>((c >> (16 - 8 * i)) & 0xFF); }
 
 TEST(Palette, FewColoursAreKeptExactly) {
     const std::vector<PackedRgb> pixels = {0xFF0000, 0x00FF00, 0xFF0000, 0x123456, 0xFFFFFF, 0x123456};

@@ -18,13 +18,13 @@ TEST(PartTag, ReadsBackWhatItWrites) {
 }
 
 TEST(PartTag, AnythingElseIsNoTag) {
-    for (const char* text : {"", "Lavf59.27.100", "cgem frames 0-59 of 60",          // no source
-                             "cgem frames 0-59 of 60, source ",                       // empty source
-                             "cgem frames 0-59 of 60, source xyz",                    // not hex
-                             "cgem frames 10-9 of 60, source ab",                     // backwards
-                             "cgem frames 0-60 of 60, source ab",                     // past the end
+    for (const char* text : {"", "Lavf59.27.100", "cgem frames 0-59 of 60",  // no source
+                             "cgem frames 0-59 of 60, source ",  // empty source
+                             "cgem frames 0-59 of 60, source xyz",  // not hex
+                             "cgem frames 10-9 of 60, source ab",  // backwards
+                             "cgem frames 0-60 of 60, source ab",  // past the end
                              "cgem frames -1-9 of 60, source ab", "cgem frames 01-9 of 60, source ab",
-                             "cgem frames 0-9 of 9999999999999999999, source ab",     // would overflow
+                             "cgem frames 0-9 of 9999999999999999999, source ab",  // would overflow
                              "cgem frames 0-9 of 60, source ab ", " cgem frames 0-9 of 60, source ab"})
         EXPECT_FALSE(parsePartTag(text).has_value()) << '"' << text << '"';
 }

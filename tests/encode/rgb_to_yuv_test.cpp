@@ -21,8 +21,13 @@ struct Planes {
     int w, h, cw, ch;
     std::vector<std::uint8_t> y, u, v;
     Planes(int width, int height)
-        : w(width), h(height), cw((width + 1) / 2), ch((height + 1) / 2), y(std::size_t(w + kPad) * h, kSentinel),
-          u(std::size_t(cw + kPad) * ch, kSentinel), v(std::size_t(cw + kPad) * ch, kSentinel) {}
+        : w(width),
+          h(height),
+          cw((width + 1) / 2),
+          ch((height + 1) / 2),
+          y(std::size_t(w + kPad) * h, kSentinel),
+          u(std::size_t(cw + kPad) * ch, kSentinel),
+          v(std::size_t(cw + kPad) * ch, kSentinel) {}
     void convert(const ImageRGBA8& img, YuvMatrix m, ChromaSiting s) {
         std::uint8_t* planes[3] = {y.data(), u.data(), v.data()};
         const int strides[3] = {w + kPad, cw + kPad, cw + kPad};
@@ -61,7 +66,8 @@ void expectTheFormulas(const ImageRGBA8& img, YuvMatrix m, ChromaSiting s) {
     const int w = img.width(), h = img.height();
     Planes p(w, h);
     p.convert(img, m, s);
-    const std::string where = std::to_string(w) + "x" + std::to_string(h) + (s == ChromaSiting::Left ? " left" : " centre");
+    const std::string where =
+        std::to_string(w) + "x" + std::to_string(h) + (s == ChromaSiting::Left ? " left" : " centre");
     int exactY = 0;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {

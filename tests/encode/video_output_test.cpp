@@ -9,11 +9,11 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <iterator>
-#include <fstream>
 #include <cmath>
+#include <cstdio>
 #include <fcntl.h>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -285,8 +285,8 @@ TEST(VideoOutput, UnknownExtensionListsTheChoices) {
         EXPECT_NE(msg.find(".mp4"), std::string::npos) << msg;
         EXPECT_NE(msg.find(".y4m"), std::string::npos) << msg;
         EXPECT_NE(msg.find("standard output"), std::string::npos) << msg;
-        for (const char* also : {".webm (vp9, av1)", ".avi (cinepak, msmpeg4v3, divx)", ".gif (gif)", "DIR/ (png)",
-                                 ".mp4 (h264, hevc)"})
+        for (const char* also :
+             {".webm (vp9, av1)", ".avi (cinepak, msmpeg4v3, divx)", ".gif (gif)", "DIR/ (png)", ".mp4 (h264, hevc)"})
             EXPECT_NE(msg.find(also), std::string::npos) << also << " in: " << msg;
     }
     EXPECT_TRUE(dir.entries().empty());
@@ -513,7 +513,6 @@ TEST(VideoOutput, StopRequestedWhileFinishingCommitsNothing) {
     }
 }
 
-
 // ---------------------------------------------------------------- planted links
 
 // The hidden temporary beside `final` (the one entry besides what was there).
@@ -700,9 +699,10 @@ TEST(VideoOutput, AnEncoderTooLargeForItsFrameSizeIsRefusedUpFront) {
 
     std::ifstream readme(std::string(CGEM_SOURCE_DIR) + "/scenes/README.md");
     const std::string text((std::istreambuf_iterator<char>(readme)), std::istreambuf_iterator<char>());
-    EXPECT_NE(text.find("| one output's encoder memory (bytes a pixel by codec: VP9 124, AV1 120, HEVC 28, H.264 24) | " +
-                        std::to_string(kMaxEncoderBytes) + " bytes"),
-              std::string::npos);
+    EXPECT_NE(
+        text.find("| one output's encoder memory (bytes a pixel by codec: VP9 124, AV1 120, HEVC 28, H.264 24) | " +
+                  std::to_string(kMaxEncoderBytes) + " bytes"),
+        std::string::npos);
 }
 
 }  // namespace

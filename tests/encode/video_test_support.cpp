@@ -79,8 +79,8 @@ void encodeTo(const std::string& path, const VideoSettings& settings, const std:
     sink->finish();
 }
 
-void expectFramesClose(const std::vector<ImageRGBA8>& expected, const std::vector<ImageRGBA8>& actual,
-                       double maxMean, int maxAbs) {
+void expectFramesClose(const std::vector<ImageRGBA8>& expected, const std::vector<ImageRGBA8>& actual, double maxMean,
+                       int maxAbs) {
     ASSERT_EQ(actual.size(), expected.size());
     for (std::size_t i = 0; i < expected.size(); ++i) {
         const PixelError e = compareRgb(expected[i], actual[i]);
@@ -91,9 +91,7 @@ void expectFramesClose(const std::vector<ImageRGBA8>& expected, const std::vecto
 
 namespace {
 
-void must(int ret, const char* call) {
-    avCheck(ret, call, "test decoder");
-}
+void must(int ret, const char* call) { avCheck(ret, call, "test decoder"); }
 
 ImageRGBA8 toRgba(const AVFrame& f) {
     const auto fmt = static_cast<AVPixelFormat>(f.format);

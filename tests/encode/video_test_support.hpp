@@ -89,8 +89,8 @@ struct PixelError {
 PixelError compareRgb(const ImageRGBA8& a, const ImageRGBA8& b);
 
 // Every frame within maxMean / below maxAbs of the expected one.
-void expectFramesClose(const std::vector<ImageRGBA8>& expected, const std::vector<ImageRGBA8>& actual,
-                       double maxMean, int maxAbs);
+void expectFramesClose(const std::vector<ImageRGBA8>& expected, const std::vector<ImageRGBA8>& actual, double maxMean,
+                       int maxAbs);
 
 std::vector<std::uint8_t> readBytes(const std::filesystem::path& file);
 void writeText(const std::filesystem::path& file, const std::string& text);

@@ -33,8 +33,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         std::ofstream out(part, std::ios::binary | std::ios::trunc);
         out.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
     }
-    for (const std::vector<std::string>& parts : {std::vector<std::string>{part.string()},
-                                                  std::vector<std::string>{part.string(), part.string()}}) {
+    for (const std::vector<std::string>& parts :
+         {std::vector<std::string>{part.string()}, std::vector<std::string>{part.string(), part.string()}}) {
         std::error_code ec;
         fs::remove(output, ec);
         try {

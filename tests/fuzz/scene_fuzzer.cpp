@@ -11,8 +11,8 @@
 #include "render/work_budget.hpp"
 #include "scene/captions.hpp"
 #include "scene/evaluate.hpp"
-#include "scene/render_identity.hpp"
 #include "scene/load_yaml.hpp"
+#include "scene/render_identity.hpp"
 
 #include <cstddef>
 #include <cstdint>

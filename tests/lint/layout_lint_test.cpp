@@ -1,7 +1,7 @@
 // The layout lint on purpose-built scenes: each kind of problem is found, with
 // the objects involved, and a clean scene is silent.
-#include "core/diagnostics.hpp"
 #include "lint/layout_lint.hpp"
+#include "core/diagnostics.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/load_yaml.hpp"
 
@@ -95,14 +95,14 @@ TEST(Lint, TextAndShapesCutOffByTheFrame) {
 }
 
 TEST(Lint, TextTooSmallForTheFrameSaysTheSizeToUse) {
-    const auto found = ofKind(lintAt("objects:\n  - text: {text: tiny, position: [100, 100], size: 16}\n"),
-                              FindingKind::TextTooSmall);
+    const auto found =
+        ofKind(lintAt("objects:\n  - text: {text: tiny, position: [100, 100], size: 16}\n"), FindingKind::TextTooSmall);
     ASSERT_EQ(found.size(), 1u);
     EXPECT_NE(found[0].what.find("8.0 px at 360 rows"), std::string::npos) << found[0].what;
     EXPECT_NE(found[0].what.find("`size` 24 or more"), std::string::npos) << found[0].what;
-    EXPECT_TRUE(ofKind(lintAt("objects:\n  - text: {text: fine, position: [100, 100], size: 24}\n"),
-                       FindingKind::TextTooSmall)
-                    .empty());
+    EXPECT_TRUE(
+        ofKind(lintAt("objects:\n  - text: {text: fine, position: [100, 100], size: 24}\n"), FindingKind::TextTooSmall)
+            .empty());
 }
 
 TEST(Lint, AnArrowAlongTheLineOfSightReadsAsABall) {
@@ -121,12 +121,12 @@ TEST(Lint, AnArrowAlongTheLineOfSightReadsAsABall) {
 }
 
 TEST(Lint, CoincidentShapesButNotAThinLineInsideAnArrow) {
-    const auto found = ofKind(lintAt(std::string(kCamera) +
-                                     "objects:\n"
-                                     "  - arrow: {to: [1, 1, 0], color: red}\n"
-                                     "  - arrow: {to: [1, 1, 0], color: blue}\n"
-                                     "  - line: {from: [0, 0, 0], to: [1, 1, 0], radius: 0.004}\n"),
-                              FindingKind::Coincident);
+    const auto found =
+        ofKind(lintAt(std::string(kCamera) + "objects:\n"
+                                             "  - arrow: {to: [1, 1, 0], color: red}\n"
+                                             "  - arrow: {to: [1, 1, 0], color: blue}\n"
+                                             "  - line: {from: [0, 0, 0], to: [1, 1, 0], radius: 0.004}\n"),
+               FindingKind::Coincident);
     ASSERT_EQ(found.size(), 1u) << listed(found);
     EXPECT_EQ(found[0].where, "lint.yaml:4:5");
     EXPECT_EQ(found[0].other, "lint.yaml:5:5");
@@ -140,7 +140,8 @@ TEST(Lint, AFramesFindingsAreCappedAndTheRestCounted) {
     const auto found = lintAt(yaml);
     ASSERT_EQ(found.size(), lint::kMaxFindingsPerFrame + 1) << listed(found);
     EXPECT_EQ(found.back().kind, FindingKind::More);
-    EXPECT_NE(found.back().what.find(std::to_string(40 * 39 / 2 - lint::kMaxFindingsPerFrame) + " more problems in this frame"),
+    EXPECT_NE(found.back().what.find(std::to_string(40 * 39 / 2 - lint::kMaxFindingsPerFrame) +
+                                     " more problems in this frame"),
               std::string::npos)
         << found.back().what;
     for (std::size_t i = 0; i + 1 < found.size(); ++i) EXPECT_EQ(found[i].kind, FindingKind::TextOverText);
@@ -156,7 +157,8 @@ TEST(LintReport, ManyProblemsOverManyFramesStayOneLineEach) {
     lint::Report r;
     std::vector<Finding> frame;
     for (int i = 0; i < 2000; ++i)
-        frame.push_back({FindingKind::TextOverText, "s.yaml:" + std::to_string(i + 1) + ":5", "s.yaml:1:1", "overlaps"});
+        frame.push_back(
+            {FindingKind::TextOverText, "s.yaml:" + std::to_string(i + 1) + ":5", "s.yaml:1:1", "overlaps"});
     frame.push_back(frame.front());
     for (int k = 0; k < 50; ++k) r.add(frame, k * 0.1, k == 0, k == 49);
     const std::vector<std::string> lines = r.lines();

@@ -18,7 +18,8 @@ std::vector<Placement> randomPlacements(unsigned seed = 31u) {
     std::uniform_real_distribution<double> coord(-20.0, 20.0);
     std::vector<Placement> out;
     while (out.size() < 500) {
-        Placement p{{coord(rng), coord(rng), coord(rng)}, {coord(rng), coord(rng), coord(rng)},
+        Placement p{{coord(rng), coord(rng), coord(rng)},
+                    {coord(rng), coord(rng), coord(rng)},
                     {coord(rng), coord(rng), coord(rng)}};
         const glm::dvec3 view = glm::normalize(p.target - p.eye);
         if (glm::length(glm::cross(view, glm::normalize(p.upHint))) < 1e-3) continue;  // not the guard's case
@@ -73,8 +74,8 @@ TEST(LookAtFrame, UpHintAlongTheViewFallsBackLikeLookAtGuarded) {
     for (int i = 0; i < 200; ++i) {
         const glm::dvec3 eye = 5.0 * test::randomUnit(rng), target = test::randomUnit(rng);
         const glm::dvec3 view = glm::normalize(target - eye);
-        for (const glm::dvec3& hint : {view, -3.0 * view, glm::normalize(view + 1e-9 * test::randomUnit(rng)),
-                                       glm::dvec3(0)}) {
+        for (const glm::dvec3& hint :
+             {view, -3.0 * view, glm::normalize(view + 1e-9 * test::randomUnit(rng)), glm::dvec3(0)}) {
             const std::optional<LookAt> look = lookAtFrame(eye, target, hint);
             ASSERT_TRUE(look.has_value());
             const ViewFrame& f = look->frame;

@@ -77,8 +77,8 @@ TEST(OrbitFrameAbout, IsALevelOrthonormalRightHandedFrame) {
     for (const Orbit& o : randomOrbits()) {
         const ViewFrame f = orbitFrameAbout(o.pole, o.reference, o.azimuthRad, o.elevationRad);
         ASSERT_TRUE(test::isOrthonormalRightHanded(f, 1e-14));
-        ASSERT_NEAR(glm::dot(f.right, o.pole), 0.0, 1e-15);        // no roll
-        ASSERT_GT(glm::dot(f.up, o.pole), 0.0);                      // upright: cos(elevation) > 0
+        ASSERT_NEAR(glm::dot(f.right, o.pole), 0.0, 1e-15);  // no roll
+        ASSERT_GT(glm::dot(f.up, o.pole), 0.0);  // upright: cos(elevation) > 0
         ASSERT_NEAR(glm::dot(f.up, o.pole), std::cos(o.elevationRad), 1e-14);
     }
 }
@@ -96,9 +96,9 @@ TEST(OrbitFrameAbout, QuarterTurnOfAzimuthIsPoleCrossReference) {
 TEST(OrbitFrameAbout, OnlyTheReferencesPerpendicularDirectionMatters) {
     for (const Orbit& o : randomOrbits()) {
         const ViewFrame f = orbitFrameAbout(o.pole, o.reference, o.azimuthRad, o.elevationRad);
-        for (const glm::dvec3& ref : {3.0 * o.reference + 5.0 * o.pole, 1e-150 * o.reference, 1e150 * o.reference,
-                                      1e-300 * o.reference, 1e300 * o.reference,
-                                      glm::normalize(perpendicularPart(o.reference, o.pole))})
+        for (const glm::dvec3& ref :
+             {3.0 * o.reference + 5.0 * o.pole, 1e-150 * o.reference, 1e150 * o.reference, 1e-300 * o.reference,
+              1e300 * o.reference, glm::normalize(perpendicularPart(o.reference, o.pole))})
             ASSERT_TRUE(test::frameNear(orbitFrameAbout(o.pole, ref, o.azimuthRad, o.elevationRad), f, 1e-13));
     }
 }

@@ -45,9 +45,12 @@ inline ::testing::AssertionResult frameNear(const ViewFrame& actual, const ViewF
 // Unit vectors, mutually perpendicular, right x up = back.
 inline ::testing::AssertionResult isOrthonormalRightHanded(const ViewFrame& f, double tol) {
     const double errors[] = {
-        std::abs(glm::length(f.right) - 1.0),         std::abs(glm::length(f.up) - 1.0),
-        std::abs(glm::length(f.back) - 1.0),          std::abs(glm::dot(f.right, f.up)),
-        std::abs(glm::dot(f.up, f.back)),             std::abs(glm::dot(f.back, f.right)),
+        std::abs(glm::length(f.right) - 1.0),
+        std::abs(glm::length(f.up) - 1.0),
+        std::abs(glm::length(f.back) - 1.0),
+        std::abs(glm::dot(f.right, f.up)),
+        std::abs(glm::dot(f.up, f.back)),
+        std::abs(glm::dot(f.back, f.right)),
         glm::length(glm::cross(f.right, f.up) - f.back),
     };
     for (double e : errors)

@@ -26,7 +26,8 @@ TEST(OkLab, KnownColours) {
 TEST(OkLab, RoundTripsEveryColourInGamut) {
     std::srand(7);
     for (int i = 0; i < 2000; ++i) {
-        const glm::dvec3 c(std::rand() / double(RAND_MAX), std::rand() / double(RAND_MAX), std::rand() / double(RAND_MAX));
+        const glm::dvec3 c(std::rand() / double(RAND_MAX), std::rand() / double(RAND_MAX),
+                           std::rand() / double(RAND_MAX));
         expectNear(srgbFromOklab(oklabFromSrgb(c)), c, 1e-12);
     }
 }

@@ -33,8 +33,7 @@ std::string str(const Vec3& v) {
 std::string str(const Mat3& m) {
     std::ostringstream out;
     out.precision(17);
-    for (int row = 0; row < 3; ++row)
-        out << "\n  | " << m[0][row] << "  " << m[1][row] << "  " << m[2][row] << " |";
+    for (int row = 0; row < 3; ++row) out << "\n  | " << m[0][row] << "  " << m[1][row] << "  " << m[2][row] << " |";
     return out.str();
 }
 
@@ -48,16 +47,15 @@ double maxAbsDiff(const Mat3& a, const Mat3& b) {
 ::testing::AssertionResult matNear(const Mat3& actual, const Mat3& expected, double tol) {
     const double d = maxAbsDiff(actual, expected);
     if (d <= tol) return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "max |difference| " << d << " > " << tol
-                                         << "\nactual:" << str(actual)
+    return ::testing::AssertionFailure() << "max |difference| " << d << " > " << tol << "\nactual:" << str(actual)
                                          << "\nexpected:" << str(expected);
 }
 
 ::testing::AssertionResult vecNear(const Vec3& actual, const Vec3& expected, double tol) {
     const double d = glm::length(actual - expected);
     if (d <= tol) return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "|difference| " << d << " > " << tol << "\nactual:   "
-                                         << str(actual) << "\nexpected: " << str(expected);
+    return ::testing::AssertionFailure() << "|difference| " << d << " > " << tol << "\nactual:   " << str(actual)
+                                         << "\nexpected: " << str(expected);
 }
 
 Mat3 upper3x3(const glm::dmat4& m) { return Mat3(m); }
@@ -133,8 +131,8 @@ TEST(RotationMatrix, AgreesWithGlmQuaternion) {
 
 TEST(RotationMatrix, AgreesWithClosedFormForUnitAxes) {
     for (const Sample& s : samples())
-        ASSERT_TRUE(matNear(rotationMatrix(s.unitAxis, s.angleRad),
-                            closedFormMatrixUnchecked(s.unitAxis, s.angleRad), kTol))
+        ASSERT_TRUE(
+            matNear(rotationMatrix(s.unitAxis, s.angleRad), closedFormMatrixUnchecked(s.unitAxis, s.angleRad), kTol))
             << "axis " << str(s.unitAxis) << ", angle " << s.angleRad;
 }
 
@@ -168,23 +166,21 @@ TEST(RotationMatrix, FixesTheAxis) {
 TEST(RotationMatrix, ColumnsAreImagesOfCoordinateAxes) {
     for (const Sample& s : samples()) {
         const Mat3 m = rotationMatrix(s.unitAxis, s.angleRad);
-        for (int i = 0; i < 3; ++i)
-            ASSERT_EQ(m[i], rotateAbout(basis(i), s.unitAxis, s.angleRad)) << "column " << i;
+        for (int i = 0; i < 3; ++i) ASSERT_EQ(m[i], rotateAbout(basis(i), s.unitAxis, s.angleRad)) << "column " << i;
     }
 }
 
 TEST(RotationMatrix, MatrixTimesVectorEqualsRotateAbout) {
     for (const Sample& s : samples()) {
         const double scale = glm::length(s.v);
-        ASSERT_TRUE(vecNear(rotationMatrix(s.unitAxis, s.angleRad) * s.v,
-                            rotateAbout(s.v, s.unitAxis, s.angleRad), kTol * scale));
+        ASSERT_TRUE(vecNear(rotationMatrix(s.unitAxis, s.angleRad) * s.v, rotateAbout(s.v, s.unitAxis, s.angleRad),
+                            kTol * scale));
     }
 }
 
 TEST(RotationMatrix, AnglesAddAboutTheSameAxis) {
     for (const Sample& s : samples()) {
-        const Mat3 composed =
-            rotationMatrix(s.unitAxis, s.angleRad) * rotationMatrix(s.unitAxis, s.angle2Rad);
+        const Mat3 composed = rotationMatrix(s.unitAxis, s.angleRad) * rotationMatrix(s.unitAxis, s.angle2Rad);
         ASSERT_TRUE(matNear(composed, rotationMatrix(s.unitAxis, s.angleRad + s.angle2Rad), kTol))
             << "angles " << s.angleRad << ", " << s.angle2Rad;
     }
@@ -200,15 +196,13 @@ TEST(RotationMatrix, InverseIsTransposeAndNegativeAngle) {
 }
 
 TEST(RotationMatrix, ZeroAngleIsIdentity) {
-    for (const Sample& s : samples())
-        ASSERT_TRUE(matNear(rotationMatrix(s.unitAxis, 0.0), Mat3(1.0), 1e-15));
+    for (const Sample& s : samples()) ASSERT_TRUE(matNear(rotationMatrix(s.unitAxis, 0.0), Mat3(1.0), 1e-15));
 }
 
 TEST(RotationMatrix, WholeTurnsAreIdentity) {
     for (const Sample& s : samples())
         for (int turns : {1, -1, 2, 5})
-            ASSERT_TRUE(matNear(rotationMatrix(s.unitAxis, 2.0 * kPi * turns), Mat3(1.0), kTol))
-                << turns << " turns";
+            ASSERT_TRUE(matNear(rotationMatrix(s.unitAxis, 2.0 * kPi * turns), Mat3(1.0), kTol)) << turns << " turns";
 }
 
 TEST(RotationMatrix, HalfTurnIsReflectionThroughAxisLine) {
@@ -220,8 +214,7 @@ TEST(RotationMatrix, HalfTurnIsReflectionThroughAxisLine) {
 
 TEST(RotationMatrix, NegatedAxisEqualsNegatedAngle) {
     for (const Sample& s : samples())
-        ASSERT_TRUE(matNear(rotationMatrix(-s.unitAxis, s.angleRad),
-                            rotationMatrix(s.unitAxis, -s.angleRad), kTol));
+        ASSERT_TRUE(matNear(rotationMatrix(-s.unitAxis, s.angleRad), rotationMatrix(s.unitAxis, -s.angleRad), kTol));
 }
 
 TEST(RotationMatrix, TinyAngleIsIdentityPlusFirstOrderTerm) {
@@ -234,8 +227,7 @@ TEST(RotationMatrix, TinyAngleIsIdentityPlusFirstOrderTerm) {
         const Mat3 m = rotationMatrix(s.unitAxis, angleRad);
         ASSERT_TRUE(matNear(m, Mat3(1.0) + angleRad * crossMatrix(s.unitAxis), 1e-15));
         const Mat3 antisymmetric = (m - glm::transpose(m)) / 2.0;
-        ASSERT_TRUE(matNear(antisymmetric / angleRad, crossMatrix(s.unitAxis), 1e-4))
-            << "axis " << str(s.unitAxis);
+        ASSERT_TRUE(matNear(antisymmetric / angleRad, crossMatrix(s.unitAxis), 1e-4)) << "axis " << str(s.unitAxis);
     }
 }
 
@@ -273,8 +265,7 @@ TEST(Decomposition, CrossProductFacts) {
         const double scale = glm::length(s.v);
         ASSERT_TRUE(vecNear(glm::cross(s.unitAxis, perp), axv, kTol * scale));
         ASSERT_NEAR(glm::length(axv), glm::length(perp), kTol * scale);
-        ASSERT_NEAR(glm::length(perp), scale * std::sin(angleBetween(s.unitAxis, s.v)),
-                    kTol * scale);
+        ASSERT_NEAR(glm::length(perp), scale * std::sin(angleBetween(s.unitAxis, s.v)), kTol * scale);
         ASSERT_NEAR(glm::dot(axv, perp), 0.0, kTol * scale * scale);
     }
 }
@@ -287,8 +278,7 @@ TEST(Decomposition, PerpendicularPartRotatesInThePlanePerpendicularToAxis) {
         ASSERT_NEAR(glm::dot(rotated, s.unitAxis), 0.0, kTol * scale);
         ASSERT_NEAR(glm::length(rotated), glm::length(perp), kTol * scale);
         // It only depends on v through v_perp.
-        ASSERT_TRUE(vecNear(rotatePerpendicularPart(perp, s.unitAxis, s.angleRad), rotated,
-                            kTol * scale));
+        ASSERT_TRUE(vecNear(rotatePerpendicularPart(perp, s.unitAxis, s.angleRad), rotated, kTol * scale));
         // R(v_perp) = rotating v_perp itself.
         ASSERT_TRUE(vecNear(rotateAbout(perp, s.unitAxis, s.angleRad), rotated, kTol * scale));
     }
@@ -298,16 +288,13 @@ TEST(Decomposition, RotationIsParallelPartPlusRotatedPerpendicularPart) {
     for (const Sample& s : samples()) {
         const double scale = glm::length(s.v);
         const Vec3 rv = rotateAbout(s.v, s.unitAxis, s.angleRad);
-        ASSERT_TRUE(vecNear(rv,
-                            parallelPart(s.v, s.unitAxis) +
-                                rotatePerpendicularPart(s.v, s.unitAxis, s.angleRad),
+        ASSERT_TRUE(vecNear(rv, parallelPart(s.v, s.unitAxis) + rotatePerpendicularPart(s.v, s.unitAxis, s.angleRad),
                             kTol * scale));
-        ASSERT_NEAR(glm::length(rv), scale, kTol * scale);                       // |R v| = |v|
+        ASSERT_NEAR(glm::length(rv), scale, kTol * scale);  // |R v| = |v|
         ASSERT_NEAR(glm::dot(rv, s.unitAxis), glm::dot(s.v, s.unitAxis), kTol * scale);
         // The tip moves on a circle centred on the axis at (a.v) a (Animation 2).
         const Vec3 centre = parallelPart(s.v, s.unitAxis);
-        ASSERT_NEAR(glm::length(rv - centre), glm::length(perpendicularPart(s.v, s.unitAxis)),
-                    kTol * scale);
+        ASSERT_NEAR(glm::length(rv - centre), glm::length(perpendicularPart(s.v, s.unitAxis)), kTol * scale);
     }
 }
 
@@ -358,8 +345,7 @@ TEST(WorkedExample, FirstColumnIsImageOfXAxis) {
     const double c = std::cos(angleRad);
     const double s = std::sin(angleRad);
     const double ax = a.x, ay = a.y, az = a.z;
-    const Vec3 expected(c + (1 - c) * ax * ax, (1 - c) * ax * ay + s * az,
-                        (1 - c) * ax * az - s * ay);
+    const Vec3 expected(c + (1 - c) * ax * ax, (1 - c) * ax * ay + s * az, (1 - c) * ax * az - s * ay);
     const Vec3 x(1, 0, 0);
     EXPECT_TRUE(vecNear(rotationMatrix(a, angleRad)[0], expected, kTol));
     EXPECT_TRUE(vecNear(rotateAbout(x, a, angleRad), expected, kTol));
@@ -382,7 +368,7 @@ TEST(NonUnitAxis, ClosedFormIsNotARotation) {
         SCOPED_TRACE("angle " + std::to_string(angleRad));
         const Mat3 m = closedFormMatrixUnchecked(axis, angleRad);
         const Mat3 mtm = glm::transpose(m) * m;
-        EXPECT_GT(maxAbsDiff(mtm, Mat3(1.0)), 1.0);          // not orthonormal
+        EXPECT_GT(maxAbsDiff(mtm, Mat3(1.0)), 1.0);  // not orthonormal
         EXPECT_GT(std::abs(glm::determinant(m) - 1.0), 1.0);  // det != 1
 
         // Not k Q with Q a rotation either: that would need M^T M = k^2 I.
@@ -442,8 +428,7 @@ TEST(CheckAxis, ZeroAxisThrows) {
 }
 
 TEST(CheckAxis, NearZeroAxisThrows) {
-    for (const Vec3& axis : {Vec3(1e-12, 0, 0), Vec3(0, -6e-13, 8e-13), Vec3(1e-300, 0, 0),
-                             Vec3(5e-324, 0, 0)}) {
+    for (const Vec3& axis : {Vec3(1e-12, 0, 0), Vec3(0, -6e-13, 8e-13), Vec3(1e-300, 0, 0), Vec3(5e-324, 0, 0)}) {
         const std::string message = inputErrorMessage(axis, "rotation axis");
         EXPECT_NE(message.find("rotation axis"), std::string::npos) << message;
         EXPECT_NE(message.find("zero"), std::string::npos) << message;
@@ -455,8 +440,7 @@ TEST(CheckAxis, NearZeroAxisThrows) {
 TEST(CheckAxis, NonFiniteAxisThrows) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const double inf = std::numeric_limits<double>::infinity();
-    for (const Vec3& axis : {Vec3(nan, 0, 1), Vec3(0, 1, inf), Vec3(-inf, 0, 0), Vec3(nan),
-                             Vec3(inf, inf, inf)}) {
+    for (const Vec3& axis : {Vec3(nan, 0, 1), Vec3(0, 1, inf), Vec3(-inf, 0, 0), Vec3(nan), Vec3(inf, inf, inf)}) {
         const std::string message = inputErrorMessage(axis, "axis a");
         EXPECT_NE(message.find("axis a"), std::string::npos) << message;
         EXPECT_NE(message.find("finite"), std::string::npos) << message;
@@ -481,8 +465,7 @@ TEST(CheckAxis, NonUnitAxisIsNormalizedAndReported) {
 }
 
 TEST(CheckAxis, UnitAxisIsUnchanged) {
-    for (const Vec3& axis : {Vec3(1, 0, 0), Vec3(0, -1, 0), Vec3(1, 2, 2) / 3.0,
-                             Vec3(0.6, 0.0, 0.8)}) {
+    for (const Vec3& axis : {Vec3(1, 0, 0), Vec3(0, -1, 0), Vec3(1, 2, 2) / 3.0, Vec3(0.6, 0.0, 0.8)}) {
         const CheckedAxis checked = checkAxis(axis);
         EXPECT_TRUE(checked.wasUnit) << str(axis);
         EXPECT_NEAR(checked.length, 1.0, 1e-15);
@@ -528,8 +511,7 @@ TEST(CheckAxis, RandomAxesNormalizeToUnitWithTheirLength) {
 
 TEST(NonUnitAxisWarning, ExactTextForWorkedExample) {
     const CheckedAxis checked = checkAxis({1, 2, 2});
-    EXPECT_EQ(nonUnitAxisWarning(checked),
-              "axis has length 3, not 1; normalized to (0.333333, 0.666667, 0.666667)");
+    EXPECT_EQ(nonUnitAxisWarning(checked), "axis has length 3, not 1; normalized to (0.333333, 0.666667, 0.666667)");
 }
 
 TEST(NonUnitAxisWarning, NamesTheAxisAndLength) {

@@ -47,7 +47,8 @@ TEST(ContentRect, HoldsEveryVertexWithTheMarginAndLittleMore) {
     double lowX = 1e9, lowY = 1e9, highX = -1e9, highY = -1e9;
     for (const auto& v : tri) {
         const glm::dvec2 p = pixelOf(clip, v.position);
-        lowX = std::min(lowX, p.x), highX = std::max(highX, p.x), lowY = std::min(lowY, p.y), highY = std::max(highY, p.y);
+        lowX = std::min(lowX, p.x), highX = std::max(highX, p.x), lowY = std::min(lowY, p.y),
+        highY = std::max(highY, p.y);
     }
     ASSERT_GT(lowX, margin + 1.0);  // the triangle is well inside the frame
     ASSERT_LT(highY, kH - margin - 1.0);
@@ -89,9 +90,9 @@ TEST(ContentRect, NothingOrNothingOnScreenIsEmpty) {
     EXPECT_TRUE(render::contentRect({}, clip, kW, kH, 2).empty());
     // Well to the side of the view, in front of the eye.
     const glm::vec3 side(40, 0, 0);
-    EXPECT_TRUE(render::contentRect(triangle(side, side + glm::vec3(0.1f, 0, 0), side + glm::vec3(0, 0, 0.1f)), clip, kW,
-                                    kH, 2)
-                    .empty());
+    EXPECT_TRUE(
+        render::contentRect(triangle(side, side + glm::vec3(0.1f, 0, 0), side + glm::vec3(0, 0, 0.1f)), clip, kW, kH, 2)
+            .empty());
 }
 
 TEST(ContentRect, AVertexJustInFrontOfTheEyeProjectsFarButSafely) {
@@ -102,8 +103,8 @@ TEST(ContentRect, AVertexJustInFrontOfTheEyeProjectsFarButSafely) {
     const glm::vec3 eye(cam.eye);
     const glm::vec3 toTarget = glm::normalize(-eye);
     const glm::vec3 sideways = glm::normalize(glm::cross(toTarget, glm::vec3(0, 0, 1)));
-    const PixelRect r =
-        render::contentRect(triangle({0, 0, 0}, eye + 1e-4f * toTarget + 3.0f * sideways, eye + 1e-4f * toTarget), clip, kW, kH, 2);
+    const PixelRect r = render::contentRect(
+        triangle({0, 0, 0}, eye + 1e-4f * toTarget + 3.0f * sideways, eye + 1e-4f * toTarget), clip, kW, kH, 2);
     EXPECT_GE(r.x0, 0);
     EXPECT_LE(r.x1, kW);
     EXPECT_GE(r.y0, 0);

@@ -26,10 +26,10 @@ ArrowPrim arrow(glm::dvec3 from, glm::dvec3 to, bool marked = true) {
 
 TEST(EndOnMarks, OnlyMarkedArrowsNearTheLineOfSightAndTheSignSaysWhichWay) {
     DrawList f = lookingDown();
-    f.primitives.push_back(arrow({0, 0, 0}, {0, 0, 1}));          // at the viewer: ⊙
-    f.primitives.push_back(arrow({1, 0, 1}, {1, 0, 0}));          // away: ⊗
-    f.primitives.push_back(arrow({0, 1, 0}, {0, 1, 1}, false));   // end-on but plain
-    f.primitives.push_back(arrow({-1, 0, 0}, {-0.2, 0, 0.6}));    // 53° off the line of sight
+    f.primitives.push_back(arrow({0, 0, 0}, {0, 0, 1}));  // at the viewer: ⊙
+    f.primitives.push_back(arrow({1, 0, 1}, {1, 0, 0}));  // away: ⊗
+    f.primitives.push_back(arrow({0, 1, 0}, {0, 1, 1}, false));  // end-on but plain
+    f.primitives.push_back(arrow({-1, 0, 0}, {-0.2, 0, 0.6}));  // 53° off the line of sight
     const std::vector<EndOnMark> marks = render::endOnMarks(f, 400, 300);
     ASSERT_EQ(marks.size(), 2u);
     EXPECT_EQ(marks[0].primitive, 0u);

@@ -84,8 +84,7 @@ TEST(Fxaa, JaggedEdgesComeCloserToTheirTrueCoverage) {
             for (int x = 2; x < kW - 2; ++x) {
                 bool nearEdge = false;
                 for (int dy = -2; dy <= 2; ++dy)
-                    for (int dx = -2; dx <= 2; ++dx)
-                        nearEdge |= original.at(x + dx, y + dy) != original.at(x, y);
+                    for (int dx = -2; dx <= 2; ++dx) nearEdge |= original.at(x + dx, y + dy) != original.at(x, y);
                 if (!nearEdge) {
                     EXPECT_EQ(img.at(x, y), original.at(x, y)) << x << "," << y;
                 }

@@ -94,7 +94,8 @@ TEST(MeshBuilder, BoxCornersAreTheImagesOfTheUnitCube) {
     // Outward normals: each points away from the centre.
     const glm::dvec3 centre = o + 0.5 * (e0 + e1 + e2);
     for (size_t i = 0; i < mesh.vertices().size(); i += 3) {
-        const glm::dvec3 faceMid = (glm::dvec3(mesh.vertices()[i].position) + glm::dvec3(mesh.vertices()[i + 2].position)) / 2.0;
+        const glm::dvec3 faceMid =
+            (glm::dvec3(mesh.vertices()[i].position) + glm::dvec3(mesh.vertices()[i + 2].position)) / 2.0;
         EXPECT_GT(glm::dot(glm::dvec3(mesh.vertices()[i].normal), faceMid - centre), 0.0);
     }
 }

@@ -1,8 +1,8 @@
 // The 2D overlays: the ScreenMatrix layout, and matrices composited where
 // their layout says, in the documented order.
+#include "render/overlay.hpp"
 #include "core/error.hpp"
 #include "imageio/still_writer.hpp"
-#include "render/overlay.hpp"
 #include "render/renderer.hpp"
 
 #include <gtest/gtest.h>
@@ -172,11 +172,14 @@ TEST(Overlay, MatrixDrawsLikeItsRectsAndTextsInOrder) {
         return a;
     };
     const ImageRGBA8 viaMatrix = r.render(frameWith({under}, {over}, true));
-    const ImageRGBA8 direct = r.render(frameWith(cat(std::vector{under}, l.brackets), cat(std::vector{over}, l.texts), false));
+    const ImageRGBA8 direct =
+        r.render(frameWith(cat(std::vector{under}, l.brackets), cat(std::vector{over}, l.texts), false));
     EXPECT_TRUE(viaMatrix == direct) << "a matrix must draw exactly as its layout's rects and texts";
     // The order matters here, so the comparison above can tell.
-    const ImageRGBA8 rectsAfter = r.render(frameWith(cat(l.brackets, std::vector{under}), cat(std::vector{over}, l.texts), false));
-    const ImageRGBA8 textsAfter = r.render(frameWith(cat(std::vector{under}, l.brackets), cat(l.texts, std::vector{over}), false));
+    const ImageRGBA8 rectsAfter =
+        r.render(frameWith(cat(l.brackets, std::vector{under}), cat(std::vector{over}, l.texts), false));
+    const ImageRGBA8 textsAfter =
+        r.render(frameWith(cat(std::vector{under}, l.brackets), cat(l.texts, std::vector{over}), false));
     EXPECT_FALSE(viaMatrix == rectsAfter);
     EXPECT_FALSE(viaMatrix == textsAfter);
     if (HasFailure()) {

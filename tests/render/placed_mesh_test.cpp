@@ -109,7 +109,8 @@ void expectOutwardUnderEveryPlacement(const P& prim) {
         for (size_t i = 0; i + 2 < placed.size(); i += 3) {
             const glm::dvec3 before = windingOf(unplaced, i);
             if (glm::length(before) < 1e-12) continue;
-            ASSERT_GT(glm::dot(windingOf(placed, i), normalMap * before), 0.0) << "triangle " << i / 3 << " turned inside out";
+            ASSERT_GT(glm::dot(windingOf(placed, i), normalMap * before), 0.0)
+                << "triangle " << i / 3 << " turned inside out";
         }
     }
 }

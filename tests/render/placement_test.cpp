@@ -24,8 +24,8 @@ struct Map {
 };
 
 std::vector<Map> maps() {
-    const glm::dmat4 rotation = glm::rotate(glm::translate(glm::dmat4(1.0), glm::dvec3(0.4, -0.7, 1.1)), 1.3,
-                                            glm::dvec3(1, 2, 2) / 3.0);
+    const glm::dmat4 rotation =
+        glm::rotate(glm::translate(glm::dmat4(1.0), glm::dvec3(0.4, -0.7, 1.1)), 1.3, glm::dvec3(1, 2, 2) / 3.0);
     // Reflection in the plane x + y = 1: shift to the plane, mirror, shift back.
     const glm::dvec3 n = glm::normalize(glm::dvec3(1, 1, 0));
     glm::dmat4 mirror(1.0);

@@ -216,7 +216,8 @@ TEST(Renderer, SameFrameRendersIdentically) {
     DrawList frame;
     frame.camera.eye = {5, 4, 3};
     frame.primitives.push_back(ConeSurfacePrim{{0, 0, 0}, glm::dvec3(1, 2, 2) / 3.0, {1, 0, 0}, 4.0, {kRed, 0.4}, {}});
-    frame.primitives.push_back(ArcPrim{{0.1, 0.2, 0.2}, glm::dvec3(1, 2, 2) / 3.0, {0.9, -0.2, -0.2}, 4.0, 0.02, {kRed, 1}, {}});
+    frame.primitives.push_back(
+        ArcPrim{{0.1, 0.2, 0.2}, glm::dvec3(1, 2, 2) / 3.0, {0.9, -0.2, -0.2}, 4.0, 0.02, {kRed, 1}, {}});
     EXPECT_TRUE(r.render(frame) == r.render(frame));
 }
 
@@ -260,7 +261,8 @@ TEST(Renderer, DrawingOnlyTheCoveredPartGivesTheWholePicture) {
         f.background = sky;
         cases.push_back({"empty", f});
     }
-    for (const auto& [aa, samples] : {std::pair{render::AntiAliasing::Fxaa, 1}, {render::AntiAliasing::Multisample, 4},
+    for (const auto& [aa, samples] : {std::pair{render::AntiAliasing::Fxaa, 1},
+                                      {render::AntiAliasing::Multisample, 4},
                                       {render::AntiAliasing::Multisample, 1}}) {
         render::RenderSettings whole{w, h, samples, aa};
         whole.cropToContent = false;
@@ -311,7 +313,8 @@ TEST(Renderer, DrawingTheNextFrameBeforeFinishingThisOneChangesNeither) {
     a.primitives.push_back(PointPrim{{-0.9, 0, 0.3}, 0.3, {kRed, 1.0}});  // small, upper left
     b.background = Color{0.2f, 0.3f, 0.4f};
     b.camera = frontCamera();
-    b.primitives.push_back(DiskPrim{{0.4, 0, -0.2}, {0, -1, 0}, 0.7, {{0.9f, 0.8f, 0.1f}, 1.0}, {}});  // large, lower right
+    b.primitives.push_back(
+        DiskPrim{{0.4, 0, -0.2}, {0, -1, 0}, 0.7, {{0.9f, 0.8f, 0.1f}, 1.0}, {}});  // large, lower right
     const ImageRGBA8 wantA = r.render(a), wantB = r.render(b);
     ImageRGBA8 gotA, gotB;
     r.draw(a);
@@ -405,7 +408,8 @@ TEST(Renderer, PlaneAppearsWhereItProjectsAndAlikeFromEitherSide) {
             const glm::dvec2 inside = project(frame.camera, c + s * u + t * v, kW, kH);
             EXPECT_TRUE(isReddish(front.at(int(inside.x), int(inside.y)))) << "inside at " << s << "," << t;
             const glm::dvec2 outside = project(frame.camera, c + 1.3 * s * u + 1.3 * t * v + 0.3 * t * v, kW, kH);
-            EXPECT_EQ(front.at(int(outside.x), int(outside.y)), (Rgba8{255, 255, 255, 255})) << "outside at " << s << "," << t;
+            EXPECT_EQ(front.at(int(outside.x), int(outside.y)), (Rgba8{255, 255, 255, 255}))
+                << "outside at " << s << "," << t;
         }
     // Two-sided: seen from its back it is lit like its front.
     std::get<PlanePrim>(frame.primitives[0]).halfV = -v;

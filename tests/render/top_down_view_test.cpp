@@ -36,6 +36,6 @@ objects:
             if (std::abs(y - 32) > 4) ++blueOffRow;
         }
     EXPECT_GT(blueRight, 20);
-    EXPECT_LT(blueLeft, 4);    // only around the tail, at the centre
+    EXPECT_LT(blueLeft, 4);  // only around the tail, at the centre
     EXPECT_EQ(blueOffRow, 0);  // v lies along the horizontal through the centre
 }

@@ -1,10 +1,10 @@
 // The work budget: what a frame will cost, worked out before anything is
 // built, against the limits scenes/README.md documents.
+#include "render/work_budget.hpp"
 #include "core/error.hpp"
 #include "core/limits.hpp"
 #include "render/mesh_builder.hpp"
 #include "render/renderer.hpp"
-#include "render/work_budget.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/load_yaml.hpp"
 
@@ -62,7 +62,8 @@ TEST(WorkBudget, SegmentLimitIsExactlyWhereTheMeshBuilderWouldClip) {
         return s.str();
     };
     EXPECT_EQ(budgetError(scene(inside * (1 - 1e-9))), "");
-    EXPECT_TRUE(contains(budgetError(scene(inside * (1 + 1e-6))), "the cone's angle")) << budgetError(scene(inside * 1.01));
+    EXPECT_TRUE(contains(budgetError(scene(inside * (1 + 1e-6))), "the cone's angle"))
+        << budgetError(scene(inside * 1.01));
     EXPECT_EQ(MeshBuilder::sweepSegments(inside * (1 - 1e-9)), WorkLimits::kSegmentsPerSweep);
     EXPECT_EQ(MeshBuilder::kMaxPieces, WorkLimits::kSegmentsPerSweep);
 }
@@ -79,7 +80,8 @@ TEST(WorkBudget, ATinyDashIsRefusedNamingTheLine) {
 TEST(WorkBudget, ALineOfExactlyTheDashLimitPassesOneDashMoreIsRefused) {
     // (length / dash + 1) / 2 dashes: 32767 dash lengths make 16384, 32769 make 16385.
     auto scene = [](int length) {
-        return "objects:\n  - line: {from: [0, 0, 0], to: [" + std::to_string(length) + ", 0, 0], dashed: true, dash: 1}\n";
+        return "objects:\n  - line: {from: [0, 0, 0], to: [" + std::to_string(length) +
+               ", 0, 0], dashed: true, dash: 1}\n";
     };
     SegmentPrim at{}, over{};
     at.to = {32767, 0, 0}, over.to = {32769, 0, 0};
@@ -87,8 +89,9 @@ TEST(WorkBudget, ALineOfExactlyTheDashLimitPassesOneDashMoreIsRefused) {
     ASSERT_EQ(MeshBuilder::dashCount(at), WorkLimits::kDashesPerLine);
     ASSERT_EQ(MeshBuilder::dashCount(over), WorkLimits::kDashesPerLine + 1);
     EXPECT_EQ(budgetError(scene(32767)), "");
-    EXPECT_EQ(budgetError(scene(32769)), "budget.yaml:2:5: error: the line's dash of 1 on a line 32769 long makes 16385 dashes; "
-                                         "the limit is 16384 per line (make `dash` longer)");
+    EXPECT_EQ(budgetError(scene(32769)),
+              "budget.yaml:2:5: error: the line's dash of 1 on a line 32769 long makes 16385 dashes; "
+              "the limit is 16384 per line (make `dash` longer)");
 }
 
 TEST(WorkBudget, ManyLargeArcsTogetherPassTheTriangleLimit) {
@@ -114,15 +117,15 @@ TEST(WorkBudget, AHugeLabelIsRefusedBeforeAnyGlyphIsRasterized) {
 
 TEST(WorkBudget, TextLimitsScaleWithTheFrame) {
     // The same text is fine at 720 rows and too much at 16384 (sizes are pixels at 720 rows).
-    const std::string yaml = "objects:\n  - text: {position: [10, 10], text: \"" + std::string(400, 'W') + "\", size: 60}\n";
+    const std::string yaml =
+        "objects:\n  - text: {position: [10, 10], text: \"" + std::string(400, 'W') + "\", size: 60}\n";
     EXPECT_EQ(budgetError(yaml, {1280, 720, 1}), "");
     const std::string what = budgetError(yaml, {1024, 16384, 1});
     EXPECT_TRUE(contains(what, "budget.yaml:2:5: error: the text at `size` 60")) << what;
 }
 
 TEST(WorkBudget, MatrixEntriesCountAsText) {
-    const std::string yaml =
-        "objects:\n  - matrix: {value: {rotation: {axis: [0, 0, 1], angle: 30deg}}, size: 9000}\n";
+    const std::string yaml = "objects:\n  - matrix: {value: {rotation: {axis: [0, 0, 1], angle: 30deg}}, size: 9000}\n";
     EXPECT_TRUE(contains(budgetError(yaml), "budget.yaml:2:5: error: the text at `size` 9000")) << budgetError(yaml);
     EXPECT_EQ(budgetError("objects:\n  - matrix: {value: {rotation: {axis: [0, 0, 1], angle: 30deg}}}\n"), "");
 }

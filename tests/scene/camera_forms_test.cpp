@@ -53,9 +53,8 @@ TEST(CameraEye, EyeTargetUpPlaceTheCameraExactly) {
         const glm::dvec3 back = glm::normalize(eye - target);
         if (glm::length(glm::cross(up, back)) < 0.1) continue;  // nearly along the view: no lean to test
         WarningLog log;
-        const Scene s = test::load("camera: {eye: " + vec(eye) + ", target: " + vec(target) + ", up: {normalize: " +
-                                       vec(up) + "}}\n",
-                                   log);
+        const Scene s = test::load(
+            "camera: {eye: " + vec(eye) + ", target: " + vec(target) + ", up: {normalize: " + vec(up) + "}}\n", log);
         up = glm::normalize(up);
         const CameraView c = cameraAt(s, 0.0, log);
         SCOPED_TRACE("eye " + test::str(eye) + " target " + test::str(target) + " up " + test::str(up));
@@ -104,10 +103,10 @@ TEST(CameraOrbit, AboutAnAxisElevationIsTheAngleAboveItsPlaneAndAzimuthTurnsAbou
     for (double elDeg : {-60.0, -10.0, 0.0, 25.0, 80.0})
         for (double azDeg : {-150.0, 0.0, 40.0, 135.0}) {
             WarningLog log;
-            const Scene s = test::load("values:\n  a: {normalize: [1, 2, 2]}\ncamera:\n  orbit: {about: a, azimuth: " +
-                                           num(azDeg) + "deg, elevation: " + num(elDeg) +
-                                           "deg, distance: 5, target: [0.5, 0, 1]}\n",
-                                       log);
+            const Scene s =
+                test::load("values:\n  a: {normalize: [1, 2, 2]}\ncamera:\n  orbit: {about: a, azimuth: " + num(azDeg) +
+                               "deg, elevation: " + num(elDeg) + "deg, distance: 5, target: [0.5, 0, 1]}\n",
+                           log);
             const CameraView c = cameraAt(s, 0.0, log);
             const Frame f = frameOf(c);
             SCOPED_TRACE("azimuth " + num(azDeg) + " elevation " + num(elDeg));
@@ -124,8 +123,8 @@ TEST(CameraOrbit, AboutAnAxisElevationIsTheAngleAboveItsPlaneAndAzimuthTurnsAbou
 
 TEST(CameraOrbit, AboutZIsThePlainOrbit) {
     WarningLog log;
-    const CameraView about =
-        cameraAt(test::load("camera: {orbit: {about: z, azimuth: 30deg, elevation: 20deg, distance: 6}}\n", log), 0.0, log);
+    const CameraView about = cameraAt(
+        test::load("camera: {orbit: {about: z, azimuth: 30deg, elevation: 20deg, distance: 6}}\n", log), 0.0, log);
     const CameraView plain =
         cameraAt(test::load("camera: {orbit: {azimuth: 30deg, elevation: 20deg, distance: 6}}\n", log), 0.0, log);
     EXPECT_TRUE(near(about.eye, plain.eye, 1e-15));
@@ -150,8 +149,9 @@ TEST(CameraKeys, MixedFormsAreEachExactAtTheirKeysAndInterpolateBetween) {
     WarningLog log;
     const Scene s = test::load(kMixedKeys, log);
     auto single = [&](const std::string& view) {
-        return cameraAt(test::load("values:\n  a: {normalize: [1, 2, 2]}\n  v: [1.6, 0, 0]\ncamera: " + view + "\n", log),
-                        0.0, log);
+        return cameraAt(
+            test::load("values:\n  a: {normalize: [1, 2, 2]}\n  v: [1.6, 0, 0]\ncamera: " + view + "\n", log), 0.0,
+            log);
     };
     const CameraView k0 = single("{orbit: {azimuth: -30deg, elevation: 20deg, distance: 7, target: [0, 0, 0.5]}}");
     const CameraView k1 = single("{look_along: {axis: a, right: v, distance: 5}}");
@@ -169,13 +169,15 @@ TEST(CameraKeys, MixedFormsAreEachExactAtTheirKeysAndInterpolateBetween) {
             const CameraView c = cameraAt(s, k + u, log), &from = keys[k], &to = keys[k + 1];
             const double dFrom = glm::distance(from.eye, from.target), dTo = glm::distance(to.eye, to.target);
             EXPECT_NEAR(glm::distance(c.eye, c.target), dFrom + u * (dTo - dFrom), 1e-12) << "key " << k << " u " << u;
-            EXPECT_TRUE(near(c.target, from.target + u * (to.target - from.target), 1e-14)) << "key " << k << " u " << u;
+            EXPECT_TRUE(near(c.target, from.target + u * (to.target - from.target), 1e-14))
+                << "key " << k << " u " << u;
             // Constant angular speed: the turn so far is u of the whole turn.
             EXPECT_NEAR(turnBetween(from, c), u * turnBetween(from, to), 1e-9) << "key " << k << " u " << u;
         }
     // No jumps anywhere, across the keys too.
     double largest = 0;
-    for (int i = 0; i < 300; ++i) largest = std::max(largest, turnBetween(cameraAt(s, i / 100.0, log), cameraAt(s, (i + 1) / 100.0, log)));
+    for (int i = 0; i < 300; ++i)
+        largest = std::max(largest, turnBetween(cameraAt(s, i / 100.0, log), cameraAt(s, (i + 1) / 100.0, log)));
     EXPECT_LT(largest, 0.05);
     EXPECT_TRUE(log.messages.empty());
 }
@@ -187,8 +189,11 @@ TEST(CameraKeys, LinearMoveNinetyDegreesInAzimuthIsAQuarterOfItAtAQuarter) {
             "settings: {duration: 4}\n"
             "camera:\n"
             "  keys:\n"
-            "    - {time: 1, orbit: {azimuth: 10deg, elevation: " + num(elDeg) + "deg, distance: 6}}\n"
-            "    - {time: 3, orbit: {azimuth: 100deg, elevation: " + num(elDeg) + "deg, distance: 6}, easing: linear}\n",
+            "    - {time: 1, orbit: {azimuth: 10deg, elevation: " +
+                num(elDeg) +
+                "deg, distance: 6}}\n"
+                "    - {time: 3, orbit: {azimuth: 100deg, elevation: " +
+                num(elDeg) + "deg, distance: 6}, easing: linear}\n",
             log);
         const CameraView start = cameraAt(s, 1.0, log), c = cameraAt(s, 1.5, log);  // u = 0.25
         const glm::dvec3 b0 = frameOf(start).back, b = frameOf(c).back;
@@ -244,8 +249,11 @@ std::string twoKeys(const std::string& first, const std::string& second, bool le
     return "settings: {duration: 2}\n"
            "values:\n  a: {normalize: [1, 2, 2]}\n"
            "camera:\n  keys:\n"
-           "    - {time: 0, " + first + "}\n"
-           "    - {time: 2, " + second + (level ? ", level: true" : "") + "}\n";
+           "    - {time: 0, " +
+           first +
+           "}\n"
+           "    - {time: 2, " +
+           second + (level ? ", level: true" : "") + "}\n";
 }
 
 TEST(CameraKeys, LevelKeepsTheRightVectorPerpendicularToZWhereASlerpWouldRoll) {

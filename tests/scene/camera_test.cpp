@@ -101,11 +101,13 @@ TEST(Camera, NonUnitLookAlongAxisWarnsWithPosition) {
 }
 
 TEST(Camera, BadKeysAreErrors) {
-    EXPECT_TRUE(test::hasError(test::loadError("camera:\n  keys:\n    - {time: 1, orbit: {}}\n    - {time: 0.5, orbit: {}}\n"),
-                               "4:7", {"increasing time order"}));
+    EXPECT_TRUE(
+        test::hasError(test::loadError("camera:\n  keys:\n    - {time: 1, orbit: {}}\n    - {time: 0.5, orbit: {}}\n"),
+                       "4:7", {"increasing time order"}));
     EXPECT_TRUE(test::hasError(test::loadError("camera:\n  keys:\n    - {time: 1}\n"), "3:7", {"needs a view"}));
     EXPECT_TRUE(test::hasError(test::loadError("camera:\n  look_along: {right: [1, 0, 0]}\n"), "2:15", {"axis"}));
-    EXPECT_TRUE(test::hasError(test::loadError("camera:\n  orbit: {distance: 0}\n"), "2:21", {"distance must be greater than 0"}));
+    EXPECT_TRUE(test::hasError(test::loadError("camera:\n  orbit: {distance: 0}\n"), "2:21",
+                               {"distance must be greater than 0"}));
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // Captions and alt text: how the loader reads them, what it refuses (with the
 // position), and the timed text a render gets (values at each caption's start).
-#include "core/limits.hpp"
 #include "scene/captions.hpp"
+#include "core/limits.hpp"
 #include "scene_test_support.hpp"
 
 namespace cgem::scene {
@@ -73,13 +73,15 @@ TEST(Captions, WhatCannotBeWrittenOrReadIsRefusedWithItsPosition) {
     const std::string atLimit(kMaxCaptionBytes, 'a');
     WarningLog log;
     EXPECT_EQ(load(sceneWith("captions:\n  - {at: [0, 1], text: \"" + atLimit + "\"}\n"), log).captions.size(), 1u);
-    EXPECT_EQ(load(sceneWith("captions:\n  - {at: [0, 1], text: \"two\\nlines\\tand a tab\"}\n"), log).captions.size(), 1u);
+    EXPECT_EQ(load(sceneWith("captions:\n  - {at: [0, 1], text: \"two\\nlines\\tand a tab\"}\n"), log).captions.size(),
+              1u);
     std::string msg = loadError(sceneWith("captions:\n  - {at: [0, 1], text: \"" + atLimit + "b\"}\n"));
     EXPECT_NE(msg.find("test.yaml:9:24: error: this caption is 1001 bytes long; a caption holds at most 1000"),
               std::string::npos)
         << msg;
     msg = loadError(sceneWith("captions:\n  - {at: [0, 1], text: \"a\\0b\"}\n"));
-    EXPECT_NE(msg.find("test.yaml:9:24: error: a caption's text holds a NUL character (U+0000)"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("test.yaml:9:24: error: a caption's text holds a NUL character (U+0000)"), std::string::npos)
+        << msg;
     msg = loadError(sceneWith("captions:\n  - {at: [0, 1], text: \"a\\x1bb\"}\n"));
     EXPECT_NE(msg.find("a control character (U+001B)"), std::string::npos) << msg;
     msg = loadError(sceneWith("alt: \"an arrow\\0<script>\"\n"));

@@ -63,12 +63,24 @@ std::string sceneText(const Inputs& in) {
     return "settings: {duration: " + num(kDuration) +
            "}\n"
            "values:\n"
-           "  v: " + vec(in.v) + "\n"
-           "  w: " + vec(in.w) + "\n"
-           "  a: " + vec(in.a) + "\n"
-           "  s: " + num(in.s) + "\n"
-           "  theta: {track: [[0, 0], [" + num(kDuration) + ", " + num(in.theta1) + ", linear]]}\n"
-           "  phi: {track: [[0, 0], [" + num(kDuration) + ", " + num(in.theta1) + ", ease-in]]}\n"
+           "  v: " +
+           vec(in.v) +
+           "\n"
+           "  w: " +
+           vec(in.w) +
+           "\n"
+           "  a: " +
+           vec(in.a) +
+           "\n"
+           "  s: " +
+           num(in.s) +
+           "\n"
+           "  theta: {track: [[0, 0], [" +
+           num(kDuration) + ", " + num(in.theta1) +
+           ", linear]]}\n"
+           "  phi: {track: [[0, 0], [" +
+           num(kDuration) + ", " + num(in.theta1) +
+           ", ease-in]]}\n"
            "  par: {parallel: v, axis: a}\n"
            "  perp: {perpendicular: v, axis: a}\n"
            "  Rv: {rotate: v, axis: a, angle: theta}\n"
@@ -89,7 +101,8 @@ std::string sceneText(const Inputs& in) {
            "  sscale: {scale: s, by: 2pi/3}\n"
            "  nested: {rotate: {cross: [v, w]}, axis: {normalize: w}, angle: 90deg}\n"
            "  Rb: {rotate: v, axis: b, angle: theta}\n"
-           "  b: " + vec(in.b) + "\n";
+           "  b: " +
+           vec(in.b) + "\n";
 }
 
 TEST(Construction, RandomScenesMatchTheMathCore) {

@@ -82,12 +82,14 @@ TEST(Copy, ARotationFollowsItsAngleAndTheShiftAndOpacityApply) {
 }
 
 TEST(Copy, BadReferencesAreErrors) {
-    EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - copy: {of: nothing}\n"), "2:16", {"no object has that id"}));
-    EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - copy: {id: c, of: c}\n"), "2:23", {"cannot copy itself"}));
+    EXPECT_TRUE(
+        test::hasError(test::loadError("objects:\n  - copy: {of: nothing}\n"), "2:16", {"no object has that id"}));
+    EXPECT_TRUE(
+        test::hasError(test::loadError("objects:\n  - copy: {id: c, of: c}\n"), "2:23", {"cannot copy itself"}));
     EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - copy: {transform: identity}\n"), "2:5", {"needs 'of'"}));
     // A copy inside the group it copies would never end.
-    const std::string inside = test::loadError(
-        "objects:\n  - group: {id: g, objects: [{point: {at: [0, 0, 0]}}, {copy: {of: g}}]}\n");
+    const std::string inside =
+        test::loadError("objects:\n  - group: {id: g, objects: [{point: {at: [0, 0, 0]}}, {copy: {of: g}}]}\n");
     EXPECT_TRUE(test::hasError(inside, "2:68", {"copy of 'g' would draw itself"})) << inside;
 }
 

@@ -61,7 +61,8 @@ TEST(TypeErrors, VectorWhereAMatrixBelongsNamesBothTypesAtTheOperand) {
         "  d: {determinant: {cross: [x, y]}}\n";
     const std::string err = loadError(scene);
     EXPECT_TRUE(test::allLinesAre(err, "error"));
-    EXPECT_TRUE(hasError(err, pos(scene, "v, to"), {"must be a matrix", "'v' is a vector", "defined at test.yaml:2:3"}));
+    EXPECT_TRUE(
+        hasError(err, pos(scene, "v, to"), {"must be a matrix", "'v' is a vector", "defined at test.yaml:2:3"}));
     EXPECT_TRUE(hasError(err, pos(scene, "[1, 0, 0]"), {"must be a matrix", "got a vector"}));
     EXPECT_TRUE(hasError(err, pos(scene, "x]}"), {"every factor must be a matrix", "'x' is a vector"}));
     EXPECT_TRUE(hasError(err, pos(scene, "v]}", 1), {"every term must be a matrix", "'v' is a vector"}));

@@ -9,7 +9,8 @@
 namespace cgem::scene {
 namespace {
 
-constexpr Easing kAll[] = {Easing::Linear, Easing::EaseIn, Easing::EaseOut, Easing::EaseInOut, Easing::Cubic, Easing::Hold};
+constexpr Easing kAll[] = {Easing::Linear,    Easing::EaseIn, Easing::EaseOut,
+                           Easing::EaseInOut, Easing::Cubic,  Easing::Hold};
 
 const char* name(Easing e) {
     switch (e) {
@@ -33,7 +34,7 @@ TEST(Ease, EndpointsMapZeroToZeroAndOneToOne) {
 TEST(Ease, Midpoints) {
     EXPECT_DOUBLE_EQ(ease(Easing::Linear, 0.5), 0.5);
     EXPECT_DOUBLE_EQ(ease(Easing::EaseInOut, 0.5), 0.5);  // smoothstep
-    EXPECT_DOUBLE_EQ(ease(Easing::EaseIn, 0.5), 0.125);   // u^3
+    EXPECT_DOUBLE_EQ(ease(Easing::EaseIn, 0.5), 0.125);  // u^3
     EXPECT_DOUBLE_EQ(ease(Easing::EaseOut, 0.5), 0.875);  // 1 - (1-u)^3
     EXPECT_EQ(ease(Easing::Hold, 0.5), 0.0);
     EXPECT_DOUBLE_EQ(ease(Easing::Cubic, 0.5), 0.5);
@@ -106,19 +107,19 @@ TEST(SampleTrack, HeldBeforeTheFirstAndAfterTheLastKey) {
 
 TEST(SampleTrack, SegmentsUseTheEasingOfTheArrivingKey) {
     const std::vector<Keyframe> keys = {
-        key(0, 0, Easing::Hold),     // the first key's easing shapes nothing
+        key(0, 0, Easing::Hold),  // the first key's easing shapes nothing
         key(2, 10, Easing::Linear),  // 0..2
         key(4, 20, Easing::EaseIn),  // 2..4
-        key(6, 0, Easing::Hold),     // 4..6
+        key(6, 0, Easing::Hold),  // 4..6
         key(8, 8, Easing::EaseOut),  // 6..8
         key(10, 0, Easing::EaseInOut),
     };
     EXPECT_DOUBLE_EQ(sampleTrack(keys, 1.0), 5.0);
     EXPECT_DOUBLE_EQ(sampleTrack(keys, 0.5), 2.5);
     EXPECT_DOUBLE_EQ(sampleTrack(keys, 3.0), 10 + 10 * 0.125);
-    EXPECT_DOUBLE_EQ(sampleTrack(keys, 5.0), 20.0);   // held until the hold key arrives
+    EXPECT_DOUBLE_EQ(sampleTrack(keys, 5.0), 20.0);  // held until the hold key arrives
     EXPECT_DOUBLE_EQ(sampleTrack(keys, 5.99), 20.0);
-    EXPECT_DOUBLE_EQ(sampleTrack(keys, 6.0), 0.0);    // then jumps
+    EXPECT_DOUBLE_EQ(sampleTrack(keys, 6.0), 0.0);  // then jumps
     EXPECT_DOUBLE_EQ(sampleTrack(keys, 7.0), 8 * 0.875);
     EXPECT_DOUBLE_EQ(sampleTrack(keys, 8.5), 8 - 8 * (0.25 * 0.25 * (3 - 0.5)));
     EXPECT_DOUBLE_EQ(sampleTrack(keys, 9.0), 4.0);

@@ -28,8 +28,8 @@ Scene coneSweep(WarningLog& log) {
 template <class T>
 const T& prim(const DrawList& d, size_t i) {
     EXPECT_LT(i, d.primitives.size());
-    EXPECT_TRUE(std::holds_alternative<T>(d.primitives.at(i))) << "primitive " << i << " has kind "
-                                                                << d.primitives.at(i).index();
+    EXPECT_TRUE(std::holds_alternative<T>(d.primitives.at(i)))
+        << "primitive " << i << " has kind " << d.primitives.at(i).index();
     return std::get<T>(d.primitives.at(i));
 }
 
@@ -150,7 +150,8 @@ TEST(Evaluate, ConeSweepFramesShowTheConstruction) {
         const double offAxisDeg = std::acos(std::abs(glm::dot(sight, a))) * 180 / kPi;
         EXPECT_GT(offAxisDeg, 30.0);
         if (t == 0.0 || t == 8.0) {
-            const double outOfPlaneDeg = std::asin(std::abs(glm::dot(sight, glm::normalize(glm::cross(a, v))))) * 180 / kPi;
+            const double outOfPlaneDeg =
+                std::asin(std::abs(glm::dot(sight, glm::normalize(glm::cross(a, v))))) * 180 / kPi;
             EXPECT_GT(outOfPlaneDeg, 15.0);
         }
         EXPECT_NEAR(d.camera.fovYDeg, 30.0, 1e-12);
@@ -167,10 +168,10 @@ TEST(Evaluate, CameraOrbitIsASphericalPositionAboutTheTarget) {
         log);
     const DrawList d = evaluate(s, 0.0, log.sink());
     const double az = deg(30), el = deg(20);
-    EXPECT_TRUE(near(d.camera.eye,
-                     glm::dvec3(1, 2, 3) + 5.0 * glm::dvec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
-                                                            std::sin(el)),
-                     kTol));
+    EXPECT_TRUE(near(
+        d.camera.eye,
+        glm::dvec3(1, 2, 3) + 5.0 * glm::dvec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)),
+        kTol));
     EXPECT_NEAR(glm::distance(d.camera.eye, d.camera.target), 5.0, kTol);
     EXPECT_TRUE(near(d.camera.target, glm::dvec3(1, 2, 3), 0));
     // Up is exact: perpendicular to the view, in the vertical plane of the eye, tilted towards +z.
@@ -185,12 +186,16 @@ TEST(Evaluate, CameraOrbitIsASphericalPositionAboutTheTarget) {
 
 TEST(Evaluate, CameraOrbitSpecialDirections) {
     WarningLog log;
-    struct Case { const char* az; const char* el; glm::dvec3 eye; };
-    for (const Case& c : {Case{"0", "0", {4, 0, 0}}, Case{"90deg", "0", {0, 4, 0}}, Case{"pi", "0", {-4, 0, 0}},
-                          Case{"-90deg", "0", {0, -4, 0}}, Case{"0", "90deg", {0, 0, 4}}, Case{"45deg", "-90deg", {0, 0, -4}}}) {
-        const Scene s = test::load(std::string("camera: {orbit: {azimuth: ") + c.az + ", elevation: " + c.el +
-                                       ", distance: 4}}\n",
-                                   log);
+    struct Case {
+        const char* az;
+        const char* el;
+        glm::dvec3 eye;
+    };
+    for (const Case& c :
+         {Case{"0", "0", {4, 0, 0}}, Case{"90deg", "0", {0, 4, 0}}, Case{"pi", "0", {-4, 0, 0}},
+          Case{"-90deg", "0", {0, -4, 0}}, Case{"0", "90deg", {0, 0, 4}}, Case{"45deg", "-90deg", {0, 0, -4}}}) {
+        const Scene s = test::load(
+            std::string("camera: {orbit: {azimuth: ") + c.az + ", elevation: " + c.el + ", distance: 4}}\n", log);
         EXPECT_TRUE(near(evaluate(s, 0.0, log.sink()).camera.eye, c.eye, 1e-14)) << c.az << " " << c.el;
     }
 }
@@ -199,8 +204,8 @@ TEST(Evaluate, DefaultCamera) {
     WarningLog log;
     const DrawList d = evaluate(test::load("cgem: 1\n", log), 0.0, log.sink());
     const double az = deg(-55), el = deg(25);
-    EXPECT_TRUE(near(d.camera.eye, 7.0 * glm::dvec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)),
-                     kTol));
+    EXPECT_TRUE(near(d.camera.eye,
+                     7.0 * glm::dvec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)), kTol));
     EXPECT_TRUE(near(d.camera.target, glm::dvec3(0), 0));
     EXPECT_NEAR(d.camera.fovYDeg, 30.0, kTol);
     EXPECT_EQ(d.background, (Color{1, 1, 1}));
@@ -241,9 +246,9 @@ TEST(Evaluate, ArrowGrowDrawsOnFromTheTail) {
     EXPECT_TRUE(near(half.to, glm::dvec3(2, 1, 1), 0));
     EXPECT_DOUBLE_EQ(glm::distance(half.from, half.to), 1.0);  // half of 2
     EXPECT_TRUE(near(prim<ArrowPrim>(d, 1).to, glm::dvec3(0, 0, 0.5), 1e-15));  // g(0.5) = 0.25
-    EXPECT_TRUE(near(prim<ArrowPrim>(d, 2).to, glm::dvec3(1, 0, 4), 0));        // clamped to 1
-    EXPECT_TRUE(near(prim<ArrowPrim>(d, 3).to, glm::dvec3(1, 0, 0), 0));        // clamped to 0
-    EXPECT_TRUE(near(prim<ArrowPrim>(d, 4).to, glm::dvec3(1, 0, 4), 0));        // default: whole
+    EXPECT_TRUE(near(prim<ArrowPrim>(d, 2).to, glm::dvec3(1, 0, 4), 0));  // clamped to 1
+    EXPECT_TRUE(near(prim<ArrowPrim>(d, 3).to, glm::dvec3(1, 0, 0), 0));  // clamped to 0
+    EXPECT_TRUE(near(prim<ArrowPrim>(d, 4).to, glm::dvec3(1, 0, 4), 0));  // default: whole
     EXPECT_TRUE(near(prim<ArrowPrim>(evaluate(s, 2.0, log.sink()), 1).to, glm::dvec3(0, 0, 2), 0));
     EXPECT_TRUE(near(prim<ArrowPrim>(evaluate(s, 0.0, log.sink()), 1).to, glm::dvec3(0, 0, 0), 0));
 }

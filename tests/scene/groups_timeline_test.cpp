@@ -109,15 +109,15 @@ const char* kChildren = R"(
 TEST(Group, DrawsItsChildrenAsIfListedInItsPlace) {
     WarningLog log;
     const std::string children = kChildren;
-    const Scene grouped = test::load(
-        "objects:\n  - line: {from: [0, 0, 0], to: [0, 0, 1]}\n  - group:\n      objects:" + children +
-            "  - point: {at: [1, 1, 1]}\n",
-        log);
+    const Scene grouped =
+        test::load("objects:\n  - line: {from: [0, 0, 0], to: [0, 0, 1]}\n  - group:\n      objects:" + children +
+                       "  - point: {at: [1, 1, 1]}\n",
+                   log);
     // The same objects without the group: the children dedented to the top level.
     std::string flat = children;
     for (size_t p; (p = flat.find("\n      - ")) != std::string::npos;) flat.replace(p, 9, "\n  - ");
-    const Scene listed = test::load(
-        "objects:\n  - line: {from: [0, 0, 0], to: [0, 0, 1]}" + flat + "  - point: {at: [1, 1, 1]}\n", log);
+    const Scene listed =
+        test::load("objects:\n  - line: {from: [0, 0, 0], to: [0, 0, 1]}" + flat + "  - point: {at: [1, 1, 1]}\n", log);
     const DrawList a = evaluate(grouped, 0.0, log.sink()), b = evaluate(listed, 0.0, log.sink());
     EXPECT_EQ(a.primitives.size(), 4u);
     EXPECT_EQ(test::flatten(a), test::flatten(b));
@@ -285,8 +285,8 @@ TEST(Plane, OnePatchPerpendicularToTheNormalOfTheGivenSize) {
 
 TEST(Plane, GridLinesLieInThePatchAndSpanIt) {
     WarningLog log;
-    const Scene s = test::load(
-        "objects:\n  - plane: {normal: [0, 0, 1], width: 4, height: 2, grid: 4, center: [0, 0, 1]}\n", log);
+    const Scene s =
+        test::load("objects:\n  - plane: {normal: [0, 0, 1], width: 4, height: 2, grid: 4, center: [0, 0, 1]}\n", log);
     const DrawList d = evaluate(s, 0.0, log.sink());
     ASSERT_EQ(d.primitives.size(), 1u + 2u * 5u);
     const auto& p = std::get<PlanePrim>(d.primitives[0]);

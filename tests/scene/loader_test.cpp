@@ -16,13 +16,13 @@ namespace cgem::scene {
 namespace {
 
 using test::allLinesAre;
+using test::flag;
 using test::hasError;
 using test::hasWarning;
 using test::load;
 using test::loadError;
-using test::splitLines;
-using test::flag;
 using test::prop;
+using test::splitLines;
 
 constexpr double kPi = std::numbers::pi;
 
@@ -431,7 +431,8 @@ TEST(LoadBad, UnknownTopLevelKey) {
 
 TEST(LoadBad, UnknownKeyInSettings) {
     const std::string what = loadError("settings:\n  size: [10, 10]\n  framerate: 3\n");
-    EXPECT_TRUE(hasError(what, "3:3", {"unknown key 'framerate' in settings", "size, fps, duration, theme, background"}));
+    EXPECT_TRUE(
+        hasError(what, "3:3", {"unknown key 'framerate' in settings", "size, fps, duration, theme, background"}));
     EXPECT_EQ(splitLines(what).size(), 1u);
 }
 
@@ -442,8 +443,9 @@ TEST(LoadBad, UnknownKeyInAnObject) {
 
 TEST(LoadBad, UnknownKeyInAnOperation) {
     const std::string what = loadError("values:\n  x: {rotate: [1,0,0], axis: [0,0,1], angle: 1, speed: 2}\n");
-    EXPECT_EQ(what,
-              "test.yaml:2:49: error: unknown key 'speed' in 'rotate' operation (expected one of: rotate, axis, angle)");
+    EXPECT_EQ(
+        what,
+        "test.yaml:2:49: error: unknown key 'speed' in 'rotate' operation (expected one of: rotate, axis, angle)");
 }
 
 TEST(LoadBad, UnknownKeyInCameraOrbitAndTrack) {
@@ -456,13 +458,15 @@ TEST(LoadBad, UnknownKeyInCameraOrbitAndTrack) {
     EXPECT_TRUE(allLinesAre(what, "error"));
     EXPECT_TRUE(hasError(what, "2:32", {"unknown key 'easing' in track"}));
     EXPECT_TRUE(hasError(what, "4:27", {"unknown key 'elev' in camera orbit"}));
-    EXPECT_TRUE(hasError(what, "5:3", {"unknown key 'zoom' in camera", "orbit, look_along, eye, target, up, keys, fov"}));
+    EXPECT_TRUE(
+        hasError(what, "5:3", {"unknown key 'zoom' in camera", "orbit, look_along, eye, target, up, keys, fov"}));
     EXPECT_EQ(splitLines(what).size(), 3u);
 }
 
 TEST(LoadBad, UnknownObjectKind) {
     const std::string what = loadError("objects:\n  - axes:\n  - cube: {size: 1}\n");
-    EXPECT_TRUE(hasError(what, "3:5", {"unknown object kind 'cube' (expected one of: angle, arc, arrow, axes, box, cone"}));
+    EXPECT_TRUE(
+        hasError(what, "3:5", {"unknown object kind 'cube' (expected one of: angle, arc, arrow, axes, box, cone"}));
     EXPECT_EQ(splitLines(what).size(), 1u);
 }
 
@@ -511,8 +515,9 @@ TEST(LoadBad, DuplicateKeys) {
     EXPECT_TRUE(hasError(loadError("values:\n  a: [1, 2, 3]\n  a: [1, 2, 3]\n"), "3:3", {"'a' is defined twice"}));
     EXPECT_TRUE(hasError(loadError("objects:\n  - arrow: {to: [1,0,0], to: [0,1,0]}\n"), "2:26",
                          {"duplicate key 'to' in arrow"}));
-    EXPECT_TRUE(hasError(loadError("values:\n  v: [1, 0, 0]\n  r: {rotate: v, axis: [0,0,1], axis: [1,0,0], angle: 1}\n"),
-                         "3:33", {"duplicate key 'axis' in 'rotate' operation"}));
+    EXPECT_TRUE(
+        hasError(loadError("values:\n  v: [1, 0, 0]\n  r: {rotate: v, axis: [0,0,1], axis: [1,0,0], angle: 1}\n"),
+                 "3:33", {"duplicate key 'axis' in 'rotate' operation"}));
 }
 
 TEST(LoadBad, InvalidValueNames) {
@@ -714,8 +719,10 @@ TEST(LoadBad, MalformedKeyframes) {
 
 TEST(LoadGood, VectorTrackMovesAPointComponentByComponent) {
     WarningLog log;
-    const Scene s = load("values:\n  p: {track: [[0, [0, 0, 0]], [2, [2, 4, -2], linear]]}\n"
-                         "objects:\n  - point: {at: p}\n", log);
+    const Scene s = load(
+        "values:\n  p: {track: [[0, [0, 0, 0]], [2, [2, 4, -2], linear]]}\n"
+        "objects:\n  - point: {at: p}\n",
+        log);
     EXPECT_EQ(s.values[0].type, ValueType::Vector);
     EXPECT_EQ(evaluateValues(s, 0.5, log.sink()).at("p").vector, glm::dvec3(0.5, 1, -0.5));
     EXPECT_EQ(evaluateValues(s, 5.0, log.sink()).at("p").vector, glm::dvec3(2, 4, -2));
@@ -778,8 +785,10 @@ TEST(LoadBad, ZeroAxisLiteralIsAnErrorWithPosition) {
 
 TEST(LoadBad, ZeroAxisInObjectsAndFromNormalize) {
     EXPECT_TRUE(hasError(loadError("objects:\n  - disk: {normal: [0, 0, 0]}\n"), "2:20", {"zero vector"}));
-    EXPECT_TRUE(hasError(loadError("objects:\n  - cone: {axis: [0, 0, 0], edge: [1, 0, 0]}\n"), "2:18", {"zero vector"}));
-    EXPECT_TRUE(hasError(loadError("values:\n  n: {normalize: [0, 0, 0]}\n"), "2:6", {"cannot normalize a zero vector"}));
+    EXPECT_TRUE(
+        hasError(loadError("objects:\n  - cone: {axis: [0, 0, 0], edge: [1, 0, 0]}\n"), "2:18", {"zero vector"}));
+    EXPECT_TRUE(
+        hasError(loadError("values:\n  n: {normalize: [0, 0, 0]}\n"), "2:6", {"cannot normalize a zero vector"}));
     // A computed zero axis is reported where it is used as an axis.
     EXPECT_TRUE(hasError(loadError("values:\n  v: [1, 0, 0]\n  c: {cross: [v, v]}\n  p: {perpendicular: v, axis: c}\n"),
                          "4:31", {"zero vector"}));
@@ -882,9 +891,9 @@ TEST(ParseNumber, MultiplesAndFractionsOfPi) {
 }
 
 TEST(ParseNumber, GarbageIsRejected) {
-    for (const char* bad : {"", "   ", "abc", "garbage", "1.5.2", "1,5", "pi pi", "pipi", "2*pi", "1/0", "pi/0", "1/",
-                            "/2", "1/2/3", "deg", "rad", "-", "+", "x90deg", "90degs", "1e", "nan", "inf", "-inf",
-                            "1e999", "2pi3", "1/2pi", "one"}) {
+    for (const char* bad : {"",     "   ", "abc", "garbage", "1.5.2", "1,5",  "pi pi", "pipi", "2*pi",   "1/0",
+                            "pi/0", "1/",  "/2",  "1/2/3",   "deg",   "rad",  "-",     "+",    "x90deg", "90degs",
+                            "1e",   "nan", "inf", "-inf",    "1e999", "2pi3", "1/2pi", "one"}) {
         double out = 42;
         EXPECT_FALSE(parseNumber(bad, out)) << "'" << bad << "' parsed as " << out;
     }

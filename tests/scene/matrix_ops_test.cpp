@@ -97,15 +97,15 @@ TEST(MatrixOps, RotationIsTheMathCoresMatrixAndRotatesLikeRotate) {
         const glm::dvec3 raw = rnd.direction(), v = rnd.vector();
         const double theta = rnd.uniform(-2 * kPi, 2 * kPi);
         WarningLog log;
-        const Environment env = valuesOf("  a: {normalize: " + vec(raw) + "}\n  theta: " + num(theta) +
-                                             "\n  v: " + vec(v) +
-                                             "\n  R: {rotation: {axis: a, angle: theta}}"
-                                             "\n  Rv: {rotate: v, axis: a, angle: theta}"
-                                             "\n  Mv: {apply: R, to: v}"
-                                             "\n  det: {determinant: R}"
-                                             "\n  RtR: {multiply: [{transpose: R}, R]}"
-                                             "\n  Rinv: {inverse: R}\n",
-                                         log);
+        const Environment env =
+            valuesOf("  a: {normalize: " + vec(raw) + "}\n  theta: " + num(theta) + "\n  v: " + vec(v) +
+                         "\n  R: {rotation: {axis: a, angle: theta}}"
+                         "\n  Rv: {rotate: v, axis: a, angle: theta}"
+                         "\n  Mv: {apply: R, to: v}"
+                         "\n  det: {determinant: R}"
+                         "\n  RtR: {multiply: [{transpose: R}, R]}"
+                         "\n  Rinv: {inverse: R}\n",
+                     log);
         EXPECT_TRUE(log.messages.empty()) << log.messages.front();
         const glm::dvec3 a = vectorOf(env, "a");
         const glm::dmat3 R = matrixOf(env, "R");
@@ -118,7 +118,8 @@ TEST(MatrixOps, RotationIsTheMathCoresMatrixAndRotatesLikeRotate) {
         EXPECT_TRUE(nearM(R, glm::dmat3(glm::rotate(glm::dmat4(1.0), theta, a)), 1e-13));
         // M_R v = R(v), and both are GLM's rotation of v.
         EXPECT_TRUE(near(vectorOf(env, "Mv"), vectorOf(env, "Rv"), 1e-13));
-        EXPECT_TRUE(near(vectorOf(env, "Rv"), glm::dvec3(glm::rotate(glm::dmat4(1.0), theta, a) * glm::dvec4(v, 0)), 1e-13));
+        EXPECT_TRUE(
+            near(vectorOf(env, "Rv"), glm::dvec3(glm::rotate(glm::dmat4(1.0), theta, a) * glm::dvec4(v, 0)), 1e-13));
         EXPECT_NEAR(numberOf(env, "det"), 1.0, 1e-13);
         // Orthogonal: R^T R = I and R^-1 = R^T.
         EXPECT_TRUE(nearM(matrixOf(env, "RtR"), glm::dmat3(1.0), 1e-14));
@@ -132,13 +133,13 @@ TEST(MatrixOps, MultiplyIsTheProductInTheOrderWritten) {
         const glm::dmat3 A = rnd.matrix(), B = rnd.matrix(), C = rnd.matrix();
         const glm::dvec3 v = rnd.vector();
         WarningLog log;
-        const Environment env = valuesOf("  A: " + rows(A) + "\n  B: " + rows(B) + "\n  C: " + rows(C) +
-                                             "\n  v: " + vec(v) +
-                                             "\n  ABC: {multiply: [A, B, C]}"
-                                             "\n  AB: {multiply: [A, B]}"
-                                             "\n  ABCv: {apply: ABC, to: v}"
-                                             "\n  stepwise: {apply: A, to: {apply: B, to: {apply: C, to: v}}}\n",
-                                         log);
+        const Environment env =
+            valuesOf("  A: " + rows(A) + "\n  B: " + rows(B) + "\n  C: " + rows(C) + "\n  v: " + vec(v) +
+                         "\n  ABC: {multiply: [A, B, C]}"
+                         "\n  AB: {multiply: [A, B]}"
+                         "\n  ABCv: {apply: ABC, to: v}"
+                         "\n  stepwise: {apply: A, to: {apply: B, to: {apply: C, to: v}}}\n",
+                     log);
         const glm::dmat3 abc = A * B * C;
         // The literals read back as the matrices written.
         EXPECT_TRUE(nearM(matrixOf(env, "A"), A, 0));
@@ -243,10 +244,11 @@ TEST(MatrixOps, ReflectionIsIMinus2nnTAnInvolutionWithDeterminantMinusOne) {
 TEST(MatrixOps, ReflectionNormalIsAnAxisNormalizedWithAWarning) {
     WarningLog log;
     const Environment env = valuesOf("  F: {reflection: {normal: [0, 0, 2]}}\n", log);
-    EXPECT_TRUE(nearM(matrixOf(env, "F"), glm::dmat3(glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, -1)), 0));
+    EXPECT_TRUE(
+        nearM(matrixOf(env, "F"), glm::dmat3(glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, -1)), 0));
     EXPECT_TRUE(test::hasWarning(log, "2:28", {"length 2"}));
-    EXPECT_TRUE(test::hasError(test::loadError("values:\n  F: {reflection: {normal: [0, 0, 0]}}\n"), "2:28",
-                               {"zero vector"}));
+    EXPECT_TRUE(
+        test::hasError(test::loadError("values:\n  F: {reflection: {normal: [0, 0, 0]}}\n"), "2:28", {"zero vector"}));
 }
 
 TEST(MatrixOps, ScalingByThreeFactorsOrOne) {
@@ -316,8 +318,8 @@ TEST(MatrixOps, ScaleDivideAddAndSubtractMatrices) {
     EXPECT_TRUE(nearM(matrixOf(env, "sum"), A + B + C, 1e-15));
     EXPECT_TRUE(nearM(matrixOf(env, "diff"), A - B, 0));
     EXPECT_TRUE(nearM(matrixOf(env, "back"), A, 1e-14));
-    EXPECT_TRUE(test::hasError(test::loadError("values:\n  A: {divide: identity, by: 0}\n"), "2:29",
-                               {"division by zero"}));
+    EXPECT_TRUE(
+        test::hasError(test::loadError("values:\n  A: {divide: identity, by: 0}\n"), "2:29", {"division by zero"}));
 }
 
 TEST(MatrixOps, BuiltInAxesAndIdentity) {

@@ -1,6 +1,6 @@
 // Ghosts, angle markers and the scene's own colour names.
-#include "math/rotation.hpp"
 #include "math/color_space.hpp"
+#include "math/rotation.hpp"
 #include "scene_test_support.hpp"
 
 #include <cmath>
@@ -36,11 +36,12 @@ TEST(Ghost, IsTheObjectAsItWasAtItsTimeFaded) {
 }
 
 TEST(Ghost, BadReferencesAreErrors) {
-    EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - ghost: {of: nobody}\n"), "2:5", {"no object has that id"}));
+    EXPECT_TRUE(
+        test::hasError(test::loadError("objects:\n  - ghost: {of: nobody}\n"), "2:5", {"no object has that id"}));
     EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - ghost: {opacity: 0.2}\n"), "2:5", {"needs 'of'"}));
-    EXPECT_TRUE(test::hasError(
-        test::loadError("objects:\n  - arrow: {id: p, to: [1,0,0]}\n  - arrow: {id: p, to: [0,1,0]}\n"), "3:5",
-        {"id 'p' is used twice"}));
+    EXPECT_TRUE(
+        test::hasError(test::loadError("objects:\n  - arrow: {id: p, to: [1,0,0]}\n  - arrow: {id: p, to: [0,1,0]}\n"),
+                       "3:5", {"id 'p' is used twice"}));
     EXPECT_TRUE(test::hasError(test::loadError("settings: {duration: 1}\nobjects:\n  - ghost: {of: p, time: 3}\n"
                                                "  - point: {id: p, at: [0,0,0]}\n"),
                                "3:26", {"ghost time 3 s is after the end of the scene (1 s)"}));
@@ -89,25 +90,29 @@ TEST(AngleMarker, BetweenTwoVectorsSpansTheirAngle) {
 
 TEST(AngleMarker, LabelShowsLiveValues) {
     WarningLog log;
-    const Scene s = test::load("values:\n  th: 1.26\nobjects:\n  - angle: {axis: [0,0,1], start: [1,0,0], angle: th, "
-                               "label: \"${th:.1}\"}\n",
-                               log);
+    const Scene s = test::load(
+        "values:\n  th: 1.26\nobjects:\n  - angle: {axis: [0,0,1], start: [1,0,0], angle: th, "
+        "label: \"${th:.1}\"}\n",
+        log);
     EXPECT_EQ(evaluate(s, 0.0, log.sink()).labels.at(0).markup, "1.3");
 }
 
 TEST(AngleMarker, MixedFormsAreErrors) {
-    for (const char* body : {"{from: [0,0,1], to: [1,0,0], axis: [0,0,1]}", "{from: [0,0,1], to: [1,0,0], start: [1,0,0]}",
-                             "{axis: [0,0,1], start: [1,0,0], angle: 1, to: [1,0,0]}"})
-        EXPECT_TRUE(test::hasError(test::loadError(std::string("objects:\n  - angle: ") + body + "\n"), "2:5", {"either"}))
+    for (const char* body :
+         {"{from: [0,0,1], to: [1,0,0], axis: [0,0,1]}", "{from: [0,0,1], to: [1,0,0], start: [1,0,0]}",
+          "{axis: [0,0,1], start: [1,0,0], angle: 1, to: [1,0,0]}"})
+        EXPECT_TRUE(
+            test::hasError(test::loadError(std::string("objects:\n  - angle: ") + body + "\n"), "2:5", {"either"}))
             << body;
 }
 
 TEST(Evaluate, ErrorsMidAnimationSayWhen) {
     const Scene s = [] {
         WarningLog log;
-        return test::load("settings: {duration: 2}\nvalues:\n  k: {track: [[0, 1], [2, -1, linear]]}\n"
-                          "  b: {scale: [0, 0, 1], by: k}\n  r: {rotate: [1, 0, 0], axis: b, angle: 1}\n",
-                          log);
+        return test::load(
+            "settings: {duration: 2}\nvalues:\n  k: {track: [[0, 1], [2, -1, linear]]}\n"
+            "  b: {scale: [0, 0, 1], by: k}\n  r: {rotate: [1, 0, 0], axis: b, angle: 1}\n",
+            log);
     }();
     WarningLog log;
     try {
@@ -121,7 +126,8 @@ TEST(Evaluate, ErrorsMidAnimationSayWhen) {
 
 TEST(Loader, TypeErrorNamesWhereTheValueIsDefined) {
     const std::string what = test::loadError("values:\n  v: 1.5\n  r: {rotate: v, axis: [0,0,1], angle: 1}\n");
-    EXPECT_TRUE(test::hasError(what, "3:15", {"must be a vector", "'v' is a number (defined at test.yaml:2:3)"})) << what;
+    EXPECT_TRUE(test::hasError(what, "3:15", {"must be a vector", "'v' is a number (defined at test.yaml:2:3)"}))
+        << what;
 }
 
 TEST(Loader, EasingTypoSuggestsTheName) {
@@ -140,7 +146,8 @@ TEST(Loader, DarkThemeInkIsLight) {
 
 TEST(Box, FacesAndTwelveEdgesFromItsEdgeVectors) {
     WarningLog log;
-    const Scene s = test::load("objects:\n  - box: {origin: [1, 0, 0], edges: [[1,0,0], [0,2,0], [0,0,3]], opacity: 0.2}\n", log);
+    const Scene s =
+        test::load("objects:\n  - box: {origin: [1, 0, 0], edges: [[1,0,0], [0,2,0], [0,0,3]], opacity: 0.2}\n", log);
     const DrawList d = evaluate(s, 0.0, log.sink());
     ASSERT_EQ(d.primitives.size(), 13u);
     const auto& box = std::get<BoxPrim>(d.primitives[0]);
@@ -175,14 +182,16 @@ TEST(Axes, ShowDrawsOnlyTheNamedAxes) {
 
 TEST(Settings, OutputIsAPathOrAList) {
     WarningLog log;
-    EXPECT_EQ(test::load("settings: {output: out/a.mp4}\n", log).settings.outputs, (std::vector<std::string>{"out/a.mp4"}));
+    EXPECT_EQ(test::load("settings: {output: out/a.mp4}\n", log).settings.outputs,
+              (std::vector<std::string>{"out/a.mp4"}));
     EXPECT_EQ(test::load("settings: {output: [a.mp4, \"divx:b.avi\"]}\n", log).settings.outputs,
               (std::vector<std::string>{"a.mp4", "divx:b.avi"}));
     EXPECT_TRUE(test::hasError(test::loadError("settings: {output: {a: 1}}\n"), "1:20", {"output is a path"}));
 }
 
 TEST(AngleMarker, NeedsOneOfItsTwoForms) {
-    EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - angle: {radius: 1}\n"), "2:5", {"either axis, start and angle"}));
+    EXPECT_TRUE(
+        test::hasError(test::loadError("objects:\n  - angle: {radius: 1}\n"), "2:5", {"either axis, start and angle"}));
     EXPECT_TRUE(test::hasError(
         test::loadError("objects:\n  - angle: {axis: [0,0,1], start: [1,0,0], from: [1,0,0], to: [0,1,0]}\n"), "2:5",
         {"either"}));
@@ -190,18 +199,20 @@ TEST(AngleMarker, NeedsOneOfItsTwoForms) {
 
 TEST(SceneColors, NamedOnceUsedByName) {
     WarningLog log;
-    const Scene s = test::load("colors:\n  vpar: \"#2a9d8f\"\n  vperp: orange\n"
-                               "objects:\n  - point: {at: [0,0,0], color: vpar}\n  - point: {at: [1,0,0], color: vperp}\n",
-                               log);
+    const Scene s = test::load(
+        "colors:\n  vpar: \"#2a9d8f\"\n  vperp: orange\n"
+        "objects:\n  - point: {at: [0,0,0], color: vpar}\n  - point: {at: [1,0,0], color: vperp}\n",
+        log);
     const DrawList d = evaluate(s, 0.0, log.sink());
     EXPECT_NEAR(std::get<PointPrim>(d.primitives[0]).material.color.r, 0x2a / 255.0, 1e-6);
     EXPECT_EQ(std::get<PointPrim>(d.primitives[1]).material.color,
-              std::get<PointPrim>(evaluate(test::load("objects:\n  - point: {at: [0,0,0], color: orange}\n", log), 0.0,
-                                           log.sink())
-                                      .primitives[0])
+              std::get<PointPrim>(
+                  evaluate(test::load("objects:\n  - point: {at: [0,0,0], color: orange}\n", log), 0.0, log.sink())
+                      .primitives[0])
                   .material.color);
     EXPECT_TRUE(test::hasError(test::loadError("colors:\n  c: nope\n"), "2:6", {"expected a colour"}));
-    const std::string unknown = test::loadError("colors:\n  vpar: green\nobjects:\n  - point: {at: [0,0,0], color: vparr}\n");
+    const std::string unknown =
+        test::loadError("colors:\n  vpar: green\nobjects:\n  - point: {at: [0,0,0], color: vparr}\n");
     EXPECT_TRUE(test::hasError(unknown, "4:33", {"vpar"})) << unknown;  // the message lists the scene's names
 }
 
@@ -209,7 +220,9 @@ TEST(ColorTrack, BlendsBetweenKeyedColours) {
     WarningLog log;
     const Scene s = test::load(
         "objects:\n  - point: {at: [0,0,0], color: {track: [[0, [0, 0, 1]], [2, [1, 0, 0], linear]]}}\n", log);
-    auto colorAt = [&](double t) { return std::get<PointPrim>(evaluate(s, t, log.sink()).primitives[0]).material.color; };
+    auto colorAt = [&](double t) {
+        return std::get<PointPrim>(evaluate(s, t, log.sink()).primitives[0]).material.color;
+    };
     // A quarter of the way in OKLab, from blue to red (not the sRGB quarter, 0.25 / 0.75).
     const glm::dvec3 lab = 0.75 * math::oklabFromSrgb({0, 0, 1}) + 0.25 * math::oklabFromSrgb({1, 0, 0});
     const glm::dvec3 want = math::srgbFromOklab(lab);
@@ -222,9 +235,9 @@ TEST(ColorTrack, BlendsBetweenKeyedColours) {
     EXPECT_EQ(colorAt(0.0), (Color{0, 0, 1}));
     EXPECT_EQ(colorAt(2.0), (Color{1, 0, 0}));
     EXPECT_EQ(colorAt(3.0), (Color{1, 0, 0}));
-    EXPECT_TRUE(test::hasError(
-        test::loadError("objects:\n  - point: {at: [0,0,0], color: {track: [[1, red], [0, blue]]}}\n"), "2:52",
-        {"increasing time order"}));
+    EXPECT_TRUE(
+        test::hasError(test::loadError("objects:\n  - point: {at: [0,0,0], color: {track: [[1, red], [0, blue]]}}\n"),
+                       "2:52", {"increasing time order"}));
 }
 
 TEST(UnknownKey, SuggestsTheNearestName) {

@@ -1,8 +1,8 @@
 // Screen-space text with live numbers, and the matrix overlay.
 #include "math/rotation.hpp"
+#include "scene/palette.hpp"
 #include "scene/text_template.hpp"
 #include "scene_test_support.hpp"
-#include "scene/palette.hpp"
 
 #include <cmath>
 
@@ -50,7 +50,8 @@ TEST(Overlay, TextShowsTheValueAtEachTime) {
 }
 
 TEST(Overlay, UndefinedNameInTextIsAnErrorWithPosition) {
-    EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - text: {text: \"${nope}\"}\n"), "2:18", {"'nope' is not defined"}));
+    EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - text: {text: \"${nope}\"}\n"), "2:18",
+                               {"'nope' is not defined"}));
     const std::string unclosed = test::loadError("objects:\n  - text: {text: \"${x\"}\n");
     EXPECT_TRUE(test::hasError(unclosed, "2:18", {"unclosed"}));
     EXPECT_EQ(unclosed.find('\n'), std::string::npos) << "reported once: " << unclosed;
@@ -90,8 +91,10 @@ objects:
 }
 
 TEST(Overlay, MatrixNeedsThreeColumns) {
-    EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - matrix: {columns: [[1,0,0]]}\n"), "2:23", {"three vectors"}));
-    EXPECT_TRUE(test::hasError(test::loadError("objects:\n  - matrix: {}\n"), "2:5", {"either value (a matrix) or columns"}));
+    EXPECT_TRUE(
+        test::hasError(test::loadError("objects:\n  - matrix: {columns: [[1,0,0]]}\n"), "2:23", {"three vectors"}));
+    EXPECT_TRUE(
+        test::hasError(test::loadError("objects:\n  - matrix: {}\n"), "2:5", {"either value (a matrix) or columns"}));
 }
 
 }  // namespace

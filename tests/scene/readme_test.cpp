@@ -136,9 +136,12 @@ std::vector<ListedProp> parseProperties(const std::string& cell, std::string& er
             int depth = 1;
             bool inCode = false;
             for (; i < cell.size(); ++i) {
-                if (cell[i] == '`') inCode = !inCode;
-                else if (!inCode && cell[i] == '(') ++depth;
-                else if (!inCode && cell[i] == ')' && --depth == 0) break;
+                if (cell[i] == '`')
+                    inCode = !inCode;
+                else if (!inCode && cell[i] == '(')
+                    ++depth;
+                else if (!inCode && cell[i] == ')' && --depth == 0)
+                    break;
             }
             if (i == cell.size()) return fail("unclosed ( after `" + p.name + "`");
             p.hasDefault = true;
@@ -166,12 +169,14 @@ TEST(ReadmeTest, ObjectsTableMatchesTheSchemas) {
         ASSERT_EQ(r.cells.size(), 3u) << "README.md:" << r.line << ": a kind's row has three cells";
         const std::string name = codeName(r.cells[0]);
         EXPECT_FALSE(name.empty()) << "README.md:" << r.line << ": the first cell is `kind`, got " << r.cells[0];
-        EXPECT_TRUE(listed.emplace(name, &r).second) << "README.md:" << r.line << ": kind '" << name << "' listed twice";
+        EXPECT_TRUE(listed.emplace(name, &r).second)
+            << "README.md:" << r.line << ": kind '" << name << "' listed twice";
     }
     std::set<std::string> kinds;
     for (const KindSpec* k : objectKinds()) kinds.insert(k->name);
     for (const auto& [name, row] : listed)
-        EXPECT_TRUE(kinds.count(name)) << "README.md:" << row->line << ": lists kind '" << name << "', which has no schema";
+        EXPECT_TRUE(kinds.count(name)) << "README.md:" << row->line << ": lists kind '" << name
+                                       << "', which has no schema";
 
     for (const KindSpec* k : objectKinds()) {
         const auto it = listed.find(k->name);
@@ -197,11 +202,11 @@ TEST(ReadmeTest, ObjectsTableMatchesTheSchemas) {
         for (const ListedProp& p : props) {
             const PropSpec* spec = k->find(p.name);
             if (!spec) continue;  // reported above
-            EXPECT_EQ(p.bold, spec->required)
-                << where << "`" << p.name << "` is " << (spec->required ? "required: write it bold" : "optional: not bold");
+            EXPECT_EQ(p.bold, spec->required) << where << "`" << p.name << "` is "
+                                              << (spec->required ? "required: write it bold" : "optional: not bold");
             if (spec->defaultText.empty()) {
-                EXPECT_FALSE(p.hasDefault) << where << "`" << p.name << "` has no default, the README shows ("
-                                           << p.defaultText << ")";
+                EXPECT_FALSE(p.hasDefault)
+                    << where << "`" << p.name << "` has no default, the README shows (" << p.defaultText << ")";
             } else {
                 EXPECT_EQ(p.hasDefault ? p.defaultText : std::string("(none)"), spec->defaultText)
                     << where << "the default of `" << p.name << "`";

@@ -13,9 +13,9 @@
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
-#include <stdexcept>
 #include <regex>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <variant>

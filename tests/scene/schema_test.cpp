@@ -67,7 +67,8 @@ std::vector<std::string> minimalProps(const KindSpec& k) {
     std::vector<std::string> names;
     for (const PropSpec& p : k.props)
         if (p.required) names.push_back(p.name);
-    if (auto f = formProps().find(k.name); f != formProps().end()) names.insert(names.end(), f->second.begin(), f->second.end());
+    if (auto f = formProps().find(k.name); f != formProps().end())
+        names.insert(names.end(), f->second.begin(), f->second.end());
     return names;
 }
 
@@ -79,7 +80,8 @@ std::string sceneWith(const KindSpec& k, const std::vector<std::pair<std::string
            "objects:\n"
            "  - point: {id: target, at: [1, 1, 1]}\n"
            "  - group: {objects: []}\n"
-           "  - " + k.name + ": {" + body + "}\n";
+           "  - " +
+           k.name + ": {" + body + "}\n";
 }
 
 std::vector<std::pair<std::string, std::string>> sampled(const KindSpec& k, const std::vector<std::string>& names) {
@@ -95,7 +97,8 @@ TEST(Schema, EveryKindHasAFileAndADocumentedSchema) {
         EXPECT_FALSE(k->doc.empty()) << k->name;
         for (const PropSpec& p : k->props) {
             EXPECT_FALSE(p.doc.empty()) << k->name << "." << p.name;
-            for (const CommonProp& c : commonProps()) EXPECT_NE(p.name, c.name) << k->name << " redeclares a common property";
+            for (const CommonProp& c : commonProps())
+                EXPECT_NE(p.name, c.name) << k->name << " redeclares a common property";
         }
     }
 }
@@ -119,7 +122,8 @@ TEST(Schema, EveryPropertyOfEveryKindIsAccepted) {
         // All of one form's properties (the other form's are left out).
         std::vector<std::string> names = minimalProps(*k);
         for (const PropSpec& p : k->props) {
-            if (!otherForm(*k, p) && std::find(names.begin(), names.end(), p.name) == names.end()) names.push_back(p.name);
+            if (!otherForm(*k, p) && std::find(names.begin(), names.end(), p.name) == names.end())
+                names.push_back(p.name);
         }
         WarningLog log;
         const std::string text = sceneWith(*k, sampled(*k, names));
@@ -158,7 +162,8 @@ TEST(Schema, EachExpressionPropertyOfTheWrongTypeIsAnErrorAtItsValue) {
                 if (name == p.name) value = wrong, replaced = true;
             if (!replaced) props.insert(props.begin(), {p.name, wrong});
             const std::string what = loadError(sceneWith(*k, props));
-            EXPECT_NE(what.find("'" + p.name + "' must be a"), std::string::npos) << k->name << "." << p.name << ": " << what;
+            EXPECT_NE(what.find("'" + p.name + "' must be a"), std::string::npos)
+                << k->name << "." << p.name << ": " << what;
             EXPECT_TRUE(test::allLinesAre(what, "error")) << what;
             EXPECT_EQ(what.rfind("test.yaml:5:", 0), 0u) << "on the object's line: " << what;
             ++checked;
@@ -189,8 +194,10 @@ namespace cgem::scene {
 namespace {
 
 TEST(Schema, KindsThatDrawOthersTakeNoColour) {
-    for (const char* kind : {"group: {objects: [], color: red}", "ghost: {of: p, color: red}", "copy: {of: p, color: red}"}) {
-        const std::string what = test::loadError(std::string("objects:\n  - point: {id: p, at: [0, 0, 0]}\n  - ") + kind + "\n");
+    for (const char* kind :
+         {"group: {objects: [], color: red}", "ghost: {of: p, color: red}", "copy: {of: p, color: red}"}) {
+        const std::string what =
+            test::loadError(std::string("objects:\n  - point: {id: p, at: [0, 0, 0]}\n  - ") + kind + "\n");
         EXPECT_TRUE(test::hasError(what, "3:", {"takes no color"}) || what.find("takes no color") != std::string::npos)
             << what;
     }

@@ -40,7 +40,9 @@ Expr op(const char* key, std::vector<Expr> args, int line) {
     e.loc = at(line, 7);
     return e;
 }
-NamedValue value(const std::string& name, Expr e, int line) { return NamedValue{name, std::move(e), ValueType::Scalar, at(line, 3)}; }
+NamedValue value(const std::string& name, Expr e, int line) {
+    return NamedValue{name, std::move(e), ValueType::Scalar, at(line, 3)};
+}
 
 TEST(ValueGraph, SortsByDependencyAndInfersTypes) {
     Scene s;
@@ -57,7 +59,9 @@ TEST(ValueGraph, SortsByDependencyAndInfersTypes) {
     EXPECT_LT(pos("a"), pos("Rv"));
     EXPECT_LT(pos("theta"), pos("M"));
     for (const NamedValue& v : s.values) {
-        const ValueType want = v.name == "theta" ? ValueType::Scalar : v.name == "M" ? ValueType::Matrix : ValueType::Vector;
+        const ValueType want = v.name == "theta" ? ValueType::Scalar
+                               : v.name == "M"   ? ValueType::Matrix
+                                                 : ValueType::Vector;
         EXPECT_EQ(v.type, want) << v.name;
     }
 }
@@ -68,7 +72,8 @@ TEST(ValueGraph, UndefinedNamesCyclesAndTypeErrorsAtTheirPositions) {
     undefined.values.push_back(value("theta", number(1, 3), 3));
     auto errors = checkValueGraph(undefined);
     ASSERT_EQ(errors.size(), 1u);
-    EXPECT_EQ(errors[0], "built.yaml:2:13: error: 'thetta' is not defined (did you mean 'theta'?) (define it under values:)");
+    EXPECT_EQ(errors[0],
+              "built.yaml:2:13: error: 'thetta' is not defined (did you mean 'theta'?) (define it under values:)");
 
     Scene cycle;
     cycle.values.push_back(value("p", op("add", {ref("q", 1, 12), number(1)}, 1), 1));
@@ -117,9 +122,10 @@ TEST(Finite, AComputedValueThatIsNotFiniteIsAnErrorWhereItIsComputedAndWhen) {
 
 TEST(Finite, TheFieldOfViewIsBetweenZeroAndHalfATurn) {
     for (const char* fov : {"0", "-10deg", "180deg", "200deg"}) {
-        const std::string what =
-            test::loadError(std::string("camera: {orbit: {azimuth: 0}, fov: ") + fov + "}\nobjects: [{arrow: {to: x}}]\n");
-        EXPECT_TRUE(test::hasError(what, "1:36", {"camera fov must be between 0 and 180 degrees"})) << fov << ": " << what;
+        const std::string what = test::loadError(std::string("camera: {orbit: {azimuth: 0}, fov: ") + fov +
+                                                 "}\nobjects: [{arrow: {to: x}}]\n");
+        EXPECT_TRUE(test::hasError(what, "1:36", {"camera fov must be between 0 and 180 degrees"}))
+            << fov << ": " << what;
     }
     WarningLog log;
     EXPECT_NO_THROW(test::load("camera: {orbit: {azimuth: 0}, fov: 179deg}\n", log));

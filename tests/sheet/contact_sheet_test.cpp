@@ -1,7 +1,7 @@
 // The contact sheet's grid: where each picture lands, at what size, with its
 // caption under it; and the filtered resize it uses.
-#include "core/error.hpp"
 #include "sheet/contact_sheet.hpp"
+#include "core/error.hpp"
 #include "sheet/resample.hpp"
 
 #include <gtest/gtest.h>
@@ -40,11 +40,11 @@ TEST(ContactSheet, PicturesLandInTheirCellsScaledToTheCellWidth) {
     const int captionH = 19;  // 1.6 em
     EXPECT_EQ(s.width(), 10 + 2 * (100 + 10));
     EXPECT_EQ(s.height(), 10 + (100 + captionH) + 10 + (100 + captionH) + 10);
-    EXPECT_TRUE(same(s.at(10 + 50, 10 + 25), red));         // first cell, inside the 100x50 picture
+    EXPECT_TRUE(same(s.at(10 + 50, 10 + 25), red));  // first cell, inside the 100x50 picture
     EXPECT_TRUE(same(s.at(10 + 50, 10 + 55), {255, 255, 255, 255}));  // below it, before the caption
-    EXPECT_TRUE(same(s.at(120 + 50, 10 + 50), green));      // second cell
+    EXPECT_TRUE(same(s.at(120 + 50, 10 + 50), green));  // second cell
     const int row2 = 10 + 100 + captionH + 10;
-    EXPECT_TRUE(same(s.at(10 + 50, row2 + 50), blue));      // row two, first cell
+    EXPECT_TRUE(same(s.at(10 + 50, row2 + 50), blue));  // row two, first cell
     EXPECT_TRUE(same(s.at(120 + 50, row2 + 50), {255, 255, 255, 255}));  // no fourth picture
     // Each caption leaves ink in the band under its picture.
     auto inked = [&](int x0, int y0) {
@@ -65,8 +65,9 @@ TEST(ContactSheet, PicturesScaledAsTheyAreReadGiveTheSameSheet) {
     ImageRGBA8 gradient(640, 360);
     for (int y = 0; y < 360; ++y)
         for (int x = 0; x < 640; ++x)
-            gradient.set(x, y, {static_cast<std::uint8_t>(x * 255 / 639), static_cast<std::uint8_t>(y * 255 / 359),
-                                static_cast<std::uint8_t>((x ^ y) & 255), 255});
+            gradient.set(x, y,
+                         {static_cast<std::uint8_t>(x * 255 / 639), static_cast<std::uint8_t>(y * 255 / 359),
+                          static_cast<std::uint8_t>((x ^ y) & 255), 255});
     sheet::SheetLayout layout;
     layout.columns = 2;
     layout.cellWidth = 150;

@@ -37,7 +37,8 @@ ImageRGBA8 lessonLike(int w, int h) {
             if (dx * dx + dy * dy < 0.04 * w * w) c = {40, 90, 200, 255};
             if (std::abs((x - 0.1 * w) * 0.6 - (y - 0.2 * h)) < 1.5) c = {200, 30, 30, 255};
             if (x > 0.7 * w && x < 0.72 * w) c = {30, 30, 30, 255};
-            if (y > 0.8 * h) c = {static_cast<std::uint8_t>(255 * x / w), 128, static_cast<std::uint8_t>(255 - 255 * x / w), 255};
+            if (y > 0.8 * h)
+                c = {static_cast<std::uint8_t>(255 * x / w), 128, static_cast<std::uint8_t>(255 - 255 * x / w), 255};
             im.set(x, y, c);
         }
     return im;

@@ -203,7 +203,8 @@ TEST(Halo, ALabelsOwnHaloBlendsAsOneDilatedWhenDrawn) {
     bare.halo.clear();
     bare.haloRadius = 0;
     // Whole, hanging off the image's corner, and with another halo width.
-    for (auto [x, y, haloPx] : {std::array<int, 3>{6, 5, 3}, std::array<int, 3>{-9, -4, 3}, std::array<int, 3>{6, 5, 2}}) {
+    for (auto [x, y, haloPx] :
+         {std::array<int, 3>{6, 5, 3}, std::array<int, 3>{-9, -4, 3}, std::array<int, 3>{6, 5, 2}}) {
         ImageRGBA8 a(90, 50), b(90, 50);
         for (ImageRGBA8* im : {&a, &b})
             for (int yy = 0; yy < 50; ++yy)
@@ -242,7 +243,8 @@ TEST_F(TypesetterTest, RememberedTextsAreTheSameAndEveryInputCounts) {
     // Set by a fresh typesetter (nothing remembered), it is the same too.
     const text::Typesetter fresh(text::Typesetter::defaultFonts());
     EXPECT_TRUE(same(first, fresh.layout(text::parseMarkup("R(**v**)"), 31, 2)));
-    const std::pair<const char*, double> others[] = {{"R(v)", 31}, {"R(**v**)", 31.5}, {"R_(**v**)", 31}, {"R(**w**)", 31}};
+    const std::pair<const char*, double> others[] = {
+        {"R(v)", 31}, {"R(**v**)", 31.5}, {"R_(**v**)", 31}, {"R(**w**)", 31}};
     for (const auto& [markup, size] : others)
         EXPECT_FALSE(same(first, ts_->layout(text::parseMarkup(markup), size, 2))) << markup << " at " << size;
     EXPECT_FALSE(same(first, ts_->layout(text::parseMarkup("R(**v**)"), 31, 3))) << "margin";

@@ -106,10 +106,10 @@ int roundDiv4(int v) { return v >= 0 ? (v + 2) / 4 : -((-v + 2) / 4); }
 // A 4x4 block: where its 16 pixels are and its points.
 struct Block {
     std::array<const std::uint8_t*, 16> px{};  // RGBA, row-major within the block
-    std::array<Point, 4> quadrant{};           // V4: top-left, top-right, bottom-left, bottom-right
-    Point whole{};                             // V1: quadrant means
-    std::int64_t skipError = 0;                // against the picture the decoder has now
-    bool candidate = false;                    // worth coding at all
+    std::array<Point, 4> quadrant{};  // V4: top-left, top-right, bottom-left, bottom-right
+    Point whole{};  // V1: quadrant means
+    std::int64_t skipError = 0;  // against the picture the decoder has now
+    bool candidate = false;  // worth coding at all
     std::uint8_t v1 = 0;
     std::array<std::uint8_t, 4> v4{};
     std::int64_t v1Error = 0, v4Error = 0;
@@ -203,7 +203,8 @@ void CinepakEncoder::encodeStrip(const ImageRGBA8& image, const Strip& strip, bo
     std::vector<Block> blocks(static_cast<std::size_t>(blocksX) * static_cast<std::size_t>(blocksY));
 
     auto reconAt = [&](int x, int y) {
-        return &recon_[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)) * 3];
+        return &recon_[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)) *
+                       3];
     };
     std::vector<TrainingPoint> v1Points;
     for (int by = 0; by < blocksY; ++by) {
@@ -213,19 +214,24 @@ void CinepakEncoder::encodeStrip(const ImageRGBA8& image, const Strip& strip, bo
             for (int i = 0; i < 16; ++i)
                 b.px[static_cast<std::size_t>(i)] =
                     px + (static_cast<std::size_t>(y0 + i / 4) * static_cast<std::size_t>(width_) +
-                          static_cast<std::size_t>(x0 + i % 4)) * 4;
+                          static_cast<std::size_t>(x0 + i % 4)) *
+                             4;
             std::array<int, kDims> sum{};
             for (int q = 0; q < 4; ++q) {
                 b.quadrant[static_cast<std::size_t>(q)] =
                     pointOf({b.px[pixelOf(q, 0)], b.px[pixelOf(q, 1)], b.px[pixelOf(q, 2)], b.px[pixelOf(q, 3)]});
-                for (int d = 0; d < kDims; ++d) sum[static_cast<std::size_t>(d)] += b.quadrant[static_cast<std::size_t>(q)][static_cast<std::size_t>(d)];
+                for (int d = 0; d < kDims; ++d)
+                    sum[static_cast<std::size_t>(d)] +=
+                        b.quadrant[static_cast<std::size_t>(q)][static_cast<std::size_t>(d)];
             }
             for (int d = 0; d < kDims; ++d)
-                b.whole[static_cast<std::size_t>(d)] = static_cast<std::int16_t>(roundDiv4(sum[static_cast<std::size_t>(d)]));
+                b.whole[static_cast<std::size_t>(d)] =
+                    static_cast<std::int16_t>(roundDiv4(sum[static_cast<std::size_t>(d)]));
             if (keyframe) {
                 b.candidate = true;
             } else {
-                for (int i = 0; i < 16; ++i) b.skipError += squaredError(b.px[static_cast<std::size_t>(i)], reconAt(x0 + i % 4, y0 + i / 4));
+                for (int i = 0; i < 16; ++i)
+                    b.skipError += squaredError(b.px[static_cast<std::size_t>(i)], reconAt(x0 + i % 4, y0 + i / 4));
                 // Not worth coding if even a perfect V1 block would not pay for its bits.
                 b.candidate = b.skipError > lambda * (kBitsInterV1 - kBitsSkip);
             }
@@ -256,7 +262,8 @@ void CinepakEncoder::encodeStrip(const ImageRGBA8& image, const Strip& strip, bo
         if (v4Book.search.size() > 0 && b.v1Error > lambda * extraV4Bits) {
             b.v4Error = 0;
             for (int q = 0; q < 4; ++q) {
-                b.v4[static_cast<std::size_t>(q)] = static_cast<std::uint8_t>(v4Book.search.nearest(b.quadrant[static_cast<std::size_t>(q)]));
+                b.v4[static_cast<std::size_t>(q)] =
+                    static_cast<std::uint8_t>(v4Book.search.nearest(b.quadrant[static_cast<std::size_t>(q)]));
                 b.v4Error += v4Error(b, q, v4Book.decoded[b.v4[static_cast<std::size_t>(q)]]);
             }
             const std::int64_t v4Cost = b.v4Error + lambda * (keyframe ? kBitsKeyV4 : kBitsInterV4);
@@ -308,9 +315,10 @@ void CinepakEncoder::encodeStrip(const ImageRGBA8& image, const Strip& strip, bo
             for (int q = 0; q < 4; ++q) {
                 for (int k = 0; k < 4; ++k) {
                     const int i = pixelOf(q, k);
-                    const std::uint8_t* rgb = b.mode == Block::Mode::V1
-                                                  ? v1Book.decoded[b.v1][static_cast<std::size_t>(q)].data()
-                                                  : v4Book.decoded[b.v4[static_cast<std::size_t>(q)]][static_cast<std::size_t>(k)].data();
+                    const std::uint8_t* rgb =
+                        b.mode == Block::Mode::V1
+                            ? v1Book.decoded[b.v1][static_cast<std::size_t>(q)].data()
+                            : v4Book.decoded[b.v4[static_cast<std::size_t>(q)]][static_cast<std::size_t>(k)].data();
                     std::memcpy(reconAt(4 * bx + i % 4, strip.top + 4 * by + i / 4), rgb, 3);
                 }
             }

@@ -30,7 +30,7 @@ struct EncoderOptions {
     // and channels) one bit is worth. Larger: smaller files, more error.
     int lambda = 64;
     int stripRows = 160;  // rows per strip (a multiple of 4; fewer in the last)
-    int iterations = 6;   // k-means rounds per codebook
+    int iterations = 6;  // k-means rounds per codebook
 };
 
 // Width and height below this (the frame's 24-bit size then always fits).

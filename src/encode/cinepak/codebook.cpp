@@ -15,8 +15,8 @@ CodebookSearch::CodebookSearch(const std::vector<Point>& entries) : size_(static
 namespace {
 
 // Distances to every entry, written so the compiler runs them 8 lanes wide.
-__attribute__((target_clones("avx2", "default"))) void distancesTo(const std::array<std::array<std::int32_t, 256>, kDims>& c,
-                                                                  const Point& p, int count, std::int32_t* out) {
+__attribute__((target_clones("avx2", "default"))) void distancesTo(
+    const std::array<std::array<std::int32_t, 256>, kDims>& c, const Point& p, int count, std::int32_t* out) {
     const std::int32_t p0 = p[0], p1 = p[1], p2 = p[2], p3 = p[3], p4 = p[4], p5 = p[5];
     for (int j = 0; j < count; ++j) {
         const std::int32_t e0 = p0 - c[0][j], e1 = p1 - c[1][j], e2 = p2 - c[2][j], e3 = p3 - c[3][j];
@@ -44,7 +44,8 @@ bool lexLess(const Point& a, const Point& b) { return a < b; }
 
 // Equal points become one with their weights summed.
 void mergeEqual(std::vector<TrainingPoint>& points) {
-    std::sort(points.begin(), points.end(), [](const TrainingPoint& a, const TrainingPoint& b) { return lexLess(a.v, b.v); });
+    std::sort(points.begin(), points.end(),
+              [](const TrainingPoint& a, const TrainingPoint& b) { return lexLess(a.v, b.v); });
     std::size_t out = 0;
     for (std::size_t i = 0; i < points.size(); ++i) {
         if (out > 0 && points[out - 1].v == points[i].v)

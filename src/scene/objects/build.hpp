@@ -20,7 +20,7 @@ public:
     double operator[](Prop<double> p) const;
     glm::dvec3 operator[](Prop<glm::dvec3> p) const;  // an Axis property is unit (normalized with a warning)
     glm::dmat3 operator[](Prop<glm::dmat3> p) const;
-    std::string operator[](Prop<Markup> p) const;     // with ${...} fields filled in
+    std::string operator[](Prop<Markup> p) const;  // with ${...} fields filled in
     std::vector<std::string> operator[](Prop<MarkupList> p) const;
     std::string operator[](Prop<std::string> p) const;
     bool operator[](Prop<bool> p) const;
@@ -31,10 +31,14 @@ public:
     std::array<Color, 3> operator[](Prop<std::array<Color, 3>> p) const;
 
     template <class T>
-    bool has(Prop<T> p) const { return def_.props[p.index].given; }
+    bool has(Prop<T> p) const {
+        return def_.props[p.index].given;
+    }
     // Where the property was written (the object's position if it was not).
     template <class T>
-    const SourceLoc& where(Prop<T> p) const { return has(p) ? def_.props[p.index].loc : def_.loc; }
+    const SourceLoc& where(Prop<T> p) const {
+        return has(p) ? def_.props[p.index].loc : def_.loc;
+    }
 
     // The object's colour at this time, and its opacity (clamped to 0..1) times
     // its timeline's fade (a group, ghost or copy scales what its objects draw).
@@ -86,9 +90,13 @@ public:
     const ObjectDef& def;
     const Scene& scene;
     template <class T>
-    bool given(Prop<T> p) const { return def.props[p.index].given; }
+    bool given(Prop<T> p) const {
+        return def.props[p.index].given;
+    }
     template <class T>
-    const PropertyDef& operator[](Prop<T> p) const { return def.props[p.index]; }
+    const PropertyDef& operator[](Prop<T> p) const {
+        return def.props[p.index];
+    }
     void error(const SourceLoc& loc, const std::string& message) const { error_(loc, message); }
     void error(const std::string& message) const { error_(def.loc, message); }
     const ObjectDef* find(const std::string& id) const;

@@ -23,22 +23,22 @@ struct Expr;
 struct Scene;
 
 enum class PropType {
-    Number,       // an expression giving a number
-    Vector,       // an expression giving a vector
-    Axis,         // a vector used as an axis: checked unit, normalized with a warning
-    Matrix,       // an expression giving a 3x3 matrix
-    Text,         // label markup with live ${...} fields
-    Texts3,       // three texts (the axes' x, y, z), or none
-    Vectors3,     // three vector expressions (a matrix's columns, a box's edges)
-    Colors3,      // three colours, one per column
-    Bool,         // true or false
-    Count,        // a whole number in [minCount, maxCount]
+    Number,  // an expression giving a number
+    Vector,  // an expression giving a vector
+    Axis,  // a vector used as an axis: checked unit, normalized with a warning
+    Matrix,  // an expression giving a 3x3 matrix
+    Text,  // label markup with live ${...} fields
+    Texts3,  // three texts (the axes' x, y, z), or none
+    Vectors3,  // three vector expressions (a matrix's columns, a box's edges)
+    Colors3,  // three colours, one per column
+    Bool,  // true or false
+    Count,  // a whole number in [minCount, maxCount]
     ScreenPoint,  // [x, y] pixels at 720 rows
-    Anchor,       // top-left, top, ..., bottom-right
-    Letters,      // a set of the letters x, y, z
-    ObjectRef,    // another object's id
-    Seconds,      // a constant time >= 0
-    Objects,      // a nested list of objects (groups)
+    Anchor,  // top-left, top, ..., bottom-right
+    Letters,  // a set of the letters x, y, z
+    ObjectRef,  // another object's id
+    Seconds,  // a constant time >= 0
+    Objects,  // a nested list of objects (groups)
 };
 
 struct Anchor {
@@ -55,11 +55,11 @@ struct PropSpec {
     std::string name;
     PropType type = PropType::Number;
     bool required = false;
-    Fixed fallback;           // used when the property is not given (monostate: none)
+    Fixed fallback;  // used when the property is not given (monostate: none)
     std::string defaultText;  // the default as the README writes it ("" = none)
     std::string doc;
     int minCount = 0, maxCount = 0;  // Count only
-    int decimalsProp = -1;           // Text, Texts3: the Count property giving ${...} decimals (-1: 3)
+    int decimalsProp = -1;  // Text, Texts3: the Count property giving ${...} decimals (-1: 3)
 };
 
 // Tags for text properties: `props[label]` is the text with its ${...} fields
@@ -83,8 +83,8 @@ struct KindSpec {
     std::vector<PropSpec> props;
     double defaultOpacity = 1.0;
     std::string defaultColor;  // a palette name; "" = the theme's ink
-    bool drawsText = false;    // uses fonts even without a text property (a matrix's entries)
-    bool takesColor = true;    // false: it draws others' shapes in their colours (group, ghost, copy)
+    bool drawsText = false;  // uses fonts even without a text property (a matrix's entries)
+    bool takesColor = true;  // false: it draws others' shapes in their colours (group, ghost, copy)
     void (*check)(const KindCheck&) = nullptr;  // cross-property rules, at load
     void (*build)(const Props&, Builder&) = nullptr;
 

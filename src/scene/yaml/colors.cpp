@@ -58,8 +58,10 @@ void SceneReader::readObjectColor(const YAML::Node& n, ObjectDef& obj) {
             error(k, "a colour keyframe is [time, colour] or [time, colour, easing]");
             continue;
         }
-        if (!readNumber(k[0], key.timeSec) || key.timeSec < 0) error(k[0], "keyframe time must be a number of seconds >= 0");
-        else noteKeyTime(key.timeSec, key.loc, "colour keyframe");
+        if (!readNumber(k[0], key.timeSec) || key.timeSec < 0)
+            error(k[0], "keyframe time must be a number of seconds >= 0");
+        else
+            noteKeyTime(key.timeSec, key.loc, "colour keyframe");
         const Color c = readColor(k[1]);
         key.vector = glm::dvec3(c.r, c.g, c.b);
         if (k.size() == 3) key.easing = readEasing(k[2]);

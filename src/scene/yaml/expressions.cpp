@@ -21,7 +21,9 @@ Expr SceneReader::readExpr(const YAML::Node& n) {
             e.ref = s;
             return e;
         }
-        error(n, "expected a number (e.g. 1.5, 90deg, 2pi/3), a vector [x, y, z], a value name, or an operation; got '" + s + "'");
+        error(n,
+              "expected a number (e.g. 1.5, 90deg, 2pi/3), a vector [x, y, z], a value name, or an operation; got '" +
+                  s + "'");
         return e;
     }
     if (n.IsSequence()) {
@@ -138,8 +140,9 @@ Expr SceneReader::readOp(const YAML::Node& n) {
 
 Easing SceneReader::readEasing(const YAML::Node& n) {
     static const std::map<std::string, Easing> easings = {
-        {"linear", Easing::Linear},         {"ease-in", Easing::EaseIn},     {"ease-out", Easing::EaseOut},
-        {"ease-in-out", Easing::EaseInOut}, {"smooth", Easing::EaseInOut}, {"cubic", Easing::Cubic},
+        {"linear", Easing::Linear},    {"ease-in", Easing::EaseIn},
+        {"ease-out", Easing::EaseOut}, {"ease-in-out", Easing::EaseInOut},
+        {"smooth", Easing::EaseInOut}, {"cubic", Easing::Cubic},
         {"hold", Easing::Hold}};
     auto it = n.IsScalar() ? easings.find(n.Scalar()) : easings.end();
     if (it != easings.end()) return it->second;
@@ -168,15 +171,18 @@ Expr SceneReader::readTrack(const YAML::Node& n) {
             error(k, "a keyframe is [time, value] or [time, value, easing]");
             continue;
         }
-        if (!readNumber(k[0], key.timeSec) || key.timeSec < 0) error(k[0], "keyframe time must be a number of seconds >= 0");
-        else noteKeyTime(key.timeSec, key.loc, "keyframe");
+        if (!readNumber(k[0], key.timeSec) || key.timeSec < 0)
+            error(k[0], "keyframe time must be a number of seconds >= 0");
+        else
+            noteKeyTime(key.timeSec, key.loc, "keyframe");
         const bool isVector = k[1].IsSequence();
         if (e.keys.empty()) e.vectorTrack = isVector;
         if (isVector != e.vectorTrack) {
             error(k[1], std::string("every keyframe of a track holds the same kind of value; this track holds ") +
                             (e.vectorTrack ? "vectors" : "numbers"));
         } else if (isVector) {
-            if (k[1].size() != 3) error(k[1], "a vector keyframe value is [x, y, z]");
+            if (k[1].size() != 3)
+                error(k[1], "a vector keyframe value is [x, y, z]");
             else
                 for (int i = 0; i < 3; ++i)
                     if (!readNumber(k[1][i], key.vector[i])) error(k[1][i], "vector component must be a number");

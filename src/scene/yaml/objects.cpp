@@ -18,10 +18,10 @@ std::string kindNames() {
 
 const std::map<std::string, Anchor>& anchors() {
     static const std::map<std::string, Anchor> a = {
-        {"top-left", {HAlign::Left, VAlign::Top}},       {"top", {HAlign::Center, VAlign::Top}},
-        {"top-right", {HAlign::Right, VAlign::Top}},     {"left", {HAlign::Left, VAlign::Middle}},
-        {"center", {HAlign::Center, VAlign::Middle}},    {"right", {HAlign::Right, VAlign::Middle}},
-        {"bottom-left", {HAlign::Left, VAlign::Bottom}}, {"bottom", {HAlign::Center, VAlign::Bottom}},
+        {"top-left", {HAlign::Left, VAlign::Top}},         {"top", {HAlign::Center, VAlign::Top}},
+        {"top-right", {HAlign::Right, VAlign::Top}},       {"left", {HAlign::Left, VAlign::Middle}},
+        {"center", {HAlign::Center, VAlign::Middle}},      {"right", {HAlign::Right, VAlign::Middle}},
+        {"bottom-left", {HAlign::Left, VAlign::Bottom}},   {"bottom", {HAlign::Center, VAlign::Bottom}},
         {"bottom-right", {HAlign::Right, VAlign::Bottom}},
     };
     return a;
@@ -36,8 +36,10 @@ void SceneReader::readTimeline(const YAML::Node& n, Timeline& show) {
         error(n, "show takes [t0, t1] in seconds (t1 may be end), e.g. show: [2, 5]");
         return;
     }
-    if (!readNumber(n[0], show.fromSec) || show.fromSec < 0) error(n[0], "show's start must be a number of seconds >= 0");
-    else noteKeyTime(show.fromSec, locOf(n[0]), "show's start");
+    if (!readNumber(n[0], show.fromSec) || show.fromSec < 0)
+        error(n[0], "show's start must be a number of seconds >= 0");
+    else
+        noteKeyTime(show.fromSec, locOf(n[0]), "show's start");
     if (n[1].IsScalar() && n[1].Scalar() == "end") {
         show.untilEnd = true;
     } else if (!readNumber(n[1], show.untilSec) || show.untilSec < show.fromSec) {
@@ -48,8 +50,8 @@ void SceneReader::readTimeline(const YAML::Node& n, Timeline& show) {
     }
 }
 
-void SceneReader::readProperty(const PropSpec& spec, const YAML::Node& v, PropertyDef& out,
-                               const Settings& settings, ObjectDef& obj) {
+void SceneReader::readProperty(const PropSpec& spec, const YAML::Node& v, PropertyDef& out, const Settings& settings,
+                               ObjectDef& obj) {
     out.given = true;
     out.loc = locOf(v);
     const std::string& name = spec.name;
@@ -60,17 +62,19 @@ void SceneReader::readProperty(const PropSpec& spec, const YAML::Node& v, Proper
         case PropType::Number:
         case PropType::Vector:
         case PropType::Axis:
-        case PropType::Matrix:
-            out.expr = readExpr(v);
-            return;
+        case PropType::Matrix: out.expr = readExpr(v); return;
         case PropType::Text:
-            if (!v.IsScalar() || v.Scalar().empty()) error(v, name + " must be non-empty text, e.g. \"**v**_⊥\"");
-            else readTexts(1);
+            if (!v.IsScalar() || v.Scalar().empty())
+                error(v, name + " must be non-empty text, e.g. \"**v**_⊥\"");
+            else
+                readTexts(1);
             return;
         case PropType::Texts3:
             if (v.IsScalar() && v.Scalar() == "none") return;  // given, with no texts: none drawn
-            if (v.IsSequence() && v.size() == 3 && v[0].IsScalar() && v[1].IsScalar() && v[2].IsScalar()) readTexts(3);
-            else error(v, name + " must be three texts [x, y, z] or none");
+            if (v.IsSequence() && v.size() == 3 && v[0].IsScalar() && v[1].IsScalar() && v[2].IsScalar())
+                readTexts(3);
+            else
+                error(v, name + " must be three texts [x, y, z] or none");
             return;
         case PropType::Vectors3:
             if (!v.IsSequence() || v.size() != 3) {
@@ -107,17 +111,20 @@ void SceneReader::readProperty(const PropSpec& spec, const YAML::Node& v, Proper
             glm::dvec2 p(0);
             if (!v.IsSequence() || v.size() != 2 || !readNumber(v[0], p.x) || !readNumber(v[1], p.y))
                 error(v, name == "offset" ? "offset must be [dx, dy] in pixels at 720 rows (x right, y down)"
-                                          : name + " must be [x, y] in pixels at 720 rows from the top-left "
-                                                   "(negative: from the right/bottom)");
+                                          : name +
+                                                " must be [x, y] in pixels at 720 rows from the top-left "
+                                                "(negative: from the right/bottom)");
             out.fixed = p;
             return;
         }
         case PropType::Anchor: {
             auto it = v.IsScalar() ? anchors().find(v.Scalar()) : anchors().end();
             if (it == anchors().end())
-                error(v, name + " must be one of top-left, top, top-right, left, center, right, bottom-left, bottom, "
-                                "bottom-right");
-            else out.fixed = it->second;
+                error(v, name +
+                             " must be one of top-left, top, top-right, left, center, right, bottom-left, bottom, "
+                             "bottom-right");
+            else
+                out.fixed = it->second;
             return;
         }
         case PropType::Letters: {
@@ -140,8 +147,10 @@ void SceneReader::readProperty(const PropSpec& spec, const YAML::Node& v, Proper
             return;
         }
         case PropType::Objects:
-            if (!v.IsSequence()) error(v, name + " must be a list of objects");
-            else readObjects(v, obj.children, settings);
+            if (!v.IsSequence())
+                error(v, name + " must be a list of objects");
+            else
+                readObjects(v, obj.children, settings);
             return;
     }
 }
@@ -186,8 +195,9 @@ void SceneReader::readObjects(const YAML::Node& n, std::vector<ObjectDef>& into,
                     obj.id = it->second.IsScalar() ? it->second.Scalar() : "";
                     if (obj.id.empty()) error(it->second, "id must be a name");
                 } else if (key == "color" && !kind->takesColor) {
-                    error(it->first, kind->name + " takes no color: it draws its objects in their own colours "
-                                     "(colour those)");
+                    error(it->first, kind->name +
+                                         " takes no color: it draws its objects in their own colours "
+                                         "(colour those)");
                 } else if (key == "color") {
                     readObjectColor(it->second, obj);
                 } else if (key == "opacity") {

@@ -137,7 +137,8 @@ void SceneReader::readCaptions(const YAML::Node& n, Scene& scene) {
         checkKeys(item, {"at", "text"}, "caption");
         Caption c;
         const YAML::Node at = item["at"];
-        if (!at || !at.IsSequence() || at.size() != 2 || !readNumber(at[0], c.startSec) || !readNumber(at[1], c.endSec)) {
+        if (!at || !at.IsSequence() || at.size() != 2 || !readNumber(at[0], c.startSec) ||
+            !readNumber(at[1], c.endSec)) {
             error(at ? at : item, "a caption's at is [start, end] in seconds");
             continue;
         }
@@ -156,12 +157,14 @@ void SceneReader::readCaptions(const YAML::Node& n, Scene& scene) {
             continue;
         }
         if (text.Scalar().size() > kMaxCaptionBytes) {
-            error(text, "this caption is " + std::to_string(text.Scalar().size()) + " bytes long; a caption holds at most " +
-                            std::to_string(kMaxCaptionBytes) + " (split it into captions shown one after another)");
+            error(text, "this caption is " + std::to_string(text.Scalar().size()) +
+                            " bytes long; a caption holds at most " + std::to_string(kMaxCaptionBytes) +
+                            " (split it into captions shown one after another)");
             continue;
         }
         if (const std::string why = controlCharacterIn(text.Scalar()); !why.empty()) {
-            error(text, "a caption's text holds " + why + ", which no player shows (and a NUL would cut the track short)");
+            error(text,
+                  "a caption's text holds " + why + ", which no player shows (and a NUL would cut the track short)");
             continue;
         }
         c.text = readPlainText(text);

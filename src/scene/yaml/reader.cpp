@@ -14,7 +14,9 @@ SourceLoc SceneReader::locOf(const YAML::Mark& m) const {
     return SourceLoc{file_, m.line + 1, m.column + 1};
 }
 
-void SceneReader::error(const SourceLoc& loc, const std::string& msg) { errors_.push_back(loc.str() + ": error: " + msg); }
+void SceneReader::error(const SourceLoc& loc, const std::string& msg) {
+    errors_.push_back(loc.str() + ": error: " + msg);
+}
 
 // An empty value ("fps:") has the position of the token after it, so it is
 // reported once, at its key, by checkKeys/readValues; later complaints about
@@ -54,8 +56,8 @@ void SceneReader::checkKeys(const YAML::Node& map, const std::vector<std::string
         if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
             std::string list;
             for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-            error(it->first, "unknown key '" + key + "' in " + where + didYouMean(key, allowed) + " (expected one of: " +
-                                 list + ")");
+            error(it->first, "unknown key '" + key + "' in " + where + didYouMean(key, allowed) +
+                                 " (expected one of: " + list + ")");
         }
     }
 }

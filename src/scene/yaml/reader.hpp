@@ -46,7 +46,7 @@ private:
     Expr readOp(const YAML::Node& n);
     Expr readTrack(const YAML::Node& n);
     Easing readEasing(const YAML::Node& n);
-    TextDef readText(const YAML::Node& n);       // label markup with ${...} fields
+    TextDef readText(const YAML::Node& n);  // label markup with ${...} fields
     TextDef readPlainText(const YAML::Node& n);  // ${...} fields only (captions)
     void noteKeyTime(double t, const SourceLoc& loc, const char* what);
 
@@ -59,8 +59,8 @@ private:
 
     // objects.cpp
     void readObjects(const YAML::Node& n, std::vector<ObjectDef>& into, const Settings& settings);
-    void readProperty(const PropSpec& spec, const YAML::Node& value, PropertyDef& out,
-                      const Settings& settings, ObjectDef& obj);
+    void readProperty(const PropSpec& spec, const YAML::Node& value, PropertyDef& out, const Settings& settings,
+                      ObjectDef& obj);
     void readTimeline(const YAML::Node& n, Timeline& show);
     void checkObjects(const Scene& scene);
 

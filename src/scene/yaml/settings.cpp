@@ -12,8 +12,10 @@ void SceneReader::readSettings(const YAML::Node& n, Settings& s) {
             s.outputs.push_back(out.Scalar());
         } else if (out.IsSequence() && out.size() > 0) {
             for (const auto& o : out) {
-                if (o.IsScalar() && !o.Scalar().empty()) s.outputs.push_back(o.Scalar());
-                else error(o, "each output is a path like out/clip.mp4 (or CODEC:PATH)");
+                if (o.IsScalar() && !o.Scalar().empty())
+                    s.outputs.push_back(o.Scalar());
+                else
+                    error(o, "each output is a path like out/clip.mp4 (or CODEC:PATH)");
             }
         } else {
             error(out, "output is a path like out/clip.mp4, or a list of them (CODEC:PATH picks a codec)");
@@ -32,8 +34,8 @@ void SceneReader::readSettings(const YAML::Node& n, Settings& s) {
     }
     if (auto d = n["duration"]) {
         if (!readNumber(d, s.durationSec) || s.durationSec <= 0 || s.durationSec > kMaxDurationSec)
-            error(d, "duration must be a number of seconds in (0, " + std::to_string(static_cast<int>(kMaxDurationSec)) +
-                         "]");
+            error(d, "duration must be a number of seconds in (0, " +
+                         std::to_string(static_cast<int>(kMaxDurationSec)) + "]");
     }
     if (auto th = n["theme"]) {
         if (!th.IsScalar() || (th.Scalar() != "light" && th.Scalar() != "dark")) {

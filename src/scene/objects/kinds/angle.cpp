@@ -44,7 +44,8 @@ void build(const Props& p, Builder& b) {
     } else {
         const glm::dvec3 u = p[from], w = p[to];
         const glm::dvec3 n = glm::cross(u, w);
-        if (glm::length(u) < 1e-12 || glm::length(w) < 1e-12 || glm::length(n) < 1e-12 * glm::length(u) * glm::length(w))
+        if (glm::length(u) < 1e-12 || glm::length(w) < 1e-12 ||
+            glm::length(n) < 1e-12 * glm::length(u) * glm::length(w))
             p.fail("the angle between parallel or zero vectors has no plane to draw in");
         turnAxis = glm::normalize(n);
         radial = r * glm::normalize(u);
@@ -78,8 +79,9 @@ void check(const KindCheck& c) {
     const bool turn = c.given(axis) && c.given(start) && c.given(angle) && !anyBetween;
     const bool between = c.given(from) && c.given(to) && !anyTurn;
     if (turn == between)
-        c.error("angle takes either axis, start and angle (a turn about an axis) or from and to (the angle between two "
-                "vectors)");
+        c.error(
+            "angle takes either axis, start and angle (a turn about an axis) or from and to (the angle between two "
+            "vectors)");
 }
 
 const bool registered = (kind.check = check, kind.build = build, true);

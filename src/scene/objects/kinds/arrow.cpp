@@ -17,8 +17,8 @@ const auto labelSize = kind.number("label_size", 30, "30", "label size, pixels a
 const auto offset = kind.screenPoint("offset", {0, 0}, "[0, 0]",
                                      "pins the label at [dx, dy] pixels (at 720 rows) from where it would go; "
                                      "without it the label is placed automatically");
-const auto markEndOn = kind.boolean("mark_end_on", true,
-                                    "seen end-on, drawn with ⊙ (towards the viewer) or ⊗ (away) over it");
+const auto markEndOn =
+    kind.boolean("mark_end_on", true, "seen end-on, drawn with ⊙ (towards the viewer) or ⊗ (away) over it");
 
 void build(const Props& p, Builder& b) {
     const glm::dvec3 tail = p[from];

@@ -33,7 +33,8 @@ void build(const Props& p, Builder& b) {
     for (int i = 0; i < 3; ++i) {
         const glm::dvec3 &u = box.edges[(i + 1) % 3], &w = box.edges[(i + 2) % 3];
         for (const glm::dvec3& corner : {glm::dvec3(0), u, w, u + w})
-            b.out.primitives.push_back(SegmentPrim{box.origin + corner, box.origin + corner + box.edges[i], r, 0.0, edge});
+            b.out.primitives.push_back(
+                SegmentPrim{box.origin + corner, box.origin + corner + box.edges[i], r, 0.0, edge});
     }
 }
 

@@ -31,9 +31,12 @@ void check(const KindCheck& c) {
     if (!c.given(of)) return;  // reported as a missing required property
     const std::string& id = std::get<std::string>(c[of].fixed);
     const ObjectDef* original = c.find(id);
-    if (!original) c.error(c[of].loc, "copy of '" + id + "': no object has that id");
-    else if (original == &c.def) c.error(c[of].loc, "a copy cannot copy itself");
-    else if (original->kind == c.def.kind) c.error(c[of].loc, "a copy cannot copy another copy (copy its original)");
+    if (!original)
+        c.error(c[of].loc, "copy of '" + id + "': no object has that id");
+    else if (original == &c.def)
+        c.error(c[of].loc, "a copy cannot copy itself");
+    else if (original->kind == c.def.kind)
+        c.error(c[of].loc, "a copy cannot copy another copy (copy its original)");
     else if (c.reaches(*original, c.def))
         c.error(c[of].loc, "copy of '" + id + "' would draw itself: drawing '" + id + "' draws this copy again");
 }

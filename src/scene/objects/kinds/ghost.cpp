@@ -2,7 +2,6 @@
 #include "scene/numbers.hpp"
 #include "scene/objects/build.hpp"
 
-
 namespace cgem::scene {
 namespace {
 
@@ -28,8 +27,10 @@ void check(const KindCheck& c) {
     if (!c.given(of)) return;  // reported as a missing required property
     const std::string& id = std::get<std::string>(c[of].fixed);
     const ObjectDef* original = c.find(id);
-    if (!original) c.error("ghost of '" + id + "': no object has that id");
-    else if (original->kind == c.def.kind) c.error("a ghost cannot copy another ghost");
+    if (!original)
+        c.error("ghost of '" + id + "': no object has that id");
+    else if (original->kind == c.def.kind)
+        c.error("a ghost cannot copy another ghost");
     else if (c.reaches(*original, c.def))
         c.error("ghost of '" + id + "' would draw itself: drawing '" + id + "' draws this ghost again");
     if (!c.given(time)) return;
@@ -39,7 +40,8 @@ void check(const KindCheck& c) {
                                  seconds(c.scene.settings.durationSec) + ")");
 }
 
-const bool registered = (kind.takesColor = false, kind.defaultOpacity = 0.3, kind.check = check, kind.build = build, true);
+const bool registered =
+    (kind.takesColor = false, kind.defaultOpacity = 0.3, kind.check = check, kind.build = build, true);
 
 }  // namespace
 

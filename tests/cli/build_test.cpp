@@ -52,8 +52,9 @@ std::string sceneText(const std::string& color, const std::string& output = "") 
 class Build : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("cgem_build_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        dir_ =
+            fs::temp_directory_path() / ("cgem_build_" + std::to_string(::getpid()) + "_" +
+                                         std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
         fs::remove_all(dir_);
         fs::create_directories(dir_ / "scenes");
         write("scenes/spin.yaml", sceneText("red"));
@@ -596,7 +597,7 @@ TEST_F(Build, AnOutputOutsideTheFolderIsRefused) {
 }
 
 TEST(ProgressJson, LinesParseAndTheLastSaysDone) {
-    const fs::path dir = fs::temp_directory_path() / "cgem_progress_json";
+    const fs::path dir = fs::temp_directory_path() / ("cgem_progress_json_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     std::ofstream(dir / "s.yaml") << sceneText("red");

@@ -19,6 +19,8 @@
 #include <utility>
 #include <vector>
 
+#include <unistd.h>
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -64,7 +66,7 @@ TEST(ChunkPlan, CoversEveryFrameOnTheKeyframeGrid) {
 }
 
 TEST(ChunkPlan, TheCommandPrintsRangesAndJson) {
-    const fs::path dir = fs::temp_directory_path() / "cgem_plan_test";
+    const fs::path dir = fs::temp_directory_path() / ("cgem_plan_test_" + std::to_string(::getpid()));
     fs::create_directories(dir);
     const std::string scene = (dir / "s.yaml").string();
     std::ofstream(scene)
@@ -83,8 +85,9 @@ TEST(ChunkPlan, TheCommandPrintsRangesAndJson) {
 class Parts : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("cgem_parts_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        dir_ =
+            fs::temp_directory_path() / ("cgem_parts_" + std::to_string(::getpid()) + "_" +
+                                         std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
         fs::remove_all(dir_);
         fs::create_directories(dir_);
         std::ofstream(path("s.yaml"))

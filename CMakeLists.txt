@@ -172,7 +172,10 @@ if(CGEM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  # One test binary per layer; tests that need a GL context carry the label "gl".
+  # One test binary per layer. Labels: "unit" (in process, the quick lane:
+  # scripts/test-quick.sh), "cli" (the command line, each test running cgem),
+  # "slow" (whole-lesson scripts), "system" (daemons started as root:
+  # scripts/test-system.sh).
   function(cgem_tests name)
     file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${name}/*.cpp)
     if(NOT sources)
@@ -185,7 +188,12 @@ if(CGEM_BUILD_TESTS)
       CGEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
       CGEM_BINARY="$<TARGET_FILE:cgem>")
     cgem_warnings(test_${name})
-    gtest_discover_tests(test_${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60)
+    if(name STREQUAL "cli")
+      set(label cli)
+    else()
+      set(label unit)
+    endif()
+    gtest_discover_tests(test_${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
   endfunction()
   cgem_tests(core cgem_core)
   cgem_tests(math cgem_math)
@@ -207,6 +215,7 @@ if(CGEM_BUILD_TESTS)
   foreach(scene ${cgem_lesson_scenes})
     get_filename_component(scene_name ${scene} NAME_WE)
     add_test(NAME lint.scene.${scene_name} COMMAND cgem lint ${scene} --size 1280x720 --size 640x480)
+    set_tests_properties(lint.scene.${scene_name} PROPERTIES LABELS cli)
   endforeach()
   # The installed layout and the .deb (no system changes; scripts/test-package.sh installs it with apt).
   add_test(NAME install.prefix_and_deb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/install_test.sh ${CMAKE_BINARY_DIR})
@@ -214,6 +223,7 @@ if(CGEM_BUILD_TESTS)
   add_test(NAME chunks.lesson COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/chunks/chunks_test.sh $<TARGET_FILE:cgem> ${CMAKE_CURRENT_SOURCE_DIR})
   # The gallery page in headless Chromium, served from a scratch cgem build.
   add_test(NAME gallery.chromium COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/gallery/gallery_test.sh $<TARGET_FILE:cgem>)
+  set_tests_properties(install.prefix_and_deb chunks.lesson gallery.chromium PROPERTIES LABELS slow)
   # The real distributed engines: a one-node Slurm and an sshd, started by
   # the tests (root; scripts/test-system.sh installs them and runs these).
   # Label "system": not in the normal lanes (ctest -LE system).

@@ -1,5 +1,7 @@
 #include "encode/rgb_to_yuv.hpp"
 
+#include "core/cpu_dispatch.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -78,9 +80,8 @@ int flatFromRight(const std::uint8_t* a, const std::uint8_t* b, int w, int stop,
 }  // namespace
 
 // Integer arithmetic: the AVX2 clone gives the same bytes as the baseline one.
-__attribute__((target_clones("avx2", "default"))) void rgbaToYuv420(const ImageRGBA8& image, YuvMatrix matrix,
-                                                                    ChromaSiting siting, std::uint8_t* const planes[3],
-                                                                    const int strides[3]) {
+CGEM_AVX2_CLONES void rgbaToYuv420(const ImageRGBA8& image, YuvMatrix matrix, ChromaSiting siting,
+                                   std::uint8_t* const planes[3], const int strides[3]) {
     const Coefficients k = coefficientsFor(matrix);
     const int w = image.width(), h = image.height();
     if (w <= 0 || h <= 0) return;

@@ -1,5 +1,7 @@
 #include "render/fxaa.hpp"
 
+#include "core/cpu_dispatch.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -24,8 +26,7 @@ constexpr int kSearchReach = [] {
 
 // Luma in 8 bits (Rec. 601 weights / 256), as FXAA itself keeps it. Integer
 // arithmetic: the AVX2 clone gives the same bytes.
-__attribute__((target_clones("avx2", "default"))) void lumaOf(const std::uint8_t* __restrict rgba,
-                                                              std::uint8_t* __restrict luma, std::size_t pixels) {
+CGEM_AVX2_CLONES void lumaOf(const std::uint8_t* __restrict rgba, std::uint8_t* __restrict luma, std::size_t pixels) {
     for (std::size_t i = 0; i < pixels; ++i)
         luma[i] = static_cast<std::uint8_t>((77u * rgba[4 * i] + 150u * rgba[4 * i + 1] + 29u * rgba[4 * i + 2]) >> 8);
 }

@@ -1,5 +1,7 @@
 #include "encode/cinepak/codebook.hpp"
 
+#include "core/cpu_dispatch.hpp"
+
 #include <algorithm>
 #include <cstddef>
 #include <limits>
@@ -15,8 +17,8 @@ CodebookSearch::CodebookSearch(const std::vector<Point>& entries) : size_(static
 namespace {
 
 // Distances to every entry, written so the compiler runs them 8 lanes wide.
-__attribute__((target_clones("avx2", "default"))) void distancesTo(
-    const std::array<std::array<std::int32_t, 256>, kDims>& c, const Point& p, int count, std::int32_t* out) {
+CGEM_AVX2_CLONES void distancesTo(const std::array<std::array<std::int32_t, 256>, kDims>& c, const Point& p, int count,
+                                  std::int32_t* out) {
     const std::int32_t p0 = p[0], p1 = p[1], p2 = p[2], p3 = p[3], p4 = p[4], p5 = p[5];
     for (int j = 0; j < count; ++j) {
         const std::int32_t e0 = p0 - c[0][j], e1 = p1 - c[1][j], e2 = p2 - c[2][j], e3 = p3 - c[3][j];

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -393,15 +394,22 @@ TEST_F(Build, TemporariesAKilledRenderLeftAreReportedThenRemoved) {
     struct timespec old[2] = {{0, 0}, {0, 0}};
     ASSERT_EQ(::futimens(live.fd(), old), 0);  // as old as can be: only its lock says it is in use
 
+    // One in a subfolder of the output too (a poster's), as a killed still leaves it.
+    const fs::path poster = dir_ / "out/posters" / cgem::temporaryName("spin", cgem::unpredictableTag(), ".png");
+    std::ofstream(poster) << "half a picture";
+    ASSERT_EQ(::utimensat(AT_FDCWD, poster.c_str(), old, 0), 0);
+
     const BuildRun check = build("--check");
     EXPECT_EQ(check.code, 1) << check.out;
     EXPECT_NE(check.out.find("stale temporary: " + name), std::string::npos) << check.out;
+    EXPECT_NE(check.out.find("stale temporary: posters/" + poster.filename().string()), std::string::npos) << check.out;
     EXPECT_EQ(check.out.find(liveName), std::string::npos) << check.out;
 
     const BuildRun r = build();
     EXPECT_EQ(r.code, 0) << r.out;
     EXPECT_NE(r.out.find("removed   " + name), std::string::npos) << r.out;
     EXPECT_FALSE(fs::exists(left[0]));
+    EXPECT_FALSE(fs::exists(poster));
     EXPECT_TRUE(fs::exists(live.tempPath())) << "a temporary still being written is left alone";
     EXPECT_EQ(build("--check").code, 0);
 }

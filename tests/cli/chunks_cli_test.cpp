@@ -364,6 +364,18 @@ TEST_F(Parts, WholeRefusesAJoinThatIsNotTheWholeClip) {
         fs::remove(path("j.mp4"));
     }
     EXPECT_EQ(run({"concat", "--whole", a, b, c, "-o", path("j.mp4")}).code, 0);
+    // One frame short at either end is refused too (the boundaries).
+    fs::remove(path("j.mp4"));
+    const std::string to58 = part("40-58", "to58.mp4"), from1 = part("1-19", "from1.mp4");
+    for (const auto& [parts, why] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+             {{a, b, to58}, "frames 59-59 of 0-59 are missing"}, {{from1, b, c}, "frames 0-0 of 0-59 are missing"}}) {
+        std::vector<std::string> args = {"concat", "--whole"};
+        args.insert(args.end(), parts.begin(), parts.end());
+        args.insert(args.end(), {"-o", path("j.mp4")});
+        const Result r = run(args);
+        EXPECT_EQ(r.code, 2) << why;
+        EXPECT_NE(r.err.find(why), std::string::npos) << r.err;
+    }
 }
 
 // Parts are input from anywhere: each is read as the container its name
@@ -404,6 +416,8 @@ TEST_F(Parts, APartIsReadAsItsExtensionSaysAndOpensNothingElse) {
     refused({a, b}, path("ab.mp4"), "a.vtt is not a regular file");
     fs::remove(path("a.vtt"));
     std::ofstream(path("a.vtt")) << std::string("WEBVTT\n\n") + '\0';
+    refused({a, b}, path("ab.mp4"), "a.vtt is not a WebVTT file");
+    std::ofstream(path("a.vtt"), std::ios::trunc) << "1\n00:00.000 --> 00:01.000\nno header\n";
     refused({a, b}, path("ab.mp4"), "a.vtt is not a WebVTT file");
     EXPECT_FALSE(fs::exists(path("ab.mp4")));
     fs::remove(path("a.vtt"));

@@ -349,9 +349,14 @@ TEST_F(Parts, PartsWithCaptionsJoinIntoTheSingleRenderByteForByte) {
 // the parts that exist would be a shorter video when the last is missing.
 TEST_F(Parts, WholeRefusesAJoinThatIsNotTheWholeClip) {
     const std::string a = part("0-19", "a.mp4"), b = part("20-39", "b.mp4"), c = part("40-59", "c.mp4");
+    const std::string to58 = part("40-58", "to58.mp4"), from1 = part("1-19", "from1.mp4");
+    // A part missing at the end or the start, and one frame short at either
+    // end (the boundaries): refused with --whole, joined as they are without.
     for (const auto& [parts, why] : std::vector<std::pair<std::vector<std::string>, std::string>>{
              {{a, b}, "concat --whole: frames 40-59 of 0-59 are missing (a part after " + b + ")"},
-             {{b, c}, "concat --whole: frames 0-19 of 0-59 are missing (a part before " + b + ")"}}) {
+             {{b, c}, "concat --whole: frames 0-19 of 0-59 are missing (a part before " + b + ")"},
+             {{a, b, to58}, "frames 59-59 of 0-59 are missing"},
+             {{from1, b, c}, "frames 0-0 of 0-59 are missing"}}) {
         std::vector<std::string> args = {"concat", "--whole"};
         args.insert(args.end(), parts.begin(), parts.end());
         args.insert(args.end(), {"-o", path("j.mp4")});
@@ -364,18 +369,6 @@ TEST_F(Parts, WholeRefusesAJoinThatIsNotTheWholeClip) {
         fs::remove(path("j.mp4"));
     }
     EXPECT_EQ(run({"concat", "--whole", a, b, c, "-o", path("j.mp4")}).code, 0);
-    // One frame short at either end is refused too (the boundaries).
-    fs::remove(path("j.mp4"));
-    const std::string to58 = part("40-58", "to58.mp4"), from1 = part("1-19", "from1.mp4");
-    for (const auto& [parts, why] : std::vector<std::pair<std::vector<std::string>, std::string>>{
-             {{a, b, to58}, "frames 59-59 of 0-59 are missing"}, {{from1, b, c}, "frames 0-0 of 0-59 are missing"}}) {
-        std::vector<std::string> args = {"concat", "--whole"};
-        args.insert(args.end(), parts.begin(), parts.end());
-        args.insert(args.end(), {"-o", path("j.mp4")});
-        const Result r = run(args);
-        EXPECT_EQ(r.code, 2) << why;
-        EXPECT_NE(r.err.find(why), std::string::npos) << r.err;
-    }
 }
 
 // Parts are input from anywhere: each is read as the container its name

@@ -76,19 +76,7 @@ sinfo -h -o %T | grep -q idle || { tail "$T"/log/*.log >&2; fail "the node did n
 
 # The scene: long enough that a part's render can be caught running.
 cd "$T/work"
-cat > lesson.yaml <<'SCENE'
-cgem: 1
-settings: {size: [480, 360], fps: 30, duration: 8}
-values:
-  theta: {track: [[0, 0], [8, 720deg]]}
-  Rv: {rotate: [1, 0.5, 0], axis: [0, 0, 1], angle: theta}
-camera: {orbit: {azimuth: 30deg, elevation: 20deg, distance: 5}}
-captions:
-  - {at: [0, 8], text: "v turns about a"}
-objects:
-  - arrow: {to: Rv, color: red, radius: 0.05}
-  - arrow: {to: [0, 0, 1.2], color: blue, radius: 0.04}
-SCENE
+cp "$root/tests/system/lesson.yaml" lesson.yaml   # long enough to catch a part mid-render
 export PATH="$build:$PATH"   # cgem on the PATH, as the page asks
 cgem render lesson.yaml -o whole.mp4 2>/dev/null
 

@@ -49,19 +49,7 @@ for i in $(seq 40); do $ssh_cmd 127.0.0.1 true 2>/dev/null && break; sleep 0.25;
 $ssh_cmd 127.0.0.1 true || { cat "$T/sshd.log" >&2; fail "cannot ssh to the test sshd"; }
 
 mkdir -p "$T/work" && cd "$T/work"
-cat > lesson.yaml <<'SCENE'
-cgem: 1
-settings: {size: [480, 360], fps: 30, duration: 8}
-values:
-  theta: {track: [[0, 0], [8, 720deg]]}
-  Rv: {rotate: [1, 0.5, 0], axis: [0, 0, 1], angle: theta}
-camera: {orbit: {azimuth: 30deg, elevation: 20deg, distance: 5}}
-captions:
-  - {at: [0, 8], text: "v turns about a"}
-objects:
-  - arrow: {to: Rv, color: red, radius: 0.05}
-  - arrow: {to: [0, 0, 1.2], color: blue, radius: 0.04}
-SCENE
+cp "$root/tests/system/lesson.yaml" lesson.yaml   # long enough to catch a part mid-render
 "$build/cgem" render lesson.yaml -o whole.mp4 -o whole.webm 2>/dev/null
 mapfile -t ranges < <("$build/cgem" plan lesson.yaml --chunks 4)
 [ "${#ranges[@]}" -eq 4 ] || fail "expected 4 parts, plan gave ${ranges[*]}"

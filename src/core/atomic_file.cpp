@@ -91,8 +91,9 @@ bool isAbandonedTemporary(const fs::path& path, double minAgeSeconds) {
     return r == 0;
 }
 
-AtomicOutputPath::AtomicOutputPath(fs::path finalPath, SyncFunction sync)
+AtomicOutputPath::AtomicOutputPath(fs::path finalPath, SyncFunction sync, TagFunction tag)
     : final_(std::move(finalPath)), sync_(sync ? std::move(sync) : SyncFunction(::fsync)) {
+    if (!tag) tag = [] { return unpredictableTag(); };
     fs::path dir = final_.parent_path();
     if (dir.empty()) dir = ".";
     std::error_code ec;
@@ -102,7 +103,7 @@ AtomicOutputPath::AtomicOutputPath(fs::path finalPath, SyncFunction sync)
     // A name that is taken (by chance, or planted) is never reused: draw again.
     for (int attempt = 0; attempt < 16; ++attempt) {
         // Keep the extension last so libraries that pick a format by name still can.
-        temp_ = dir / temporaryName(final_.stem().string(), unpredictableTag(), final_.extension().string());
+        temp_ = dir / temporaryName(final_.stem().string(), tag(), final_.extension().string());
         // 0666 less the umask, as any new file the user makes.
         fd_ = ::open(temp_.c_str(), O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
         if (fd_ >= 0) {

@@ -34,6 +34,10 @@ void markTemporaryInUse(int fd);
 // Flushes a descriptor to stable storage: fsync, or a test's stand-in.
 using SyncFunction = std::function<int(int fd)>;
 
+// Draws a temporary's tag: unpredictableTag(), or a test's stand-in that
+// names the file ahead of time, to plant something under it.
+using TagFunction = std::function<std::string()>;
+
 class AtomicOutputPath {
 public:
     // Creates a new, empty temporary file in the same directory as finalPath
@@ -41,8 +45,10 @@ public:
     // with O_EXCL | O_NOFOLLOW: it is always a file this process made, never
     // one planted there or a link to one. Throws InputError when the
     // directory does not exist or finalPath is a directory, RuntimeError when
-    // the file cannot be made.
-    explicit AtomicOutputPath(std::filesystem::path finalPath, SyncFunction sync = {});
+    // the file cannot be made. A name already taken is never opened: the
+    // tag is drawn again (16 times at most) from `tag` (default
+    // unpredictableTag()).
+    explicit AtomicOutputPath(std::filesystem::path finalPath, SyncFunction sync = {}, TagFunction tag = {});
     ~AtomicOutputPath();  // closes and removes the temporary unless commit() ran
     AtomicOutputPath(const AtomicOutputPath&) = delete;
     AtomicOutputPath& operator=(const AtomicOutputPath&) = delete;

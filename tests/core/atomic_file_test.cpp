@@ -109,6 +109,60 @@ TEST(AtomicFile, ALinkSwappedInForTheTemporaryIsNeitherWrittenNorCommitted) {
     EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(dir / "out.bin")));
 }
 
+// A name already taken is never opened, whatever took it: a link to a
+// victim (which O_CREAT alone would follow) or a hard link to one (which
+// O_NOFOLLOW alone would write through). The tags here are known ahead, as
+// an attacker's guess would be; the constructor draws again and the victim
+// keeps its bytes.
+class PlantedUnderTheName : public ::testing::TestWithParam<bool> {};
+
+TEST_P(PlantedUnderTheName, IsSkippedAndNeverWritten) {
+    const bool hardLink = GetParam();
+    Scratch dir;
+    writeText(dir / "victim", "precious");
+    const fs::path planted = dir / temporaryName("out", ".tmp-planted", ".bin");
+    if (hardLink)
+        fs::create_hard_link(dir / "victim", planted);
+    else
+        fs::create_symlink(dir / "victim", planted);
+    int drawn = 0;
+    const TagFunction guessable = [&] {
+        return ++drawn == 1 ? std::string(".tmp-planted") : std::string(".tmp-fresh");
+    };
+    {
+        AtomicOutputPath out(dir / "out.bin", {}, guessable);
+        EXPECT_EQ(drawn, 2);
+        EXPECT_EQ(out.tempPath(), dir / temporaryName("out", ".tmp-fresh", ".bin"));
+        writeAll(out.fd(), "new bytes");
+        out.commit("test file");
+    }
+    EXPECT_EQ(readText(dir / "victim"), "precious");
+    EXPECT_EQ(readText(dir / "out.bin"), "new bytes");
+    EXPECT_EQ(fs::is_symlink(fs::symlink_status(planted)), !hardLink);  // what was planted is left as it was
+    EXPECT_EQ(fs::hard_link_count(dir / "victim"), hardLink ? 2u : 1u);
+}
+
+INSTANTIATE_TEST_SUITE_P(AtomicFile, PlantedUnderTheName, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "AHardLink" : "ASymbolicLink"; });
+
+// Names that are taken every time end in an error that names the file,
+// never in writing through one of them.
+TEST(AtomicFile, ADirectoryWhoseNamesAreAllTakenIsAnError) {
+    Scratch dir;
+    writeText(dir / "victim", "precious");
+    fs::create_hard_link(dir / "victim", dir / temporaryName("out", ".tmp-same", ".bin"));
+    try {
+        AtomicOutputPath out(dir / "out.bin", {}, [] { return std::string(".tmp-same"); });
+        ADD_FAILURE() << "a temporary was opened under a taken name";
+    } catch (const RuntimeError& e) {
+        EXPECT_NE(std::string(e.what()).find("cannot create a temporary file for " + (dir / "out.bin").string()),
+                  std::string::npos)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find("File exists"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(readText(dir / "victim"), "precious");
+}
+
 // writeFileAtomically syncs the file before the rename, with the whole text
 // in it; a failing sync stops the rename and leaves no temporary.
 TEST(AtomicFile, TheFileIsSyncedCompleteBeforeTheRename) {

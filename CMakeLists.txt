@@ -130,6 +130,12 @@ target_link_libraries(cgem_sheet PUBLIC cgem_core cgem_text)
 cgem_module(lint)
 target_link_libraries(cgem_lint PUBLIC cgem_core cgem_render2d cgem_text)
 
+# The application: what every front end needs between the command line and
+# the libraries (the frame options, the frames of a scene as drawn, what a
+# render's frames are of).
+cgem_module(app)
+target_link_libraries(cgem_app PUBLIC cgem_core cgem_scene cgem_render2d cgem_text PRIVATE cgem_build)
+
 # src/cli/ likewise: the light commands (check, lint, eval, matrix), and the
 # media ones (render, still, sheet) that need GL, FFmpeg and OpenImageIO.
 set(cgem_media_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/media_commands.cpp
@@ -137,7 +143,7 @@ set(cgem_media_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/media_commands.cpp
 file(GLOB cgem_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 list(REMOVE_ITEM cgem_cli_sources ${cgem_media_sources})
 cgem_library(cli ${cgem_cli_sources})
-target_link_libraries(cgem_cli PUBLIC cgem_core cgem_math cgem_scene cgem_render2d cgem_lint)
+target_link_libraries(cgem_cli PUBLIC cgem_app cgem_core cgem_math cgem_scene cgem_render2d cgem_lint)
 cgem_library(cli_media ${cgem_media_sources})
 target_link_libraries(cgem_cli_media PUBLIC cgem_cli cgem_render cgem_encode cgem_imagefiles cgem_sheet cgem_build)
 
@@ -202,6 +208,7 @@ if(CGEM_BUILD_TESTS)
   cgem_tests(render cgem_render cgem_scene cgem_imageio)
   cgem_tests(encode cgem_encode PkgConfig::FFMPEG)
   cgem_tests(lint cgem_lint cgem_scene)
+  cgem_tests(app cgem_app)
   # OpenImageIO too: its own resize is the reference the sheet's resample is held to.
   cgem_tests(sheet cgem_sheet cgem_imageio PkgConfig::OIIO)
   cgem_tests(cli cgem_cli_media cgem_imageio PkgConfig::FFMPEG)

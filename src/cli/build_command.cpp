@@ -48,14 +48,6 @@ struct Output {
     std::string reason;  // why it is rendered; empty: skipped
 };
 
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    if (!in) throw InputError("cannot read scene " + p.string());
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 std::string relativeTo(const fs::path& p, const fs::path& dir) {
     return fs::absolute(p).lexically_normal().lexically_relative(fs::absolute(dir).lexically_normal()).generic_string();
 }
@@ -91,7 +83,7 @@ std::string codecOf(const std::string& path, const std::string& codec) {
 
 // The frame options a job is given: a render's all of them; a still's (a
 // poster) all but --fps, which `still` has no use for (its time is given).
-std::vector<std::string> frameArgs(const FrameOptions& fo, bool withFps = true) {
+std::vector<std::string> frameArgs(const app::FrameOptions& fo, bool withFps = true) {
     std::vector<std::string> a;
     if (!fo.quality.empty()) a.insert(a.end(), {"-q", fo.quality});
     if (!fo.size.empty()) a.insert(a.end(), {"--size", fo.size});
@@ -344,8 +336,9 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
     auto figureJob = [&] { return stillsJob(figures, {"--aa", "msaa"}, "figures"); };
     auto posterJob = [&] { return stillsJob(posters, frameArgs(options.fo, false), "posters"); };
     for (const fs::path& scenePath : scenes) {
-        const std::string bytes = readFile(scenePath);
-        scene::Scene sc = scene::loadSceneString(bytes, scenePath.string(), [](const std::string&) {});
+        std::string bytes;  // what the scene was made from: its key is of these
+        scene::Scene sc = scene::loadSceneFile(
+            scenePath.string(), [](const std::string&) {}, &bytes);
         const std::string name = scenePath.stem().string();
         const std::string sceneKey = build::sha256Hex(scene::renderIdentity(bytes));
         const bool figure = name.rfind("figure-", 0) == 0;
@@ -396,7 +389,7 @@ int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err) 
             sheetInputsKey += outputs.back().entry.key;
             continue;
         }
-        applyFrameOptions(options.fo, sc.settings);
+        app::applyFrameOptions(options.fo, sc.settings);
         const long long frames = scene::frameCount(sc.settings);
         std::vector<encode::OutputRequest> requests;
         for (const std::string& o : sc.settings.outputs) requests.push_back(encode::parseOutputArgument(o));

@@ -16,7 +16,7 @@ struct BuildOptions {
     int jobs = 0;  // renders side by side; 0: one per core
     bool force = false;
     bool check = false;  // verify DIR's files against its manifest, render nothing
-    FrameOptions fo;  // -q, --size, --fps for the animations (figures keep their print size)
+    app::FrameOptions fo;  // -q, --size, --fps for the animations (figures keep their print size)
 };
 
 int cmdBuild(const BuildOptions& options, std::ostream& out, std::ostream& err);

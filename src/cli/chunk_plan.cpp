@@ -6,8 +6,8 @@
 
 namespace cgem::cli {
 
-std::vector<FrameRange> planChunks(long long frames, int fps, int chunks) {
-    std::vector<FrameRange> out;
+std::vector<app::FrameRange> planChunks(long long frames, int fps, int chunks) {
+    std::vector<app::FrameRange> out;
     if (frames <= 0 || chunks <= 0) return out;
     const long long segment = keyframeInterval(fps);
     const long long segments = (frames + segment - 1) / segment;

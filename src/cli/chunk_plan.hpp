@@ -11,6 +11,6 @@ namespace cgem::cli {
 // At most `chunks` ranges covering 0..frames-1 in order, each starting on the
 // grid (a multiple of keyframeInterval(fps)), as even as whole 2 s segments
 // allow; fewer when there are fewer segments than chunks.
-std::vector<FrameRange> planChunks(long long frames, int fps, int chunks);
+std::vector<app::FrameRange> planChunks(long long frames, int fps, int chunks);
 
 }  // namespace cgem::cli

@@ -1,8 +1,8 @@
 #include "cli/cli.hpp"
 
+#include "app/frame_source.hpp"
 #include "cli/chunk_plan.hpp"
 #include "cli/command_support.hpp"
-#include "cli/frame_source.hpp"
 #include "cli/value_text.hpp"
 #include "cli/warnings.hpp"
 #include "core/error.hpp"
@@ -51,12 +51,12 @@ void warnClippedText(const DrawList& frame, const scene::Settings& s, double t, 
 
 // ---- check ----------------------------------------------------------------
 
-int cmdCheck(const std::string& scenePath, const FrameOptions& fo, std::ostream& out, std::ostream& err) {
+int cmdCheck(const std::string& scenePath, const app::FrameOptions& fo, std::ostream& out, std::ostream& err) {
     WarningPrinter warnings(err);
     scene::Scene sc = loadScene(scenePath, warnings);
-    applyFrameOptions(fo, sc.settings);
+    app::applyFrameOptions(fo, sc.settings);
     const scene::Settings& s = sc.settings;
-    const render::RenderSettings rs = renderSettingsFor(fo, s.width, s.height);
+    const render::RenderSettings rs = app::renderSettingsFor(fo, s.width, s.height);
     render::checkBufferBudget(rs);
     const long long frames = scene::frameCount(s);
     render::checkTotalWork(s.width, s.height, frames);  // before evaluating what could be days of frames
@@ -66,7 +66,7 @@ int cmdCheck(const std::string& scenePath, const FrameOptions& fo, std::ostream&
     const auto typesetter = typesetterFor(sc);
     const long long stride = std::max(1, s.fps / 10);
     std::set<std::string> clippedReported;
-    FrameSource placed(sc, s.width, s.height, typesetter.get(), warnings.sink());
+    app::FrameSource placed(sc, s.width, s.height, typesetter.get(), warnings.sink());
     for (long long i = 0; i < frames; ++i) {
         const double t = static_cast<double>(i) / s.fps;
         const DrawList frame = scene::evaluate(sc, t, warnings.sink());
@@ -85,11 +85,11 @@ int cmdCheck(const std::string& scenePath, const FrameOptions& fo, std::ostream&
 
 // Lints the frames a lecturer could pause on: every `every` seconds and the
 // last frame, at each size asked for (the scene's own when none is).
-int cmdLint(const std::string& scenePath, const std::vector<std::string>& sizes, double every, const FrameOptions& fo,
-            std::ostream& out, std::ostream& err) {
+int cmdLint(const std::string& scenePath, const std::vector<std::string>& sizes, double every,
+            const app::FrameOptions& fo, std::ostream& out, std::ostream& err) {
     WarningPrinter warnings(err);
     scene::Scene sc = loadScene(scenePath, warnings);
-    applyFrameOptions(fo, sc.settings);
+    app::applyFrameOptions(fo, sc.settings);
     if (!(every > 0)) throw InputError("--every: expected a positive number of seconds, got " + exact(every));
     const text::Typesetter typesetter(text::Typesetter::defaultFonts());
     const long long frames = scene::frameCount(sc.settings);
@@ -97,9 +97,9 @@ int cmdLint(const std::string& scenePath, const std::vector<std::string>& sizes,
     std::size_t problems = 0;
     for (const std::string& size : sizes.empty() ? std::vector<std::string>{""} : sizes) {
         scene::Settings s = sc.settings;
-        FrameOptions sized;
+        app::FrameOptions sized;
         sized.size = size;
-        applyFrameOptions(sized, s);
+        app::applyFrameOptions(sized, s);
         lint::LintSettings ls;
         ls.width = s.width;
         ls.height = s.height;
@@ -107,7 +107,7 @@ int cmdLint(const std::string& scenePath, const std::vector<std::string>& sizes,
         std::vector<long long> sampled;
         for (long long i = 0; i < frames; i += stride) sampled.push_back(i);
         if (sampled.back() != frames - 1) sampled.push_back(frames - 1);  // the end hold, always
-        FrameSource source(sc, s.width, s.height, &typesetter, warnings.sink());
+        app::FrameSource source(sc, s.width, s.height, &typesetter, warnings.sink());
         for (long long i : sampled) {
             const double t = static_cast<double>(i) / s.fps;
             const DrawList frame = source.at(t);
@@ -232,15 +232,15 @@ bool saysWhere(const std::string& msg, const std::string& scenePath) {
 
 // ---- plan -----------------------------------------------------------------
 
-int cmdPlan(const std::string& scenePath, int chunks, bool json, const FrameOptions& fo, std::ostream& out,
+int cmdPlan(const std::string& scenePath, int chunks, bool json, const app::FrameOptions& fo, std::ostream& out,
             std::ostream& err) {
     WarningPrinter warnings(err);
     scene::Scene sc = loadScene(scenePath, warnings);
-    applyFrameOptions(fo, sc.settings);
+    app::applyFrameOptions(fo, sc.settings);
     const long long frames = scene::frameCount(sc.settings);
-    const std::vector<FrameRange> plan = planChunks(frames, sc.settings.fps, chunks);
+    const std::vector<app::FrameRange> plan = planChunks(frames, sc.settings.fps, chunks);
     if (!json) {
-        for (const FrameRange& r : plan) out << r.first << "-" << r.last << "\n";
+        for (const app::FrameRange& r : plan) out << r.first << "-" << r.last << "\n";
         return 0;
     }
     out << "{\"scene\": " << jsonString(scenePath) << ", \"frames\": " << frames << ", \"fps\": " << sc.settings.fps
@@ -262,7 +262,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     std::string& scenePath = parsed.scenePath;
     std::optional<double>& timeSec = parsed.timeSec;
     bool& json = parsed.json;
-    FrameOptions& fo = parsed.fo;
+    app::FrameOptions& fo = parsed.fo;
     std::string axisText, angleText;
     if (media) media->add(app, parsed);  // render, still, sheet
 

@@ -3,10 +3,10 @@
 // --size, --fps, --samples), loading a scene with its warnings, the
 // typesetter, time checks, and the arguments the parser fills in. Used by the
 // light commands (cli.cpp) and the media ones (media_commands.cpp).
+#include "app/frame_options.hpp"
 #include "cli/value_text.hpp"
 #include "cli/warnings.hpp"
 #include "core/error.hpp"
-#include "render/renderer.hpp"  // RenderSettings: plain data, no GL
 #include "scene/scene.hpp"
 #include "text/typesetter.hpp"
 
@@ -31,36 +31,13 @@ struct Interrupted {
 
 int reportInterrupted(std::ostream& err, int signal);
 
-struct FrameOptions {
-    std::string size;  // "WxH"
-    int fps = 0;
-    std::string codec;
-    std::optional<int> crf;
-    std::string bitrate;
-    std::string quality;
-    std::string aa;  // --aa: "fxaa", "msaa" or "none"; empty: the default (fxaa, or msaa when --samples is given)
-    int samples = 0;  // --samples: MSAA samples per pixel; 0: not given (4 for msaa)
-};
-
-void addFrameOptions(CLI::App* cmd, FrameOptions& o, bool withFps);
-void applyFrameOptions(const FrameOptions& o, scene::Settings& s);
-
-// Frames first..last of a scene, both included, counting from 0.
-struct FrameRange {
-    long long first = 0;
-    long long last = 0;
-};
-// "A-B" for a scene of `total` frames; InputError naming the form and the
-// scene's range otherwise.
-FrameRange parseFrameRange(const std::string& text, long long total);
-
-// The renderer's settings for a width x height frame from --aa and --samples.
-// Throws InputError for --samples with --aa fxaa or none.
-render::RenderSettings renderSettingsFor(const FrameOptions& o, int width, int height);
+// The frame options on a command line (-q, --size, --fps, --aa, --samples;
+// --codec, --crf, --bitrate where a video is made).
+void addFrameOptions(CLI::App* cmd, app::FrameOptions& o, bool withFps);
 
 // Loads a scene and prints the warnings loading gave, grouped; also when it
-// fails, before the error.
-scene::Scene loadScene(const std::string& path, WarningPrinter& warnings);
+// fails, before the error. `textRead`: see scene::loadSceneFile.
+scene::Scene loadScene(const std::string& path, WarningPrinter& warnings, std::string* textRead = nullptr);
 
 // Fonts are loaded only for scenes that have text.
 std::unique_ptr<text::Typesetter> typesetterFor(const scene::Scene& sc);
@@ -85,7 +62,7 @@ struct ParsedArgs {
     std::string scenePath;
     std::optional<double> timeSec;  // unset: still, the end of the scene; eval, 0
     bool json = false;
-    FrameOptions fo;
+    app::FrameOptions fo;
 };
 
 }  // namespace cgem::cli

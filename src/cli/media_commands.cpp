@@ -1,9 +1,9 @@
 #include "cli/media_commands.hpp"
 
-#include "build/sha256.hpp"
+#include "app/frame_source.hpp"
+#include "app/render_source.hpp"
 #include "cli/build_command.hpp"
 #include "cli/command_support.hpp"
-#include "cli/frame_source.hpp"
 #include "cli/progress.hpp"
 #include "core/atomic_file.hpp"
 #include "core/limits.hpp"
@@ -18,7 +18,6 @@
 #include "scene/captions.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/numbers.hpp"
-#include "scene/render_identity.hpp"
 #include "sheet/contact_sheet.hpp"
 
 #include <CLI/CLI.hpp>
@@ -28,34 +27,14 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <pthread.h>
 #include <set>
-#include <sstream>
 
 namespace cgem::cli {
 
 namespace {
 
 extern "C" void onStopSignal(int sig) { gStopSignal = sig; }
-
-// What a render's frames are of, for the part tag concat checks: the scene
-// as it decides the pictures (renderIdentity: not its outputs or comments)
-// and every option that changes frames or packets. Parts rendered from
-// other scenes or with other options never join.
-std::string renderSourceId(const std::string& scenePath, const scene::Settings& s, const FrameOptions& fo) {
-    std::ifstream in(scenePath, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    if (!in && !in.eof()) throw InputError("cannot read scene " + scenePath);
-    build::Sha256 h;
-    h.addField(scene::renderIdentity(text.str()));
-    h.addField(std::to_string(s.width) + "x" + std::to_string(s.height) + "@" + std::to_string(s.fps));
-    for (const std::string& option : {fo.quality, fo.codec, fo.crf ? std::to_string(*fo.crf) : std::string(),
-                                      fo.bitrate, fo.aa, std::to_string(fo.samples)})
-        h.addField(option);
-    return h.hex().substr(0, 16);
-}
 
 // Installed before any output is opened. Without SA_RESTART, so a write
 // blocked on a full pipe returns (EINTR) instead of ignoring the signal until
@@ -137,14 +116,15 @@ void printTimings(std::ostream& err, const StageTimes& times, long long frames, 
     err << line;
 }
 
-int cmdRender(const std::string& scenePath, const std::vector<std::string>& outputs, const FrameOptions& fo,
+int cmdRender(const std::string& scenePath, const std::vector<std::string>& outputs, const app::FrameOptions& fo,
               bool timings, bool progressJson, const std::string& framesRange, std::ostream& err) {
     const auto started = std::chrono::steady_clock::now();
     StageTimes times;
     StageTimes* measured = timings ? &times : nullptr;
     WarningPrinter warnings(err);
-    scene::Scene sc = loadScene(scenePath, warnings);
-    applyFrameOptions(fo, sc.settings);
+    std::string sceneText;  // what the part tag's source is a digest of
+    scene::Scene sc = loadScene(scenePath, warnings, &sceneText);
+    app::applyFrameOptions(fo, sc.settings);
     const scene::Settings& s = sc.settings;
 
     // "-o CODEC:PATH" picks the codec of one output; --codec is for the rest.
@@ -159,9 +139,10 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
 
     const long long total = scene::frameCount(s);
     // --frames A-B: a part, frames A..B of the whole (see VideoSettings::firstFrame).
-    const FrameRange range = framesRange.empty() ? FrameRange{0, total - 1} : parseFrameRange(framesRange, total);
+    const app::FrameRange range =
+        framesRange.empty() ? app::FrameRange{0, total - 1} : app::parseFrameRange(framesRange, total);
     const long long frames = range.last - range.first + 1;
-    const render::RenderSettings rs = renderSettingsFor(fo, s.width, s.height);
+    const render::RenderSettings rs = app::renderSettingsFor(fo, s.width, s.height);
     render::checkBufferBudget(rs);  // a size too large is bad input, before any output opens
     render::checkTotalWork(s.width, s.height, frames);
     SignalGuard signals;  // before anything is opened; also ignores SIGPIPE (a closed pipe is a write error)
@@ -186,7 +167,7 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     }
     if (!fo.bitrate.empty()) vs.bitRate = encode::parseBitRate(fo.bitrate);
     vs.frameCount = frames;  // lets GIF refuse a clip too long to buffer before rendering it
-    vs.part = encode::PartTag{range.first, range.last, total, renderSourceId(scenePath, s, fo)};
+    vs.part = encode::PartTag{range.first, range.last, total, app::renderSourceId(sceneText, s, fo)};
     vs.times = measured;
     StopSignalsElsewhere signalsToEncoder;  // before any thread starts, so they all inherit it
     // Open every output before rendering, so a bad path fails in milliseconds.
@@ -205,7 +186,7 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     std::vector<std::string> outputPaths;
     for (const auto& r : requests) outputPaths.push_back(r.path);
     Progress progress(scenePath, frames, progressJson ? Progress::Mode::Json : Progress::Mode::Auto, outputPaths);
-    FrameSource source(sc, s.width, s.height, typesetter.get(), warnings.sink());
+    app::FrameSource source(sc, s.width, s.height, typesetter.get(), warnings.sink());
     // The outputs encode on their own threads while the next frame is drawn.
     std::size_t pipeOutput = SIZE_MAX;
     for (std::size_t k = 0; k < requests.size(); ++k)
@@ -329,7 +310,7 @@ double timeOf(const SceneAt& s, const std::string& input, const scene::Scene& sc
 }
 
 int cmdStill(const std::vector<std::string>& inputs, std::optional<double> time, const std::string& output,
-             const FrameOptions& fo, std::ostream& err) {
+             const app::FrameOptions& fo, std::ostream& err) {
     WarningPrinter warnings(err);
     // Several scenes go into a directory, DIR/NAME.png each, in one process:
     // the GL context and the image plugin (some 0.4 s to load) serve them all.
@@ -351,10 +332,10 @@ int cmdStill(const std::vector<std::string>& inputs, std::optional<double> time,
     for (const std::string& input : inputs) {
         const SceneAt s = splitSceneAt(input);
         scene::Scene sc = loadScene(s.path, warnings);
-        applyFrameOptions(fo, sc.settings);
+        app::applyFrameOptions(fo, sc.settings);
         // Without a time: the end of the scene, where a figure settles.
         const double t = timeOf(s, input, sc, time.value_or(sc.settings.durationSec));
-        const render::RenderSettings rs = renderSettingsFor(fo, sc.settings.width, sc.settings.height);
+        const render::RenderSettings rs = app::renderSettingsFor(fo, sc.settings.width, sc.settings.height);
         render::checkBufferBudget(rs);
         std::string file = output;
         if (intoDirectory) {
@@ -382,7 +363,8 @@ int cmdStill(const std::vector<std::string>& inputs, std::optional<double> time,
         render::Renderer renderer(*context, still.rs, typesetter.get());
         renderer.stopWhen([] { return gStopSignal != 0; });
         const DrawList frame =
-            FrameSource(sc, sc.settings.width, sc.settings.height, typesetter.get(), warnings.sink()).at(still.timeSec);
+            app::FrameSource(sc, sc.settings.width, sc.settings.height, typesetter.get(), warnings.sink())
+                .at(still.timeSec);
         const ImageRGBA8 image = atTime(still.timeSec, [&] { return renderer.render(frame); });
         if (gStopSignal) throw Interrupted{gStopSignal};  // asked to stop: write nothing more
         imagefiles::writeStill(still.file, image);
@@ -420,9 +402,9 @@ sheet::SheetItem sheetItem(const std::string& input, int cellWidth, std::unique_
     const int h = std::max(1, static_cast<int>(std::lround(double(sc.settings.height) * w / sc.settings.width)));
     if (!context) context = render::createOffscreenContext();
     const auto typesetter = typesetterFor(sc);
-    render::Renderer renderer(*context, renderSettingsFor(FrameOptions{}, w, h), typesetter.get());
+    render::Renderer renderer(*context, app::renderSettingsFor(app::FrameOptions{}, w, h), typesetter.get());
     renderer.stopWhen([] { return gStopSignal != 0; });
-    const DrawList frame = FrameSource(sc, w, h, typesetter.get(), warnings.sink()).at(t);
+    const DrawList frame = app::FrameSource(sc, w, h, typesetter.get(), warnings.sink()).at(t);
     return {atTime(t, [&] { return renderer.render(frame); }), stem + " (t = " + exact(t) + " s)"};
 }
 

@@ -27,7 +27,7 @@ Scene loadSceneString(const std::string& text, const std::string& fileName, cons
     return scene;
 }
 
-Scene loadSceneFile(const std::string& path, const WarningSink& warn) {
+std::string readSceneFile(const std::string& path) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": error: is a directory, not a scene file");
     std::ifstream in(path, std::ios::binary);
@@ -42,7 +42,14 @@ Scene loadSceneFile(const std::string& path, const WarningSink& warn) {
     if (text.size() > kMaxSceneFileBytes)
         throw InputError(path + ": error: scene file is larger than the limit of " +
                          std::to_string(kMaxSceneFileBytes) + " bytes");
-    return loadSceneString(text, path, warn);
+    return text;
+}
+
+Scene loadSceneFile(const std::string& path, const WarningSink& warn, std::string* textRead) {
+    std::string text = readSceneFile(path);
+    Scene scene = loadSceneString(text, path, warn);
+    if (textRead) *textRead = std::move(text);
+    return scene;
 }
 
 }  // namespace cgem::scene

@@ -12,7 +12,14 @@
 
 namespace cgem::scene {
 
-Scene loadSceneFile(const std::string& path, const WarningSink& warn);
+// `textRead`, when given, receives the bytes the scene was made from: what
+// a caller keys or tags on must be these, never a second read of the file
+// (which may have changed in between).
+Scene loadSceneFile(const std::string& path, const WarningSink& warn, std::string* textRead = nullptr);
+
+// A scene file's bytes, refused past kMaxSceneFileBytes (so /dev/zero or an
+// endless pipe stops there); InputError naming the file otherwise.
+std::string readSceneFile(const std::string& path);
 
 // `fileName` is used in messages only.
 Scene loadSceneString(const std::string& text, const std::string& fileName, const WarningSink& warn);

@@ -24,7 +24,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using cgem::cli::FrameRange;
+using cgem::app::FrameRange;
 
 struct Result {
     int code;

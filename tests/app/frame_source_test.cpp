@@ -2,7 +2,7 @@
 // while the camera orbits, a still equals the video's frame at its time,
 // hysteresis keeps labels from jumping, an offset pins a label, and text
 // stays inside the frame and its title-safe margin.
-#include "cli/frame_source.hpp"
+#include "app/frame_source.hpp"
 #include "render/label_placement.hpp"
 #include "render/overlay.hpp"
 #include "scene/evaluate.hpp"
@@ -67,7 +67,7 @@ Overlaps labelOverlaps(const DrawList& f, int w, int h) {
 
 TEST(LabelPlacement, CrowdedLabelsNeverOverlapAsTheCameraOrbits) {
     const scene::Scene sc = load(kCrowd);
-    cli::FrameSource source(sc, 640, 360, &typesetter(), kQuiet);
+    app::FrameSource source(sc, 640, 360, &typesetter(), kQuiet);
     int crowdedFrames = 0;
     for (int i = 0; i <= 120; i += 3) {
         const double t = i / 30.0;
@@ -88,12 +88,12 @@ TEST(LabelPlacement, CrowdedLabelsNeverOverlapAsTheCameraOrbits) {
 
 TEST(LabelPlacement, AStillIsTheVideoFrameAtItsTime) {
     const scene::Scene sc = load(kCrowd);
-    cli::FrameSource video(sc, 640, 360, &typesetter(), kQuiet);
+    app::FrameSource video(sc, 640, 360, &typesetter(), kQuiet);
     for (int k = 0; k <= 120; ++k) {
         const double t = k / 24.0 > 4 ? 4 : k / 24.0;  // a frame rate off the placement grid
         const DrawList inVideo = video.at(t);
         if (k % 7 != 0) continue;
-        const DrawList still = cli::FrameSource(sc, 640, 360, &typesetter(), kQuiet).at(t);
+        const DrawList still = app::FrameSource(sc, 640, 360, &typesetter(), kQuiet).at(t);
         ASSERT_EQ(inVideo.labels.size(), still.labels.size());
         for (std::size_t i = 0; i < still.labels.size(); ++i) {
             ASSERT_EQ(inVideo.labels[i].placedPx.has_value(), still.labels[i].placedPx.has_value());
@@ -125,12 +125,12 @@ TEST(LabelPlacement, AcrossPlacementEpochsAStillIsStillTheVideoFrame) {
     yaml.replace(yaml.find("duration: 4"), 11, "duration: 3600");
     yaml.replace(yaml.find("time: 4, orbit"), 7, "time: 40");
     const scene::Scene sc = load(yaml);
-    cli::FrameSource video(sc, 640, 360, &typesetter(), kQuiet);
+    app::FrameSource video(sc, 640, 360, &typesetter(), kQuiet);
     for (int k = 7 * 30; k <= 22 * 30; ++k) {
         const double t = k / 30.0;
         const DrawList inVideo = video.at(t);
         if (k % 29 != 0 && k != 300 && k != 301 && k != 600) continue;
-        const DrawList still = cli::FrameSource(sc, 640, 360, &typesetter(), kQuiet).at(t);
+        const DrawList still = app::FrameSource(sc, 640, 360, &typesetter(), kQuiet).at(t);
         for (std::size_t i = 0; i < still.labels.size(); ++i) {
             ASSERT_EQ(inVideo.labels[i].placedPx.has_value(), still.labels[i].placedPx.has_value()) << "t = " << t;
             if (still.labels[i].placedPx) {
@@ -139,10 +139,10 @@ TEST(LabelPlacement, AcrossPlacementEpochsAStillIsStillTheVideoFrame) {
         }
     }
     // The last frame of the hour costs one epoch and its lead-in, not 108000 steps.
-    cli::FrameSource late(sc, 640, 360, &typesetter(), kQuiet);
+    app::FrameSource late(sc, 640, 360, &typesetter(), kQuiet);
     late.at(3600);
-    EXPECT_LE(late.stepsTaken(), (cli::FrameSource::kEpochSec + cli::FrameSource::kLeadInSec) * 30 + 1);
-    EXPECT_GE(late.stepsTaken(), cli::FrameSource::kLeadInSec * 30) << "the lead-in is replayed";
+    EXPECT_LE(late.stepsTaken(), (app::FrameSource::kEpochSec + app::FrameSource::kLeadInSec) * 30 + 1);
+    EXPECT_GE(late.stepsTaken(), app::FrameSource::kLeadInSec * 30) << "the lead-in is replayed";
 }
 
 // How often some label moves more than 4 pixels between frames 1/60 s apart.
@@ -184,7 +184,7 @@ objects:
   - label: {at: [0, 0, 0], text: "pinned", offset: [0, 0]}
   - label: {at: [0, 0, 0], text: "free"}
 )");
-    const DrawList f = cli::FrameSource(sc, 640, 360, &typesetter(), kQuiet).at(0);
+    const DrawList f = app::FrameSource(sc, 640, 360, &typesetter(), kQuiet).at(0);
     ASSERT_EQ(f.labels.size(), 2u);
     EXPECT_FALSE(f.labels[0].autoPlace);
     EXPECT_FALSE(f.labels[0].placedPx.has_value());
@@ -205,7 +205,7 @@ objects:
   - label: {at: [0, 0, 0], text: "X", size: 150, offset: [0, 0]}
   - label: {at: [0, 0, 0], text: "side", size: 24}
 )yaml");
-    const DrawList f = cli::FrameSource(sc, 640, 360, &typesetter(), kQuiet).at(0);
+    const DrawList f = app::FrameSource(sc, 640, 360, &typesetter(), kQuiet).at(0);
     ASSERT_TRUE(f.labels[1].placedPx.has_value());
     EXPECT_EQ(labelOverlaps(f, 640, 360).pairs, 0);
     const glm::dvec2 moved = *f.labels[1].placedPx;
@@ -242,7 +242,7 @@ objects:
   - arrow: {to: [2.35, 0, 0], label: "**long label**"}
 )");
     const DrawList unplaced = scene::evaluate(sc, 0, kQuiet);
-    const DrawList placed = cli::FrameSource(sc, 640, 360, &typesetter(), kQuiet).at(0);
+    const DrawList placed = app::FrameSource(sc, 640, 360, &typesetter(), kQuiet).at(0);
     auto rightEdge = [](const DrawList& f) {
         const auto boxes = render::overlayBoxes(f, 640, 360, typesetter());
         return boxes.empty() ? 1e9 : boxes[0].x1;
@@ -290,7 +290,7 @@ TEST(LabelPlacement, ALabelInTheTitleSafeBandComesInsideIt) {
             const double beyond = std::max({-u.x0, -u.y0, u.x1 - w, u.y1 - h});
             if (into <= 0.5 || beyond > 0) continue;  // clear of the band, or past the frame's edge
             ++inBand;
-            const DrawList placed = cli::FrameSource(sc, w, h, &typesetter(), kQuiet).at(0);
+            const DrawList placed = app::FrameSource(sc, w, h, &typesetter(), kQuiet).at(0);
             const auto boxes = render::overlayBoxes(placed, w, h, typesetter());
             ASSERT_EQ(boxes.size(), 1u);
             const render::OverlayBox& b = boxes[0];

@@ -1,4 +1,4 @@
-#include "cli/frame_source.hpp"
+#include "app/frame_source.hpp"
 
 #include "core/error.hpp"
 #include "scene/evaluate.hpp"
@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace cgem::cli {
+namespace cgem::app {
 
 FrameSource::FrameSource(const scene::Scene& scene, int width, int height, const text::Typesetter* typesetter,
                          WarningSink warn)
@@ -40,4 +40,4 @@ DrawList FrameSource::at(double t) {
     return frame;
 }
 
-}  // namespace cgem::cli
+}  // namespace cgem::app

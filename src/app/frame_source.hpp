@@ -14,7 +14,7 @@
 
 #include <optional>
 
-namespace cgem::cli {
+namespace cgem::app {
 
 class FrameSource {
 public:
@@ -42,4 +42,4 @@ private:
     long long stepsTaken_ = 0;
 };
 
-}  // namespace cgem::cli
+}  // namespace cgem::app

@@ -132,14 +132,13 @@ target_link_libraries(cgem_lint PUBLIC cgem_core cgem_render2d cgem_text)
 
 # The application: what every front end needs between the command line and
 # the libraries (the frame options, the frames of a scene as drawn, what a
-# render's frames are of).
+# render's frames are of, cgem build's plan and its run).
 cgem_module(app)
-target_link_libraries(cgem_app PUBLIC cgem_core cgem_scene cgem_render2d cgem_text PRIVATE cgem_build)
+target_link_libraries(cgem_app PUBLIC cgem_core cgem_scene cgem_render2d cgem_text cgem_build PRIVATE cgem_encode)
 
 # src/cli/ likewise: the light commands (check, lint, eval, matrix), and the
 # media ones (render, still, sheet) that need GL, FFmpeg and OpenImageIO.
-set(cgem_media_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/media_commands.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/build_command.cpp)
+set(cgem_media_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/media_commands.cpp)
 file(GLOB cgem_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 list(REMOVE_ITEM cgem_cli_sources ${cgem_media_sources})
 cgem_library(cli ${cgem_cli_sources})
@@ -167,6 +166,10 @@ endif()
 # help to `cgem-media` beside it (the same command line, exec'd).
 add_executable(cgem src/main.cpp)
 target_link_libraries(cgem PRIVATE cgem_cli)
+# cgem_app's media parts (cgem build) link FFmpeg; the light commands use
+# none of them, so none of FFmpeg may be loaded for them (the light binary's
+# ldd is tested: cli.CliBinary.TheLightBinaryLoadsNoGlCodecOrImageLibrary).
+target_link_options(cgem PRIVATE -Wl,--as-needed)
 cgem_warnings(cgem)
 add_executable(cgem-media src/media_main.cpp)
 target_link_libraries(cgem-media PRIVATE cgem_cli_media)

@@ -1,8 +1,8 @@
 #include "cli/media_commands.hpp"
 
+#include "app/build_run.hpp"
 #include "app/frame_source.hpp"
 #include "app/render_source.hpp"
-#include "cli/build_command.hpp"
 #include "cli/command_support.hpp"
 #include "cli/progress.hpp"
 #include "core/atomic_file.hpp"
@@ -529,7 +529,7 @@ public:
         build_->add_option("-j,--jobs", buildOptions_.jobs, "Renders side by side (default: one per core)")
             ->check(CLI::Range(1, 256));
         build_->add_flag("--force", buildOptions_.force, "Render everything, whatever the manifest says");
-        build_->add_flag("--check", buildOptions_.check,
+        build_->add_flag("--check", buildCheck_,
                          "Render nothing: verify OUT's files against OUT/manifest.json (exit 1 listing any that "
                          "differ or are missing)");
         build_->add_option("-q,--quality", buildOptions_.fo.quality, "Animations: -q l, m, h or k as for render")
@@ -543,7 +543,7 @@ public:
             return cmdRender(args.scenePath, outputs_, args.fo, timings_, progress_ == "json", framesRange_, err);
         if (*still_) return cmdStill(stillScenes_, args.timeSec, stillOut_, args.fo, err);
         if (*sheet_) return cmdSheet(sheetInputs_, sheetOut_, sheetLayout_, err);
-        if (*build_) return cmdBuild(buildOptions_, out, err);
+        if (*build_) return cmdBuild(out, err);
         if (*concat_) {
             const encode::ConcatResult r = encode::concatParts(concatParts_, concatOut_, concatWhole_);
             err << "wrote " << concatOut_ << " (" << concatParts_.size() << " parts, " << r.frames << " frames"
@@ -554,6 +554,19 @@ public:
     }
 
 private:
+    // cgem build, and build --check: the plan's lines to `out`; exit 1 when
+    // a render failed or a file does not match, 128+N after signal N.
+    int cmdBuild(std::ostream& out, std::ostream& err) const {
+        if (buildCheck_) return app::checkBuild(buildOptions_.outDir, out, err) ? 0 : 1;
+        const app::BuildOutcome r = app::runBuild(buildOptions_, out, err);
+        if (r.stopSignal != 0) return reportInterrupted(err, r.stopSignal);
+        if (r.lost > 0) {
+            err << "build: a render failed (see above)\n";
+            return 1;
+        }
+        return 0;
+    }
+
     CLI::App* render_ = nullptr;
     CLI::App* still_ = nullptr;
     CLI::App* sheet_ = nullptr;
@@ -571,7 +584,8 @@ private:
     std::vector<std::string> concatParts_;
     std::string concatOut_;
     bool concatWhole_ = false;
-    BuildOptions buildOptions_;
+    app::BuildOptions buildOptions_;
+    bool buildCheck_ = false;  // build --check
 };
 
 }  // namespace

@@ -10,7 +10,6 @@
 #include "lint/layout_lint.hpp"
 #include "math/rotation.hpp"
 #include "render/overlay.hpp"
-#include "render/renderer.hpp"  // Stopped: a header-only type, no GL
 #include "render/work_budget.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/load_yaml.hpp"
@@ -335,10 +334,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         const std::string msg = e.what();
         err << (saysWhere(msg, scenePath) ? "" : "cgem: error: ") << terminalSafe(msg) << "\n";
         return 2;
-    } catch (const Interrupted& i) {
-        return reportInterrupted(err, i.signal);
-    } catch (const render::Stopped&) {  // a signal arrived within a frame
-        return reportInterrupted(err, gStopSignal);
+    } catch (const Cancelled& c) {  // a stop signal, between frames or within one
+        return reportInterrupted(err, c.signal != 0 ? c.signal : gStopSignal.load());
     } catch (const std::exception& e) {
         // A write that a signal interrupted (EINTR) fails like any other; the
         // signal is the reason, so say that.

@@ -6,6 +6,7 @@
 #include "app/frame_options.hpp"
 #include "cli/value_text.hpp"
 #include "cli/warnings.hpp"
+#include "core/cancel.hpp"
 #include "core/error.hpp"
 #include "scene/scene.hpp"
 #include "text/typesetter.hpp"
@@ -25,9 +26,9 @@ namespace cgem::cli {
 // their temporary files.
 extern std::atomic<int> gStopSignal;
 
-struct Interrupted {
-    int signal;
-};
+// What the media commands' work asks (renderer, encoders, frame loops):
+// gStopSignal, so what a handler stored stops them with Cancelled.
+inline StopToken stopOnSignal() { return StopToken::onFlag(gStopSignal); }
 
 int reportInterrupted(std::ostream& err, int signal);
 

@@ -147,7 +147,7 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     render::checkTotalWork(s.width, s.height, frames);
     SignalGuard signals;  // before anything is opened; also ignores SIGPIPE (a closed pipe is a write error)
     encode::VideoSettings vs;
-    vs.stopRequested = [] { return gStopSignal != 0; };
+    vs.stop = stopOnSignal();
     vs.width = s.width;
     vs.height = s.height;
     vs.fps = s.fps;
@@ -181,7 +181,7 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     auto context = render::createOffscreenContext();
     const auto typesetter = typesetterFor(sc);
     render::Renderer renderer(*context, rs, typesetter.get());
-    renderer.stopWhen(vs.stopRequested);
+    renderer.stopWhen(vs.stop);
     renderer.measureInto(measured);
     std::vector<std::string> outputPaths;
     for (const auto& r : requests) outputPaths.push_back(r.path);
@@ -213,7 +213,7 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     };
     long long drawn = 0;
     for (long long i = range.first; i <= range.last; ++i) {
-        if (gStopSignal) throw Interrupted{gStopSignal};
+        vs.stop.throwIfAsked();
         // Time is an argument: frame i is at i / fps, and is the still at that time.
         const double t = static_cast<double>(i) / s.fps;
         DrawList frame;
@@ -239,15 +239,11 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
         progress.update(i - range.first + 1);
     }
     if (inFlight) handOn(nullptr, 0);
-    try {
-        pipeline.drain();
-        // The outputs finish on this thread (a GIF's palette and encoding take
-        // a while): it must see a stop signal again.
-        signalsToEncoder.restore();
-        pipeline.finish();
-    } catch (const encode::Stopped&) {
-        throw Interrupted{gStopSignal};
-    }
+    pipeline.drain();
+    // The outputs finish on this thread (a GIF's palette and encoding take
+    // a while): it must see a stop signal again.
+    signalsToEncoder.restore();
+    pipeline.finish();
     progress.finish();
     warnings.flush();  // any a frame gave that loading did not
     for (const auto& r : requests)
@@ -361,12 +357,12 @@ int cmdStill(const std::vector<std::string>& inputs, std::optional<double> time,
         const scene::Scene& sc = still.sc;
         const auto typesetter = typesetterFor(sc);
         render::Renderer renderer(*context, still.rs, typesetter.get());
-        renderer.stopWhen([] { return gStopSignal != 0; });
+        renderer.stopWhen(stopOnSignal());
         const DrawList frame =
             app::FrameSource(sc, sc.settings.width, sc.settings.height, typesetter.get(), warnings.sink())
                 .at(still.timeSec);
         const ImageRGBA8 image = atTime(still.timeSec, [&] { return renderer.render(frame); });
-        if (gStopSignal) throw Interrupted{gStopSignal};  // asked to stop: write nothing more
+        stopOnSignal().throwIfAsked();  // asked to stop: write nothing more
         imagefiles::writeStill(still.file, image);
         warnings.flush();
         err << "wrote " << still.file << " (" << sc.settings.width << "x" << sc.settings.height
@@ -403,7 +399,7 @@ sheet::SheetItem sheetItem(const std::string& input, int cellWidth, std::unique_
     if (!context) context = render::createOffscreenContext();
     const auto typesetter = typesetterFor(sc);
     render::Renderer renderer(*context, app::renderSettingsFor(app::FrameOptions{}, w, h), typesetter.get());
-    renderer.stopWhen([] { return gStopSignal != 0; });
+    renderer.stopWhen(stopOnSignal());
     const DrawList frame = app::FrameSource(sc, w, h, typesetter.get(), warnings.sink()).at(t);
     return {atTime(t, [&] { return renderer.render(frame); }), stem + " (t = " + exact(t) + " s)"};
 }
@@ -420,7 +416,7 @@ int cmdSheet(const std::vector<std::string>& inputs, const std::string& output, 
     std::vector<sheet::SheetItem> items;
     std::size_t heldBytes = 0;
     for (const std::string& input : inputs) {
-        if (gStopSignal) throw Interrupted{gStopSignal};
+        stopOnSignal().throwIfAsked();
         items.push_back(sheetItem(input, layout.cellWidth, context, warnings));
         // What the pictures hold, scaled: the sheet's own size bound, known
         // before every picture is read (each is at most a frame's size).
@@ -433,7 +429,7 @@ int cmdSheet(const std::vector<std::string>& inputs, const std::string& output, 
     }
     const text::Typesetter typesetter(text::Typesetter::defaultFonts());
     const ImageRGBA8 sheetImage = sheet::composeSheet(items, layout, typesetter);
-    if (gStopSignal) throw Interrupted{gStopSignal};
+    stopOnSignal().throwIfAsked();
     imagefiles::writeStill(output, sheetImage);
     warnings.flush();
     err << "wrote " << output << " (" << sheetImage.width() << "x" << sheetImage.height() << ", " << items.size()

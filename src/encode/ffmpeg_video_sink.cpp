@@ -532,12 +532,10 @@ void FfmpegVideoSink::commit() {
 
 int FfmpegVideoSink::interrupted(void* self) {
     const auto* sink = static_cast<const FfmpegVideoSink*>(self);
-    return sink->settings_.stopRequested && sink->settings_.stopRequested() ? 1 : 0;
+    return sink->settings_.stop.asked() != 0 ? 1 : 0;
 }
 
-void FfmpegVideoSink::stopIfAsked() const {
-    if (settings_.stopRequested && settings_.stopRequested()) throw Stopped();
-}
+void FfmpegVideoSink::stopIfAsked() const { settings_.stop.throwIfAsked(); }
 
 void FfmpegVideoSink::encodeKeptFrames() {
     const std::size_t pixels = static_cast<std::size_t>(settings_.width) * static_cast<std::size_t>(settings_.height);

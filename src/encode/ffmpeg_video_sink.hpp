@@ -69,7 +69,7 @@ private:
     void openConverter(AVChromaLocation chromaLocation);
     // GIF: palette for all kept frames, then each mapped and encoded.
     void encodeKeptFrames();
-    void stopIfAsked() const;  // throws Stopped when settings_.stopRequested says so
+    void stopIfAsked() const;  // throws Cancelled when settings_.stop asks
     static int interrupted(void* self);  // FFmpeg's interrupt callback: 1 to give up a blocked write
     // Captions: a subtitle stream, and its packets (all before the first frame).
     void openCaptionTrack(const char* encoderName);
@@ -82,9 +82,9 @@ private:
     // Sends a frame (null: flush) and muxes every packet the encoder has ready.
     void encode(const AVFrame* frame);
     // A call that gave up because a stop was asked (the interrupt callback) is
-    // a Stopped, not a failure; anything else negative is a RuntimeError.
+    // a Cancelled, not a failure; anything else negative is a RuntimeError.
     int check(int ret, const char* call) const {
-        if (ret == AVERROR_EXIT && settings_.stopRequested && settings_.stopRequested()) throw Stopped();
+        if (ret == AVERROR_EXIT) settings_.stop.throwIfAsked();
         return avCheck(ret, call, displayName_);
     }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Video outputs. An encoder consumes finished RGBA images, one per frame, in
 // order; it knows nothing of scenes or rendering.
+#include "core/cancel.hpp"
 #include "core/image.hpp"
 #include "core/stage_times.hpp"
 #include "core/timed_text.hpp"
@@ -30,9 +31,9 @@ struct VideoSettings {
     // instead of after rendering it.
     std::optional<std::int64_t> frameCount;
     // Asked while finishing (a GIF's palette and encoding take a while) and
-    // just before the file is moved into place: when it says stop, finish()
-    // throws Stopped and the file is not committed (the temporary goes).
-    std::function<bool()> stopRequested;
+    // just before the file is moved into place: when it asks, finish()
+    // throws Cancelled and the file is not committed (the temporary goes).
+    StopToken stop;
     // Closes the written file's I/O context; empty means encode::closeOutputIo.
     // Replaceable so a test can make closing fail and see that nothing is
     // moved into place.
@@ -55,11 +56,6 @@ struct VideoSettings {
     // A subtitle track in containers that have one (MP4: mov_text, WebM:
     // WebVTT); others ignore them (see captionsBesideVideo).
     Captions captions;
-};
-
-// Finishing was stopped on request (stopRequested); nothing was committed.
-struct Stopped : std::runtime_error {
-    Stopped() : std::runtime_error("stopped on request") {}
 };
 
 // Something that takes frames: open in the factory, write() each frame, then

@@ -3,7 +3,6 @@
 #include "core/error.hpp"
 #include "render/end_on_marks.hpp"
 #include "render/projection.hpp"
-#include "render/renderer.hpp"  // Stopped
 
 #include <algorithm>
 #include <cmath>
@@ -199,15 +198,12 @@ MatrixLayout layoutMatrix(const ScreenMatrix& matrix) {
     return out;
 }
 
-void drawOverlays(ImageRGBA8& image, const DrawList& frame, const text::Typesetter* typesetter,
-                  const std::function<bool()>& stopRequested) {
+void drawOverlays(ImageRGBA8& image, const DrawList& frame, const text::Typesetter* typesetter, const StopToken& stop) {
     if (hasText(frame) && !typesetter)
         throw RuntimeError(
             "the frame has text (labels, screen text or matrices) but the renderer was given no "
             "typesetter");
-    auto stopIfAsked = [&] {
-        if (stopRequested && stopRequested()) throw Stopped();
-    };
+    auto stopIfAsked = [&] { stop.throwIfAsked(); };
     for (const EndOnMark& mark : endOnMarks(frame, image.width(), image.height()))
         drawEndOnMark(image, mark, frame.background);
     for (const LabelPrim& label : frame.labels) {

@@ -3,6 +3,7 @@
 // anchored to world points, screen rectangles, screen text and bracketed
 // matrices. Sizes and positions are pixels at 720 rows and scale with the
 // frame; negative screen coordinates count from the right or bottom edge.
+#include "core/cancel.hpp"
 #include "core/draw_list.hpp"
 #include "core/image.hpp"
 #include "render/projection.hpp"
@@ -56,9 +57,8 @@ int textHaloPx(int height);
 // Composites the frame's labels, then its rects, the matrices' brackets, its
 // texts and the matrices' texts, each over what came before. Throws
 // RuntimeError when the frame has labels, texts or matrices but no typesetter.
-// `stopRequested`, when given, is asked before each label and text; when it
-// says stop, throws Stopped (renderer.hpp).
+// `stop` is asked before each label and text; when it asks, throws Cancelled.
 void drawOverlays(ImageRGBA8& image, const DrawList& frame, const text::Typesetter* typesetter,
-                  const std::function<bool()>& stopRequested = {});
+                  const StopToken& stop = {});
 
 }  // namespace cgem::render

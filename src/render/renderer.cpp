@@ -112,7 +112,7 @@ struct Renderer::Impl {
     GLint locClipFromWorld = -1, locViewFromWorld = -1, locBaseColor = -1, locOpacity = -1, locTwoSided = -1;
     MeshBuilder mesh;
     FxaaScratch fxaaScratch;
-    std::function<bool()> stopRequested;
+    StopToken stop;
     StageTimes* times = nullptr;
 
     Impl(GlContext& ctx, const RenderSettings& s, const text::Typesetter* t)
@@ -280,7 +280,7 @@ struct Renderer::Impl {
             applyFxaa(image, fxaaScratch, drawn);  // before the overlays: text is smoothed already
         }
         StageClock clock(times, Stage::Overlay);
-        drawOverlays(image, frame, typesetter, stopRequested);
+        drawOverlays(image, frame, typesetter, stop);
     }
 
     // llvmpipe draws when it must; a stage is timed only once it has finished.
@@ -288,9 +288,7 @@ struct Renderer::Impl {
         if (times) glFinish();
     }
 
-    void stopIfAsked() const {
-        if (stopRequested && stopRequested()) throw Stopped();
-    }
+    void stopIfAsked() const { stop.throwIfAsked(); }
 
     // Drawn upside down (clip y negated), so glReadPixels, which returns
     // rows bottom-up, gives the picture's rows top-down with no flip pass;
@@ -403,7 +401,7 @@ struct Renderer::Impl {
         // of the frame it is finished here, so a stop request is seen within
         // the frame rather than after it. Typical frames never reach one share.
         verticesSinceFinish += item.count;
-        if (verticesSinceFinish >= kVerticesPerFinish && stopRequested) {
+        if (verticesSinceFinish >= kVerticesPerFinish && stop.canAsk()) {
             glFinish();
             verticesSinceFinish = 0;
             stopIfAsked();
@@ -492,7 +490,7 @@ void Renderer::finish(const DrawList& frame, ImageRGBA8& image, const DrawnPart&
 
 int Renderer::samples() const { return impl_->samples; }
 
-void Renderer::stopWhen(std::function<bool()> stopRequested) { impl_->stopRequested = std::move(stopRequested); }
+void Renderer::stopWhen(StopToken stop) { impl_->stop = std::move(stop); }
 
 void Renderer::measureInto(StageTimes* times) { impl_->times = times; }
 

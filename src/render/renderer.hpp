@@ -1,6 +1,7 @@
 #pragma once
 // Turns one evaluated frame (DrawList) into an RGBA image with OpenGL. Knows
 // nothing of files, scenes or encoders.
+#include "core/cancel.hpp"
 #include "core/draw_list.hpp"
 #include "core/image.hpp"
 #include "core/stage_times.hpp"
@@ -29,11 +30,6 @@ struct RenderSettings {
     // odd edge pixel whose coverage the moved viewport's rounding tips. Off,
     // every pixel goes through GL (what tests compare against).
     bool cropToContent = true;
-};
-
-// A frame was abandoned because stopRequested said so.
-struct Stopped : std::runtime_error {
-    Stopped() : std::runtime_error("frame stopped on request") {}
 };
 
 class Renderer {
@@ -71,8 +67,8 @@ public:
 
     // Asked between the steps of a frame (tessellating each shape, drawing
     // each large one, reading back, each overlay), so a signal is honoured
-    // within a frame, not after it; when it says stop, render() throws Stopped.
-    void stopWhen(std::function<bool()> stopRequested);
+    // within a frame, not after it; when it asks, render() throws Cancelled.
+    void stopWhen(StopToken stop);
 
     // Adds each frame's stage times (tessellate, draw, resolve, readback,
     // overlay) to `times` (null: none), finishing GL after each stage so the

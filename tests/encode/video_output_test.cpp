@@ -495,19 +495,19 @@ TEST(VideoOutput, StopRequestedWhileFinishingCommitsNothing) {
         bool finishing = false;
         VideoSettings s = settings();
         // Only once finishing, and not at its first question: a stop mid-finish.
-        s.stopRequested = [&] { return finishing && ++asked >= 2; };
+        s.stop = StopToken([&] { return finishing && ++asked >= 2 ? 1 : 0; });
         const std::string path = (dir.path() / name).string();
         {
             auto sink = openVideoOutput(path, s);
             for (const auto& f : frames) sink->write(f);
             finishing = true;
-            EXPECT_THROW(sink->finish(), Stopped) << name;
+            EXPECT_THROW(sink->finish(), Cancelled) << name;
         }
         EXPECT_GE(asked, 2) << name;
         EXPECT_FALSE(fs::exists(dir.path() / std::string(name).substr(0, std::string(name).find('/')))) << name;
         for (const auto& e : fs::directory_iterator(dir.path()))
             EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << "left " << e.path();
-        s.stopRequested = [] { return false; };
+        s.stop = StopToken([] { return 0; });
         encodeTo(path, s, frames);
         EXPECT_TRUE(fs::exists(dir.path() / std::string(name).substr(0, std::string(name).find('/')))) << name;
     }

@@ -2,6 +2,8 @@
 // steps (each shape, each overlay), so a signal never waits for a slow frame.
 #include "render/renderer.hpp"
 
+#include <csignal>
+
 #include <gtest/gtest.h>
 
 using namespace cgem;
@@ -28,10 +30,10 @@ TEST(Stop, TheRendererAsksBeforeEachShapeAndEachLabel) {
     auto context = render::createOffscreenContext();
     render::Renderer r(*context, {64, 48, 1}, &typesetter());
     int asked = 0;
-    r.stopWhen([&] {
+    r.stopWhen(StopToken([&] {
         ++asked;
-        return false;
-    });
+        return 0;
+    }));
     const ImageRGBA8 whole = r.render(busyFrame());
     EXPECT_GE(asked, 5 + 3 + 1);  // every shape, every label, and before reading back
 
@@ -39,8 +41,8 @@ TEST(Stop, TheRendererAsksBeforeEachShapeAndEachLabel) {
     const int questions = asked;
     for (int stopAt = 1; stopAt <= questions; ++stopAt) {
         asked = 0;
-        r.stopWhen([&] { return ++asked == stopAt; });
-        EXPECT_THROW(r.render(busyFrame()), render::Stopped) << "stop at question " << stopAt;
+        r.stopWhen(StopToken([&] { return ++asked == stopAt ? SIGTERM : 0; }));
+        EXPECT_THROW(r.render(busyFrame()), Cancelled) << "stop at question " << stopAt;
     }
     // And a renderer that was stopped renders the next frame as before.
     r.stopWhen({});

@@ -132,9 +132,10 @@ target_link_libraries(cgem_lint PUBLIC cgem_core cgem_render2d cgem_text)
 
 # The application: what every front end needs between the command line and
 # the libraries (the frame options, the frames of a scene as drawn, what a
-# render's frames are of, cgem build's plan and its run).
+# render's frames are of, a video render's session, cgem build's plan and
+# its run). The light binary uses its light parts alone (see --as-needed below).
 cgem_module(app)
-target_link_libraries(cgem_app PUBLIC cgem_core cgem_scene cgem_render2d cgem_text cgem_build PRIVATE cgem_encode)
+target_link_libraries(cgem_app PUBLIC cgem_core cgem_scene cgem_render2d cgem_text cgem_build cgem_encode PRIVATE cgem_render)
 
 # src/cli/ likewise: the light commands (check, lint, eval, matrix), and the
 # media ones (render, still, sheet) that need GL, FFmpeg and OpenImageIO.

@@ -1,5 +1,6 @@
 #include "app/frame_options.hpp"
 
+#include "app/value_text.hpp"
 #include "core/error.hpp"
 #include "core/limits.hpp"
 
@@ -57,6 +58,14 @@ FrameRange parseFrameRange(const std::string& text, long long total) {
     if (e1 != std::errc() || p1 != begin + dash || e2 != std::errc() || p2 != end) throw bad();
     if (r.first < 0 || r.first > r.last || r.last >= total) throw bad();
     return r;
+}
+
+// A --time must lie within the scene, 0..duration (NaN does not).
+double checkedTime(double timeSec, const scene::Settings& s) {
+    if (!(timeSec >= 0) || timeSec > s.durationSec)
+        throw InputError("--time " + exact(timeSec) + ": must be within the scene's duration, 0.." +
+                         exact(s.durationSec) + " s");
+    return timeSec;
 }
 
 }  // namespace cgem::app

@@ -40,4 +40,7 @@ FrameRange parseFrameRange(const std::string& text, long long total);
 // Throws InputError for --samples with --aa fxaa or none.
 render::RenderSettings renderSettingsFor(const FrameOptions& o, int width, int height);
 
+// A --time must lie within the scene, 0..duration (NaN does not).
+double checkedTime(double timeSec, const scene::Settings& s);
+
 }  // namespace cgem::app

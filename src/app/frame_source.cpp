@@ -8,6 +8,12 @@
 
 namespace cgem::app {
 
+// Fonts are loaded only for scenes that have text.
+std::unique_ptr<text::Typesetter> typesetterFor(const scene::Scene& sc) {
+    if (!scene::usesLabels(sc)) return nullptr;
+    return std::make_unique<text::Typesetter>(text::Typesetter::defaultFonts());
+}
+
 FrameSource::FrameSource(const scene::Scene& scene, int width, int height, const text::Typesetter* typesetter,
                          WarningSink warn)
     : scene_(scene), warn_(std::move(warn)) {

@@ -6,15 +6,32 @@
 // sample: frame k of a render equals the still at k / fps. So that a still
 // late in a long scene costs no more than a few hundred grid steps, memory
 // starts afresh every kEpochSec, warmed up over the kLeadInSec before.
+#include "app/value_text.hpp"
 #include "core/diagnostics.hpp"
 #include "core/draw_list.hpp"
+#include "core/error.hpp"
 #include "render/label_placement.hpp"
 #include "scene/scene.hpp"
 #include "text/typesetter.hpp"
 
+#include <memory>
 #include <optional>
 
 namespace cgem::app {
+
+// Fonts are loaded only for scenes that have text.
+std::unique_ptr<text::Typesetter> typesetterFor(const scene::Scene& sc);
+
+// Runs `work` for the frame at t; an InputError it throws (a frame over the
+// work budget) says when, as the evaluator's own errors do.
+template <class Work>
+auto atTime(double t, Work&& work) {
+    try {
+        return work();
+    } catch (const InputError& e) {
+        throw InputError(std::string(e.what()) + " (at t = " + exact(t) + " s)");
+    }
+}
 
 class FrameSource {
 public:

@@ -1,9 +1,9 @@
 #include "cli/cli.hpp"
 
 #include "app/frame_source.hpp"
+#include "app/value_text.hpp"
 #include "cli/chunk_plan.hpp"
 #include "cli/command_support.hpp"
-#include "cli/value_text.hpp"
 #include "cli/warnings.hpp"
 #include "core/error.hpp"
 #include "core/keyframes.hpp"
@@ -43,7 +43,7 @@ void warnClippedText(const DrawList& frame, const scene::Settings& s, double t, 
         const char* what = box.of == render::OverlayBox::Of::Label  ? "a label"
                            : box.of == render::OverlayBox::Of::Text ? "the text"
                                                                     : "the matrix";
-        warn(where + ": warning: " + what + " is cut off by the frame's edge at t = " + exact(t) + " s (" +
+        warn(where + ": warning: " + what + " is cut off by the frame's edge at t = " + app::exact(t) + " s (" +
              std::to_string(s.width) + "x" + std::to_string(s.height) + "); move it inside or give it an offset");
     }
 }
@@ -62,14 +62,14 @@ int cmdCheck(const std::string& scenePath, const app::FrameOptions& fo, std::ost
     // Evaluate every frame and hold it to the renderer's work budget: catches
     // failures that only appear mid-animation. Text cut off by the frame's
     // edge is looked for ten times a second.
-    const auto typesetter = typesetterFor(sc);
+    const auto typesetter = app::typesetterFor(sc);
     const long long stride = std::max(1, s.fps / 10);
     std::set<std::string> clippedReported;
     app::FrameSource placed(sc, s.width, s.height, typesetter.get(), warnings.sink());
     for (long long i = 0; i < frames; ++i) {
         const double t = static_cast<double>(i) / s.fps;
         const DrawList frame = scene::evaluate(sc, t, warnings.sink());
-        atTime(t, [&] { render::checkFrameBudget(frame, rs, typesetter.get()); });
+        app::atTime(t, [&] { render::checkFrameBudget(frame, rs, typesetter.get()); });
         // Where text lands depends on label placement: look at the frame as drawn.
         if (typesetter && (i % stride == 0 || i == frames - 1))
             warnClippedText(placed.at(t), s, t, *typesetter, clippedReported, warnings.sink());
@@ -89,7 +89,7 @@ int cmdLint(const std::string& scenePath, const std::vector<std::string>& sizes,
     WarningPrinter warnings(err);
     scene::Scene sc = loadScene(scenePath, warnings);
     app::applyFrameOptions(fo, sc.settings);
-    if (!(every > 0)) throw InputError("--every: expected a positive number of seconds, got " + exact(every));
+    if (!(every > 0)) throw InputError("--every: expected a positive number of seconds, got " + app::exact(every));
     const text::Typesetter typesetter(text::Typesetter::defaultFonts());
     const long long frames = scene::frameCount(sc.settings);
     const long long stride = std::max(1LL, static_cast<long long>(std::llround(every * sc.settings.fps)));
@@ -128,7 +128,7 @@ int cmdLint(const std::string& scenePath, const std::vector<std::string>& sizes,
 int cmdEval(const std::string& scenePath, std::optional<double> time, bool json, std::ostream& out, std::ostream& err) {
     WarningPrinter warnings(err);
     scene::Scene sc = loadScene(scenePath, warnings);
-    const double t = checkedTime(time.value_or(0.0), sc.settings);
+    const double t = app::checkedTime(time.value_or(0.0), sc.settings);
     const scene::Environment env = scene::evaluateValues(sc, t, warnings.sink());
     warnings.flush();
     // The loader keeps values in dependency order; print them as the file has them.
@@ -137,18 +137,19 @@ int cmdEval(const std::string& scenePath, std::optional<double> time, bool json,
     std::stable_sort(order.begin(), order.end(), [](const scene::NamedValue* a, const scene::NamedValue* b) {
         return std::pair(a->loc.line, a->loc.column) < std::pair(b->loc.line, b->loc.column);
     });
-    std::string text = json ? "{\"time\": " + exact(t) + ", \"values\": {" : "";
+    std::string text = json ? "{\"time\": " + app::exact(t) + ", \"values\": {" : "";
     bool first = true;
     for (const scene::NamedValue* nv : order) {
         const scene::Value& v = env.at(nv->name);
         if (json) {
             // JSON has no inf or nan: such a number is written as null, and said so.
             if (!scene::isFinite(v))
-                warnings.sink()(nv->loc.str() + ": warning: value " + nv->name + " = " + valueText(v) + " at t = " +
-                                exact(t) + " s is not finite; JSON has no such number, so it is written as null");
-            text += (first ? "" : ", ") + jsonString(nv->name) + ": " + valueJson(v);
+                warnings.sink()(nv->loc.str() + ": warning: value " + nv->name + " = " + app::valueText(v) +
+                                " at t = " + app::exact(t) +
+                                " s is not finite; JSON has no such number, so it is written as null");
+            text += (first ? "" : ", ") + app::jsonString(nv->name) + ": " + app::valueJson(v);
         } else {
-            text += nv->name + " = " + valueText(v) + "\n";
+            text += nv->name + " = " + app::valueText(v) + "\n";
         }
         first = false;
     }
@@ -191,11 +192,12 @@ int cmdMatrix(const std::string& axisText, const std::string& angleText, bool js
     const math::Mat3 m = math::rotationMatrix(checked.unitAxis, angle);
     if (json) {
         const math::Vec3& a = checked.unitAxis;
-        out << "{\"axis\": [" << exact(a.x) << ", " << exact(a.y) << ", " << exact(a.z)
-            << "], \"axis_length\": " << exact(checked.length) << ", \"angle_rad\": " << exact(angle)
+        out << "{\"axis\": [" << app::exact(a.x) << ", " << app::exact(a.y) << ", " << app::exact(a.z)
+            << "], \"axis_length\": " << app::exact(checked.length) << ", \"angle_rad\": " << app::exact(angle)
             << ", \"matrix\": [";
         for (int r = 0; r < 3; ++r)
-            out << (r ? ", " : "") << "[" << exact(m[0][r]) << ", " << exact(m[1][r]) << ", " << exact(m[2][r]) << "]";
+            out << (r ? ", " : "") << "[" << app::exact(m[0][r]) << ", " << app::exact(m[1][r]) << ", "
+                << app::exact(m[2][r]) << "]";
         out << "]}\n";
     } else {
         // Rows of M_R (GLM stores columns: m[col][row]).
@@ -242,8 +244,9 @@ int cmdPlan(const std::string& scenePath, int chunks, bool json, const app::Fram
         for (const app::FrameRange& r : plan) out << r.first << "-" << r.last << "\n";
         return 0;
     }
-    out << "{\"scene\": " << jsonString(scenePath) << ", \"frames\": " << frames << ", \"fps\": " << sc.settings.fps
-        << ", \"keyframe_interval\": " << keyframeInterval(sc.settings.fps) << ", \"chunks\": [";
+    out << "{\"scene\": " << app::jsonString(scenePath) << ", \"frames\": " << frames
+        << ", \"fps\": " << sc.settings.fps << ", \"keyframe_interval\": " << keyframeInterval(sc.settings.fps)
+        << ", \"chunks\": [";
     for (std::size_t i = 0; i < plan.size(); ++i)
         out << (i ? ", " : "") << "{\"index\": " << i << ", \"first\": " << plan[i].first
             << ", \"last\": " << plan[i].last << ", \"frames\": \"" << plan[i].first << "-" << plan[i].last << "\"}";

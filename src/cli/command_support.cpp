@@ -44,18 +44,4 @@ scene::Scene loadScene(const std::string& path, WarningPrinter& warnings, std::s
     }
 }
 
-// Fonts are loaded only for scenes that have text.
-std::unique_ptr<text::Typesetter> typesetterFor(const scene::Scene& sc) {
-    if (!scene::usesLabels(sc)) return nullptr;
-    return std::make_unique<text::Typesetter>(text::Typesetter::defaultFonts());
-}
-
-// A --time must lie within the scene, 0..duration (NaN does not).
-double checkedTime(double timeSec, const scene::Settings& s) {
-    if (!(timeSec >= 0) || timeSec > s.durationSec)
-        throw InputError("--time " + exact(timeSec) + ": must be within the scene's duration, 0.." +
-                         exact(s.durationSec) + " s");
-    return timeSec;
-}
-
 }  // namespace cgem::cli

@@ -4,7 +4,7 @@
 // typesetter, time checks, and the arguments the parser fills in. Used by the
 // light commands (cli.cpp) and the media ones (media_commands.cpp).
 #include "app/frame_options.hpp"
-#include "cli/value_text.hpp"
+#include "app/value_text.hpp"
 #include "cli/warnings.hpp"
 #include "core/cancel.hpp"
 #include "core/error.hpp"
@@ -39,23 +39,6 @@ void addFrameOptions(CLI::App* cmd, app::FrameOptions& o, bool withFps);
 // Loads a scene and prints the warnings loading gave, grouped; also when it
 // fails, before the error. `textRead`: see scene::loadSceneFile.
 scene::Scene loadScene(const std::string& path, WarningPrinter& warnings, std::string* textRead = nullptr);
-
-// Fonts are loaded only for scenes that have text.
-std::unique_ptr<text::Typesetter> typesetterFor(const scene::Scene& sc);
-
-// A --time must lie within the scene, 0..duration (NaN does not).
-double checkedTime(double timeSec, const scene::Settings& s);
-
-// Runs `work` for the frame at t; an InputError it throws (a frame over the
-// work budget) says when, as the evaluator's own errors do.
-template <class Work>
-auto atTime(double t, Work&& work) {
-    try {
-        return work();
-    } catch (const InputError& e) {
-        throw InputError(std::string(e.what()) + " (at t = " + exact(t) + " s)");
-    }
-}
 
 // What the parser fills in that every command may use; the scene path also
 // decides how an error is prefixed.

@@ -2,20 +2,17 @@
 
 #include "app/build_run.hpp"
 #include "app/frame_source.hpp"
-#include "app/render_source.hpp"
+#include "app/render_session.hpp"
 #include "cli/command_support.hpp"
 #include "cli/progress.hpp"
 #include "core/atomic_file.hpp"
 #include "core/limits.hpp"
 #include "encode/concat.hpp"
-#include "encode/encode_pipeline.hpp"
 #include "encode/frame_sink.hpp"
 #include "encode/video_formats.hpp"
-#include "encode/webvtt.hpp"
 #include "imagefiles/image_files.hpp"
 #include "render/renderer.hpp"
 #include "render/work_budget.hpp"
-#include "scene/captions.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/numbers.hpp"
 #include "sheet/contact_sheet.hpp"
@@ -120,7 +117,6 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
               bool timings, bool progressJson, const std::string& framesRange, std::ostream& err) {
     const auto started = std::chrono::steady_clock::now();
     StageTimes times;
-    StageTimes* measured = timings ? &times : nullptr;
     WarningPrinter warnings(err);
     std::string sceneText;  // what the part tag's source is a digest of
     scene::Scene sc = loadScene(scenePath, warnings, &sceneText);
@@ -132,141 +128,49 @@ int cmdRender(const std::string& scenePath, const std::vector<std::string>& outp
     const std::vector<std::string>& chosen = outputs.empty() ? s.outputs : outputs;
     if (chosen.empty())
         throw InputError("no output: give -o FILE (e.g. -o out/clip.mp4), or settings: {output: ...} in " + scenePath);
-    std::vector<encode::OutputRequest> requests;
-    for (const auto& o : chosen) requests.push_back(encode::parseOutputArgument(o));
-    if (std::count_if(requests.begin(), requests.end(), [](const auto& r) { return r.path == "-"; }) > 1)
+    app::VideoRender request{sc, sceneText, {}, fo, {}};
+    for (const auto& o : chosen) request.outputs.push_back(encode::parseOutputArgument(o));
+    const auto toStdout = [](const encode::OutputRequest& r) { return r.path == "-"; };
+    if (std::count_if(request.outputs.begin(), request.outputs.end(), toStdout) > 1)
         throw InputError("-o -: standard output can be given only once");
-
     const long long total = scene::frameCount(s);
     // --frames A-B: a part, frames A..B of the whole (see VideoSettings::firstFrame).
-    const app::FrameRange range =
-        framesRange.empty() ? app::FrameRange{0, total - 1} : app::parseFrameRange(framesRange, total);
-    const long long frames = range.last - range.first + 1;
-    const render::RenderSettings rs = app::renderSettingsFor(fo, s.width, s.height);
-    render::checkBufferBudget(rs);  // a size too large is bad input, before any output opens
-    render::checkTotalWork(s.width, s.height, frames);
-    SignalGuard signals;  // before anything is opened; also ignores SIGPIPE (a closed pipe is a write error)
-    encode::VideoSettings vs;
-    vs.stop = stopOnSignal();
-    vs.width = s.width;
-    vs.height = s.height;
-    vs.fps = s.fps;
-    vs.codec = fo.codec;
-    vs.crf = fo.crf;
-    vs.captions = scene::timedCaptions(sc, warnings.sink());
-    vs.firstFrame = range.first;
-    // A part's track holds the captions shown during it (concat keeps one of
-    // each); its .vtt beside is the whole scene's, as the full render's is.
-    const Captions allCaptions = vs.captions;
-    {
-        const double from = static_cast<double>(range.first) / s.fps, to = static_cast<double>(range.last + 1) / s.fps;
-        Captions during;
-        for (const TimedText& c : vs.captions)
-            if (c.endSec > from && c.startSec < to) during.push_back(c);
-        vs.captions = during;
-    }
-    if (!fo.bitrate.empty()) vs.bitRate = encode::parseBitRate(fo.bitrate);
-    vs.frameCount = frames;  // lets GIF refuse a clip too long to buffer before rendering it
-    vs.part = encode::PartTag{range.first, range.last, total, app::renderSourceId(sceneText, s, fo)};
-    vs.times = measured;
-    StopSignalsElsewhere signalsToEncoder;  // before any thread starts, so they all inherit it
-    // Open every output before rendering, so a bad path fails in milliseconds.
-    std::vector<std::unique_ptr<encode::FrameSink>> sinks;
-    for (const auto& r : requests) {
-        encode::VideoSettings each = vs;
-        if (!r.codec.empty()) each.codec = r.codec;
-        sinks.push_back(encode::openVideoOutput(r.path, each));
-    }
+    request.frames = framesRange.empty() ? app::FrameRange{0, total - 1} : app::parseFrameRange(framesRange, total);
 
-    auto context = render::createOffscreenContext();
-    const auto typesetter = typesetterFor(sc);
-    render::Renderer renderer(*context, rs, typesetter.get());
-    renderer.stopWhen(vs.stop);
-    renderer.measureInto(measured);
+    SignalGuard signals;  // before anything is opened; also ignores SIGPIPE (a closed pipe is a write error)
+    StopSignalsElsewhere signalsToEncoder;  // before any thread starts, so they all inherit it
     std::vector<std::string> outputPaths;
-    for (const auto& r : requests) outputPaths.push_back(r.path);
-    Progress progress(scenePath, frames, progressJson ? Progress::Mode::Json : Progress::Mode::Auto, outputPaths);
-    app::FrameSource source(sc, s.width, s.height, typesetter.get(), warnings.sink());
-    // The outputs encode on their own threads while the next frame is drawn.
-    std::size_t pipeOutput = SIZE_MAX;
-    for (std::size_t k = 0; k < requests.size(); ++k)
-        if (requests[k].path == "-") pipeOutput = k;
-    encode::EncodePipeline pipeline(std::move(sinks), s.width, s.height,
-                                    encode::EncodePipeline::buffersFor(s.width, s.height), [pipeOutput](std::size_t k) {
-                                        if (pipeOutput == SIZE_MAX || k == pipeOutput)
-                                            StopSignalsElsewhere::takeStopSignals();
-                                    });
-    // Two frames in flight: while GL draws one, this thread evaluates the
-    // next and finishes the one before (background, FXAA, overlays), so
-    // llvmpipe's threads and this one work at once.
-    DrawList drawnFrame;  // the frame drawn last, still to be read back and finished
-    double drawnAt = 0;
-    bool inFlight = false;
-    // Reads the frame in flight back, finishes it and hands it on; `next`, if
-    // any, is drawn in between, so GL draws it while the CPU finishes this one.
-    auto handOn = [&](const DrawList* next, double nextAt) {
-        ImageRGBA8& image = pipeline.nextBuffer();
-        const render::Renderer::DrawnPart part = atTime(drawnAt, [&] { return renderer.readBack(image); });
-        if (next) atTime(nextAt, [&] { renderer.draw(*next); });
-        atTime(drawnAt, [&] { renderer.finish(drawnFrame, image, part); });
-        pipeline.submit();
+    for (const auto& r : request.outputs) outputPaths.push_back(r.path);
+    Progress progress(scenePath, request.frames.last - request.frames.first + 1,
+                      progressJson ? Progress::Mode::Json : Progress::Mode::Auto, outputPaths);
+    // With standard output among the outputs, its thread alone takes the stop signals.
+    const auto pipe = std::find_if(request.outputs.begin(), request.outputs.end(), toStdout);
+    const std::size_t pipeOutput =
+        pipe == request.outputs.end() ? SIZE_MAX : static_cast<std::size_t>(pipe - request.outputs.begin());
+    app::RenderHooks hooks;
+    hooks.stop = stopOnSignal();
+    hooks.warn = warnings.sink();
+    hooks.times = timings ? &times : nullptr;
+    hooks.progress = [&](long long done) { progress.update(done); };
+    hooks.encoderStarts = [pipeOutput](std::size_t k) {
+        if (pipeOutput == SIZE_MAX || k == pipeOutput) StopSignalsElsewhere::takeStopSignals();
     };
-    long long drawn = 0;
-    for (long long i = range.first; i <= range.last; ++i) {
-        vs.stop.throwIfAsked();
-        // Time is an argument: frame i is at i / fps, and is the still at that time.
-        const double t = static_cast<double>(i) / s.fps;
-        DrawList frame;
-        {
-            StageClock clock(measured, Stage::Evaluate);
-            frame = source.at(t);
-        }
-        // In a hold the frame equals the one before: the same pixels, sent again.
-        if (drawn == 0 || !(frame == drawnFrame)) {
-            if (inFlight)
-                handOn(&frame, t);
-            else
-                atTime(t, [&] { renderer.draw(frame); });
-            drawnFrame = std::move(frame);
-            drawnAt = t;
-            inFlight = true;
-            ++drawn;
-        } else {
-            if (inFlight) handOn(nullptr, 0);
-            inFlight = false;
-            pipeline.repeat();
-        }
-        progress.update(i - range.first + 1);
-    }
-    if (inFlight) handOn(nullptr, 0);
-    pipeline.drain();
-    // The outputs finish on this thread (a GIF's palette and encoding take
-    // a while): it must see a stop signal again.
-    signalsToEncoder.restore();
-    pipeline.finish();
+    // The outputs finish on this thread: it must see a stop signal again.
+    hooks.beforeFinishing = [&] { signalsToEncoder.restore(); };
+    const app::VideoRendered done = app::renderVideo(request, hooks);
+
     progress.finish();
     warnings.flush();  // any a frame gave that loading did not
-    for (const auto& r : requests)
+    for (const auto& r : request.outputs)
         if (r.path != "-")
-            err << "wrote " << r.path << " (" << s.width << "x" << s.height << ", " << s.fps << " fps, " << frames
-                << " frames, " << drawn << " drawn)\n";
-    // The captions file beside each video (one for a.mp4 and a.webm), after
-    // the videos are in place.
-    std::set<std::string> captionFiles;
-    if (!allCaptions.empty())
-        for (const auto& r : requests)
-            if (encode::captionsBesideVideo(r.path)) captionFiles.insert(encode::captionsPathFor(r.path));
-    const std::string vtt = encode::webvttText(allCaptions);
-    for (const std::string& file : captionFiles) {
-        writeFileAtomically(file, reinterpret_cast<const unsigned char*>(vtt.data()), vtt.size(), "captions");
-        err << "wrote " << file << " (" << allCaptions.size() << " captions)\n";
-    }
+            err << "wrote " << r.path << " (" << s.width << "x" << s.height << ", " << s.fps << " fps, " << done.frames
+                << " frames, " << done.drawn << " drawn)\n";
+    for (const std::string& file : done.captionFiles)
+        err << "wrote " << file << " (" << done.captions << " captions)\n";
     if (timings)
-        printTimings(err, times, frames, drawn,
+        printTimings(err, times, done.frames, done.drawn,
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
-                     rs.antiAliasing == render::AntiAliasing::Fxaa ? std::string("fxaa (1 sample)")
-                     : renderer.samples() > 1 ? "msaa, " + std::to_string(renderer.samples()) + " samples"
-                                              : std::string("none (1 sample)"));
+                     done.antiAliasing);
     return 0;
 }
 
@@ -302,7 +206,7 @@ double timeOf(const SceneAt& s, const std::string& input, const scene::Scene& sc
         else if (!scene::parseNumber(*s.when, t))
             throw InputError(input + ": expected SCENE@SECONDS or SCENE@end");
     }
-    return checkedTime(t, sc.settings);
+    return app::checkedTime(t, sc.settings);
 }
 
 int cmdStill(const std::vector<std::string>& inputs, std::optional<double> time, const std::string& output,
@@ -355,13 +259,13 @@ int cmdStill(const std::vector<std::string>& inputs, std::optional<double> time,
     auto context = render::createOffscreenContext();
     for (const Still& still : stills) {
         const scene::Scene& sc = still.sc;
-        const auto typesetter = typesetterFor(sc);
+        const auto typesetter = app::typesetterFor(sc);
         render::Renderer renderer(*context, still.rs, typesetter.get());
         renderer.stopWhen(stopOnSignal());
         const DrawList frame =
             app::FrameSource(sc, sc.settings.width, sc.settings.height, typesetter.get(), warnings.sink())
                 .at(still.timeSec);
-        const ImageRGBA8 image = atTime(still.timeSec, [&] { return renderer.render(frame); });
+        const ImageRGBA8 image = app::atTime(still.timeSec, [&] { return renderer.render(frame); });
         stopOnSignal().throwIfAsked();  // asked to stop: write nothing more
         imagefiles::writeStill(still.file, image);
         warnings.flush();
@@ -397,11 +301,11 @@ sheet::SheetItem sheetItem(const std::string& input, int cellWidth, std::unique_
     const int w = std::min(sc.settings.width, 2 * cellWidth);
     const int h = std::max(1, static_cast<int>(std::lround(double(sc.settings.height) * w / sc.settings.width)));
     if (!context) context = render::createOffscreenContext();
-    const auto typesetter = typesetterFor(sc);
+    const auto typesetter = app::typesetterFor(sc);
     render::Renderer renderer(*context, app::renderSettingsFor(app::FrameOptions{}, w, h), typesetter.get());
     renderer.stopWhen(stopOnSignal());
     const DrawList frame = app::FrameSource(sc, w, h, typesetter.get(), warnings.sink()).at(t);
-    return {atTime(t, [&] { return renderer.render(frame); }), stem + " (t = " + exact(t) + " s)"};
+    return {app::atTime(t, [&] { return renderer.render(frame); }), stem + " (t = " + app::exact(t) + " s)"};
 }
 
 // A sheet no larger than a frame may be holds no more than this of pictures.

@@ -1,6 +1,6 @@
 #include "cli/progress.hpp"
 
-#include "cli/value_text.hpp"
+#include "app/value_text.hpp"
 
 #include <cstdlib>
 #include <unistd.h>
@@ -30,8 +30,9 @@ void Progress::printJson(long long done, bool finished) {
     char numbers[96];
     std::snprintf(numbers, sizeof numbers, ", \"fps\": %.2f, \"eta_s\": %.2f, \"elapsed_s\": %.2f", fps, eta, elapsed);
     line += numbers;
-    line += ", \"output\": " + jsonString(outputs_.empty() ? std::string() : outputs_.front()) + ", \"outputs\": [";
-    for (std::size_t i = 0; i < outputs_.size(); ++i) line += (i ? ", " : "") + jsonString(outputs_[i]);
+    line +=
+        ", \"output\": " + app::jsonString(outputs_.empty() ? std::string() : outputs_.front()) + ", \"outputs\": [";
+    for (std::size_t i = 0; i < outputs_.size(); ++i) line += (i ? ", " : "") + app::jsonString(outputs_[i]);
     line += "]";
     if (finished) line += ", \"done\": true";
     line += "}\n";

@@ -1,9 +1,9 @@
 // cgem eval: every named value at a time, as text and as JSON. The numbers are
 // checked against an independent computation (GLM's own rotation) and against
 // the evaluator's doubles exactly (what is printed reads back as the same double).
+#include "app/value_text.hpp"
 #include "cli/cli.hpp"
 #include "cli/media_commands.hpp"
-#include "cli/value_text.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/load_yaml.hpp"
 
@@ -275,7 +275,7 @@ TEST_F(EvalTest, EveryPrintedNumberReadsBackAsTheEvaluatorsDouble) {
             if (v.type == cgem::scene::ValueType::Scalar) {
                 ASSERT_EQ(n.size(), 1u) << text;
                 EXPECT_EQ(n[0], v.scalar) << name << " = " << text << " at t = " << t;
-                EXPECT_EQ(text, cgem::cli::exact(v.scalar));
+                EXPECT_EQ(text, cgem::app::exact(v.scalar));
             } else {
                 ASSERT_EQ(n.size(), 3u) << text;
                 for (int k = 0; k < 3; ++k) EXPECT_EQ(n[k], v.vector[k]) << name << " = " << text << " at t = " << t;
@@ -377,16 +377,16 @@ TEST(ValueText, MatrixPrintsRowsExactly) {
     m.type = cgem::scene::ValueType::Matrix;
     for (int c = 0; c < 3; ++c)
         for (int r = 0; r < 3; ++r) m.matrix[c][r] = 10 * r + c + 0.5;  // row r, column c
-    EXPECT_EQ(cgem::cli::valueText(m), "[[0.5, 1.5, 2.5], [10.5, 11.5, 12.5], [20.5, 21.5, 22.5]]");
-    EXPECT_EQ(cgem::cli::valueJson(m),
+    EXPECT_EQ(cgem::app::valueText(m), "[[0.5, 1.5, 2.5], [10.5, 11.5, 12.5], [20.5, 21.5, 22.5]]");
+    EXPECT_EQ(cgem::app::valueJson(m),
               R"({"type": "matrix", "value": [[0.5, 1.5, 2.5], [10.5, 11.5, 12.5], [20.5, 21.5, 22.5]]})");
 
     // A rotation's entries are full doubles: each must read back exactly, row by row.
     const glm::dmat3 rot(glm::rotate(glm::dmat4(1.0), 0.7, glm::dvec3(1, 2, 2)));
     m.matrix = rot;
-    const std::vector<double> text = doublesIn(cgem::cli::valueText(m));
+    const std::vector<double> text = doublesIn(cgem::app::valueText(m));
     ASSERT_EQ(text.size(), 9u);
-    const Json json = parseJson(cgem::cli::valueJson(m));
+    const Json json = parseJson(cgem::app::valueJson(m));
     ASSERT_EQ(json.at("value").items.size(), 3u);
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) {
@@ -405,27 +405,27 @@ TEST(ValueText, NonFiniteAndScalarsAndVectors) {
     cgem::scene::Value v;
     v.type = cgem::scene::ValueType::Vector;
     v.vector = {0.1, -0.0, 1e-300};
-    EXPECT_EQ(cgem::cli::valueText(v), "(0.1, -0, 1e-300)");
+    EXPECT_EQ(cgem::app::valueText(v), "(0.1, -0, 1e-300)");
     EXPECT_TRUE(cgem::scene::isFinite(v));
     v.vector.y = -INFINITY;
     EXPECT_FALSE(cgem::scene::isFinite(v));
-    EXPECT_EQ(cgem::cli::valueJson(v), R"({"type": "vector", "value": [0.1, null, 1e-300]})");
+    EXPECT_EQ(cgem::app::valueJson(v), R"({"type": "vector", "value": [0.1, null, 1e-300]})");
     cgem::scene::Value m;
     m.type = cgem::scene::ValueType::Matrix;
     m.matrix[2][1] = NAN;
     EXPECT_FALSE(cgem::scene::isFinite(m));
-    EXPECT_NO_THROW(parseJson(cgem::cli::valueJson(m)));
+    EXPECT_NO_THROW(parseJson(cgem::app::valueJson(m)));
     cgem::scene::Value s;
     s.scalar = std::numbers::pi / 2;
-    EXPECT_EQ(cgem::cli::valueText(s), "1.5707963267948966");
-    EXPECT_EQ(cgem::cli::valueJson(s), R"({"type": "number", "value": 1.5707963267948966})");
-    EXPECT_EQ(cgem::cli::jsonString("a\"b\\c\n"), R"("a\"b\\c\u000a")");
+    EXPECT_EQ(cgem::app::valueText(s), "1.5707963267948966");
+    EXPECT_EQ(cgem::app::valueJson(s), R"({"type": "number", "value": 1.5707963267948966})");
+    EXPECT_EQ(cgem::app::jsonString("a\"b\\c\n"), R"("a\"b\\c\u000a")");
     // Valid UTF-8 passes as it is; each byte of anything else becomes U+FFFD.
-    EXPECT_EQ(cgem::cli::jsonString("θ → ∥ 𝐯"), "\"θ → ∥ 𝐯\"");
-    EXPECT_EQ(cgem::cli::jsonString("out/\xff\xfe.mp4"), R"("out/\ufffd\ufffd.mp4")");
-    EXPECT_EQ(cgem::cli::jsonString("\xc0\xaf"), R"("\ufffd\ufffd")");  // overlong '/'
-    EXPECT_EQ(cgem::cli::jsonString("\xed\xa0\x80"), R"("\ufffd\ufffd\ufffd")");  // a surrogate
-    EXPECT_EQ(cgem::cli::jsonString("\xf4\x90\x80\x80"), R"("\ufffd\ufffd\ufffd\ufffd")");  // past U+10FFFF
-    EXPECT_EQ(cgem::cli::jsonString("a\xe2\x82"), R"("a\ufffd\ufffd")");  // cut short
-    EXPECT_EQ(cgem::cli::jsonString("\xf0\x9d\x90\xaf"), "\"\xf0\x9d\x90\xaf\"");  // U+1D42F, 4 bytes
+    EXPECT_EQ(cgem::app::jsonString("θ → ∥ 𝐯"), "\"θ → ∥ 𝐯\"");
+    EXPECT_EQ(cgem::app::jsonString("out/\xff\xfe.mp4"), R"("out/\ufffd\ufffd.mp4")");
+    EXPECT_EQ(cgem::app::jsonString("\xc0\xaf"), R"("\ufffd\ufffd")");  // overlong '/'
+    EXPECT_EQ(cgem::app::jsonString("\xed\xa0\x80"), R"("\ufffd\ufffd\ufffd")");  // a surrogate
+    EXPECT_EQ(cgem::app::jsonString("\xf4\x90\x80\x80"), R"("\ufffd\ufffd\ufffd\ufffd")");  // past U+10FFFF
+    EXPECT_EQ(cgem::app::jsonString("a\xe2\x82"), R"("a\ufffd\ufffd")");  // cut short
+    EXPECT_EQ(cgem::app::jsonString("\xf0\x9d\x90\xaf"), "\"\xf0\x9d\x90\xaf\"");  // U+1D42F, 4 bytes
 }

@@ -1,11 +1,11 @@
 #pragma once
-// How the CLI prints numbers and scene values (cgem eval, cgem matrix): every
+// How cgem prints numbers and scene values (cgem eval, cgem matrix): every
 // number in the shortest form that reads back (strtod) as the same double.
 #include "scene/evaluate.hpp"
 
 #include <string>
 
-namespace cgem::cli {
+namespace cgem::app {
 
 // Shortest text that reads back as the same double: "0.1", "1.5707963267948966",
 // "1e+300"; non-finite values print as "inf", "-inf", "nan".
@@ -24,4 +24,4 @@ std::string valueJson(const scene::Value& value);
 // U+FFFD, so --progress json and plan --json always print valid JSON.
 std::string jsonString(const std::string& text);
 
-}  // namespace cgem::cli
+}  // namespace cgem::app

@@ -1,4 +1,4 @@
-#include "cli/value_text.hpp"
+#include "app/value_text.hpp"
 
 #include "core/utf8.hpp"
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-namespace cgem::cli {
+namespace cgem::app {
 
 namespace {
 
@@ -81,4 +81,4 @@ std::string jsonString(const std::string& text) {
     return out + "\"";
 }
 
-}  // namespace cgem::cli
+}  // namespace cgem::app

@@ -228,6 +228,12 @@ if(CGEM_BUILD_TESTS)
     add_test(NAME lint.scene.${scene_name} COMMAND cgem lint ${scene} --size 1280x720 --size 640x480)
     set_tests_properties(lint.scene.${scene_name} PROPERTIES LABELS cli)
   endforeach()
+  # Golden frame hashes of the lesson (FFmpeg's FATE habit): any changed
+  # pixel fails, naming the frames; scripts/frame-hashes.sh --update when
+  # pictures are meant to change. Skipped (77) on another Mesa/CPU.
+  add_test(NAME golden.frames COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/golden/golden_frames_test.sh
+           ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(golden.frames PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
   # The installed layout and the .deb (no system changes; scripts/test-package.sh installs it with apt).
   add_test(NAME install.prefix_and_deb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/install_test.sh ${CMAKE_BINARY_DIR})
   # Every lesson animation in 3 parts through render-parallel.sh and concat = the single render.

@@ -6,12 +6,27 @@
 # figures' single stills are included. The complete scenes of
 # scenes/README.md (yaml blocks starting with "cgem: 1") are rendered too.
 # Usage: scripts/frame-hashes.sh [--size WxH] [--fps N] [SCENE ...]   (default: scenes/*.yaml)
+#        scripts/frame-hashes.sh --update       rewrite tests/golden/frame-hashes.txt (what CI compares)
+#        scripts/frame-hashes.sh --environment  what the hashes depend on: Mesa, LLVM, FFmpeg, the CPU's vector units
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cgem="${CGEM_BUILD_DIR:-$root/build}/cgem"
 size=320x180 fps=6
+environment() {
+  echo "$(dpkg-query -W -f='${Package}=${Version} ' libosmesa6 libllvm15 libavcodec59 2>/dev/null)cpu: $(
+    grep -o -w -E 'avx512f|avx2|fma' /proc/cpuinfo | sort -u | tr '\n' ' ')"
+}
 while [ $# -gt 0 ]; do
   case "$1" in
+    --environment) environment; exit 0 ;;
+    --update)
+      golden="$root/tests/golden/frame-hashes.txt"
+      { echo "# Every frame's hash, as tests/golden/golden_frames_test.sh compares (scripts/frame-hashes.sh --update)."
+        echo "# environment: $(environment)"
+        "$0"; } > "$golden.new"
+      mv "$golden.new" "$golden"
+      echo "wrote $golden ($(grep -vc '^#' "$golden") frames)"
+      exit 0 ;;
     --size) size="$2"; shift 2 ;;
     --fps) fps="$2"; shift 2 ;;
     *) break ;;

@@ -228,6 +228,11 @@ if(CGEM_BUILD_TESTS)
     add_test(NAME lint.scene.${scene_name} COMMAND cgem lint ${scene} --size 1280x720 --size 640x480)
     set_tests_properties(lint.scene.${scene_name} PROPERTIES LABELS cli)
   endforeach()
+  # The layering at the include level: a library includes only what it
+  # links, and no header reaches a library's private third-party headers.
+  add_test(NAME layers.includes COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/layers/check_layers.py
+           ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(layers.includes PROPERTIES LABELS unit)
   # Golden frame hashes of the lesson (FFmpeg's FATE habit): any changed
   # pixel fails, naming the frames; scripts/frame-hashes.sh --update when
   # pictures are meant to change. Skipped (77) on another Mesa/CPU.

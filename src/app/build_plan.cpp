@@ -4,7 +4,6 @@
 #include "core/error.hpp"
 #include "core/utf8.hpp"
 #include "encode/frame_sink.hpp"
-#include "encode/video_formats.hpp"
 #include "scene/render_identity.hpp"
 
 #include <algorithm>
@@ -26,11 +25,10 @@ std::string relativeTo(const fs::path& p, const fs::path& dir) {
 }
 
 std::string codecOf(const std::string& path, const std::string& codec) {
-    const encode::ContainerSpec* container = encode::findContainer(path);
-    if (!container) throw InputError("build: cannot tell the format of output " + path);
-    const encode::CodecSpec* spec = encode::findCodec(*container, codec);
-    if (!spec) throw InputError("build: codec \"" + codec + "\" cannot go into " + path);
-    return std::string(spec->names.front());
+    const encode::CodecChoice choice = encode::codecFor(path, codec);
+    if (!choice.formatKnown) throw InputError("build: cannot tell the format of output " + path);
+    if (choice.codec.empty()) throw InputError("build: codec \"" + codec + "\" cannot go into " + path);
+    return choice.codec;
 }
 
 // The frame options a job is given: a render's all of them; a still's (a

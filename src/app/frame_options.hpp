@@ -4,7 +4,7 @@
 // (a part, for renders split across machines); and what that means for the
 // renderer. Plain data and checks: the command line fills it in (cli/), every
 // front end uses it.
-#include "render/renderer.hpp"  // RenderSettings: plain data, no GL
+#include "render/render_settings.hpp"
 #include "scene/scene.hpp"
 
 #include <optional>

@@ -4,7 +4,6 @@
 #include "app/render_source.hpp"
 #include "core/atomic_file.hpp"
 #include "encode/encode_pipeline.hpp"
-#include "encode/video_formats.hpp"
 #include "encode/webvtt.hpp"
 #include "render/renderer.hpp"
 #include "render/work_budget.hpp"

@@ -9,7 +9,6 @@
 #include "core/limits.hpp"
 #include "encode/concat.hpp"
 #include "encode/frame_sink.hpp"
-#include "encode/video_formats.hpp"
 #include "imagefiles/image_files.hpp"
 #include "render/renderer.hpp"
 #include "render/work_budget.hpp"

@@ -120,6 +120,16 @@ struct OutputRequest {
 };
 OutputRequest parseOutputArgument(const std::string& argument);
 
+// What an output at `path` would be encoded with, `codec` asked for ("":
+// the container's default), by the format table: whether the path's format
+// is known, and the codec's main name ("h264" for "libx264"), "" when that
+// container does not take it.
+struct CodecChoice {
+    bool formatKnown = false;
+    std::string codec;
+};
+CodecChoice codecFor(const std::string& path, const std::string& codec);
+
 // True when name is any codec name of any container (case-insensitive).
 bool isCodecName(const std::string& name);
 

@@ -361,6 +361,13 @@ const CodecSpec* findCodec(const ContainerSpec& container, const std::string& na
     return nullptr;
 }
 
+CodecChoice codecFor(const std::string& path, const std::string& codec) {
+    const ContainerSpec* container = findContainer(path);
+    if (!container) return {false, ""};
+    const CodecSpec* spec = findCodec(*container, codec);
+    return {true, spec ? std::string(spec->names.front()) : std::string()};
+}
+
 bool isCodecName(const std::string& name) {
     if (name.empty()) return false;
     for (const ContainerSpec& c : table())

@@ -3,7 +3,7 @@
 #include "render/end_on_marks.hpp"
 #include "render/overlay.hpp"
 #include "render/projection.hpp"
-#include "render/renderer.hpp"  // RenderSettings, plain data
+#include "render/render_settings.hpp"
 #include "render/screen_strokes.hpp"
 #include "render/work_budget.hpp"
 

@@ -7,6 +7,7 @@
 #include "core/stage_times.hpp"
 #include "render/gl_context.hpp"
 #include "render/projection.hpp"  // clipFromWorld, projectToScreen: part of what callers see
+#include "render/render_settings.hpp"
 #include "text/typesetter.hpp"
 
 #include <functional>
@@ -14,23 +15,6 @@
 #include <stdexcept>
 
 namespace cgem::render {
-
-// How edges are smoothed: several samples per pixel (MSAA), or one sample
-// and a post pass (FXAA, fxaa_pass.hpp).
-enum class AntiAliasing { Multisample, Fxaa };
-
-struct RenderSettings {
-    int width = 1280;
-    int height = 720;
-    int msaaSamples = 4;  // clamped to what the driver offers; 1 disables MSAA
-    AntiAliasing antiAliasing = AntiAliasing::Multisample;  // Fxaa draws one sample (msaaSamples unused)
-    // Draw with GL only the part of the frame the scene's shapes can cover
-    // and fill the rest with the background (content_rect.hpp): much less
-    // clearing, drawing and reading back for the same picture, but for the
-    // odd edge pixel whose coverage the moved viewport's rounding tips. Off,
-    // every pixel goes through GL (what tests compare against).
-    bool cropToContent = true;
-};
 
 class Renderer {
 public:

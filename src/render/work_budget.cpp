@@ -3,7 +3,7 @@
 #include "core/error.hpp"
 #include "render/mesh_builder.hpp"
 #include "render/overlay.hpp"
-#include "render/renderer.hpp"
+#include "render/render_settings.hpp"
 #include "text/markup.hpp"
 
 #include <algorithm>

@@ -181,6 +181,8 @@ private:
                    long long frames) {
         const fs::path file = outDir_ / "posters" / (name + ".png");
         char time[40];
+        // The middle frame's index (an integer), at its time.
+        // NOLINTNEXTLINE(bugprone-integer-division)
         std::snprintf(time, sizeof time, "%.17g", static_cast<double>(frames / 2) / s.fps);
         std::vector<std::string> how = {"still", "--time", time};
         for (const std::string& a : frameArgs(fo_)) how.push_back(a);

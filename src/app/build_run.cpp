@@ -56,7 +56,7 @@ std::vector<fs::path> sceneFiles(const std::vector<std::string>& inputs) {
 // What renders: this program when it is cgem-media, else the cgem-media it
 // would hand media commands to (a test binary runs builds too).
 fs::path mediaProgram() {
-    const fs::path self = fs::read_symlink("/proc/self/exe");
+    fs::path self = fs::read_symlink("/proc/self/exe");
     if (self.filename() == "cgem-media") return self;
     const std::vector<fs::path> tried = helperCandidates("cgem-media");
     std::error_code ec;
@@ -162,6 +162,7 @@ void runScheduled(BuildPlan& plan, const Reasons& reasons, const JobSchedule& sc
     };
     auto run = [&](const std::vector<std::size_t>& which) {
         std::vector<build::Job> batch;
+        batch.reserve(which.size());
         for (std::size_t j : which) batch.push_back(schedule.jobs[j]);
         // Every job makes other files: one that fails is no reason to skip the rest.
         build::runJobs(

@@ -23,7 +23,7 @@ std::string errnoText(int err) { return std::error_code(err, std::generic_catego
 
 }  // namespace
 
-AtomicOutputDir::AtomicOutputDir(fs::path finalDir, std::string framePattern) {
+AtomicOutputDir::AtomicOutputDir(const fs::path& finalDir, const std::string& framePattern) {
     // "out/frames/" names the directory out/frames.
     std::string text = finalDir.string();
     while (text.size() > 1 && text.back() == '/') text.pop_back();

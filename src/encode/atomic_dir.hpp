@@ -17,7 +17,7 @@ class AtomicOutputDir {
 public:
     // framePattern is the sequence's av_get_frame_filename pattern
     // ("frame_%05d.png"): names it can produce count as a previous render.
-    AtomicOutputDir(std::filesystem::path finalDir, std::string framePattern);
+    AtomicOutputDir(const std::filesystem::path& finalDir, const std::string& framePattern);
     ~AtomicOutputDir();  // removes the temporary directory unless commit() ran
     AtomicOutputDir(const AtomicOutputDir&) = delete;
     AtomicOutputDir& operator=(const AtomicOutputDir&) = delete;

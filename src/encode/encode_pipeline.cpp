@@ -7,7 +7,7 @@
 namespace cgem::encode {
 
 EncodePipeline::EncodePipeline(std::vector<std::unique_ptr<FrameSink>> sinks, int width, int height,
-                               std::size_t buffers, std::function<void(std::size_t)> onWorkerStart)
+                               std::size_t buffers, const std::function<void(std::size_t)>& onWorkerStart)
     : sinks_(std::move(sinks)),
       width_(width),
       height_(height),

@@ -31,7 +31,7 @@ public:
     // when given, runs first on each output's thread with the output's index
     // (the CLI routes stop signals there, so they interrupt a blocked write).
     EncodePipeline(std::vector<std::unique_ptr<FrameSink>> sinks, int width, int height, std::size_t buffers = 3,
-                   std::function<void(std::size_t sink)> onWorkerStart = {});
+                   const std::function<void(std::size_t sink)>& onWorkerStart = {});
 
     // How many frames of width x height to let drawing run ahead by: as many
     // as `budgetBytes` holds, from 3 to 24. The encoders do not take frames

@@ -163,6 +163,7 @@ void attachFdOutput(AVFormatContext* format, int fd, const std::string& displayN
 void attachFdDirectory(AVFormatContext* format, int dirFd) {
     // The descriptor itself is the opaque value (plus one, so 0 stays "none"):
     // nothing to allocate, nothing to free with the context.
+    // NOLINTNEXTLINE(performance-no-int-to-ptr): a number, never dereferenced
     format->opaque = reinterpret_cast<void*>(static_cast<std::intptr_t>(dirFd) + 1);
     format->io_open = &openInDirectory;
     format->io_close2 = &closeForMuxer;

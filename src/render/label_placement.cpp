@@ -284,6 +284,7 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
 
     const std::vector<std::string> primitiveWhere = frame.whereEach(DrawnItem::Primitive, frame.primitives.size());
     std::vector<std::string> strokeWhere;
+    strokeWhere.reserve(strokes.size());
     for (const ScreenStroke& stroke : strokes) strokeWhere.push_back(primitiveWhere[stroke.index]);
     const SampleGrid grid(width_, height_, 24.0, strokes);
 

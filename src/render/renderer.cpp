@@ -154,9 +154,12 @@ struct Renderer::Impl {
         glBindBuffer(GL_ARRAY_BUFFER, vbo);
         glEnableVertexAttribArray(0);
         glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                              // GL takes a buffer offset as a pointer.
+                              // NOLINTNEXTLINE(performance-no-int-to-ptr)
                               reinterpret_cast<void*>(offsetof(Vertex, position)));
         glEnableVertexAttribArray(1);
         glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                              // NOLINTNEXTLINE(performance-no-int-to-ptr)
                               reinterpret_cast<void*>(offsetof(Vertex, normal)));
         checkGl("vertex buffer set-up");
     }
@@ -446,8 +449,9 @@ struct Renderer::Impl {
         // A pixel of the background ring on a side that stops short of the
         // frame's edge: the clear colour exactly as GL stored it.
         Rgba8 background;
+        // (Two sides may give the same pixel: the order says which side is looked at first.)
         if (drawn.x0 > 0)
-            background = image.at(drawn.x0, drawn.y0);
+            background = image.at(drawn.x0, drawn.y0);  // NOLINT(bugprone-branch-clone)
         else if (drawn.x1 < w)
             background = image.at(drawn.x1 - 1, drawn.y0);
         else if (drawn.y0 > 0)

@@ -8,6 +8,7 @@
 #include "scene/objects/schema.hpp"
 #include "scene/value.hpp"
 
+#include <cmath>
 #include <glm/glm.hpp>
 
 #include <array>
@@ -210,7 +211,7 @@ bool usesLabels(const Scene& scene);
 // Number of frames in the scene: frames sit at t = i / fps for i in [0, count).
 // At least one, so even a very short scene makes a valid video.
 inline long long frameCount(const Settings& s) {
-    const auto n = static_cast<long long>(s.durationSec * s.fps + 0.5);
+    const long long n = std::llround(s.durationSec * s.fps);
     return n > 0 ? n : 1;
 }
 

@@ -114,6 +114,7 @@ private:
         for (size_t i = 0; i < scene_.values.size() && errors_.empty(); ++i) visit(i);
         if (!errors_.empty()) return;
         std::vector<NamedValue> sorted;
+        sorted.reserve(order.size());
         for (size_t i : order) sorted.push_back(std::move(scene_.values[i]));
         scene_.values = std::move(sorted);
     }

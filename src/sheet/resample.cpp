@@ -125,6 +125,8 @@ ImageRGBA8 resample(const ImageRGBA8& image, int width, int height) {
         }
         std::uint8_t* out = result.data() + i * result.rowBytes();
         for (std::size_t c = 0; c < rowFloats; ++c)
+            // Clamped to 0..255 first, so + 0.5 rounds half up; lround would slow this inner loop.
+            // NOLINTNEXTLINE(bugprone-incorrect-roundings)
             out[c] = static_cast<std::uint8_t>(std::clamp(acc[c], 0.0f, 255.0f) + 0.5f);
     }
     return result;

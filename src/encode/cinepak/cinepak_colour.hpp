@@ -33,6 +33,7 @@ inline std::uint8_t clipByte(int v) { return static_cast<std::uint8_t>(std::clam
 
 inline DecodedEntry decode(const Entry& e) {
     DecodedEntry d{};
+    // NOLINTNEXTLINE(bugprone-signed-char-misuse): Cinepak's chroma is signed
     const int u = e.u, v = e.v;
     for (int k = 0; k < 4; ++k) {
         const int y = e.y[static_cast<std::size_t>(k)];

@@ -209,7 +209,8 @@ void CinepakEncoder::encodeStrip(const ImageRGBA8& image, const Strip& strip, bo
     std::vector<TrainingPoint> v1Points;
     for (int by = 0; by < blocksY; ++by) {
         for (int bx = 0; bx < blocksX; ++bx) {
-            Block& b = blocks[static_cast<std::size_t>(by * blocksX + bx)];
+            Block& b =
+                blocks[static_cast<std::size_t>(by) * static_cast<std::size_t>(blocksX) + static_cast<std::size_t>(bx)];
             const int x0 = 4 * bx, y0 = strip.top + 4 * by;
             for (int i = 0; i < 16; ++i)
                 b.px[static_cast<std::size_t>(i)] =
@@ -310,7 +311,8 @@ void CinepakEncoder::encodeStrip(const ImageRGBA8& image, const Strip& strip, bo
     // What the decoder now shows.
     for (int by = 0; by < blocksY; ++by) {
         for (int bx = 0; bx < blocksX; ++bx) {
-            const Block& b = blocks[static_cast<std::size_t>(by * blocksX + bx)];
+            const Block& b =
+                blocks[static_cast<std::size_t>(by) * static_cast<std::size_t>(blocksX) + static_cast<std::size_t>(bx)];
             if (b.mode == Block::Mode::Skip) continue;
             for (int q = 0; q < 4; ++q) {
                 for (int k = 0; k < 4; ++k) {

@@ -20,7 +20,7 @@ void SceneReader::readColors(const YAML::Node& n) {
 
 Color SceneReader::readColor(const YAML::Node& n) {
     if (n.IsScalar()) {
-        const std::string s = n.Scalar();
+        const std::string& s = n.Scalar();
         if (auto own = sceneColors_.find(s); own != sceneColors_.end()) return own->second;
         auto it = palette().find(s);
         if (it != palette().end()) return it->second;

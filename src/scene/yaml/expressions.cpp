@@ -147,6 +147,7 @@ Easing SceneReader::readEasing(const YAML::Node& n) {
     auto it = n.IsScalar() ? easings.find(n.Scalar()) : easings.end();
     if (it != easings.end()) return it->second;
     std::vector<std::string> names;
+    names.reserve(easings.size());
     for (const auto& [k, v] : easings) names.push_back(k);
     error(n, "unknown easing '" + (n.IsScalar() ? n.Scalar() : std::string("?")) + "'" +
                  (n.IsScalar() ? didYouMean(n.Scalar(), names) : "") +

@@ -19,7 +19,7 @@ void build(const Props& p, Builder& b) {
     const double opacity = p.opacity();
     for (Primitive& prim : copy.primitives) {
         std::visit([&](auto& q) { q.material.opacity *= opacity; }, prim);
-        b.out.primitives.push_back(std::move(prim));
+        b.out.primitives.push_back(prim);
     }
 }
 

@@ -137,8 +137,8 @@ target_link_libraries(cgem_lint PUBLIC cgem_core cgem_render2d cgem_text)
 cgem_module(app)
 target_link_libraries(cgem_app PUBLIC cgem_core cgem_scene cgem_render2d cgem_text cgem_build cgem_encode PRIVATE cgem_render)
 
-# src/cli/ likewise: the light commands (check, lint, eval, matrix), and the
-# media ones (render, still, sheet) that need GL, FFmpeg and OpenImageIO.
+# src/cli/ likewise: the light commands, and the media ones that need GL,
+# FFmpeg and OpenImageIO (which is which: src/cli/command_table.cpp).
 set(cgem_media_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/media_commands.cpp)
 file(GLOB cgem_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 list(REMOVE_ITEM cgem_cli_sources ${cgem_media_sources})
@@ -162,9 +162,9 @@ if(CGEM_FUZZ)
   target_link_options(fuzz_concat PRIVATE -fsanitize=fuzzer)
 endif()
 
-# `cgem` is light: it runs check, lint, eval and matrix itself, loading no
-# GL, codec or image library, and hands render, still, sheet and the full
-# help to `cgem-media` beside it (the same command line, exec'd).
+# `cgem` is light: it runs the light commands of src/cli/command_table.cpp
+# itself, loading no GL, codec or image library, and hands the media ones
+# and the full help to `cgem-media` beside it (the same command line, exec'd).
 add_executable(cgem src/main.cpp)
 target_link_libraries(cgem PRIVATE cgem_cli)
 # cgem_app's media parts (cgem build) link FFmpeg; the light commands use

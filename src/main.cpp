@@ -1,6 +1,7 @@
-// cgem: the light entry point. check, lint, eval, matrix and --version run
-// here without loading GL, codec or image libraries; render, still, sheet and
-// the full help go to cgem-media (src/media_main.cpp).
+// cgem: the light entry point. The light commands of cli/command_table.cpp
+// (check, eval, lint, plan, matrix) and --version run here without loading
+// GL, codec or image libraries; its media commands and the full help go to
+// cgem-media (src/media_main.cpp).
 #include "cli/process.hpp"
 
 int main(int argc, char** argv) {

@@ -1,5 +1,5 @@
-// cgem-media: every command, render, still and sheet included (cgem hands
-// those here; it can be run directly too).
+// cgem-media: every command of cli/command_table.cpp, the media ones included
+// (cgem hands those here; it can be run directly too).
 #include "cli/media_commands.hpp"
 #include "cli/process.hpp"
 

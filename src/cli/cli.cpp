@@ -4,6 +4,7 @@
 #include "app/value_text.hpp"
 #include "cli/chunk_plan.hpp"
 #include "cli/command_support.hpp"
+#include "cli/command_table.hpp"
 #include "cli/warnings.hpp"
 #include "core/error.hpp"
 #include "core/keyframes.hpp"
@@ -266,26 +267,23 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     bool& json = parsed.json;
     app::FrameOptions& fo = parsed.fo;
     std::string axisText, angleText;
-    if (media) media->add(app, parsed);  // render, still, sheet
+    addCommands(app, media != nullptr);  // in the table's order, which the help follows
+    if (media) media->add(app, parsed);  // the media commands' options
 
-    auto* check = app.add_subcommand("check", "Validate a scene without rendering (no GL needed)");
+    auto* check = commandIn(app, "check");
     check->add_option("scene", scenePath, "Scene file (YAML)")->required();
     addFrameOptions(check, fo, true);  // the work budget depends on them, as render's does
 
     std::vector<std::string> lintSizes;
     double lintEvery = 0.1;
-    auto* lintCmd = app.add_subcommand("lint",
-                                       "Find what a paused frame would show wrong: text over text or shapes, "
-                                       "text or shapes cut off, text too small, arrows end-on, shapes on top "
-                                       "of each other (no GL needed); exit 1 when it finds any");
+    auto* lintCmd = commandIn(app, "lint");
     lintCmd->add_option("scene", scenePath, "Scene file (YAML)")->required();
     lintCmd->add_option("--size", lintSizes,
                         "Frame size WxH to lint at; give it again for more (default: the scene's)");
     lintCmd->add_option("--every", lintEvery,
                         "Seconds between the frames looked at (default 0.1; the last frame always)");
 
-    auto* eval = app.add_subcommand(
-        "eval", "Print every named value of a scene at a time, as the file lists them (no GL needed)");
+    auto* eval = commandIn(app, "eval");
     eval->add_option("scene", scenePath, "Scene file (YAML)")->required();
     eval->add_option("-t,--time", timeSec, "Time in seconds, within 0..the scene's duration (default: 0)");
     eval->add_flag("--json", json,
@@ -293,9 +291,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
                    "(matrices by rows; a non-finite number is null, with a warning)");
 
     int planChunksWanted = 1;
-    auto* plan = app.add_subcommand("plan",
-                                    "Cut a scene's frames into parts on the 2 s keyframe grid, for "
-                                    "render --frames on several machines and concat: one A-B a line");
+    auto* plan = commandIn(app, "plan");
     plan->add_option("scene", scenePath, "Scene file (YAML)")->required();
     plan->add_option("--chunks", planChunksWanted, "How many parts (fewer when the scene has fewer 2 s segments)")
         ->check(CLI::Range(1, 100000))
@@ -305,7 +301,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
                    "\"first\", \"last\", \"frames\": \"A-B\"}]} (e.g. for a CI matrix)");
     addFrameOptions(plan, fo, true);  // -q, --size, --fps: the parts must be rendered with the same
 
-    auto* matrix = app.add_subcommand("matrix", "Print M_R, the matrix of the rotation about an axis");
+    auto* matrix = commandIn(app, "matrix");
     matrix->add_option("--axis", axisText, "Rotation axis X,Y,Z (a non-unit axis is normalized, with a warning)")
         ->required()
         ->allow_extra_args(false);
@@ -351,9 +347,9 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
 
 bool needsMediaCommands(const std::vector<std::string>& args) {
     if (args.empty()) return false;
-    // The full help lists every command; render, still, sheet, build and concat are media commands.
-    for (const char* name : {"render", "still", "sheet", "build", "concat", "--help", "-h"})
-        if (args[0] == name) return true;
+    if (args[0] == "--help" || args[0] == "-h") return true;  // the full help lists every command
+    for (const CommandInfo& c : commandTable())
+        if (c.weight == CommandWeight::Media && args[0] == c.name) return true;
     return false;
 }
 

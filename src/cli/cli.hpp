@@ -27,7 +27,7 @@ public:
     virtual std::optional<int> runChosen(const ParsedArgs& args, std::ostream& out, std::ostream& err) = 0;
 };
 
-// Without `media`, only check, lint, eval and matrix (and --version) exist.
+// Without `media`, only the light commands of command_table.cpp (and --version) exist.
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, MediaCommands* media = nullptr);
 
 // Whether a command line is for a media command, or asks for the help that

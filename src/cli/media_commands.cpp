@@ -4,6 +4,7 @@
 #include "app/frame_source.hpp"
 #include "app/render_session.hpp"
 #include "cli/command_support.hpp"
+#include "cli/command_table.hpp"
 #include "cli/progress.hpp"
 #include "core/atomic_file.hpp"
 #include "core/limits.hpp"
@@ -343,8 +344,7 @@ int cmdSheet(const std::vector<std::string>& inputs, const std::string& output, 
 class Media final : public MediaCommands {
 public:
     void add(CLI::App& app, ParsedArgs& args) override {
-        render_ = app.add_subcommand(
-            "render", "Render a scene to video (.mp4, .webm, .avi, .gif, DIR/ for PNGs, .y4m, or - for y4m on stdout)");
+        render_ = commandIn(app, "render");
         render_->add_option("scene", args.scenePath, "Scene file (YAML)")->required();
         render_->add_option("-o,--output", outputs_,
                             "Output: FILE.mp4|.webm|.avi|.gif|.y4m, DIR/ (PNG sequence) or - (y4m on stdout); "
@@ -385,9 +385,7 @@ public:
                             "Average bit rate instead of constant quality, e.g. 2500k or 2.5M (h264, hevc, vp9, av1, "
                             "msmpeg4v3, divx)");
 
-        still_ = app.add_subcommand("still",
-                                    "Render one frame of a scene to an image (.png; .tif, .jpg and .exr work too), "
-                                    "or of several scenes into a directory");
+        still_ = commandIn(app, "still");
         still_->add_option("scenes", stillScenes_, "Scene files (YAML); SCENE.yaml@T or @end gives one its own time")
             ->required();
         still_->add_option("-t,--time", args.timeSec,
@@ -398,9 +396,7 @@ public:
             ->required();
         addFrameOptions(still_, args.fo, false);
 
-        sheet_ = app.add_subcommand("sheet",
-                                    "Put pictures in one grid, each captioned: image files, or scenes "
-                                    "(SCENE.yaml: its middle frame; SCENE.yaml@T or @end)");
+        sheet_ = commandIn(app, "sheet");
         sheet_->add_option("inputs", sheetInputs_, "Images (.png, .jpg, ...) and scenes")->required();
         sheet_->add_option("-o,--output", sheetOut_, "The sheet image (.png, .jpg, .tif)")->required();
         sheet_->add_option("--columns", sheetLayout_.columns, "Pictures per row")
@@ -410,17 +406,13 @@ public:
             ->capture_default_str()
             ->check(CLI::Range(16, 4096));  // composeSheet's bounds, before 2 x cell width is worked out
 
-        concat_ = app.add_subcommand("concat",
-                                     "Join parts made with render --frames (in order) into one file by "
-                                     "stream copy: .mp4, .webm or .avi");
+        concat_ = commandIn(app, "concat");
         concat_->add_option("parts", concatParts_, "The parts, in order")->required();
         concat_->add_option("-o,--output", concatOut_, "The joined file")->required();
         concat_->add_flag("--whole", concatWhole_,
                           "The parts must be the whole clip, first frame to last (a missing part is an error)");
 
-        build_ = app.add_subcommand("build",
-                                    "Render every scene's outputs that changed (content keys, no mtimes) "
-                                    "and record them in OUT/manifest.json");
+        build_ = commandIn(app, "build");
         build_->add_option("inputs", buildOptions_.inputs, "Scene files and directories of them (default: scenes/)");
         build_->add_option("--out", buildOptions_.outDir, "Where the outputs and manifest.json go")
             ->capture_default_str()

@@ -1,5 +1,7 @@
 #include "cli/process.hpp"
 
+#include "cli/command_table.hpp"
+
 #include "core/helper_paths.hpp"
 
 #include <malloc.h>
@@ -61,8 +63,8 @@ int execMedia(char** argv) {
     const bool help = argv[1] && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0);
     // Help still helps without the media half: the light commands' help, and why the rest is missing.
     const int code = help ? runProcess({argv[1]}, nullptr) : 1;
-    std::cerr << (help ? "cgem: note: " : "cgem: error: ")
-              << "render, still, sheet, build and concat need cgem-media, which is not installed beside cgem";
+    std::cerr << (help ? "cgem: note: " : "cgem: error: ") << mediaCommandsText()
+              << " need cgem-media, which is not installed beside cgem";
     if (!tried.empty()) std::cerr << " " << lookedFor(tried);
     std::cerr << "\n";
     return code;

@@ -1,13 +1,9 @@
 #!/usr/bin/env bash
 # Checks that every C++ file is as clang-format (.clang-format) writes it;
 # with --fix, rewrites them so. CI runs the check.
-set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 cd "$root"
-if ! command -v clang-format >/dev/null; then
-  sudo_cmd=(); [ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
-  "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends clang-format
-fi
+need clang-format clang-format
 mapfile -t files < <(git ls-files 'src/*.cpp' 'src/*.hpp' 'tests/*.cpp' 'tests/*.hpp')
 if [ "${1:-}" = "--fix" ]; then
   clang-format -i "${files[@]}"

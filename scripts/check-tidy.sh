@@ -5,14 +5,10 @@
 # fails (fix it, or NOLINT it saying why); a baseline entry that is gone
 # fails too, so the baseline only ever shrinks (rewrite it with --update).
 # Usage: scripts/check-tidy.sh [--update]     (about 3 minutes on 2 cores)
-set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 build="${CGEM_TIDY_BUILD_DIR:-$root/build-tidy}"
 baseline="$root/tests/tidy-baseline.txt"
-if ! command -v run-clang-tidy-14 >/dev/null; then
-  sudo_cmd=(); [ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
-  "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends clang-tidy-14 >/dev/null
-fi
+need run-clang-tidy-14 clang-tidy-14 >/dev/null
 # The compile commands only (and the generated headers the sources include).
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_EXPORT_COMPILE_COMMANDS=ON >/dev/null
 raw="$(mktemp)" found="$(mktemp)"

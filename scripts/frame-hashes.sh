@@ -8,9 +8,8 @@
 # Usage: scripts/frame-hashes.sh [--size WxH] [--fps N] [SCENE ...]   (default: scenes/*.yaml)
 #        scripts/frame-hashes.sh --update       rewrite tests/golden/frame-hashes.txt (what CI compares)
 #        scripts/frame-hashes.sh --environment  what the hashes depend on: Mesa, LLVM, FFmpeg, the CPU's vector units
-set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cgem="${CGEM_BUILD_DIR:-$root/build}/cgem"
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+cgem="$build_dir/cgem"
 size=320x180 fps=6
 environment() {
   echo "$(dpkg-query -W -f='${Package}=${Version} ' libosmesa6 libllvm15 libavcodec59 2>/dev/null)cpu: $(

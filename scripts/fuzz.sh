@@ -17,16 +17,12 @@
 #                                      into tests/fuzz/merged/ (commit that)
 # Crashes land in build-fuzz/crashes/; keep each, once fixed, under a name
 # that says what it was in the target's seed folder (tests/fuzz/corpus/ etc.).
-set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 merge=0
 if [ "${1:-}" = "--merge" ]; then merge=1; shift; fi
 seconds="${1:-120}"
 build="$root/build-fuzz"
-if ! command -v clang++ >/dev/null; then
-  sudo_cmd=(); [ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
-  "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends clang libclang-rt-14-dev
-fi
+need clang++ clang libclang-rt-14-dev
 flags="-fsanitize=fuzzer-no-link,address,undefined -fsanitize=float-cast-overflow -fno-sanitize-recover=all -g -O1"
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCGEM_BUILD_TESTS=OFF -DCGEM_FUZZ=ON -DCMAKE_CXX_FLAGS="$flags" >/dev/null

@@ -11,11 +11,10 @@
 # Extra arguments go to every `cgem render` and must suit all three codecs,
 # e.g. --size 320x240, --fps 15, -q l, --samples 8 (a -q or --size replaces
 # the 640x480 default).
-set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$root/scripts/install-deps.sh"
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+install_deps
 "$root/scripts/build.sh"
-cgem="${CGEM_BUILD_DIR:-$root/build}/cgem"
+cgem="$build_dir/cgem"
 out="$root/out"
 
 size=(--size 640x480)

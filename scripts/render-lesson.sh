@@ -7,11 +7,10 @@
 # at each scene's own size and frame rate, after `cgem lint` finds every scene
 # clean at 1280x720 and 640x480. Extra arguments go to `cgem build` (e.g. -q l
 # for a quick pass of the animations, --force to render everything).
-set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$root/scripts/install-deps.sh"
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+install_deps
 "$root/scripts/build.sh"
-cgem="${CGEM_BUILD_DIR:-$root/build}/cgem"
+cgem="$build_dir/cgem"
 shopt -s nullglob
 # Lint first, at 16:9 and 4:3: a frame a lecturer pauses on must not mislead.
 # CGEM_LINT=warn reports the problems and renders anyway (for drafts).

@@ -3,9 +3,8 @@
 # (float-cast-overflow included, which GCC's -fsanitize=undefined leaves out)
 # into build-asan/ and runs the whole test suite, halting on the first report.
 # Takes about four times as long as scripts/test.sh.
-set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$root/scripts/install-deps.sh"
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+install_deps
 build="${CGEM_ASAN_BUILD_DIR:-$root/build-asan}"
 flags="-fsanitize=address,undefined -fsanitize=float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$flags" \

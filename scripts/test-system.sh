@@ -3,11 +3,8 @@
 # a one-node cluster, and render-parallel.sh over ssh, each started by its
 # test on localhost (tests/system/). Installs what they need, builds, and
 # runs them as root (with sudo when not root): slurmd runs the tasks.
-set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$root/scripts/install-deps.sh" --system
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+install_deps --system
 "$root/scripts/build.sh"
-cd "${CGEM_BUILD_DIR:-$root/build}"
-sudo_cmd=()
-if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo --preserve-env=PATH); fi
-"${sudo_cmd[@]}" ctest --output-on-failure -L system
+cd "$build_dir"
+as_root env PATH="$PATH" ctest --output-on-failure -L system

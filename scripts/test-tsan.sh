@@ -7,9 +7,8 @@
 # FFmpeg, Mesa and the other libraries are not instrumented: TSan sees their
 # locks (pthreads) but not their insides; tests/tsan.supp names what that
 # leaves it unable to tell apart from a race, each with why.
-set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$root/scripts/install-deps.sh"
+. "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+install_deps
 build="${CGEM_TSAN_BUILD_DIR:-$root/build-tsan}"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="-fsanitize=thread -fno-omit-frame-pointer" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=thread" >/dev/null

@@ -234,7 +234,7 @@ const std::vector<ContainerSpec>& table() {
                     // Cinepak codes RGB in 4x4 blocks. Our own encoder
                     // (encode/cinepak): FFmpeg's takes about a second a
                     // 640x480 frame; ours is some hundred times faster at
-                    // the same quality (scripts/cinepak-study.sh).
+                    // the same quality (scripts/studies/cinepak-study.sh).
                     {.names = {"cinepak", "cvid"},
                      .ownEncoder = &makeCinepakEncoder,
                      .ownCodecId = AV_CODEC_ID_CINEPAK,

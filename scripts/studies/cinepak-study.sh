@@ -8,10 +8,9 @@
 #   ffmpeg   the ffmpeg program: -c:v cinepak with its defaults, on the PNGs
 #   cgem     `cgem render -o cinepak:x.avi`; time is its encode stage (--timings)
 #
-# Usage: scripts/cinepak-study.sh [SCENE] [--frames N] [--size WxH]
-set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="${CGEM_BUILD_DIR:-$root/build}"
+# Usage: scripts/studies/cinepak-study.sh [SCENE] [--frames N] [--size WxH]
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+build="$build_dir"
 cgem="$build/cgem"
 [ -x "$cgem" ] || "$root/scripts/build.sh"
 scene="$root/scenes/cone-sweep.yaml"

@@ -4,15 +4,10 @@
 # two renders to one file. Prints a Markdown table: each probe, exit code,
 # seconds, peak RSS, cgem's first line of message, and whether anything the
 # user had was lost or anything half-written was left ("kept").
-# Usage: scripts/probe-faults.sh [path/to/cgem]   (default build/cgem; run as
+# Usage: scripts/studies/probe-faults.sh [path/to/cgem]   (default build/cgem; run as
 # root for the tmpfs probes, which are skipped otherwise).
-set -uo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cgem="$(realpath "${1:-$root/build/cgem}")"
-command -v /usr/bin/time >/dev/null || { echo "needs /usr/bin/time (Debian: time)" >&2; exit 2; }
-work="$(mktemp -d)"
+. "$(dirname "${BASH_SOURCE[0]}")/probe_lib.sh"
 trap 'umount "$work"/full "$work"/ro 2>/dev/null; rm -rf "$work"' EXIT
-cd "$work"
 corpus="$root/tests/fuzz/corpus"
 
 cat > tiny.yaml <<'YAML'
@@ -37,17 +32,14 @@ echo "|---|---|---|---|---|---|"
 # row NAME KEPT-CHECK -- COMMAND...: runs the command, measures it, checks.
 row() {
   local name="$1" check="$2"; shift 3
-  /usr/bin/time -f "%e %M" -o t.txt "$@" >out.txt 2>err.txt
-  local code=$?
-  read -r secs kb < <(tail -1 t.txt)
+  measure "$@"
   local msg
   msg="$(grep -a -v '^Command exited' err.txt | grep -a -m1 -E 'error|interrupted')"
   [ -z "$msg" ] && msg="$(grep -a -v '^Command exited' err.txt | grep -a -m1 -E 'warning|cgem:|wrote|ok')"
-  msg="$(printf '%s' "$msg" | sed "s|$work/||g; s|$root/||g" | LC_ALL=C tr -c '[:print:]' '?' | cut -c1-150)"
   [ -z "$msg" ] && msg="$(head -c 150 out.txt | tr '\n' ' ')"
   local kept="yes"
   eval "$check" || kept="**NO**"
-  printf '| %s | %s | %s | %s | %s | %s |\n' "$name" "$code" "$secs" "$((kb / 1024))" "${msg//|/\\|}" "$kept"
+  printf '| %s | %s | %s | %s | %s | %s |\n' "$name" "$code" "$secs" "$mb" "$(cell "$msg" 150)" "$kept"
   # A temporary one probe left (a process the kernel killed cannot remove
   # it) is reported on that probe's row only, not on every row after it.
   find . -maxdepth 1 -name '.*.tmp-*' -exec rm -rf {} + 2>/dev/null || true

@@ -7,12 +7,11 @@
 #            mode), go to OUT/ to look at.
 #   cost:    ms per frame for drawing plus the anti-aliasing pass
 #            (`render --timings`, video to /dev/null) and the whole render's wall.
-# Usage: scripts/aa-study.sh [OUT_DIR]   (default: out/aa-study)
+# Usage: scripts/studies/aa-study.sh [OUT_DIR]   (default: out/aa-study)
 # Each item is SCENE@TIME:CROP, CROP = x,y,w,h in the 1280x720 frame (crops
 # chosen on edges: thin axes, an arc over a translucent sector, labels, a cube).
-set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cgem="${CGEM_BUILD_DIR:-$root/build}/cgem"
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+cgem="$build_dir/cgem"
 [ -x "$cgem" ] || "$root/scripts/build.sh"
 out="${1:-$root/out/aa-study}"
 mkdir -p "$out"

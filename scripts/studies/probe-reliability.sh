@@ -2,17 +2,12 @@
 # The probes of issue #21 (reliability, third pass), one row each: what an
 # attacker or a careless user tried, as a Markdown table of exit code,
 # seconds, peak RSS, cgem's first line and whether everything outside the
-# output was left alone ("kept"). scripts/probe-faults.sh has the older
+# output was left alone ("kept"). scripts/studies/probe-faults.sh has the older
 # probes (hostile scenes, full disks, signals).
-# Usage: scripts/probe-reliability.sh [path/to/cgem]   (default build/cgem;
+# Usage: scripts/studies/probe-reliability.sh [path/to/cgem]   (default build/cgem;
 # root for the full-disk probe, skipped otherwise).
-set -uo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cgem="$(realpath "${1:-$root/build/cgem}")"
-command -v /usr/bin/time >/dev/null || { echo "needs /usr/bin/time (Debian: time)" >&2; exit 2; }
-work="$(mktemp -d)"
+. "$(dirname "${BASH_SOURCE[0]}")/probe_lib.sh"
 trap 'umount "$work"/t 2>/dev/null; rm -rf "$work"' EXIT
-cd "$work"
 
 scene() {  # scene NAME COLOUR [SETTINGS]: a small animation with a caption
   cat > "$1" <<YAML
@@ -34,16 +29,13 @@ echo "| # | probe | exit | s | peak MB | message | kept |"
 echo "|---|---|---|---|---|---|---|"
 row() {  # row N NAME CHECK -- COMMAND...
   local n="$1" name="$2" check="$3"; shift 4
-  /usr/bin/time -f "%e %M" -o t.txt "$@" >out.txt 2>err.txt
-  local code=$?
-  read -r secs kb < <(tail -1 t.txt)
+  measure "$@"
   local msg
   msg="$(grep -a -v '^Command exited' err.txt out.txt | sed 's/^[^:]*txt://' | grep -a -m1 -E 'error|stale|removed|not made|refus|missing|waiting')"
   [ -z "$msg" ] && msg="$(grep -a -v '^Command exited' err.txt out.txt | sed 's/^[^:]*txt://' | grep -a -m1 -E 'wrote|build:|match|ok|cgem:')"
-  msg="$(printf '%s' "$msg" | sed "s|$work/||g; s|$root/||g" | LC_ALL=C tr -c '[:print:]' '?' | cut -c1-140)"
   local kept="yes"
   eval "$check" || kept="**NO**"
-  printf '| %s | %s | %s | %s | %s | %s | %s |\n' "$n" "$name" "$code" "$secs" "$((kb / 1024))" "${msg//|/\\|}" "$kept"
+  printf '| %s | %s | %s | %s | %s | %s | %s |\n' "$n" "$name" "$code" "$secs" "$mb" "$(cell "$msg" 140)" "$kept"
 }
 intact() { cmp -s victim.txt victim.orig; }
 

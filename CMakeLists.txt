@@ -268,6 +268,7 @@ install(TARGETS cgem-imageio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/cge
 install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/cgem/scenes
         FILES_MATCHING PATTERN "*.yaml" PATTERN "README.md")
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs FILES_MATCHING PATTERN "*.md")
 
 # `cpack -G DEB` in the build directory: a .deb whose Depends dpkg-shlibdeps
 # computes from the binaries (so apt installs FFmpeg, Mesa, OpenImageIO, ...).

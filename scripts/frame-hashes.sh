@@ -4,7 +4,7 @@
 # so two builds (before and after a restructuring) can be compared with diff.
 # Frames are rendered small (default 320x180 at 6 fps) to keep it quick; the
 # figures' single stills are included. The complete scenes of
-# scenes/README.md (yaml blocks starting with "cgem: 1") are rendered too.
+# scenes/README.md and of README.md (yaml blocks starting with "cgem: 1") are rendered too.
 # Usage: scripts/frame-hashes.sh [--size WxH] [--fps N] [SCENE ...]   (default: scenes/*.yaml)
 #        scripts/frame-hashes.sh --update       rewrite tests/golden/frame-hashes.txt (what CI compares)
 #        scripts/frame-hashes.sh --environment  what the hashes depend on: Mesa, LLVM, FFmpeg, the CPU's vector units
@@ -36,13 +36,15 @@ trap 'rm -rf "$tmp"' EXIT
 scenes=("$@")
 if [ ${#scenes[@]} -eq 0 ]; then
   scenes=("$root"/scenes/*.yaml)
-  # The README's complete example scenes.
-  awk -v dir="$tmp" '
-    /^```yaml/ { inblock = 1; body = ""; next }
-    /^```/ && inblock { inblock = 0; if (body ~ /^cgem: 1/) { n++; f = sprintf("%s/readme-example-%02d.yaml", dir, n); printf "%s", body > f; close(f) } next }
-    inblock { body = body $0 "\n" }
-  ' "$root/scenes/README.md"
-  scenes+=("$tmp"/readme-example-*.yaml)
+  # The complete example scenes of scenes/README.md and of the README's front page.
+  for page in scenes/README.md:readme-example README.md:front-example; do
+    awk -v dir="$tmp" -v prefix="${page#*:}" '
+      /^```yaml/ { inblock = 1; body = ""; next }
+      /^```/ && inblock { inblock = 0; if (body ~ /^cgem: 1/) { n++; f = sprintf("%s/%s-%02d.yaml", dir, prefix, n); printf "%s", body > f; close(f) } next }
+      inblock { body = body $0 "\n" }
+    ' "$root/${page%%:*}"
+  done
+  scenes+=("$tmp"/readme-example-*.yaml "$tmp"/front-example-*.yaml)
 fi
 for scene in "${scenes[@]}"; do
   [ -e "$scene" ] || continue

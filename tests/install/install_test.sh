@@ -16,7 +16,7 @@ fail() { echo "install_test: $*" >&2; exit 1; }
 
 cmake --install "$build" --prefix "$tmp/prefix" > "$tmp/install.log" || { cat "$tmp/install.log"; fail "cmake --install failed"; }
 for f in bin/cgem libexec/cgem/cgem-media libexec/cgem/cgem-imageio.so share/cgem/scenes/cone-sweep.yaml \
-         share/cgem/scenes/README.md share/doc/cgem/README.md; do
+         share/cgem/scenes/README.md share/doc/cgem/README.md share/doc/cgem/docs/cli.md; do
   [ -e "$tmp/prefix/$f" ] || fail "not installed: $f"
 done
 run_from() {  # PREFIX: cgem from PREFIX/bin renders in a fresh directory

@@ -183,6 +183,38 @@ std::string titleFromName(const std::string& name) {
     return words;
 }
 
+namespace {
+
+// One animation's tile: the video with its sources, captions and poster,
+// then its title, duration, alt text and downloads.
+std::string videoFigure(const GalleryVideo& v) {
+    std::string h;
+    h += "<figure id=\"" + esc(v.id) + "-figure\">\n";
+    h += "<video id=\"" + esc(v.id) + "\" controls preload=\"metadata\" width=\"" + std::to_string(v.width) +
+         "\" height=\"" + std::to_string(v.height) + "\" data-duration=\"" + number(v.durationSec) + "\"";
+    if (!v.poster.empty()) h += " poster=\"" + url(v.poster) + "\"";
+    if (!v.alt.empty()) h += " aria-describedby=\"" + esc(v.id) + "-alt\"";
+    h += ">\n";
+    for (const GalleryLink& s : v.sources)
+        h += "<source src=\"" + url(s.path) + "\" type=\"" + mimeOf(s.path) + "\">\n";
+    if (!v.captions.empty())
+        h += "<track kind=\"captions\" src=\"" + url(v.captions) +
+             "\" srclang=\"en\" label=\"English\" default data-cues=\"" + std::to_string(v.captionCount) + "\">\n";
+    h += "</video>\n<figcaption>\n<h3>" + esc(v.title) + " <span class=\"duration\" id=\"" + esc(v.id) +
+         "-duration\">" + clock(v.durationSec) + "</span></h3>\n";
+    if (!v.alt.empty()) h += "<p id=\"" + esc(v.id) + "-alt\">" + esc(v.alt) + "</p>\n";
+    if (!v.downloads.empty()) {
+        h += "<p class=\"downloads\">Download:";
+        for (const GalleryLink& d : v.downloads)
+            h += " <a href=\"" + url(d.path) + "\" download>" + esc(d.label) + "</a>";
+        h += "</p>\n";
+    }
+    h += "</figcaption>\n</figure>\n";
+    return h;
+}
+
+}  // namespace
+
 std::string galleryHtml(const Gallery& g) {
     std::string h;
     h += "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
@@ -205,30 +237,7 @@ std::string galleryHtml(const Gallery& g) {
 
     if (!g.videos.empty()) {
         h += "<section id=\"animations\">\n<h2>Animations</h2>\n<div class=\"grid\">\n";
-        for (const GalleryVideo& v : g.videos) {
-            h += "<figure id=\"" + esc(v.id) + "-figure\">\n";
-            h += "<video id=\"" + esc(v.id) + "\" controls preload=\"metadata\" width=\"" + std::to_string(v.width) +
-                 "\" height=\"" + std::to_string(v.height) + "\" data-duration=\"" + number(v.durationSec) + "\"";
-            if (!v.poster.empty()) h += " poster=\"" + url(v.poster) + "\"";
-            if (!v.alt.empty()) h += " aria-describedby=\"" + esc(v.id) + "-alt\"";
-            h += ">\n";
-            for (const GalleryLink& s : v.sources)
-                h += "<source src=\"" + url(s.path) + "\" type=\"" + mimeOf(s.path) + "\">\n";
-            if (!v.captions.empty())
-                h += "<track kind=\"captions\" src=\"" + url(v.captions) +
-                     "\" srclang=\"en\" label=\"English\" default data-cues=\"" + std::to_string(v.captionCount) +
-                     "\">\n";
-            h += "</video>\n<figcaption>\n<h3>" + esc(v.title) + " <span class=\"duration\" id=\"" + esc(v.id) +
-                 "-duration\">" + clock(v.durationSec) + "</span></h3>\n";
-            if (!v.alt.empty()) h += "<p id=\"" + esc(v.id) + "-alt\">" + esc(v.alt) + "</p>\n";
-            if (!v.downloads.empty()) {
-                h += "<p class=\"downloads\">Download:";
-                for (const GalleryLink& d : v.downloads)
-                    h += " <a href=\"" + url(d.path) + "\" download>" + esc(d.label) + "</a>";
-                h += "</p>\n";
-            }
-            h += "</figcaption>\n</figure>\n";
-        }
+        for (const GalleryVideo& v : g.videos) h += videoFigure(v);
         h += "</div>\n</section>\n";
     }
     auto images = [&](const char* id, const char* heading, const std::vector<GalleryImage>& list, const char* cls) {

@@ -25,9 +25,8 @@ std::string sizeText(int w, int h) { return std::to_string(w) + "x" + std::to_st
 
 std::string mebibytes(std::int64_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
 
-// Everything the user can get wrong is caught here, before a file is created.
-void validate(const ContainerSpec& container, const CodecSpec& codec, const VideoSettings& s) {
-    const std::string what = std::string(container.label) + " (" + std::string(codec.names.front()) + ")";
+// The frame size and rate the codec's rules allow; `what` names the output.
+void validateSize(const std::string& what, const CodecSpec& codec, const VideoSettings& s) {
     if (s.width <= 0 || s.height <= 0)
         throw InputError("video size must be positive, got " + sizeText(s.width, s.height));
     if (s.fps <= 0) throw InputError("video frame rate must be positive, got " + std::to_string(s.fps));
@@ -59,6 +58,10 @@ void validate(const ContainerSpec& container, const CodecSpec& codec, const Vide
                          "whole hundredths of a second; browsers slow shorter ones down); got " +
                          std::to_string(s.fps) + ": use --fps " + std::to_string(codec.maxFps) + " or less, " +
                          "ideally one that divides 100 (10, 20, 25, 50)");
+}
+
+// What an output that keeps its frames until the end (GIF) cannot do.
+void validateBuffering(const std::string& what, const CodecSpec& codec, const VideoSettings& s) {
     if (codec.buffersFrames() && s.firstFrame != 0)
         throw InputError(what +
                          " output builds one palette from the whole clip, so it cannot be rendered in parts "
@@ -71,7 +74,10 @@ void validate(const ContainerSpec& container, const CodecSpec& codec, const Vide
                              sizeText(s.width, s.height) + " need " + mebibytes(bytes) +
                              ": use a smaller --size or --fps, or .mp4/.webm");
     }
+}
 
+// --crf and --bitrate, where the codec has them.
+void validateQuality(const std::string& what, const CodecSpec& codec, const VideoSettings& s) {
     if (s.crf) {
         if (!codec.crf)
             throw InputError(what + " output has no quality (--crf) setting" +
@@ -89,6 +95,14 @@ void validate(const ContainerSpec& container, const CodecSpec& codec, const Vide
         if (*s.bitRate < 1000)
             throw InputError("bit rate must be at least 1000 bits per second, got " + std::to_string(*s.bitRate));
     }
+}
+
+// Everything the user can get wrong is caught here, before a file is created.
+void validate(const ContainerSpec& container, const CodecSpec& codec, const VideoSettings& s) {
+    const std::string what = std::string(container.label) + " (" + std::string(codec.names.front()) + ")";
+    validateSize(what, codec, s);
+    validateBuffering(what, codec, s);
+    validateQuality(what, codec, s);
 }
 
 std::string lower(std::string s) {

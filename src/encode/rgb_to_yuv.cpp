@@ -80,6 +80,9 @@ int flatFromRight(const std::uint8_t* a, const std::uint8_t* b, int w, int stop,
 }  // namespace
 
 // Integer arithmetic: the AVX2 clone gives the same bytes as the baseline one.
+// One loop nest over every pixel, kept whole so the compiler vectorises it
+// (split into calls, each frame's conversion slows).
+// NOLINTNEXTLINE(readability-function-cognitive-complexity)
 CGEM_AVX2_CLONES void rgbaToYuv420(const ImageRGBA8& image, YuvMatrix matrix, ChromaSiting siting,
                                    std::uint8_t* const planes[3], const int strides[3]) {
     const Coefficients k = coefficientsFor(matrix);

@@ -66,6 +66,9 @@ void applyFxaa(ImageRGBA8& image, FxaaScratch& scratch) {
     applyFxaa(image, scratch, {0, 0, image.width(), image.height()});
 }
 
+// The per-pixel pass stays one function: its loops run for every pixel of
+// every frame, and the edge search's branches share the neighbourhood loaded once.
+// NOLINTNEXTLINE(readability-function-cognitive-complexity)
 void applyFxaa(ImageRGBA8& image, FxaaScratch& scratch, const PixelRect& region) {
     const PixelRect r{std::max(region.x0, 0), std::max(region.y0, 0), std::min(region.x1, image.width()),
                       std::min(region.y1, image.height())};

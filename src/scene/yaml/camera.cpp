@@ -73,6 +73,26 @@ bool SceneReader::readView(const YAML::Node& node, ViewDef& view, const YAML::No
     return false;
 }
 
+// One of camera.keys, appended to cam.keys unless it is not a mapping.
+void SceneReader::readCameraKey(const YAML::Node& k, CameraDef& cam) {
+    CameraKey key;
+    key.loc = locOf(k);
+    if (!k.IsMap())
+        return error(k, "a camera key is a mapping {time: T, orbit: {...}, look_along: {...} or eye: ..., easing: E}");
+    checkKeys(k, {"time", "orbit", "look_along", "eye", "target", "up", "easing", "level"}, "camera key");
+    if (!k["time"] || !readNumber(k["time"], key.timeSec) || key.timeSec < 0)
+        error(k["time"] ? k["time"] : k, "a camera key needs time: seconds >= 0");
+    else
+        noteKeyTime(key.timeSec, locOf(k["time"]), "camera key");
+    if (!readView(k, key.view, k) && !(k["orbit"] || k["look_along"] || k["eye"]))
+        error(k, "a camera key needs a view: orbit: {...}, look_along: {...} or eye: [x, y, z]");
+    if (k["easing"]) key.easing = readEasing(k["easing"]);
+    if (k["level"]) readBool(k["level"], key.level, "level");
+    if (!cam.keys.empty() && key.timeSec <= cam.keys.back().timeSec)
+        error(k, "camera keys must be in increasing time order");
+    cam.keys.push_back(key);
+}
+
 void SceneReader::readCamera(const YAML::Node& n, CameraDef& cam) {
     cam.fovYRad = constant(30.0 * kRadPerDeg);
     CameraKey single;
@@ -94,26 +114,7 @@ void SceneReader::readCamera(const YAML::Node& n, CameraDef& cam) {
             cam.keys.push_back(single);
             return error(keys, "camera keys is a list of {time: T, orbit: {...}} or {time: T, look_along: {...}}");
         }
-        for (const auto& k : keys) {
-            CameraKey key;
-            key.loc = locOf(k);
-            if (!k.IsMap()) {
-                error(k, "a camera key is a mapping {time: T, orbit: {...}, look_along: {...} or eye: ..., easing: E}");
-                continue;
-            }
-            checkKeys(k, {"time", "orbit", "look_along", "eye", "target", "up", "easing", "level"}, "camera key");
-            if (!k["time"] || !readNumber(k["time"], key.timeSec) || key.timeSec < 0)
-                error(k["time"] ? k["time"] : k, "a camera key needs time: seconds >= 0");
-            else
-                noteKeyTime(key.timeSec, locOf(k["time"]), "camera key");
-            if (!readView(k, key.view, k) && !(k["orbit"] || k["look_along"] || k["eye"]))
-                error(k, "a camera key needs a view: orbit: {...}, look_along: {...} or eye: [x, y, z]");
-            if (k["easing"]) key.easing = readEasing(k["easing"]);
-            if (k["level"]) readBool(k["level"], key.level, "level");
-            if (!cam.keys.empty() && key.timeSec <= cam.keys.back().timeSec)
-                error(k, "camera keys must be in increasing time order");
-            cam.keys.push_back(key);
-        }
+        for (const auto& k : keys) readCameraKey(k, cam);
         return;
     }
     if (!readView(n, single.view, n) && n["target"] && !n["up"])

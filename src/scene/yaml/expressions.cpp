@@ -62,12 +62,9 @@ Expr SceneReader::readExpr(const YAML::Node& n) {
     return e;
 }
 
-// An operation is a mapping with exactly one key naming a row of the table.
-Expr SceneReader::readOp(const YAML::Node& n) {
-    Expr e;
-    e.kind = Expr::Kind::Op;
-    e.loc = locOf(n);
-    if (n["track"]) return readTrack(n);
+// The row of the table a mapping's one operation key names; null (with the
+// error said) for none or two.
+const Operation* SceneReader::operationOf(const YAML::Node& n) {
     const Operation* op = nullptr;
     for (auto it = n.begin(); it != n.end(); ++it) {
         const Operation* candidate = findOperation(it->first.Scalar());
@@ -75,7 +72,7 @@ Expr SceneReader::readOp(const YAML::Node& n) {
         if (op) {
             error(n, std::string("an operation has one operation key; found both '") + op->key + "' and '" +
                          candidate->key + "'");
-            return e;
+            return nullptr;
         }
         op = candidate;
     }
@@ -87,8 +84,18 @@ Expr SceneReader::readOp(const YAML::Node& n) {
         const std::string first = n.size() > 0 ? n.begin()->first.Scalar() : "";
         error(n, "unknown operation" + (first.empty() ? "" : " '" + first + "'" + didYouMean(first, names)) +
                      " (expected one of: " + list + ")");
-        return e;
     }
+    return op;
+}
+
+// An operation is a mapping with exactly one key naming a row of the table.
+Expr SceneReader::readOp(const YAML::Node& n) {
+    Expr e;
+    e.kind = Expr::Kind::Op;
+    e.loc = locOf(n);
+    if (n["track"]) return readTrack(n);
+    const Operation* op = operationOf(n);
+    if (!op) return e;
     e.op = op;
     const YAML::Node main = n[op->key];
     const std::string name = std::string("'") + op->key + "'";

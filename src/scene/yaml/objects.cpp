@@ -50,39 +50,10 @@ void SceneReader::readTimeline(const YAML::Node& n, Timeline& show) {
     }
 }
 
-void SceneReader::readProperty(const PropSpec& spec, const YAML::Node& v, PropertyDef& out, const Settings& settings,
-                               ObjectDef& obj) {
-    out.given = true;
-    out.loc = locOf(v);
+// A property whose value is fixed when the scene is read (not an expression).
+void SceneReader::readFixed(const PropSpec& spec, const YAML::Node& v, PropertyDef& out) {
     const std::string& name = spec.name;
-    auto readTexts = [&](size_t count) {
-        for (size_t i = 0; i < count; ++i) out.texts.push_back(readText(count == 1 ? v : v[i]));
-    };
     switch (spec.type) {
-        case PropType::Number:
-        case PropType::Vector:
-        case PropType::Axis:
-        case PropType::Matrix: out.expr = readExpr(v); return;
-        case PropType::Text:
-            if (!v.IsScalar() || v.Scalar().empty())
-                error(v, name + " must be non-empty text, e.g. \"**v**_⊥\"");
-            else
-                readTexts(1);
-            return;
-        case PropType::Texts3:
-            if (v.IsScalar() && v.Scalar() == "none") return;  // given, with no texts: none drawn
-            if (v.IsSequence() && v.size() == 3 && v[0].IsScalar() && v[1].IsScalar() && v[2].IsScalar())
-                readTexts(3);
-            else
-                error(v, name + " must be three texts [x, y, z] or none");
-            return;
-        case PropType::Vectors3:
-            if (!v.IsSequence() || v.size() != 3) {
-                error(v, name + " must be a list of three vectors, e.g. [Rx, Ry, Rz]");
-                return;
-            }
-            for (const auto& item : v) out.exprs.push_back(readExpr(item));
-            return;
         case PropType::Colors3: {
             if (!v.IsSequence() || v.size() != 3) {
                 error(v, name + " must be a list of three colours, one per column");
@@ -146,6 +117,58 @@ void SceneReader::readProperty(const PropSpec& spec, const YAML::Node& v, Proper
             out.fixed = t;
             return;
         }
+        case PropType::Number:
+        case PropType::Vector:
+        case PropType::Axis:
+        case PropType::Matrix:
+        case PropType::Text:
+        case PropType::Texts3:
+        case PropType::Vectors3:
+        case PropType::Objects: return;  // read by readProperty
+    }
+}
+
+void SceneReader::readProperty(const PropSpec& spec, const YAML::Node& v, PropertyDef& out, const Settings& settings,
+                               ObjectDef& obj) {
+    out.given = true;
+    out.loc = locOf(v);
+    const std::string& name = spec.name;
+    auto readTexts = [&](size_t count) {
+        for (size_t i = 0; i < count; ++i) out.texts.push_back(readText(count == 1 ? v : v[i]));
+    };
+    switch (spec.type) {
+        case PropType::Number:
+        case PropType::Vector:
+        case PropType::Axis:
+        case PropType::Matrix: out.expr = readExpr(v); return;
+        case PropType::Text:
+            if (!v.IsScalar() || v.Scalar().empty())
+                error(v, name + " must be non-empty text, e.g. \"**v**_⊥\"");
+            else
+                readTexts(1);
+            return;
+        case PropType::Texts3:
+            if (v.IsScalar() && v.Scalar() == "none") return;  // given, with no texts: none drawn
+            if (v.IsSequence() && v.size() == 3 && v[0].IsScalar() && v[1].IsScalar() && v[2].IsScalar())
+                readTexts(3);
+            else
+                error(v, name + " must be three texts [x, y, z] or none");
+            return;
+        case PropType::Vectors3:
+            if (!v.IsSequence() || v.size() != 3) {
+                error(v, name + " must be a list of three vectors, e.g. [Rx, Ry, Rz]");
+                return;
+            }
+            for (const auto& item : v) out.exprs.push_back(readExpr(item));
+            return;
+        case PropType::Colors3:
+        case PropType::Bool:
+        case PropType::Count:
+        case PropType::ScreenPoint:
+        case PropType::Anchor:
+        case PropType::Letters:
+        case PropType::ObjectRef:
+        case PropType::Seconds: readFixed(spec, v, out); return;
         case PropType::Objects:
             if (!v.IsSequence())
                 error(v, name + " must be a list of objects");
@@ -153,6 +176,55 @@ void SceneReader::readProperty(const PropSpec& spec, const YAML::Node& v, Proper
                 readObjects(v, obj.children, settings);
             return;
     }
+}
+
+// One of the properties every kind has (id, color, opacity, show, fade):
+// true when `key` is one and was read, false for a key of the kind's own.
+bool SceneReader::readCommonProperty(const std::string& key, const YAML::Node& keyNode, const YAML::Node& value,
+                                     const KindSpec& kind, ObjectDef& obj) {
+    if (key == "id") {
+        obj.id = value.IsScalar() ? value.Scalar() : "";
+        if (obj.id.empty()) error(value, "id must be a name");
+    } else if (key == "color" && !kind.takesColor) {
+        error(keyNode, kind.name +
+                           " takes no color: it draws its objects in their own colours "
+                           "(colour those)");
+    } else if (key == "color") {
+        readObjectColor(value, obj);
+    } else if (key == "opacity") {
+        obj.opacity = readExpr(value);
+        if (obj.opacity.kind == Expr::Kind::Number && (obj.opacity.number < 0 || obj.opacity.number > 1))
+            error(obj.opacity.loc, "opacity must be in 0..1");
+    } else if (key == "show" && value.IsScalar() && kind.find("which")) {
+        error(value, "show takes [t0, t1] (when the object is on screen); to pick axes write which: " + value.Scalar());
+    } else if (key == "show") {
+        readTimeline(value, obj.show);
+    } else if (key == "fade") {
+        if (!readNumber(value, obj.show.fadeSec) || obj.show.fadeSec < 0)
+            error(value, "fade must be a number of seconds >= 0");
+    } else {
+        return false;
+    }
+    return true;
+}
+
+// An object's mapping of properties: the common ones, then its kind's.
+void SceneReader::readObjectProperties(const YAML::Node& body, const KindSpec& kind, ObjectDef& obj,
+                                       const Settings& settings) {
+    std::vector<std::string> allowed;
+    for (const PropSpec& p : kind.props) allowed.push_back(p.name);
+    for (const CommonProp& c : commonProps()) allowed.push_back(c.name);
+    checkKeys(body, allowed, kind.name);
+    for (auto it = body.begin(); it != body.end(); ++it) {
+        const std::string key = it->first.Scalar();
+        if (it->second.IsNull()) continue;  // reported by checkKeys
+        if (readCommonProperty(key, it->first, it->second, kind, obj)) continue;
+        if (const PropSpec* spec = kind.find(key)) {
+            const size_t index = static_cast<size_t>(spec - kind.props.data());
+            readProperty(*spec, it->second, obj.props[index], settings, obj);
+        }
+    }
+    if (body["fade"] && !body["show"]) error(body["fade"], "fade goes with show: [t0, t1]");
 }
 
 void SceneReader::readObjects(const YAML::Node& n, std::vector<ObjectDef>& into, const Settings& settings) {
@@ -183,42 +255,7 @@ void SceneReader::readObjects(const YAML::Node& n, std::vector<ObjectDef>& into,
             error(body, kind->name + " takes a mapping of properties");
             continue;
         }
-        std::vector<std::string> allowed;
-        for (const PropSpec& p : kind->props) allowed.push_back(p.name);
-        for (const CommonProp& c : commonProps()) allowed.push_back(c.name);
-        if (body.IsMap()) {
-            checkKeys(body, allowed, kind->name);
-            for (auto it = body.begin(); it != body.end(); ++it) {
-                const std::string key = it->first.Scalar();
-                if (it->second.IsNull()) continue;  // reported by checkKeys
-                if (key == "id") {
-                    obj.id = it->second.IsScalar() ? it->second.Scalar() : "";
-                    if (obj.id.empty()) error(it->second, "id must be a name");
-                } else if (key == "color" && !kind->takesColor) {
-                    error(it->first, kind->name +
-                                         " takes no color: it draws its objects in their own colours "
-                                         "(colour those)");
-                } else if (key == "color") {
-                    readObjectColor(it->second, obj);
-                } else if (key == "opacity") {
-                    obj.opacity = readExpr(it->second);
-                    if (obj.opacity.kind == Expr::Kind::Number && (obj.opacity.number < 0 || obj.opacity.number > 1))
-                        error(obj.opacity.loc, "opacity must be in 0..1");
-                } else if (key == "show" && it->second.IsScalar() && kind->find("which")) {
-                    error(it->second, "show takes [t0, t1] (when the object is on screen); to pick axes write which: " +
-                                          it->second.Scalar());
-                } else if (key == "show") {
-                    readTimeline(it->second, obj.show);
-                } else if (key == "fade") {
-                    if (!readNumber(it->second, obj.show.fadeSec) || obj.show.fadeSec < 0)
-                        error(it->second, "fade must be a number of seconds >= 0");
-                } else if (const PropSpec* spec = kind->find(key)) {
-                    const size_t index = static_cast<size_t>(spec - kind->props.data());
-                    readProperty(*spec, it->second, obj.props[index], settings, obj);
-                }
-            }
-            if (body["fade"] && !body["show"]) error(body["fade"], "fade goes with show: [t0, t1]");
-        }
+        if (body.IsMap()) readObjectProperties(body, *kind, obj, settings);
         for (size_t i = 0; i < kind->props.size(); ++i)
             if (kind->props[i].required && !obj.props[i].given)
                 error(obj.loc, kind->name + " needs '" + kind->props[i].name + "'");

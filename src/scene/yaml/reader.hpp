@@ -43,6 +43,7 @@ private:
 
     // expressions.cpp
     Expr readExpr(const YAML::Node& n);
+    const Operation* operationOf(const YAML::Node& n);
     Expr readOp(const YAML::Node& n);
     Expr readTrack(const YAML::Node& n);
     Easing readEasing(const YAML::Node& n);
@@ -52,13 +53,19 @@ private:
 
     // settings.cpp
     void readSettings(const YAML::Node& n, Settings& s);
+    void readOutputs(const YAML::Node& out, Settings& s);
 
     // camera.cpp
     bool readView(const YAML::Node& node, ViewDef& view, const YAML::Node& where);
     void readCamera(const YAML::Node& n, CameraDef& cam);
+    void readCameraKey(const YAML::Node& k, CameraDef& cam);
 
     // objects.cpp
     void readObjects(const YAML::Node& n, std::vector<ObjectDef>& into, const Settings& settings);
+    bool readCommonProperty(const std::string& key, const YAML::Node& keyNode, const YAML::Node& value,
+                            const KindSpec& kind, ObjectDef& obj);
+    void readFixed(const PropSpec& spec, const YAML::Node& value, PropertyDef& out);
+    void readObjectProperties(const YAML::Node& body, const KindSpec& kind, ObjectDef& obj, const Settings& settings);
     void readProperty(const PropSpec& spec, const YAML::Node& value, PropertyDef& out, const Settings& settings,
                       ObjectDef& obj);
     void readTimeline(const YAML::Node& n, Timeline& show);

@@ -3,24 +3,26 @@
 
 namespace cgem::scene::yaml {
 
+// One output or a list; each like an -o argument.
+void SceneReader::readOutputs(const YAML::Node& out, Settings& s) {
+    if (out.IsScalar() && !out.Scalar().empty()) {
+        s.outputs.push_back(out.Scalar());
+    } else if (out.IsSequence() && out.size() > 0) {
+        for (const auto& o : out) {
+            if (o.IsScalar() && !o.Scalar().empty())
+                s.outputs.push_back(o.Scalar());
+            else
+                error(o, "each output is a path like out/clip.mp4 (or CODEC:PATH)");
+        }
+    } else {
+        error(out, "output is a path like out/clip.mp4, or a list of them (CODEC:PATH picks a codec)");
+    }
+}
+
 void SceneReader::readSettings(const YAML::Node& n, Settings& s) {
     if (!n.IsMap()) return error(n, "settings must be a mapping");
     checkKeys(n, {"size", "fps", "duration", "theme", "background", "output"}, "settings");
-    if (auto out = n["output"]) {
-        // One output or a list; each like an -o argument.
-        if (out.IsScalar() && !out.Scalar().empty()) {
-            s.outputs.push_back(out.Scalar());
-        } else if (out.IsSequence() && out.size() > 0) {
-            for (const auto& o : out) {
-                if (o.IsScalar() && !o.Scalar().empty())
-                    s.outputs.push_back(o.Scalar());
-                else
-                    error(o, "each output is a path like out/clip.mp4 (or CODEC:PATH)");
-            }
-        } else {
-            error(out, "output is a path like out/clip.mp4, or a list of them (CODEC:PATH picks a codec)");
-        }
-    }
+    if (auto out = n["output"]) readOutputs(out, s);
     if (auto size = n["size"]) {
         if (!size.IsSequence() || size.size() != 2 || !readInt(size[0], s.width) || !readInt(size[1], s.height))
             error(size, "size must be [width, height] in pixels");

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds everything with AddressSanitizer + UndefinedBehaviorSanitizer
 # (float-cast-overflow included, which GCC's -fsanitize=undefined leaves out)
-# into build-asan/ and runs the whole test suite, halting on the first report.
-# Takes about four times as long as scripts/test.sh.
+# into build-asan/ and runs the test suite but the whole-lesson scripts
+# (label slow: the same code as the cli tests, on the full lesson, which
+# scripts/test.sh runs) and the system tests, halting on the first report.
 . "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 install_deps
 build="${CGEM_ASAN_BUILD_DIR:-$root/build-asan}"
@@ -14,4 +15,4 @@ cd "$build"
 # Leak checking is off: this lane is for memory errors and undefined behaviour;
 # leaks (e.g. in the GL and codec libraries) have not been examined yet.
 ASAN_OPTIONS=detect_leaks=0:halt_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-  ctest --output-on-failure -j"$(nproc)" --timeout 900 -LE system
+  ctest --output-on-failure -j"$(nproc)" --timeout 900 -LE 'system|slow'

@@ -161,11 +161,9 @@ bool sameFile(const std::string& a, const std::string& b) {
     return fs::weakly_canonical(fs::absolute(a), ec) == fs::weakly_canonical(fs::absolute(b), ec);
 }
 
-}  // namespace
-
-ConcatResult concatParts(const std::vector<std::string>& parts, const std::string& output, bool whole) {
-    quietFfmpegLogging();
-    if (parts.empty()) throw InputError("concat: no parts given");
+// The target container of a join: known, not standard output, and one whose
+// parts can be joined by stream copy.
+const ContainerSpec& joinableContainerOf(const std::string& output) {
     const ContainerSpec* container = findContainer(output);
     if (!container || output == kStdoutPath)
         throw InputError("concat: cannot tell the format of " + output + " (join into .mp4, .webm or .avi)");
@@ -173,45 +171,52 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
         throw InputError("concat: " + std::string(container->label) +
                          " cannot be joined from parts (GIF builds one palette for the whole clip; PNG frames and Y4M "
                          "need no joining: copy or cat them); join .mp4, .webm or .avi");
+    return *container;
+}
+
+// Every part opened and checked like the first, none of them the output or
+// its captions.
+std::vector<Part> openParts(const std::vector<std::string>& parts, const std::string& output,
+                            const ContainerSpec& container) {
     std::vector<Part> opened;
     for (const std::string& path : parts) {
-        if (findContainer(path) != container)
-            throw InputError("concat: " + path + " is not a " + std::string(container->label) + " file like " + output);
+        if (findContainer(path) != &container)
+            throw InputError("concat: " + path + " is not a " + std::string(container.label) + " file like " + output);
         if (sameFile(path, output))
             throw InputError("concat: the output " + output + " is also a part: join into a new file");
-        if (container->captionsBeside && sameFile(captionsPathFor(path), captionsPathFor(output)))
+        if (container.captionsBeside && sameFile(captionsPathFor(path), captionsPathFor(output)))
             throw InputError("concat: the output's captions " + captionsPathFor(output) +
                              " are a part's: join into a new file");
-        opened.push_back(openPart(path, *container));
+        opened.push_back(openPart(path, container));
         if (opened.size() > 1) checkLike(opened.front(), opened.back());
     }
+    return opened;
+}
 
-    // Read (and checked) before anything is written.
-    const std::optional<std::string> captions =
-        container->captionsBeside ? readCaptionsBeside(captionsPathFor(parts.front())) : std::nullopt;
+// `concat --whole`: the parts must run from the clip's first frame to its last.
+void checkWhole(const std::optional<PartTag>& tag, const std::vector<std::string>& parts) {
+    if (!tag) throw InputError("concat --whole: " + parts.front() + " does not say which frames it holds");
+    auto missing = [&](std::int64_t from, std::int64_t to, const std::string& where) {
+        return InputError("concat --whole: frames " + std::to_string(from) + "-" + std::to_string(to) + " of 0-" +
+                          std::to_string(tag->total - 1) + " are missing (" + where + ")");
+    };
+    if (tag->first > 0) throw missing(0, tag->first - 1, "a part before " + parts.front());
+    if (tag->last < tag->total - 1) throw missing(tag->last + 1, tag->total - 1, "a part after " + parts.back());
+}
 
-    const std::optional<PartTag> tag = joinedTag(opened);
-    if (whole) {
-        if (!tag) throw InputError("concat --whole: " + parts.front() + " does not say which frames it holds");
-        auto missing = [&](std::int64_t from, std::int64_t to, const std::string& where) {
-            return InputError("concat --whole: frames " + std::to_string(from) + "-" + std::to_string(to) + " of 0-" +
-                              std::to_string(tag->total - 1) + " are missing (" + where + ")");
-        };
-        if (tag->first > 0) throw missing(0, tag->first - 1, "a part before " + parts.front());
-        if (tag->last < tag->total - 1) throw missing(tag->last + 1, tag->total - 1, "a part after " + parts.back());
-    }
-
-    AtomicOutputPath atomic(output);
+// The join's muxer on the temporary, with the first part's streams, header written.
+OutputFormatContextPtr openJoin(const AtomicOutputPath& atomic, const std::string& output,
+                                const ContainerSpec& container, const AVFormatContext& first,
+                                const std::optional<PartTag>& tag) {
     // The URL goes in the context too: MP4's faststart reopens it (through
     // attachFdOutput's descriptor) to move the index.
     const std::string url = "file:" + atomic.tempPath().string();
     AVFormatContext* fmt = nullptr;
-    avCheck(avformat_alloc_output_context2(&fmt, nullptr, container->muxer, url.c_str()),
+    avCheck(avformat_alloc_output_context2(&fmt, nullptr, container.muxer, url.c_str()),
             "avformat_alloc_output_context2", output);
     OutputFormatContextPtr out(fmt);
     out->flags |= AVFMT_FLAG_BITEXACT;
     if (tag) avCheck(av_dict_set(&out->metadata, kPartTagKey, formatPartTag(*tag).c_str(), 0), "av_dict_set", output);
-    const AVFormatContext& first = *opened.front().format;
     for (unsigned i = 0; i < first.nb_streams; ++i) {
         AVStream* s = avformat_new_stream(out.get(), nullptr);
         if (!s) throwAvError("avformat_new_stream", AVERROR(ENOMEM), output);
@@ -220,114 +225,171 @@ ConcatResult concatParts(const std::vector<std::string>& parts, const std::strin
         // MP4's 'btrt' says max(the stream's bit rate, the average): the
         // demuxer's bit rate is the first part's, the encoder's (CRF) none.
         // Without it the muxer's figure is the join's own, as the single render's.
-        if (std::string_view(container->muxer) == "mp4") s->codecpar->bit_rate = 0;
+        if (std::string_view(container.muxer) == "mp4") s->codecpar->bit_rate = 0;
         s->time_base = first.streams[i]->time_base;
         s->avg_frame_rate = first.streams[i]->avg_frame_rate;
         s->sample_aspect_ratio = first.streams[i]->sample_aspect_ratio;
     }
     attachFdOutput(out.get(), atomic.fd(), output);
     Dictionary muxOpts;
-    avCheck(av_dict_parse_string(&muxOpts.d, container->muxerOptions, "=", ":", 0), "av_dict_parse_string", output);
+    avCheck(av_dict_parse_string(&muxOpts.d, container.muxerOptions, "=", ":", 0), "av_dict_parse_string", output);
     avCheck(avformat_write_header(out.get(), &muxOpts.d), "avformat_write_header", output);
+    return out;
+}
 
-    // Frames in the stream's time base: what one frame lasts.
-    const AVStream* v0 = first.streams[opened.front().video];
+// What one frame lasts, from the first part's video stream.
+AVRational frameRateOf(const Part& part) {
+    const AVStream* v0 = part.format->streams[part.video];
     const AVRational frameRate = v0->avg_frame_rate.num > 0 ? v0->avg_frame_rate : v0->r_frame_rate;
     if (frameRate.num <= 0 || frameRate.den <= 0 || av_q2d(frameRate) > kMaxFps)
-        throw InputError("concat: " + opened.front().path + " has no frame rate cgem renders at (" +
+        throw InputError("concat: " + part.path + " has no frame rate cgem renders at (" +
                          std::to_string(frameRate.num) + "/" + std::to_string(frameRate.den) + ")");
-    auto frameOf = [&](std::int64_t ts, AVRational tb) { return av_rescale_q(ts, tb, av_inv_q(frameRate)); };
+    return frameRate;
+}
 
-    PacketPtr packet(av_packet_alloc());
-    if (!packet) throwAvError("av_packet_alloc", AVERROR(ENOMEM), output);
-    std::set<std::pair<std::int64_t, std::string>> captionsSeen;  // (ms, bytes) written
-    std::map<int, std::int64_t> lastCaptionMs;  // per caption stream
-    ConcatResult result;
-    std::int64_t nextFrame = -1;  // the frame the next part must start at
-    std::int64_t frameShift = 0;  // AVI: parts count from 0, the join from the first part
-    for (Part& part : opened) {
+// The frames one part held, as its video packets were read.
+struct PartFrames {
+    std::int64_t first = -1, last = -1, count = 0;
+};
+
+// Copies the parts' packets into the join, one part after another, checking
+// as it goes that each part holds the frames it says and follows the one
+// before; captions shown across a cut are written once.
+class PacketCopier {
+public:
+    PacketCopier(AVFormatContext& out, const ContainerSpec& container, AVRational frameRate, std::string output)
+        : out_(out), container_(container), frameRate_(frameRate), output_(std::move(output)) {
+        packet_.reset(av_packet_alloc());
+        if (!packet_) throwAvError("av_packet_alloc", AVERROR(ENOMEM), output_);
+    }
+
+    // Returns the frames the part held.
+    std::int64_t copy(Part& part) {
+        PartFrames frames;
         AVFormatContext& in = *part.format;
-        std::int64_t firstFrame = -1, lastFrame = -1, count = 0;
         for (;;) {
-            const int ret = av_read_frame(&in, packet.get());
+            const int ret = av_read_frame(&in, packet_.get());
             if (ret == AVERROR_EOF) break;
             if (ret < 0) throw InputError("concat: cannot read " + part.path + ": " + avErrorText(ret));
-            AVStream* is = in.streams[packet->stream_index];
-            AVStream* os = out->streams[packet->stream_index];
-            if (is->codecpar->codec_type == AVMEDIA_TYPE_VIDEO) {
-                if (packet->size == 0) {  // AVI's padding, none of ours
-                    av_packet_unref(packet.get());
-                    continue;
-                }
-                // A frame index no scene can have (a timestamp missing or
-                // absurd) says the file is not a part: never computed with.
-                constexpr auto kMostFrames = static_cast<std::int64_t>(kMaxFps * kMaxDurationSec);
-                const std::int64_t f = packet->pts == AV_NOPTS_VALUE ? -1 : frameOf(packet->pts, is->time_base);
-                if (f < 0 || f >= kMostFrames)
-                    throw InputError(
-                        "concat: " + part.path + " has a frame at " +
-                        (packet->pts == AV_NOPTS_VALUE ? std::string("no time") : "frame " + std::to_string(f)) +
-                        ": not a part cgem rendered");
-                // A part opens with its keyframe, the lowest frame it holds:
-                // it must be where the part before ended, checked before
-                // anything of it is written.
-                if (count == 0 && !container->timestampsFromZero && nextFrame >= 0 && f != nextFrame)
-                    throw InputError("concat: " + part.path + " starts at frame " + std::to_string(f) +
-                                     " but the part before it ended at frame " + std::to_string(nextFrame - 1) +
-                                     (f > nextFrame ? ": a part is missing" : ": the parts overlap"));
-                if (firstFrame < 0 || f < firstFrame) firstFrame = f;
-                lastFrame = std::max(lastFrame, f);
-                ++count;
-                if (container->timestampsFromZero) {
-                    const std::int64_t shift = av_rescale_q(frameShift, av_inv_q(frameRate), is->time_base);
-                    packet->pts += shift;
-                    if (packet->dts != AV_NOPTS_VALUE) packet->dts += shift;
-                }
-            } else {
-                // Captions: each part has those shown during it, so one across
-                // a cut comes twice; MP4 also fills a part's gaps with empty
-                // samples (one before its first caption). Kept: what is new
-                // and not earlier than what was written.
-                const std::int64_t t = av_rescale_q(packet->pts, is->time_base, AVRational{1, 1000});
-                const std::pair<std::int64_t, std::string> key{
-                    t,
-                    std::string(reinterpret_cast<const char*>(packet->data), static_cast<std::size_t>(packet->size))};
-                const bool earlier =
-                    lastCaptionMs.count(packet->stream_index) && t < lastCaptionMs[packet->stream_index];
-                // MP4's empty samples (a 2-byte text length of 0) are the
-                // muxer's own gap fill: it writes them again where the join
-                // needs them, so a copied one would come twice.
-                const bool muxersFill = is->codecpar->codec_id == AV_CODEC_ID_MOV_TEXT && packet->size == 2 &&
-                                        packet->data[0] == 0 && packet->data[1] == 0;
-                if (earlier || muxersFill || !captionsSeen.insert(key).second) {
-                    av_packet_unref(packet.get());
-                    continue;
-                }
-                lastCaptionMs[packet->stream_index] = t;
+            AVStream* is = in.streams[packet_->stream_index];
+            const bool keep =
+                is->codecpar->codec_type == AVMEDIA_TYPE_VIDEO ? keepVideo(part, *is, frames) : keepCaption(*is);
+            if (!keep) {
+                av_packet_unref(packet_.get());
+                continue;
             }
-            av_packet_rescale_ts(packet.get(), is->time_base, os->time_base);
-            packet->pos = -1;
-            avCheck(av_interleaved_write_frame(out.get(), packet.get()), "av_interleaved_write_frame", output);
+            av_packet_rescale_ts(packet_.get(), is->time_base, out_.streams[packet_->stream_index]->time_base);
+            packet_->pos = -1;
+            avCheck(av_interleaved_write_frame(&out_, packet_.get()), "av_interleaved_write_frame", output_);
         }
-        if (count == 0) throw InputError("concat: " + part.path + " has no frames");
-        if (part.tag && count != part.tag->last - part.tag->first + 1)
-            throw InputError("concat: " + part.path + " holds " + std::to_string(count) +
-                             " frames but says it holds frames " + std::to_string(part.tag->first) + "-" +
-                             std::to_string(part.tag->last));
-        if (part.tag && !container->timestampsFromZero && firstFrame != part.tag->first)
-            throw InputError("concat: " + part.path + " starts at frame " + std::to_string(firstFrame) +
-                             " but says it holds frames " + std::to_string(part.tag->first) + "-" +
-                             std::to_string(part.tag->last));
-        if (!container->timestampsFromZero) {
-            if (lastFrame - firstFrame + 1 != count)
-                throw InputError("concat: " + part.path + " has " + std::to_string(count) + " frames for frames " +
-                                 std::to_string(firstFrame) + "-" + std::to_string(lastFrame) +
-                                 ": not a part cgem rendered");
-            nextFrame = lastFrame + 1;
-        }
-        frameShift += count;
-        result.frames += count;
+        checkHeld(part, frames);
+        frameShift_ += frames.count;
+        return frames.count;
     }
+
+private:
+    std::int64_t frameOf(std::int64_t ts, AVRational tb) const { return av_rescale_q(ts, tb, av_inv_q(frameRate_)); }
+
+    bool keepVideo(const Part& part, const AVStream& is, PartFrames& frames) {
+        AVPacket& packet = *packet_;
+        if (packet.size == 0) return false;  // AVI's padding, none of ours
+        // A frame index no scene can have (a timestamp missing or absurd)
+        // says the file is not a part: never computed with.
+        constexpr auto kMostFrames = static_cast<std::int64_t>(kMaxFps * kMaxDurationSec);
+        const std::int64_t f = packet.pts == AV_NOPTS_VALUE ? -1 : frameOf(packet.pts, is.time_base);
+        if (f < 0 || f >= kMostFrames)
+            throw InputError("concat: " + part.path + " has a frame at " +
+                             (packet.pts == AV_NOPTS_VALUE ? std::string("no time") : "frame " + std::to_string(f)) +
+                             ": not a part cgem rendered");
+        // A part opens with its keyframe, the lowest frame it holds: it must
+        // be where the part before ended, checked before anything of it is
+        // written.
+        if (frames.count == 0 && !container_.timestampsFromZero && nextFrame_ >= 0 && f != nextFrame_)
+            throw InputError("concat: " + part.path + " starts at frame " + std::to_string(f) +
+                             " but the part before it ended at frame " + std::to_string(nextFrame_ - 1) +
+                             (f > nextFrame_ ? ": a part is missing" : ": the parts overlap"));
+        if (frames.first < 0 || f < frames.first) frames.first = f;
+        frames.last = std::max(frames.last, f);
+        ++frames.count;
+        if (container_.timestampsFromZero) {
+            const std::int64_t shift = av_rescale_q(frameShift_, av_inv_q(frameRate_), is.time_base);
+            packet.pts += shift;
+            if (packet.dts != AV_NOPTS_VALUE) packet.dts += shift;
+        }
+        return true;
+    }
+
+    // Captions: each part has those shown during it, so one across a cut
+    // comes twice; MP4 also fills a part's gaps with empty samples (one
+    // before its first caption). Kept: what is new and not earlier than what
+    // was written.
+    bool keepCaption(const AVStream& is) {
+        const AVPacket& packet = *packet_;
+        const std::int64_t t = av_rescale_q(packet.pts, is.time_base, AVRational{1, 1000});
+        std::pair<std::int64_t, std::string> key{
+            t, std::string(reinterpret_cast<const char*>(packet.data), static_cast<std::size_t>(packet.size))};
+        const auto last = lastCaptionMs_.find(packet.stream_index);
+        const bool earlier = last != lastCaptionMs_.end() && t < last->second;
+        // MP4's empty samples (a 2-byte text length of 0) are the muxer's own
+        // gap fill: it writes them again where the join needs them, so a
+        // copied one would come twice.
+        const bool muxersFill = is.codecpar->codec_id == AV_CODEC_ID_MOV_TEXT && packet.size == 2 &&
+                                packet.data[0] == 0 && packet.data[1] == 0;
+        if (earlier || muxersFill || !captionsSeen_.insert(std::move(key)).second) return false;
+        lastCaptionMs_[packet.stream_index] = t;
+        return true;
+    }
+
+    // The part held what its tag says, and (where timestamps run on) frames
+    // without a gap.
+    void checkHeld(const Part& part, const PartFrames& frames) {
+        if (frames.count == 0) throw InputError("concat: " + part.path + " has no frames");
+        if (part.tag) {
+            const std::string says =
+                " but says it holds frames " + std::to_string(part.tag->first) + "-" + std::to_string(part.tag->last);
+            if (frames.count != part.tag->last - part.tag->first + 1)
+                throw InputError("concat: " + part.path + " holds " + std::to_string(frames.count) + " frames" + says);
+            if (!container_.timestampsFromZero && frames.first != part.tag->first)
+                throw InputError("concat: " + part.path + " starts at frame " + std::to_string(frames.first) + says);
+        }
+        if (container_.timestampsFromZero) return;
+        if (frames.last - frames.first + 1 != frames.count)
+            throw InputError("concat: " + part.path + " has " + std::to_string(frames.count) + " frames for frames " +
+                             std::to_string(frames.first) + "-" + std::to_string(frames.last) +
+                             ": not a part cgem rendered");
+        nextFrame_ = frames.last + 1;
+    }
+
+    AVFormatContext& out_;
+    const ContainerSpec& container_;
+    AVRational frameRate_;
+    std::string output_;
+    PacketPtr packet_;
+    std::set<std::pair<std::int64_t, std::string>> captionsSeen_;  // (ms, bytes) written
+    std::map<int, std::int64_t> lastCaptionMs_;  // per caption stream
+    std::int64_t nextFrame_ = -1;  // the frame the next part must start at
+    std::int64_t frameShift_ = 0;  // AVI: parts count from 0, the join from the first part
+};
+
+}  // namespace
+
+ConcatResult concatParts(const std::vector<std::string>& parts, const std::string& output, bool whole) {
+    quietFfmpegLogging();
+    if (parts.empty()) throw InputError("concat: no parts given");
+    const ContainerSpec& container = joinableContainerOf(output);
+    std::vector<Part> opened = openParts(parts, output, container);
+
+    // Read (and checked) before anything is written.
+    const std::optional<std::string> captions =
+        container.captionsBeside ? readCaptionsBeside(captionsPathFor(parts.front())) : std::nullopt;
+    const std::optional<PartTag> tag = joinedTag(opened);
+    if (whole) checkWhole(tag, parts);
+
+    AtomicOutputPath atomic(output);
+    OutputFormatContextPtr out = openJoin(atomic, output, container, *opened.front().format, tag);
+    PacketCopier copier(*out, container, frameRateOf(opened.front()), output);
+    ConcatResult result;
+    for (Part& part : opened) result.frames += copier.copy(part);
     avCheck(av_write_trailer(out.get()), "av_write_trailer", output);
     avCheck(closeOutputIo(out.get()), "closing the output", output);
     atomic.commit("video");

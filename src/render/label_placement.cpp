@@ -203,6 +203,190 @@ std::vector<Candidate> candidatesFor(const LabelPrim& label, const ScreenPoint& 
     return out;
 }
 
+bool isAutomatic(const LabelPrim& l) { return l.autoPlace && l.material.opacity > 0 && !l.markup.empty(); }
+
+// What stays put: screen text, matrices, pinned labels, and the ⊙ and ⊗
+// marks (read as shapes, so no text covers them, their own arrow's label
+// included).
+std::vector<Box> fixedBoxes(const DrawList& frame, int width, int height, const text::Typesetter& typesetter) {
+    std::vector<Box> fixed;
+    for (const OverlayBox& b : overlayBoxes(frame, width, height, typesetter, OverlayLabels::PinnedOnly))
+        fixed.push_back({b.x0, b.y0, b.x1, b.y1});
+    for (const EndOnMark& m : endOnMarks(frame, width, height))
+        if (m.opacity >= kMinObstacleOpacity)
+            fixed.push_back(
+                {m.center.x - m.radiusPx, m.center.y - m.radiusPx, m.center.x + m.radiusPx, m.center.y + m.radiusPx});
+    return fixed;
+}
+
+// The frame's automatic labels, each with its candidates, key and the
+// candidate it had (`chosen`), as a Placing.
+template <class BoxOf>
+std::vector<Placing> placingsOf(const DrawList& frame, int width, int height, const std::vector<ScreenStroke>& strokes,
+                                const std::map<std::string, int>& chosen, BoxOf&& boxOf) {
+    const double scale = height / 720.0;
+    // Sides to slide along are looked for among this many strokes at most.
+    const std::vector<ScreenStroke> noSides;
+    const std::vector<ScreenStroke>& sideStrokes = strokes.size() <= kMaxStrokesForSides ? strokes : noSides;
+    const std::vector<std::string> labelWhere = frame.whereEach(DrawnItem::Label, frame.labels.size());
+    std::vector<Placing> placing;
+    std::map<std::string, int> ordinal;
+    for (std::size_t i = 0; i < frame.labels.size(); ++i) {
+        const LabelPrim& label = frame.labels[i];
+        // Who drew the label, and its number among that object's labels: a
+        // key that stays the same from frame to frame.
+        const std::string& where = labelWhere[i];
+        const std::string key = where + "#" + std::to_string(ordinal[where]++);
+        if (!isAutomatic(label)) continue;
+        const ScreenPoint anchor = projectToScreen(frame.camera, label.anchor, width, height);
+        if (!anchor.visible) continue;
+        const auto [w, h] = boxOf(label);
+        const ScreenPoint away = projectToScreen(frame.camera, label.awayFrom, width, height);
+        Placing p{i,
+                  key,
+                  where,
+                  anchor.px,
+                  w,
+                  h,
+                  label.sizePx * scale,
+                  candidatesFor(label, anchor, away, w, h, scale, sideOf(label, sideStrokes))};
+        if (auto it = chosen.find(key); it != chosen.end() && it->second < static_cast<int>(p.candidates.size()))
+            p.previous = it->second;
+        placing.push_back(std::move(p));
+    }
+    return placing;
+}
+
+// Chooses each label's candidate: what it covers (fixed text, other labels
+// placed so far, strokes: its own cheaper) plus how far it strays and, with
+// hysteresis, whether it leaves where it was.
+class CandidateChooser {
+public:
+    CandidateChooser(const DrawList& frame, std::vector<Placing>& placing, std::vector<Box> fixed,
+                     const std::vector<ScreenStroke>& strokes, int width, int height, const PlacementSettings& settings)
+        : frame_(frame),
+          placing_(placing),
+          fixed_(std::move(fixed)),
+          strokes_(strokes),
+          grid_(width, height, 24.0, strokes),
+          width_(width),
+          height_(height),
+          settings_(settings),
+          placedBoxes_(placing.size()),
+          isPlaced_(placing.size(), false) {
+        const std::vector<std::string> primitiveWhere = frame.whereEach(DrawnItem::Primitive, frame.primitives.size());
+        strokeWhere_.reserve(strokes.size());
+        for (const ScreenStroke& stroke : strokes) strokeWhere_.push_back(primitiveWhere[stroke.index]);
+        // Which strokes each label may cross at the lower price: decided once
+        // a frame into a table, not per sample, unless the table would be
+        // large (a hostile frame).
+        tabled_ = placing.size() * strokes.size() <= kMaxOwnTable;
+        ownStroke_.resize(tabled_ ? placing.size() : 0);
+        for (std::size_t n = 0; n < ownStroke_.size(); ++n) {
+            ownStroke_[n].resize(strokes.size());
+            for (std::size_t st = 0; st < strokes.size(); ++st) ownStroke_[n][st] = ownOf(n, st);
+        }
+    }
+
+    // Greedy in drawing order, then once more with every other label in place.
+    void chooseAll() {
+        for (std::size_t n = 0; n < placing_.size(); ++n) choose(n);
+        for (std::size_t n = 0; n < placing_.size(); ++n) choose(n);
+    }
+
+private:
+    // Strokes label n names, or its own object drew.
+    bool ownOf(std::size_t n, std::size_t stroke) const {
+        return labelNames(frame_.labels[placing_[n].label], strokes_[stroke]) ||
+               (!placing_[n].where.empty() && strokeWhere_[stroke] == placing_[n].where);
+    }
+
+    // The parts of candidate c's cost that do not depend on the other labels.
+    const Placing::Settled& settledCost(std::size_t n, int c, const Box& b) {
+        Placing& p = placing_[n];
+        if (p.settled.empty()) p.settled.resize(p.candidates.size());
+        Placing::Settled& settled = p.settled[static_cast<std::size_t>(c)];
+        if (settled.overFixed >= 0) return settled;
+        settled.overFixed = 0;
+        for (const Box& f : fixed_) addOverText(settled.overFixed, b, f, p.em);
+        const double mx = settings_.safeMargin * width_, my = settings_.safeMargin * height_;
+        const double outside = std::max(0.0, mx - b.x0) + std::max(0.0, my - b.y0) +
+                               std::max(0.0, b.x1 - (width_ - mx)) + std::max(0.0, b.y1 - (height_ - my));
+        settled.outside = outside > 0 ? kForbidden + kOutsidePerEm * outside / p.em : 0;
+        settled.strokes = grid_.weigh(b, [&](int st) {
+            const auto stroke = static_cast<std::size_t>(st);
+            return (tabled_ ? ownStroke_[n][stroke] != 0 : ownOf(n, stroke)) ? kOwnSample : kForeignSample;
+        });
+        return settled;
+    }
+
+    static void addOverText(double& sum, const Box& b, const Box& other, double em) {
+        const double area = overlapArea(b, other);
+        if (area > 0) sum += kForbidden + kTextOverlapPerEm2 * area / (em * em);
+    }
+
+    Cost cost(std::size_t n, int c) {
+        const Placing& p = placing_[n];
+        const Candidate& cand = p.candidates[static_cast<std::size_t>(c)];
+        const double pad = 2.0 * (height_ / 720.0);  // keep a hair of air between text and what it avoids
+        const Box b = boxAround(cand.center, p.width + 2 * pad, p.height + 2 * pad);
+        const Placing::Settled& settled = settledCost(n, c, b);
+        // Summed in the same order as when nothing was kept, so the same
+        // frame costs the same to the last bit.
+        double sum = settled.overFixed;
+        for (std::size_t o = 0; o < placing_.size(); ++o)
+            if (o != n && isPlaced_[o] && frame_.labels[placing_[o].label].material.opacity >= kMinObstacleOpacity)
+                addOverText(sum, b, placedBoxes_[o], p.em);
+        sum += settled.outside;
+        sum += settled.strokes;
+        return Cost{kStrayPerEm * cand.stray, sum};
+    }
+
+    // Hysteresis: leaving a clear spot costs the full amount, so a label
+    // stays put while it can; leaving a spot that has become blocked costs
+    // little, so it does not stay over what it should avoid.
+    double leavingCost(std::size_t n) {
+        const int previous = placing_[n].previous;
+        if (previous < 0) return 0;
+        return cost(n, previous).blocked <= 0 ? settings_.hysteresis : std::min(kLeavingBlocked, settings_.hysteresis);
+    }
+
+    void choose(std::size_t n) {
+        Placing& p = placing_[n];
+        const int count = static_cast<int>(p.candidates.size());
+        const double leaving = leavingCost(n);
+        int best = 0;
+        double bestCost = std::numeric_limits<double>::infinity();
+        for (int c = 0; c < count; ++c) {
+            // What covering things adds is never negative: a candidate whose
+            // stray and leaving alone cannot beat the best so far is not
+            // weighed (most of them, when the usual spot is clear). The
+            // choice is the one weighing them all would make.
+            const double leavingIt = c == p.previous ? 0 : leaving;
+            if (kStrayPerEm * p.candidates[static_cast<std::size_t>(c)].stray + leavingIt >= bestCost) continue;
+            const double k = cost(n, c).total() + leavingIt;
+            if (k < bestCost) bestCost = k, best = c;  // ties: the earlier, so deterministic
+        }
+        p.chosen = best;
+        const Candidate& cand = p.candidates[static_cast<std::size_t>(best)];
+        placedBoxes_[n] = boxAround(cand.center, p.width, p.height);
+        isPlaced_[n] = true;
+    }
+
+    const DrawList& frame_;
+    std::vector<Placing>& placing_;
+    std::vector<Box> fixed_;
+    const std::vector<ScreenStroke>& strokes_;
+    std::vector<std::string> strokeWhere_;
+    SampleGrid grid_;
+    int width_, height_;
+    PlacementSettings settings_;
+    bool tabled_ = false;
+    std::vector<std::vector<char>> ownStroke_;
+    std::vector<Box> placedBoxes_;
+    std::vector<bool> isPlaced_;
+};
+
 }  // namespace
 
 LabelPlacer::LabelPlacer(int width, int height, const text::Typesetter& typesetter, PlacementSettings settings)
@@ -220,15 +404,13 @@ LabelPlacer::Extent LabelPlacer::boxOf(const LabelPrim& label) {
 }
 
 void LabelPlacer::place(DrawList& frame, bool remember) {
-    const double scale = height_ / 720.0;
-    auto automatic = [](const LabelPrim& l) { return l.autoPlace && l.material.opacity > 0 && !l.markup.empty(); };
     // A frame with more automatic labels than settings_.maxLabels keeps them
     // where the rule puts them: placement's work stays bounded, and is
     // nothing for a frame without automatic labels.
     std::size_t automaticCount = 0;
     for (LabelPrim& label : frame.labels) {
         label.placedPx.reset();
-        if (automatic(label)) ++automaticCount;
+        if (isAutomatic(label)) ++automaticCount;
     }
     if (automaticCount == 0 || automaticCount > settings_.maxLabels) return;
     // A frame over the work budget (a label a million pixels tall) is not
@@ -241,133 +423,16 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
     }
 
     const std::vector<ScreenStroke> strokes = screenStrokes(frame, width_, height_, kMinObstacleOpacity, 1u << 20);
-    // Sides to slide along are looked for among this many strokes at most.
-    const std::vector<ScreenStroke> noSides;
-    const std::vector<ScreenStroke>& sideStrokes = strokes.size() <= kMaxStrokesForSides ? strokes : noSides;
-    const std::vector<std::string> labelWhere = frame.whereEach(DrawnItem::Label, frame.labels.size());
-    std::vector<Placing> placing;
-    std::map<std::string, int> ordinal;
-    for (std::size_t i = 0; i < frame.labels.size(); ++i) {
-        LabelPrim& label = frame.labels[i];
-        // Who drew the label, and its number among that object's labels: a
-        // key that stays the same from frame to frame.
-        const std::string& where = labelWhere[i];
-        const std::string key = where + "#" + std::to_string(ordinal[where]++);
-        if (!automatic(label)) continue;
-        const ScreenPoint anchor = projectToScreen(frame.camera, label.anchor, width_, height_);
-        if (!anchor.visible) continue;
-        const Extent e = boxOf(label);
-        const ScreenPoint away = projectToScreen(frame.camera, label.awayFrom, width_, height_);
-        Placing p{i,
-                  key,
-                  where,
-                  anchor.px,
-                  e.width,
-                  e.height,
-                  label.sizePx * scale,
-                  candidatesFor(label, anchor, away, e.width, e.height, scale, sideOf(label, sideStrokes))};
-        if (auto it = chosen_.find(key); it != chosen_.end() && it->second < static_cast<int>(p.candidates.size()))
-            p.previous = it->second;
-        placing.push_back(std::move(p));
-    }
+    std::vector<Placing> placing = placingsOf(frame, width_, height_, strokes, chosen_, [this](const LabelPrim& l) {
+        const Extent e = boxOf(l);
+        return std::pair{e.width, e.height};
+    });
     if (placing.empty()) return;
+    CandidateChooser(frame, placing, fixedBoxes(frame, width_, height_, typesetter_), strokes, width_, height_,
+                     settings_)
+        .chooseAll();
 
-    // What stays put: screen text, matrices, pinned labels.
-    std::vector<Box> fixed;
-    for (const OverlayBox& b : overlayBoxes(frame, width_, height_, typesetter_, OverlayLabels::PinnedOnly))
-        fixed.push_back({b.x0, b.y0, b.x1, b.y1});
-    // A ⊙ or ⊗ is read as a shape, so no text covers it, its own arrow's label included.
-    for (const EndOnMark& m : endOnMarks(frame, width_, height_))
-        if (m.opacity >= kMinObstacleOpacity)
-            fixed.push_back(
-                {m.center.x - m.radiusPx, m.center.y - m.radiusPx, m.center.x + m.radiusPx, m.center.y + m.radiusPx});
-
-    const std::vector<std::string> primitiveWhere = frame.whereEach(DrawnItem::Primitive, frame.primitives.size());
-    std::vector<std::string> strokeWhere;
-    strokeWhere.reserve(strokes.size());
-    for (const ScreenStroke& stroke : strokes) strokeWhere.push_back(primitiveWhere[stroke.index]);
-    const SampleGrid grid(width_, height_, 24.0, strokes);
-
-    // Which strokes each label may cross at the lower price (those it names
-    // or its own object drew): decided once a frame into a table, not per
-    // sample, unless the table would be large (a hostile frame).
-    auto ownOf = [&](std::size_t n, std::size_t s) {
-        return labelNames(frame.labels[placing[n].label], strokes[s]) ||
-               (!placing[n].where.empty() && strokeWhere[s] == placing[n].where);
-    };
-    const bool tabled = placing.size() * strokes.size() <= kMaxOwnTable;
-    std::vector<std::vector<char>> ownStroke(tabled ? placing.size() : 0);
-    for (std::size_t n = 0; n < ownStroke.size(); ++n) {
-        ownStroke[n].resize(strokes.size());
-        for (std::size_t s = 0; s < strokes.size(); ++s) ownStroke[n][s] = ownOf(n, s);
-    }
-
-    const double mx = settings_.safeMargin * width_, my = settings_.safeMargin * height_;
-    const double pad = 2.0 * scale;  // keep a hair of air between text and what it avoids
-    std::vector<Box> placedBoxes(placing.size());
-    std::vector<bool> isPlaced(placing.size(), false);
-    auto cost = [&](std::size_t n, int c) {
-        Placing& p = placing[n];
-        const Candidate& cand = p.candidates[static_cast<std::size_t>(c)];
-        const Box b = boxAround(cand.center, p.width + 2 * pad, p.height + 2 * pad);
-        const double em2 = p.em * p.em;
-        auto overText = [&](double& sum, const Box& other) {
-            const double area = overlapArea(b, other);
-            if (area > 0) sum += kForbidden + kTextOverlapPerEm2 * area / em2;
-        };
-        if (p.settled.empty()) p.settled.resize(p.candidates.size());
-        Placing::Settled& settled = p.settled[static_cast<std::size_t>(c)];
-        if (settled.overFixed < 0) {
-            settled.overFixed = 0;
-            for (const Box& f : fixed) overText(settled.overFixed, f);
-            const double outside = std::max(0.0, mx - b.x0) + std::max(0.0, my - b.y0) +
-                                   std::max(0.0, b.x1 - (width_ - mx)) + std::max(0.0, b.y1 - (height_ - my));
-            settled.outside = outside > 0 ? kForbidden + kOutsidePerEm * outside / p.em : 0;
-            settled.strokes = grid.weigh(b, [&](int s) {
-                const auto stroke = static_cast<std::size_t>(s);
-                return (tabled ? ownStroke[n][stroke] != 0 : ownOf(n, stroke)) ? kOwnSample : kForeignSample;
-            });
-        }
-        // Summed in the same order as when nothing was kept, so the same
-        // frame costs the same to the last bit.
-        double sum = settled.overFixed;
-        for (std::size_t o = 0; o < placing.size(); ++o)
-            if (o != n && isPlaced[o] && frame.labels[placing[o].label].material.opacity >= kMinObstacleOpacity)
-                overText(sum, placedBoxes[o]);
-        sum += settled.outside;
-        sum += settled.strokes;
-        return Cost{kStrayPerEm * cand.stray, sum};
-    };
-    auto choose = [&](std::size_t n) {
-        Placing& p = placing[n];
-        const int count = static_cast<int>(p.candidates.size());
-        // Hysteresis: leaving a clear spot costs the full amount, so a label
-        // stays put while it can; leaving a spot that has become blocked costs
-        // little, so it does not stay over what it should avoid.
-        const double leaving = p.previous < 0                     ? 0
-                               : cost(n, p.previous).blocked <= 0 ? settings_.hysteresis
-                                                                  : std::min(kLeavingBlocked, settings_.hysteresis);
-        int best = 0;
-        double bestCost = std::numeric_limits<double>::infinity();
-        for (int c = 0; c < count; ++c) {
-            // What covering things adds is never negative: a candidate whose
-            // stray and leaving alone cannot beat the best so far is not
-            // weighed (most of them, when the usual spot is clear). The
-            // choice is the one weighing them all would make.
-            const double leavingIt = c == p.previous ? 0 : leaving;
-            if (kStrayPerEm * p.candidates[static_cast<std::size_t>(c)].stray + leavingIt >= bestCost) continue;
-            const double k = cost(n, c).total() + leavingIt;
-            if (k < bestCost) bestCost = k, best = c;  // ties: the earlier, so deterministic
-        }
-        p.chosen = best;
-        const Candidate& cand = p.candidates[static_cast<std::size_t>(best)];
-        placedBoxes[n] = boxAround(cand.center, p.width, p.height);
-        isPlaced[n] = true;
-    };
-    // Greedy in drawing order, then once more with every other label in place.
-    for (std::size_t n = 0; n < placing.size(); ++n) choose(n);
-    for (std::size_t n = 0; n < placing.size(); ++n) choose(n);
-
+    const double scale = height_ / 720.0;
     for (const Placing& p : placing) {
         const glm::dvec2 center = p.candidates[static_cast<std::size_t>(p.chosen)].center;
         frame.labels[p.label].placedPx = (center - p.anchor) / scale;

@@ -31,69 +31,92 @@ Style styleOf(bool bold, bool italic) {
     return bold ? (italic ? Style::BoldItalic : Style::Bold) : (italic ? Style::Italic : Style::Regular);
 }
 
-}  // namespace
+// One pass over the markup's code points: the style marks toggle bold and
+// italic, each other character goes into the run of its style and shift.
+class MarkupParser {
+public:
+    explicit MarkupParser(const std::string& markup) : markup_(markup), in_(decodeUtf8(markup)) {}
 
-std::vector<Run> parseMarkup(const std::string& markup) {
-    const std::u32string in = decodeUtf8(markup);
-    std::vector<Run> runs;
-    bool bold = false, italic = false;
-    auto emit = [&](char32_t c, Shift shift) {
+    std::vector<Run> parse() {
+        for (i_ = 0; i_ < in_.size(); ++i_) {
+            const char32_t c = in_[i_];
+            if (c == U'\\') {
+                if (i_ + 1 >= in_.size()) fail("ends with a lone backslash");
+                emit(in_[++i_], Shift::Baseline);
+            } else if (c == U'*') {
+                toggleStyleAt(i_);
+            } else if (c == U'_' || c == U'^') {
+                shifted(c == U'_' ? Shift::Subscript : Shift::Superscript, c);
+            } else {
+                emit(c, Shift::Baseline);
+            }
+        }
+        if (bold_) fail("unclosed '**'");
+        if (italic_) fail("unclosed '*'");
+        return std::move(runs_);
+    }
+
+private:
+    [[noreturn]] void fail(const std::string& why) const { throw InputError("label \"" + markup_ + "\": " + why); }
+
+    void emit(char32_t c, Shift shift) {
         // Greek in mathematics is italic unless bold.
-        const Style style = styleOf(bold, italic || (!bold && isLowerGreek(c)));
-        if (runs.empty() || runs.back().style != style || runs.back().shift != shift)
-            runs.push_back({{}, style, shift});
-        runs.back().text.push_back(c);
-    };
-    auto fail = [&](const std::string& why) { throw InputError("label \"" + markup + "\": " + why); };
+        const Style style = styleOf(bold_, italic_ || (!bold_ && isLowerGreek(c)));
+        if (runs_.empty() || runs_.back().style != style || runs_.back().shift != shift)
+            runs_.push_back({{}, style, shift});
+        runs_.back().text.push_back(c);
+    }
 
-    for (size_t i = 0; i < in.size(); ++i) {
-        const char32_t c = in[i];
-        if (c == U'\\') {
-            if (i + 1 >= in.size()) fail("ends with a lone backslash");
-            emit(in[++i], Shift::Baseline);
-        } else if (c == U'*') {
-            if (i + 1 < in.size() && in[i + 1] == U'*') {
-                bold = !bold;
-                ++i;
-            } else {
-                italic = !italic;
-            }
-        } else if (c == U'_' || c == U'^') {
-            const Shift shift = c == U'_' ? Shift::Subscript : Shift::Superscript;
-            if (i + 1 >= in.size())
-                fail(std::string("ends with '") + (c == U'_' ? "_" : "^") + "' and nothing to shift");
-            if (in[i + 1] == U'{' || in[i + 1] == U'*') {
-                // A {group}, or a *styled* or **styled** run, all shifted.
-                const bool group = in[i + 1] == U'{';
-                const size_t marks = !group && i + 2 < in.size() && in[i + 2] == U'*' ? 2 : 1;
-                const std::u32string closer = group ? U"}" : std::u32string(marks, U'*');
-                const size_t open = i + 1 + (group ? 1 : marks);
-                const size_t close = in.find(closer, open);
-                if (close == std::u32string::npos)
-                    fail(group ? "unclosed '{'" : "unclosed '*' after a sub/superscript mark");
-                if (!group) (marks == 2 ? bold : italic) = !(marks == 2 ? bold : italic);
-                for (size_t k = open; k < close; ++k) {
-                    if (group && in[k] == U'*' && k + 1 < close && in[k + 1] == U'*') {
-                        bold = !bold;
-                        ++k;
-                    } else if (group && in[k] == U'*') {
-                        italic = !italic;
-                    } else {
-                        emit(in[k], shift);
-                    }
-                }
-                if (!group) (marks == 2 ? bold : italic) = !(marks == 2 ? bold : italic);
-                i = close + closer.size() - 1;
-            } else {
-                emit(in[++i], shift);
-            }
+    // A '*' at k (the first of two: bold, and k moves past the second) or one (italic).
+    void toggleStyleAt(std::size_t& k) {
+        if (k + 1 < in_.size() && in_[k + 1] == U'*') {
+            bold_ = !bold_;
+            ++k;
         } else {
-            emit(c, Shift::Baseline);
+            italic_ = !italic_;
         }
     }
-    if (bold) fail("unclosed '**'");
-    if (italic) fail("unclosed '*'");
-    return runs;
-}
+
+    // The '_' or '^' at i_: the character after it, or a {group}, or a
+    // *styled* or **styled** run, all shifted.
+    void shifted(Shift shift, char32_t mark) {
+        if (i_ + 1 >= in_.size())
+            fail(std::string("ends with '") + (mark == U'_' ? "_" : "^") + "' and nothing to shift");
+        if (in_[i_ + 1] != U'{' && in_[i_ + 1] != U'*') {
+            emit(in_[++i_], shift);
+            return;
+        }
+        const bool group = in_[i_ + 1] == U'{';
+        const std::size_t marks = !group && i_ + 2 < in_.size() && in_[i_ + 2] == U'*' ? 2 : 1;
+        const std::u32string closer = group ? U"}" : std::u32string(marks, U'*');
+        const std::size_t open = i_ + 1 + (group ? 1 : marks);
+        const std::size_t close = in_.find(closer, open);
+        if (close == std::u32string::npos) fail(group ? "unclosed '{'" : "unclosed '*' after a sub/superscript mark");
+        bool& styled = marks == 2 ? bold_ : italic_;
+        if (!group) styled = !styled;
+        for (std::size_t k = open; k < close; ++k) {
+            // Inside a group the style marks work as outside it; a styled
+            // run's own closer ends it.
+            if (group && in_[k] == U'*' && k + 1 < close)
+                toggleStyleAt(k);
+            else if (group && in_[k] == U'*')
+                italic_ = !italic_;
+            else
+                emit(in_[k], shift);
+        }
+        if (!group) styled = !styled;
+        i_ = close + closer.size() - 1;
+    }
+
+    const std::string& markup_;
+    const std::u32string in_;
+    std::vector<Run> runs_;
+    std::size_t i_ = 0;
+    bool bold_ = false, italic_ = false;
+};
+
+}  // namespace
+
+std::vector<Run> parseMarkup(const std::string& markup) { return MarkupParser(markup).parse(); }
 
 }  // namespace cgem::text

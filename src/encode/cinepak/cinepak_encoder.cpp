@@ -154,6 +154,152 @@ std::vector<Entry> compact(const TrainedCodebook& book, const std::array<bool, 2
     return kept;
 }
 
+// One strip of one frame: the picture in, the decoder's picture (RGB24) it
+// updates, and the rate-distortion trade.
+struct StripJob {
+    const std::uint8_t* image;  // RGBA, the whole frame
+    std::uint8_t* recon;  // RGB24, the whole frame
+    int width;
+    int top, rows;
+    bool keyframe;
+    std::int64_t lambda;
+
+    int blocksX() const { return width / 4; }
+    int blocksY() const { return rows / 4; }
+    std::uint8_t* reconAt(int x, int y) const {
+        return recon +
+               (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3;
+    }
+    const std::uint8_t* imageAt(int x, int y) const {
+        return image +
+               (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4;
+    }
+    // The extra bits a V4 block costs over a V1 block.
+    int extraV4Bits() const { return keyframe ? kBitsKeyV4 - kBitsKeyV1 : kBitsInterV4 - kBitsInterV1; }
+};
+
+// Block (bx, by) of the strip: its pixels, points, and whether it is worth coding.
+Block readBlock(const StripJob& job, int bx, int by) {
+    Block b;
+    const int x0 = 4 * bx, y0 = job.top + 4 * by;
+    for (int i = 0; i < 16; ++i) b.px[static_cast<std::size_t>(i)] = job.imageAt(x0 + i % 4, y0 + i / 4);
+    std::array<int, kDims> sum{};
+    for (std::size_t q = 0; q < 4; ++q) {
+        const int qi = static_cast<int>(q);
+        b.quadrant[q] =
+            pointOf({b.px[pixelOf(qi, 0)], b.px[pixelOf(qi, 1)], b.px[pixelOf(qi, 2)], b.px[pixelOf(qi, 3)]});
+        for (std::size_t d = 0; d < kDims; ++d) sum[d] += b.quadrant[q][d];
+    }
+    for (std::size_t d = 0; d < kDims; ++d) b.whole[d] = static_cast<std::int16_t>(roundDiv4(sum[d]));
+    if (job.keyframe) {
+        b.candidate = true;
+    } else {
+        for (int i = 0; i < 16; ++i)
+            b.skipError += squaredError(b.px[static_cast<std::size_t>(i)], job.reconAt(x0 + i % 4, y0 + i / 4));
+        // Not worth coding if even a perfect V1 block would not pay for its bits.
+        b.candidate = b.skipError > job.lambda * (kBitsInterV1 - kBitsSkip);
+    }
+    return b;
+}
+
+// The strip's blocks, row by row.
+std::vector<Block> readBlocks(const StripJob& job) {
+    std::vector<Block> blocks;
+    blocks.reserve(static_cast<std::size_t>(job.blocksX()) * static_cast<std::size_t>(job.blocksY()));
+    for (int by = 0; by < job.blocksY(); ++by)
+        for (int bx = 0; bx < job.blocksX(); ++bx) blocks.push_back(readBlock(job, bx, by));
+    return blocks;
+}
+
+// The V1 codebook, trained on the blocks worth coding, and each such block's
+// nearest entry and its error.
+TrainedCodebook matchV1(std::vector<Block>& blocks, int iterations) {
+    std::vector<TrainingPoint> points;
+    for (const Block& b : blocks)
+        if (b.candidate) points.push_back({b.whole, 1});
+    TrainedCodebook book;
+    if (points.empty()) return book;
+    book = train(points, iterations);
+    for (Block& b : blocks) {
+        if (!b.candidate) continue;
+        b.v1 = static_cast<std::uint8_t>(book.search.nearest(b.whole));
+        b.v1Error = v1Error(b, book.decoded[b.v1]);
+    }
+    return book;
+}
+
+// V4 can only win where V1 leaves more error than its extra bits cost.
+bool mayTakeV4(const Block& b, const StripJob& job) {
+    return b.candidate && b.v1Error > job.lambda * job.extraV4Bits();
+}
+
+// The V4 codebook, trained on the quadrants of the blocks where V4 may win.
+TrainedCodebook trainV4(const std::vector<Block>& blocks, const StripJob& job, int iterations) {
+    std::vector<TrainingPoint> points;
+    for (const Block& b : blocks)
+        if (mayTakeV4(b, job))
+            for (const Point& q : b.quadrant) points.push_back({q, 1});
+    TrainedCodebook book;
+    if (!points.empty()) book = train(points, iterations);
+    return book;
+}
+
+// The cheapest of skip, V1 and V4 for one block worth coding.
+void chooseMode(Block& b, const TrainedCodebook& v4Book, const StripJob& job) {
+    std::int64_t bestCost = b.v1Error + job.lambda * (job.keyframe ? kBitsKeyV1 : kBitsInterV1);
+    b.mode = Block::Mode::V1;
+    if (v4Book.search.size() > 0 && mayTakeV4(b, job)) {
+        b.v4Error = 0;
+        for (std::size_t q = 0; q < 4; ++q) {
+            b.v4[q] = static_cast<std::uint8_t>(v4Book.search.nearest(b.quadrant[q]));
+            b.v4Error += v4Error(b, static_cast<int>(q), v4Book.decoded[b.v4[q]]);
+        }
+        const std::int64_t v4Cost = b.v4Error + job.lambda * (job.keyframe ? kBitsKeyV4 : kBitsInterV4);
+        if (v4Cost < bestCost) {
+            bestCost = v4Cost;
+            b.mode = Block::Mode::V4;
+        }
+    }
+    if (!job.keyframe && b.skipError + job.lambda * kBitsSkip <= bestCost) b.mode = Block::Mode::Skip;
+}
+
+// The vector chunk: per block its flag bits, then its (renumbered) indices.
+void writeVectors(std::vector<std::uint8_t>& out, std::uint8_t id, const std::vector<Block>& blocks, bool keyframe,
+                  const std::array<std::uint8_t, 256>& v1Index, const std::array<std::uint8_t, 256>& v4Index) {
+    ChunkWriter chunk(out, id);
+    FlagWriter flags(out);
+    for (const Block& b : blocks) {
+        if (!keyframe) flags.put(b.mode != Block::Mode::Skip);
+        if (b.mode == Block::Mode::Skip) continue;
+        if (id != kVectorsV1Only) flags.put(b.mode == Block::Mode::V4);
+        if (b.mode == Block::Mode::V1)
+            out.push_back(v1Index[b.v1]);
+        else
+            for (std::uint8_t j : b.v4) out.push_back(v4Index[j]);
+    }
+}
+
+// What the decoder shows once it has the strip: the coded blocks' entries.
+void showDecoded(const StripJob& job, const std::vector<Block>& blocks, const TrainedCodebook& v1Book,
+                 const TrainedCodebook& v4Book) {
+    for (std::size_t n = 0; n < blocks.size(); ++n) {
+        const Block& b = blocks[n];
+        if (b.mode == Block::Mode::Skip) continue;
+        const int bx = static_cast<int>(n % static_cast<std::size_t>(job.blocksX()));
+        const int by = static_cast<int>(n / static_cast<std::size_t>(job.blocksX()));
+        for (int q = 0; q < 4; ++q) {
+            for (int k = 0; k < 4; ++k) {
+                const int i = pixelOf(q, k);
+                const auto qs = static_cast<std::size_t>(q);
+                const std::uint8_t* rgb = b.mode == Block::Mode::V1
+                                              ? v1Book.decoded[b.v1][qs].data()
+                                              : v4Book.decoded[b.v4[qs]][static_cast<std::size_t>(k)].data();
+                std::memcpy(job.reconAt(4 * bx + i % 4, job.top + 4 * by + i / 4), rgb, 3);
+            }
+        }
+    }
+}
+
 }  // namespace
 
 CinepakEncoder::CinepakEncoder(int width, int height, const EncoderOptions& options)
@@ -197,88 +343,19 @@ PacketEncoder::Packet CinepakEncoder::encode(const ImageRGBA8& image) {
 }
 
 void CinepakEncoder::encodeStrip(const ImageRGBA8& image, const Strip& strip, bool keyframe) {
-    const int blocksX = width_ / 4, blocksY = strip.rows / 4;
-    const std::int64_t lambda = options_.lambda;
-    const std::uint8_t* px = image.data();
-    std::vector<Block> blocks(static_cast<std::size_t>(blocksX) * static_cast<std::size_t>(blocksY));
-
-    auto reconAt = [&](int x, int y) {
-        return &recon_[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)) *
-                       3];
-    };
-    std::vector<TrainingPoint> v1Points;
-    for (int by = 0; by < blocksY; ++by) {
-        for (int bx = 0; bx < blocksX; ++bx) {
-            Block& b =
-                blocks[static_cast<std::size_t>(by) * static_cast<std::size_t>(blocksX) + static_cast<std::size_t>(bx)];
-            const int x0 = 4 * bx, y0 = strip.top + 4 * by;
-            for (int i = 0; i < 16; ++i)
-                b.px[static_cast<std::size_t>(i)] =
-                    px + (static_cast<std::size_t>(y0 + i / 4) * static_cast<std::size_t>(width_) +
-                          static_cast<std::size_t>(x0 + i % 4)) *
-                             4;
-            std::array<int, kDims> sum{};
-            for (int q = 0; q < 4; ++q) {
-                b.quadrant[static_cast<std::size_t>(q)] =
-                    pointOf({b.px[pixelOf(q, 0)], b.px[pixelOf(q, 1)], b.px[pixelOf(q, 2)], b.px[pixelOf(q, 3)]});
-                for (int d = 0; d < kDims; ++d)
-                    sum[static_cast<std::size_t>(d)] +=
-                        b.quadrant[static_cast<std::size_t>(q)][static_cast<std::size_t>(d)];
-            }
-            for (int d = 0; d < kDims; ++d)
-                b.whole[static_cast<std::size_t>(d)] =
-                    static_cast<std::int16_t>(roundDiv4(sum[static_cast<std::size_t>(d)]));
-            if (keyframe) {
-                b.candidate = true;
-            } else {
-                for (int i = 0; i < 16; ++i)
-                    b.skipError += squaredError(b.px[static_cast<std::size_t>(i)], reconAt(x0 + i % 4, y0 + i / 4));
-                // Not worth coding if even a perfect V1 block would not pay for its bits.
-                b.candidate = b.skipError > lambda * (kBitsInterV1 - kBitsSkip);
-            }
-            if (b.candidate) v1Points.push_back({b.whole, 1});
-        }
-    }
-
-    TrainedCodebook v1Book, v4Book;
-    if (!v1Points.empty()) v1Book = train(v1Points, options_.iterations);
-    std::vector<TrainingPoint> v4Points;
-    const int extraV4Bits = (keyframe ? kBitsKeyV4 - kBitsKeyV1 : kBitsInterV4 - kBitsInterV1);
-    for (Block& b : blocks) {
-        if (!b.candidate) continue;
-        b.v1 = static_cast<std::uint8_t>(v1Book.search.nearest(b.whole));
-        b.v1Error = v1Error(b, v1Book.decoded[b.v1]);
-        // V4 can only win where V1 leaves more error than its extra bits cost.
-        if (b.v1Error > lambda * extraV4Bits)
-            for (const Point& q : b.quadrant) v4Points.push_back({q, 1});
-    }
-    if (!v4Points.empty()) v4Book = train(v4Points, options_.iterations);
+    const StripJob job{image.data(), recon_.data(), width_, strip.top, strip.rows, keyframe, options_.lambda};
+    std::vector<Block> blocks = readBlocks(job);
+    const TrainedCodebook v1Book = matchV1(blocks, options_.iterations);
+    const TrainedCodebook v4Book = trainV4(blocks, job, options_.iterations);
 
     std::array<bool, 256> usedV1{}, usedV4{};
     for (Block& b : blocks) {
         if (!b.candidate) continue;
-        const std::int64_t v1Cost = b.v1Error + lambda * (keyframe ? kBitsKeyV1 : kBitsInterV1);
-        std::int64_t bestCost = v1Cost;
-        b.mode = Block::Mode::V1;
-        if (v4Book.search.size() > 0 && b.v1Error > lambda * extraV4Bits) {
-            b.v4Error = 0;
-            for (int q = 0; q < 4; ++q) {
-                b.v4[static_cast<std::size_t>(q)] =
-                    static_cast<std::uint8_t>(v4Book.search.nearest(b.quadrant[static_cast<std::size_t>(q)]));
-                b.v4Error += v4Error(b, q, v4Book.decoded[b.v4[static_cast<std::size_t>(q)]]);
-            }
-            const std::int64_t v4Cost = b.v4Error + lambda * (keyframe ? kBitsKeyV4 : kBitsInterV4);
-            if (v4Cost < bestCost) {
-                bestCost = v4Cost;
-                b.mode = Block::Mode::V4;
-            }
-        }
-        if (!keyframe && b.skipError + lambda * kBitsSkip <= bestCost) b.mode = Block::Mode::Skip;
+        chooseMode(b, v4Book, job);
         if (b.mode == Block::Mode::V1) usedV1[b.v1] = true;
         if (b.mode == Block::Mode::V4)
             for (std::uint8_t j : b.v4) usedV4[j] = true;
     }
-
     std::array<std::uint8_t, 256> v1Index{}, v4Index{};
     const std::vector<Entry> v1Entries = compact(v1Book, usedV1, v1Index);
     const std::vector<Entry> v4Entries = compact(v4Book, usedV4, v4Index);
@@ -292,40 +369,11 @@ void CinepakEncoder::encodeStrip(const ImageRGBA8& image, const Strip& strip, bo
     put16(out_, start + 10, static_cast<unsigned>(width_));
     if (!v4Entries.empty()) writeCodebook(out_, kV4Codebook, v4Entries);
     if (!v1Entries.empty()) writeCodebook(out_, kV1Codebook, v1Entries);
-    {
-        const std::uint8_t id = !keyframe ? kVectorsInter : v4Entries.empty() ? kVectorsV1Only : kVectorsIntra;
-        ChunkWriter chunk(out_, id);
-        FlagWriter flags(out_);
-        for (const Block& b : blocks) {
-            if (!keyframe) flags.put(b.mode != Block::Mode::Skip);
-            if (b.mode == Block::Mode::Skip) continue;
-            if (id != kVectorsV1Only) flags.put(b.mode == Block::Mode::V4);
-            if (b.mode == Block::Mode::V1)
-                out_.push_back(v1Index[b.v1]);
-            else
-                for (std::uint8_t j : b.v4) out_.push_back(v4Index[j]);
-        }
-    }
+    const std::uint8_t id = !keyframe ? kVectorsInter : v4Entries.empty() ? kVectorsV1Only : kVectorsIntra;
+    writeVectors(out_, id, blocks, keyframe, v1Index, v4Index);
     put24(out_, start + 1, out_.size() - start);
 
-    // What the decoder now shows.
-    for (int by = 0; by < blocksY; ++by) {
-        for (int bx = 0; bx < blocksX; ++bx) {
-            const Block& b =
-                blocks[static_cast<std::size_t>(by) * static_cast<std::size_t>(blocksX) + static_cast<std::size_t>(bx)];
-            if (b.mode == Block::Mode::Skip) continue;
-            for (int q = 0; q < 4; ++q) {
-                for (int k = 0; k < 4; ++k) {
-                    const int i = pixelOf(q, k);
-                    const std::uint8_t* rgb =
-                        b.mode == Block::Mode::V1
-                            ? v1Book.decoded[b.v1][static_cast<std::size_t>(q)].data()
-                            : v4Book.decoded[b.v4[static_cast<std::size_t>(q)]][static_cast<std::size_t>(k)].data();
-                    std::memcpy(reconAt(4 * bx + i % 4, strip.top + 4 * by + i / 4), rgb, 3);
-                }
-            }
-        }
-    }
+    showDecoded(job, blocks, v1Book, v4Book);
 }
 
 }  // namespace cgem::encode::cinepak

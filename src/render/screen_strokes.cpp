@@ -5,32 +5,43 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <variant>
 
 namespace cgem::render {
 
 namespace {
 
-std::optional<ScreenStroke> strokeOf(const Primitive& p, std::size_t index) {
-    if (const auto* a = std::get_if<ArrowPrim>(&p))
-        return ScreenStroke{"arrow", index, {a->from, a->to}, a->shaftRadius, a->material.opacity, a, {}};
-    if (const auto* s = std::get_if<SegmentPrim>(&p))
-        return ScreenStroke{"line", index, {s->from, s->to}, s->radius, s->material.opacity, nullptr, {}};
-    if (const auto* pt = std::get_if<PointPrim>(&p))
-        return ScreenStroke{"point", index, {pt->position}, pt->radius, pt->material.opacity, nullptr, {}};
-    if (const auto* arc = std::get_if<ArcPrim>(&p)) {
-        ScreenStroke s{"arc", index, {}, arc->tubeRadius, arc->material.opacity, nullptr, {}};
-        const glm::dvec3 n = arc->unitNormal, r0 = arc->startRadial;
+// Each primitive kind named (no catch-all), so a new kind does not compile
+// until it says whether it is a stroke.
+struct StrokeOf {
+    std::size_t index;
+    std::optional<ScreenStroke> operator()(const ArrowPrim& a) const {
+        return ScreenStroke{"arrow", index, {a.from, a.to}, a.shaftRadius, a.material.opacity, &a, {}};
+    }
+    std::optional<ScreenStroke> operator()(const SegmentPrim& s) const {
+        return ScreenStroke{"line", index, {s.from, s.to}, s.radius, s.material.opacity, nullptr, {}};
+    }
+    std::optional<ScreenStroke> operator()(const PointPrim& pt) const {
+        return ScreenStroke{"point", index, {pt.position}, pt.radius, pt.material.opacity, nullptr, {}};
+    }
+    std::optional<ScreenStroke> operator()(const ArcPrim& arc) const {
+        ScreenStroke s{"arc", index, {}, arc.tubeRadius, arc.material.opacity, nullptr, {}};
+        const glm::dvec3 n = arc.unitNormal, r0 = arc.startRadial;
         const int steps = 48;
         for (int i = 0; i <= steps; ++i) {
-            const double t = arc->sweepRad * i / steps;
+            const double t = arc.sweepRad * i / steps;
             // Rodrigues' formula about the unit normal (r0 is perpendicular to it).
             const glm::dvec3 r = std::cos(t) * r0 + std::sin(t) * glm::cross(n, r0);
-            s.points.push_back(arc->placement.point(arc->center + r));
+            s.points.push_back(arc.placement.point(arc.center + r));
         }
         return s;
     }
-    return std::nullopt;
-}
+    // Surfaces are backdrops text may sit on (screen_strokes.hpp).
+    std::optional<ScreenStroke> operator()(const ConeSurfacePrim&) const { return std::nullopt; }
+    std::optional<ScreenStroke> operator()(const DiskPrim&) const { return std::nullopt; }
+    std::optional<ScreenStroke> operator()(const BoxPrim&) const { return std::nullopt; }
+    std::optional<ScreenStroke> operator()(const PlanePrim&) const { return std::nullopt; }
+};
 
 // Screen samples along the centre line, about every 2 pixels, within budget.
 void sample(ScreenStroke& s, const DrawList& f, int w, int h, std::size_t& budget) {
@@ -55,7 +66,7 @@ std::vector<ScreenStroke> screenStrokes(const DrawList& frame, int width, int he
     std::vector<ScreenStroke> out;
     std::size_t budget = maxSamples;
     for (std::size_t i = 0; i < frame.primitives.size(); ++i) {
-        std::optional<ScreenStroke> s = strokeOf(frame.primitives[i], i);
+        std::optional<ScreenStroke> s = std::visit(StrokeOf{i}, frame.primitives[i]);
         if (!s || s->opacity < minOpacity) continue;
         sample(*s, frame, width, height, budget);
         out.push_back(std::move(*s));

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <string>
+#include <variant>
 
 namespace cgem::render {
 
@@ -30,29 +31,41 @@ std::string count(double v) {
     throw InputError((where.empty() ? std::string() : where + ": ") + "error: " + message);
 }
 
-// Arcs, cones and dashed lines are cut into pieces by their own properties.
-void checkPieces(const DrawList& frame) {
-    for (std::size_t i = 0; i < frame.primitives.size(); ++i) {
-        const Primitive& p = frame.primitives[i];
-        auto where = [&] { return frame.whereDrawn(DrawnItem::Primitive, i); };
-        double sweep = 0;
-        const char* shape = std::holds_alternative<ArcPrim>(p) ? "arc" : "cone";
-        if (const auto* arc = std::get_if<ArcPrim>(&p)) sweep = arc->sweepRad;
-        if (const auto* cone = std::get_if<ConeSurfacePrim>(&p)) sweep = cone->sweepRad;
-        const double segments = MeshBuilder::sweepSegments(sweep);
+// Arcs, cones and dashed lines are cut into pieces by their own properties;
+// each primitive kind is named (no catch-all), so a new kind does not compile
+// until it says what it is cut into.
+struct PieceCheck {
+    const DrawList& frame;
+    std::size_t index;
+    // Named only when over (it is a string built per call).
+    std::string where() const { return frame.whereDrawn(DrawnItem::Primitive, index); }
+    void sweep(const char* shape, double sweepRad) const {
+        const double segments = MeshBuilder::sweepSegments(sweepRad);
         if (segments > WorkLimits::kSegmentsPerSweep)
-            over(where(), std::string("the ") + shape + "'s angle of " + num(sweep) + " rad needs " + count(segments) +
-                              " segments; the limit is " + count(WorkLimits::kSegmentsPerSweep) +
+            over(where(), std::string("the ") + shape + "'s angle of " + num(sweepRad) + " rad needs " +
+                              count(segments) + " segments; the limit is " + count(WorkLimits::kSegmentsPerSweep) +
                               " per arc or cone (91 turns)");
-        if (const auto* line = std::get_if<SegmentPrim>(&p)) {
-            const double dashes = MeshBuilder::dashCount(*line);
-            if (dashes > WorkLimits::kDashesPerLine)
-                over(where(), "the line's dash of " + num(line->dashLength) + " on a line " +
-                                  num(glm::length(line->to - line->from)) + " long makes " + count(dashes) +
-                                  " dashes; the limit is " + count(WorkLimits::kDashesPerLine) +
-                                  " per line (make `dash` longer)");
-        }
     }
+    void operator()(const ArcPrim& arc) const { sweep("arc", arc.sweepRad); }
+    void operator()(const ConeSurfacePrim& cone) const { sweep("cone", cone.sweepRad); }
+    void operator()(const SegmentPrim& line) const {
+        const double dashes = MeshBuilder::dashCount(line);
+        if (dashes > WorkLimits::kDashesPerLine)
+            over(where(), "the line's dash of " + num(line.dashLength) + " on a line " +
+                              num(glm::length(line.to - line.from)) + " long makes " + count(dashes) +
+                              " dashes; the limit is " + count(WorkLimits::kDashesPerLine) +
+                              " per line (make `dash` longer)");
+    }
+    // Fixed pieces: what maxTriangles counts is their whole cost.
+    void operator()(const ArrowPrim&) const {}
+    void operator()(const DiskPrim&) const {}
+    void operator()(const PointPrim&) const {}
+    void operator()(const BoxPrim&) const {}
+    void operator()(const PlanePrim&) const {}
+};
+
+void checkPieces(const DrawList& frame) {
+    for (std::size_t i = 0; i < frame.primitives.size(); ++i) std::visit(PieceCheck{frame, i}, frame.primitives[i]);
 }
 
 double checkTriangles(const DrawList& frame) {

@@ -20,10 +20,6 @@ namespace {
 constexpr const char* kVersionTag = "cgem build 1";  // bump when what keys cover changes
 constexpr const char* kSheetName = "contact-sheet.png";
 
-std::string relativeTo(const fs::path& p, const fs::path& dir) {
-    return fs::absolute(p).lexically_normal().lexically_relative(fs::absolute(dir).lexically_normal()).generic_string();
-}
-
 std::string codecOf(const std::string& path, const std::string& codec) {
     const encode::CodecChoice choice = encode::codecFor(path, codec);
     if (!choice.formatKnown) throw InputError("build: cannot tell the format of output " + path);
@@ -226,6 +222,10 @@ private:
 };
 
 }  // namespace
+
+std::string relativeTo(const fs::path& p, const fs::path& dir) {
+    return fs::absolute(p).lexically_normal().lexically_relative(fs::absolute(dir).lexically_normal()).generic_string();
+}
 
 std::string contentKey(const std::map<std::string, std::string>& parts) {
     build::Sha256 h;

@@ -62,6 +62,10 @@ struct BuildPlan {
 BuildPlan planBuild(const std::vector<SceneInput>& scenes, const std::filesystem::path& outDir,
                     const std::filesystem::path& program, const FrameOptions& fo, const BuildFingerprints& prints);
 
+// `p` relative to `dir`, '/'-separated, as the manifest and the build's
+// messages name the files of the output folder.
+std::string relativeTo(const std::filesystem::path& p, const std::filesystem::path& dir);
+
 // The content key of an output from its named parts (build/manifest.hpp):
 // a version tag that changes when what keys cover does, then the parts.
 std::string contentKey(const std::map<std::string, std::string>& parts);

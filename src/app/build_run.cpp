@@ -28,10 +28,6 @@ namespace {
 constexpr const char* kManifestName = "manifest.json";
 constexpr const char* kPageName = "index.html";
 
-std::string relativeTo(const fs::path& p, const fs::path& dir) {
-    return fs::absolute(p).lexically_normal().lexically_relative(fs::absolute(dir).lexically_normal()).generic_string();
-}
-
 // Scene files in command-line order, a directory's *.yaml sorted by name.
 std::vector<fs::path> sceneFiles(const std::vector<std::string>& inputs) {
     std::vector<fs::path> out;

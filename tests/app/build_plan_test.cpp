@@ -271,3 +271,9 @@ TEST(BuildPlan, TheManifestAfterwardsKeepsWhatStillDescribesAFile) {
 }
 
 }  // namespace
+
+TEST(BuildPlan, FilesAreNamedRelativeToTheOutputFolderWithSlashes) {
+    EXPECT_EQ(app::relativeTo("out/a/../figures/f.png", "out"), "figures/f.png");
+    EXPECT_EQ(app::relativeTo(fs::absolute("out") / "v.mp4", "out/."), "v.mp4");
+    EXPECT_EQ(app::relativeTo("scenes/s.yaml", "out"), "../scenes/s.yaml");
+}

@@ -88,36 +88,31 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/scene/registered_kin
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/scene/registered_kinds_list.inc CONTENT "${cgem_kind_list}")
 target_include_directories(cgem_scene PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
-# src/render/ is two libraries: the 2D layer and the CPU geometry (overlays,
-# label placement, marks, projection, tessellation, the work budget), which
-# check and lint use, and the GL renderer, the only one that links OSMesa.
-set(cgem_gl_sources
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/render/renderer.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/render/osmesa_context.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/render/gl_program.cpp)
-file(GLOB cgem_render2d_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp)
-list(REMOVE_ITEM cgem_render2d_sources ${cgem_gl_sources})
-cgem_library(render2d ${cgem_render2d_sources})
-target_link_libraries(cgem_render2d PUBLIC cgem_core cgem_math cgem_text)
-cgem_library(render ${cgem_gl_sources})
-target_link_libraries(cgem_render PUBLIC cgem_render2d PRIVATE PkgConfig::OSMESA)
+# The render layer's CPU half (overlays, label placement, marks, projection,
+# tessellation, the work budget), which check and lint use without GL.
+cgem_module(render)
+target_link_libraries(cgem_render PUBLIC cgem_core cgem_math cgem_text)
+# The GL renderer, the only library that links OSMesa.
+cgem_module(gl)
+target_link_libraries(cgem_gl PUBLIC cgem_render PRIVATE PkgConfig::OSMESA)
 
 cgem_module(encode)
 target_link_libraries(cgem_encode PUBLIC cgem_core PRIVATE PkgConfig::FFMPEG)
 
+# Still images: src/imageio/ is what the rest calls, loading the plugin
+# (src/imageio_plugin/, cgem-imageio.so) on first use. OpenImageIO brings ~120
+# shared libraries, whose loading was most of a render's start (0.5 s): only
+# the plugin links it, so cgem-media loads it when a still or sheet is first
+# written, never at start.
 cgem_module(imageio)
-target_link_libraries(cgem_imageio PUBLIC cgem_core PRIVATE PkgConfig::OIIO)
-
-# OpenImageIO brings ~120 shared libraries, whose loading was most of a
-# render's start (0.5 s): cgem-media reaches it through a plugin loaded when a
-# still or sheet is first written (src/imagefiles), never at start.
-add_library(cgem-imageio MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/imageio_plugin/plugin.cpp)
+target_link_libraries(cgem_imageio PUBLIC cgem_core PRIVATE ${CMAKE_DL_LIBS})
+file(GLOB cgem_imageio_plugin_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/imageio_plugin/*.cpp)
+add_library(cgem-imageio MODULE ${cgem_imageio_plugin_sources})
 set_target_properties(cgem-imageio PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_link_libraries(cgem-imageio PRIVATE cgem_imageio)
-set_target_properties(cgem_imageio cgem_core PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the plugin
+target_include_directories(cgem-imageio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(cgem-imageio PRIVATE cgem_core PkgConfig::OIIO)
+set_target_properties(cgem_core PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the plugin
 cgem_warnings(cgem-imageio)
-cgem_module(imagefiles)
-target_link_libraries(cgem_imagefiles PUBLIC cgem_core PRIVATE ${CMAKE_DL_LIBS})
 
 # cgem build's parts: SHA-256 (Nettle), the manifest (nlohmann/json, which
 # reports where a malformed file goes wrong), fingerprints, child processes.
@@ -128,28 +123,26 @@ cgem_module(sheet)
 target_link_libraries(cgem_sheet PUBLIC cgem_core cgem_text)
 
 cgem_module(lint)
-target_link_libraries(cgem_lint PUBLIC cgem_core cgem_render2d cgem_text)
+target_link_libraries(cgem_lint PUBLIC cgem_core cgem_render cgem_text)
 
 # The application: what every front end needs between the command line and
 # the libraries (the frame options, the frames of a scene as drawn, what a
 # render's frames are of, a video render's session, cgem build's plan and
 # its run). The light binary uses its light parts alone (see --as-needed below).
 cgem_module(app)
-target_link_libraries(cgem_app PUBLIC cgem_core cgem_scene cgem_render2d cgem_text cgem_build cgem_encode PRIVATE cgem_render)
+target_link_libraries(cgem_app PUBLIC cgem_core cgem_scene cgem_render cgem_text cgem_build cgem_encode PRIVATE cgem_gl)
 
-# src/cli/ likewise: the light commands, and the media ones that need GL,
-# FFmpeg and OpenImageIO (which is which: src/cli/command_table.cpp).
-set(cgem_media_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/media_commands.cpp)
-file(GLOB cgem_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
-list(REMOVE_ITEM cgem_cli_sources ${cgem_media_sources})
-cgem_library(cli ${cgem_cli_sources})
-target_link_libraries(cgem_cli PUBLIC cgem_app cgem_core cgem_math cgem_scene cgem_render2d cgem_lint)
-cgem_library(cli_media ${cgem_media_sources})
-target_link_libraries(cgem_cli_media PUBLIC cgem_cli cgem_render cgem_encode cgem_imagefiles cgem_sheet cgem_build)
+# The command line: src/cli/ the light commands, src/cli_media/ the media
+# ones that need GL, FFmpeg and OpenImageIO (which is which:
+# src/cli/command_table.cpp).
+cgem_module(cli)
+target_link_libraries(cgem_cli PUBLIC cgem_app cgem_core cgem_math cgem_scene cgem_render cgem_lint)
+cgem_module(cli_media)
+target_link_libraries(cgem_cli_media PUBLIC cgem_cli cgem_gl cgem_encode cgem_imageio cgem_sheet cgem_build)
 
 if(CGEM_FUZZ)
   add_executable(fuzz_scene tests/fuzz/scene_fuzzer.cpp)
-  target_link_libraries(fuzz_scene PRIVATE cgem_scene cgem_render2d)
+  target_link_libraries(fuzz_scene PRIVATE cgem_scene cgem_render)
   target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)
   add_executable(fuzz_markup tests/fuzz/markup_fuzzer.cpp)
   target_link_libraries(fuzz_markup PRIVATE cgem_scene cgem_text)
@@ -198,6 +191,9 @@ if(CGEM_BUILD_TESTS)
       CGEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
       CGEM_BINARY="$<TARGET_FILE:cgem>")
     cgem_warnings(test_${name})
+    if("cgem_imageio" IN_LIST ARGN)
+      add_dependencies(test_${name} cgem-imageio)  # image files go through the plugin
+    endif()
     if(name STREQUAL "cli")
       set(label cli)
     else()
@@ -209,7 +205,7 @@ if(CGEM_BUILD_TESTS)
   cgem_tests(math cgem_math)
   cgem_tests(scene cgem_scene)
   cgem_tests(text cgem_text cgem_imageio)
-  cgem_tests(render cgem_render cgem_scene cgem_imageio)
+  cgem_tests(render cgem_gl cgem_scene cgem_imageio)
   cgem_tests(encode cgem_encode PkgConfig::FFMPEG)
   cgem_tests(lint cgem_lint cgem_scene)
   cgem_tests(app cgem_app)

@@ -1,7 +1,7 @@
 // cgem-media: every command of cli/command_table.cpp, the media ones included
 // (cgem hands those here; it can be run directly too).
-#include "cli/media_commands.hpp"
 #include "cli/process.hpp"
+#include "cli_media/media_commands.hpp"
 
 int main(int argc, char** argv) {
     cgem::cli::keepFreedHeapMemory();

@@ -5,7 +5,7 @@
 #include "core/atomic_file.hpp"
 #include "encode/encode_pipeline.hpp"
 #include "encode/webvtt.hpp"
-#include "render/renderer.hpp"
+#include "gl/renderer.hpp"
 #include "render/work_budget.hpp"
 #include "scene/captions.hpp"
 
@@ -39,7 +39,7 @@ encode::VideoSettings videoSettings(const VideoRender& r, const Captions& allCap
     return vs;
 }
 
-std::string antiAliasingText(const render::RenderSettings& rs, const render::Renderer& renderer) {
+std::string antiAliasingText(const render::RenderSettings& rs, const gl::Renderer& renderer) {
     if (rs.antiAliasing == render::AntiAliasing::Fxaa) return "fxaa (1 sample)";
     if (renderer.samples() > 1) return "msaa, " + std::to_string(renderer.samples()) + " samples";
     return "none (1 sample)";
@@ -51,8 +51,7 @@ std::string antiAliasingText(const render::RenderSettings& rs, const render::Ren
 // before: the same pixels, sent again.
 class FrameLoop {
 public:
-    FrameLoop(render::Renderer& renderer, encode::EncodePipeline& pipeline)
-        : renderer_(renderer), pipeline_(pipeline) {}
+    FrameLoop(gl::Renderer& renderer, encode::EncodePipeline& pipeline) : renderer_(renderer), pipeline_(pipeline) {}
 
     void add(DrawList frame, double t) {
         if (drawn_ > 0 && frame == drawnFrame_) {
@@ -84,13 +83,13 @@ private:
     // this one.
     void handOn(const DrawList* next, double nextAt) {
         ImageRGBA8& image = pipeline_.nextBuffer();
-        const render::Renderer::DrawnPart part = atTime(drawnAt_, [&] { return renderer_.readBack(image); });
+        const gl::Renderer::DrawnPart part = atTime(drawnAt_, [&] { return renderer_.readBack(image); });
         if (next) atTime(nextAt, [&] { renderer_.draw(*next); });
         atTime(drawnAt_, [&] { renderer_.finish(drawnFrame_, image, part); });
         pipeline_.submit();
     }
 
-    render::Renderer& renderer_;
+    gl::Renderer& renderer_;
     encode::EncodePipeline& pipeline_;
     DrawList drawnFrame_;  // the frame drawn last, still to be read back and finished
     double drawnAt_ = 0;
@@ -132,9 +131,9 @@ VideoRendered renderVideo(const VideoRender& r, const RenderHooks& hooks) {
         sinks.push_back(encode::openVideoOutput(out.path, each));
     }
 
-    auto context = render::createOffscreenContext();
+    auto context = gl::createOffscreenContext();
     const auto typesetter = typesetterFor(r.scene);
-    render::Renderer renderer(*context, rs, typesetter.get());
+    gl::Renderer renderer(*context, rs, typesetter.get());
     renderer.stopWhen(hooks.stop);
     renderer.measureInto(hooks.times);
     FrameSource source(r.scene, s.width, s.height, typesetter.get(), hooks.warn);

@@ -17,7 +17,7 @@ struct ParsedArgs;  // cli/command_support.hpp
 
 // The commands that need OpenGL, FFmpeg or OpenImageIO (render, still,
 // sheet), added to the parser by whoever has them linked
-// (cli/media_commands.hpp).
+// (cli_media/media_commands.hpp).
 class MediaCommands {
 public:
     virtual ~MediaCommands() = default;

@@ -2,7 +2,7 @@
 // interface (imageio/plugin_abi.hpp).
 #include "core/error.hpp"
 #include "imageio/plugin_abi.hpp"
-#include "imageio/still_writer.hpp"
+#include "imageio_plugin/oiio_images.hpp"
 
 namespace {
 
@@ -28,12 +28,12 @@ extern "C" {
 
 __attribute__((visibility("default"))) int cgem_imageio_write_still(const std::string& path,
                                                                     const cgem::ImageRGBA8& image, std::string& error) {
-    return guarded(error, [&] { cgem::imageio::writeStill(path, image); });
+    return guarded(error, [&] { cgem::imageio::oiio::writeStill(path, image); });
 }
 
 __attribute__((visibility("default"))) int cgem_imageio_read_image(const std::string& path, cgem::ImageRGBA8& image,
                                                                    std::string& error) {
-    return guarded(error, [&] { image = cgem::imageio::readImage(path); });
+    return guarded(error, [&] { image = cgem::imageio::oiio::readImage(path); });
 }
 
 }  // extern "C"

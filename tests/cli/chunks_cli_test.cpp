@@ -2,7 +2,7 @@
 // what a part is, and every way a join can go wrong.
 #include "cli/chunk_plan.hpp"
 #include "cli/cli.hpp"
-#include "cli/media_commands.hpp"
+#include "cli_media/media_commands.hpp"
 #include "encode/frame_sink.hpp"
 #include "video_test_support.hpp"
 

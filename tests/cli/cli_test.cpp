@@ -1,11 +1,11 @@
 // Drives the CLI in-process through cli::run (same code path as the binary),
 // asserting exit codes, messages and outputs.
 #include "cli/cli.hpp"
-#include "cli/media_commands.hpp"
 #include "cli/warnings.hpp"
+#include "cli_media/media_commands.hpp"
 #include "core/limits.hpp"
 #include "encode/frame_sink.hpp"
-#include "imageio/still_writer.hpp"
+#include "imageio/image_files.hpp"
 #include "video_test_support.hpp"
 
 #include <gtest/gtest.h>

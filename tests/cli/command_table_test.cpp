@@ -3,7 +3,7 @@
 // and the README lists exactly its commands, in its order.
 #include "cli/command_table.hpp"
 #include "cli/cli.hpp"
-#include "cli/media_commands.hpp"
+#include "cli_media/media_commands.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // the evaluator's doubles exactly (what is printed reads back as the same double).
 #include "app/value_text.hpp"
 #include "cli/cli.hpp"
-#include "cli/media_commands.hpp"
+#include "cli_media/media_commands.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/load_yaml.hpp"
 

@@ -7,7 +7,7 @@
 #include "core/diagnostics.hpp"
 #include "render/end_on_marks.hpp"
 #include "render/label_placement.hpp"
-#include "render/renderer.hpp"
+#include "render/render_settings.hpp"
 #include "render/work_budget.hpp"
 #include "scene/captions.hpp"
 #include "scene/evaluate.hpp"

@@ -15,32 +15,26 @@ import os
 import re
 import sys
 
-# The GL renderer's files; the rest of src/render/ is the 2D layer (render2d).
-GL_FILES = {"renderer.cpp", "renderer.hpp", "osmesa_context.cpp", "gl_program.cpp", "gl_program.hpp", "gl.hpp",
-            "gl_context.hpp"}
-# The media commands; the rest of src/cli/ is the light binary's library.
-MEDIA_CLI_FILES = {"media_commands.cpp", "media_commands.hpp"}
-
-# library: (libraries whose headers it may include, third-party headers it links privately)
+# library: (libraries whose headers it may include, third-party headers it links privately).
+# Each library is the folder of its name under src/.
 LIBRARIES = {
     "core": (set(), set()),
     "math": ({"core"}, set()),
     "text": ({"core"}, {"freetype"}),
     "scene": ({"core", "math", "text"}, {"yaml"}),
-    "render2d": ({"core", "math", "text"}, set()),
-    "render": ({"core", "math", "text", "render2d"}, {"gl"}),
+    "render": ({"core", "math", "text"}, set()),
+    "gl": ({"core", "math", "text", "render"}, {"gl"}),
     "encode": ({"core"}, {"ffmpeg"}),
-    "imageio": ({"core"}, {"oiio"}),
     # The plugin's ABI (imageio/plugin_abi.hpp) is what the loader and the plugin share.
-    "imagefiles": ({"core", "imageio"}, set()),
-    "imageio_plugin": ({"core", "imageio"}, set()),
+    "imageio": ({"core"}, set()),
+    "imageio_plugin": ({"core", "imageio"}, {"oiio"}),
     "build": ({"core"}, {"nettle", "json"}),
     "sheet": ({"core", "text"}, set()),
-    "lint": ({"core", "render2d", "text"}, set()),
-    "app": ({"core", "math", "scene", "render2d", "render", "text", "build", "encode"}, set()),
-    "cli": ({"app", "core", "math", "scene", "render2d", "text", "lint"}, {"cli11"}),
-    "cli_media": ({"cli", "app", "core", "math", "scene", "render2d", "render", "text", "lint", "encode",
-                   "imagefiles", "sheet", "build"}, {"cli11"}),
+    "lint": ({"core", "render", "text"}, set()),
+    "app": ({"core", "math", "scene", "render", "gl", "text", "build", "encode"}, set()),
+    "cli": ({"app", "core", "math", "scene", "render", "text", "lint"}, {"cli11"}),
+    "cli_media": ({"cli", "app", "core", "math", "scene", "render", "gl", "text", "lint", "encode",
+                   "imageio", "sheet", "build"}, {"cli11"}),
 }
 
 THIRD_PARTY = [("libavcodec/", "ffmpeg"), ("libavformat/", "ffmpeg"), ("libavutil/", "ffmpeg"),
@@ -56,11 +50,7 @@ def library_of(rel):
     parts = rel.split("/")
     if len(parts) < 2:
         return None
-    folder, name = parts[0], parts[-1]
-    if folder == "render":
-        return "render" if name in GL_FILES else "render2d"
-    if folder == "cli":
-        return "cli_media" if name in MEDIA_CLI_FILES else "cli"
+    folder = parts[0]
     return folder if folder in LIBRARIES else None
 
 
@@ -84,6 +74,9 @@ def main():
             includes[rel] = found
 
     problems = []
+    for name in LIBRARIES:  # folders are the libraries
+        if not os.path.isdir(os.path.join(src, name)):
+            problems.append(f"src/{name}/: a library of check_layers.py's LIBRARIES with no folder")
     uses = {name: set() for name in LIBRARIES}
     for rel, found in sorted(includes.items()):
         lib = library_of(rel)

@@ -2,8 +2,8 @@
 // their layout says, in the documented order.
 #include "render/overlay.hpp"
 #include "core/error.hpp"
-#include "imageio/still_writer.hpp"
-#include "render/renderer.hpp"
+#include "gl/renderer.hpp"
+#include "imageio/image_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,8 +16,8 @@ namespace {
 
 const Color kRed{0.85f, 0.1f, 0.1f}, kGreen{0.1f, 0.6f, 0.1f}, kBlue{0.1f, 0.2f, 0.9f}, kBlack{0, 0, 0};
 
-render::GlContext& context() {
-    static auto ctx = render::createOffscreenContext();
+gl::GlContext& context() {
+    static auto ctx = gl::createOffscreenContext();
     return *ctx;
 }
 
@@ -122,7 +122,7 @@ TEST(MatrixLayout, MoreDecimalsWidenTheCells) {
 
 TEST(Overlay, MatrixInkLandsInItsLayoutCells) {
     const int w = 640, h = 360;  // overlay units scale by 1/2
-    render::Renderer r(context(), {w, h, 4}, &typesetter());
+    gl::Renderer r(context(), {w, h, 4}, &typesetter());
     DrawList frame;
     ScreenMatrix m = sampleMatrix();
     m.label.clear();
@@ -153,7 +153,7 @@ TEST(Overlay, MatrixInkLandsInItsLayoutCells) {
 
 TEST(Overlay, MatrixDrawsLikeItsRectsAndTextsInOrder) {
     const int w = 320, h = 180;
-    render::Renderer r(context(), {w, h, 4}, &typesetter());
+    gl::Renderer r(context(), {w, h, 4}, &typesetter());
     const ScreenMatrix m = sampleMatrix();
     const MatrixLayout l = render::layoutMatrix(m);
     // A green bar under the left bracket and a black number over the first entry:
@@ -189,7 +189,7 @@ TEST(Overlay, MatrixDrawsLikeItsRectsAndTextsInOrder) {
 }
 
 TEST(Overlay, MatrixWithoutTypesetterIsAnError) {
-    render::Renderer r(context(), {64, 36, 1});
+    gl::Renderer r(context(), {64, 36, 1});
     DrawList frame;
     frame.matrices.push_back(sampleMatrix());
     EXPECT_THROW(r.render(frame), RuntimeError);

@@ -1,8 +1,8 @@
 // Renders tiny frames with llvmpipe and asserts on pixels. On failure the
 // actual image is written next to the test binary for a look.
 #include "core/error.hpp"
-#include "imageio/still_writer.hpp"
-#include "render/renderer.hpp"
+#include "gl/renderer.hpp"
+#include "imageio/image_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,8 +18,8 @@ constexpr int kW = 96, kH = 64;
 const Color kRed{0.85f, 0.1f, 0.1f};
 const Color kWhite{1, 1, 1};
 
-render::GlContext& context() {
-    static auto ctx = render::createOffscreenContext();
+gl::GlContext& context() {
+    static auto ctx = gl::createOffscreenContext();
     return *ctx;
 }
 
@@ -65,7 +65,7 @@ TEST(Renderer, ContextIsGl45Core) {
 }
 
 TEST(Renderer, EmptyFrameIsBackgroundEverywhere) {
-    render::Renderer r(context(), {kW, kH, 4});
+    gl::Renderer r(context(), {kW, kH, 4});
     DrawList frame;
     frame.background = {0.2f, 0.4f, 0.6f};
     ImageRGBA8 img = r.render(frame);
@@ -82,7 +82,7 @@ TEST(Renderer, EmptyFrameIsBackgroundEverywhere) {
 }
 
 TEST(Renderer, RedAxisArrowAppearsWhereItProjects) {
-    render::Renderer r(context(), {kW, kH, 4});
+    gl::Renderer r(context(), {kW, kH, 4});
     DrawList frame;
     frame.background = kWhite;
     frame.camera.eye = {5, 4, 3};
@@ -102,7 +102,7 @@ TEST(Renderer, RedAxisArrowAppearsWhereItProjects) {
 }
 
 TEST(Renderer, ObjectPlacedTopLeftAppearsTopLeft) {
-    render::Renderer r(context(), {kW, kH, 4});
+    gl::Renderer r(context(), {kW, kH, 4});
     DrawList frame;
     frame.background = kWhite;
     frame.camera = frontCamera();
@@ -131,7 +131,7 @@ TEST(Renderer, MsaaGivesIntermediateValuesOnEdges) {
     // MSAA only its rim holds values between the inside and the background.
     frame.primitives.push_back(DiskPrim{{0, 0, 0}, {0, -1, 0}, 0.8, {{0, 0, 0}, 1.0}, {}});
     auto countIntermediate = [&](int samples) {
-        render::Renderer r(context(), {kW, kH, samples});
+        gl::Renderer r(context(), {kW, kH, samples});
         ImageRGBA8 img = r.render(frame);
         const int inside = img.at(kW / 2, kH / 2).g;
         int n = 0;
@@ -143,7 +143,7 @@ TEST(Renderer, MsaaGivesIntermediateValuesOnEdges) {
         return n;
     };
     {
-        render::Renderer r(context(), {kW, kH, 4});
+        gl::Renderer r(context(), {kW, kH, 4});
         EXPECT_EQ(r.samples(), 4);
     }
     const int withMsaa = countIntermediate(4);
@@ -158,8 +158,8 @@ TEST(Renderer, FxaaSmoothsEdgesOfOneSampleAndNothingElse) {
     frame.camera = frontCamera();
     frame.primitives.push_back(DiskPrim{{0, 0, 0}, {0, -1, 0}, 0.8, {{0, 0, 0}, 1.0}, {}});
     render::RenderSettings fxaa{kW, kH, 1, render::AntiAliasing::Fxaa};
-    render::Renderer smoothed(context(), fxaa);
-    render::Renderer plain(context(), {kW, kH, 1});
+    gl::Renderer smoothed(context(), fxaa);
+    gl::Renderer plain(context(), {kW, kH, 1});
     const ImageRGBA8 a = smoothed.render(frame), b = plain.render(frame);
     EXPECT_EQ(smoothed.samples(), 1);
     int intermediateA = 0, intermediateB = 0, changed = 0;
@@ -178,7 +178,7 @@ TEST(Renderer, FxaaSmoothsEdgesOfOneSampleAndNothingElse) {
 }
 
 TEST(Renderer, DepthHidesFartherOpaqueObject) {
-    render::Renderer r(context(), {kW, kH, 4});
+    gl::Renderer r(context(), {kW, kH, 4});
     DrawList frame;
     frame.background = kWhite;
     frame.camera = frontCamera();
@@ -191,7 +191,7 @@ TEST(Renderer, DepthHidesFartherOpaqueObject) {
 }
 
 TEST(Renderer, TranslucentSurfaceBlendsOverOpaque) {
-    render::Renderer r(context(), {kW, kH, 4});
+    gl::Renderer r(context(), {kW, kH, 4});
     DrawList frame;
     frame.background = kWhite;
     frame.camera = frontCamera();
@@ -212,7 +212,7 @@ TEST(Renderer, TranslucentSurfaceBlendsOverOpaque) {
 }
 
 TEST(Renderer, SameFrameRendersIdentically) {
-    render::Renderer r(context(), {kW, kH, 4});
+    gl::Renderer r(context(), {kW, kH, 4});
     DrawList frame;
     frame.camera.eye = {5, 4, 3};
     frame.primitives.push_back(ConeSurfacePrim{{0, 0, 0}, glm::dvec3(1, 2, 2) / 3.0, {1, 0, 0}, 4.0, {kRed, 0.4}, {}});
@@ -268,7 +268,7 @@ TEST(Renderer, DrawingOnlyTheCoveredPartGivesTheWholePicture) {
         whole.cropToContent = false;
         render::RenderSettings cropped = whole;
         cropped.cropToContent = true;
-        render::Renderer full(context(), whole), part(context(), cropped);
+        gl::Renderer full(context(), whole), part(context(), cropped);
         for (const Case& c : cases) {
             const ImageRGBA8 a = full.render(c.frame), b = part.render(c.frame);
             const Rgba8 background = a.at(0, 0);
@@ -306,7 +306,7 @@ TEST(Renderer, DrawingOnlyTheCoveredPartGivesTheWholePicture) {
 // is finished, give each frame's picture.
 TEST(Renderer, DrawingTheNextFrameBeforeFinishingThisOneChangesNeither) {
     render::RenderSettings settings{kW, kH, 1, render::AntiAliasing::Fxaa};
-    render::Renderer r(context(), settings);
+    gl::Renderer r(context(), settings);
     DrawList a, b;
     a.background = kWhite;
     a.camera = frontCamera();
@@ -329,14 +329,14 @@ TEST(Renderer, DrawingTheNextFrameBeforeFinishingThisOneChangesNeither) {
 }
 
 TEST(Renderer, RejectsBadSize) {
-    EXPECT_THROW(render::Renderer(context(), {0, 10, 4}), cgem::InputError);
-    EXPECT_THROW(render::Renderer(context(), {10, -1, 4}), cgem::InputError);
+    EXPECT_THROW(gl::Renderer(context(), {0, 10, 4}), cgem::InputError);
+    EXPECT_THROW(gl::Renderer(context(), {10, -1, 4}), cgem::InputError);
 }
 
 TEST(Renderer, LabelIsDrawnBeyondTheArrowTipOverGeometry) {
     text::Typesetter typesetter(text::Typesetter::defaultFonts());
     const int w = 240, h = 160;
-    render::Renderer r(context(), {w, h, 4}, &typesetter);
+    gl::Renderer r(context(), {w, h, 4}, &typesetter);
     DrawList frame;
     frame.background = kWhite;
     frame.camera = frontCamera();
@@ -357,7 +357,7 @@ TEST(Renderer, LabelIsDrawnBeyondTheArrowTipOverGeometry) {
 }
 
 TEST(Renderer, LabelsWithoutTypesetterAreAnError) {
-    render::Renderer r(context(), {kW, kH, 4});
+    gl::Renderer r(context(), {kW, kH, 4});
     DrawList frame;
     frame.labels.push_back(LabelPrim{"x", {0, 0, 0}, {0, 0, 0}, {0, 0}, 20, {kRed, 1.0}});
     EXPECT_THROW(r.render(frame), cgem::RuntimeError);
@@ -373,7 +373,7 @@ TEST(Renderer, ProjectToScreenIsBehindCameraAware) {
 TEST(Renderer, ScreenTextAndRectsLandWhereTheyArePlaced) {
     text::Typesetter typesetter(text::Typesetter::defaultFonts());
     const int w = 160, h = 90;  // 1/8 of 1280x720: overlay units scale by 1/8
-    render::Renderer r(context(), {w, h, 4}, &typesetter);
+    gl::Renderer r(context(), {w, h, 4}, &typesetter);
     DrawList frame;
     frame.background = kWhite;
     // Red text at the top-left; a blue bar anchored from the bottom-right edge.
@@ -395,7 +395,7 @@ TEST(Renderer, ScreenTextAndRectsLandWhereTheyArePlaced) {
 }
 
 TEST(Renderer, PlaneAppearsWhereItProjectsAndAlikeFromEitherSide) {
-    render::Renderer r(context(), {kW, kH, 4});
+    gl::Renderer r(context(), {kW, kH, 4});
     DrawList frame;
     frame.background = kWhite;
     frame.camera = frontCamera();

@@ -1,6 +1,6 @@
 // A stop request is honoured within a frame: the renderer asks between its
 // steps (each shape, each overlay), so a signal never waits for a slow frame.
-#include "render/renderer.hpp"
+#include "gl/renderer.hpp"
 
 #include <csignal>
 
@@ -27,8 +27,8 @@ const text::Typesetter& typesetter() {
 }  // namespace
 
 TEST(Stop, TheRendererAsksBeforeEachShapeAndEachLabel) {
-    auto context = render::createOffscreenContext();
-    render::Renderer r(*context, {64, 48, 1}, &typesetter());
+    auto context = gl::createOffscreenContext();
+    gl::Renderer r(*context, {64, 48, 1}, &typesetter());
     int asked = 0;
     r.stopWhen(StopToken([&] {
         ++asked;

@@ -1,6 +1,6 @@
 // The handout's "top-down" view, end to end through scene evaluation: looking
 // straight down a, a is a red dot at the centre and v points right.
-#include "render/renderer.hpp"
+#include "gl/renderer.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/load_yaml.hpp"
 
@@ -22,8 +22,8 @@ objects:
 )";
     WarningLog log;
     const scene::Scene s = scene::loadSceneString(text, "top-down.yaml", log.sink());
-    auto context = render::createOffscreenContext();
-    render::Renderer r(*context, {64, 64, 4});
+    auto context = gl::createOffscreenContext();
+    gl::Renderer r(*context, {64, 64, 4});
     const ImageRGBA8 img = r.render(scene::evaluate(s, 0.0, log.sink()));
     const Rgba8 c = img.at(32, 32);
     EXPECT_TRUE(c.r > 100 && c.r > 2 * c.g && c.r > 2 * c.b) << int(c.r) << "," << int(c.g) << "," << int(c.b);

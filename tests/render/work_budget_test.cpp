@@ -3,8 +3,8 @@
 #include "render/work_budget.hpp"
 #include "core/error.hpp"
 #include "core/limits.hpp"
+#include "gl/renderer.hpp"
 #include "render/mesh_builder.hpp"
-#include "render/renderer.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/load_yaml.hpp"
 
@@ -176,8 +176,8 @@ TEST(WorkBudget, MaxTrianglesIsExactForEveryKindOfPrimitive) {
 // ---- the renderer holds every frame to the budget ---------------------------
 
 TEST(WorkBudget, RendererRefusesAnOverBudgetFrameBeforeDrawing) {
-    auto context = render::createOffscreenContext();
-    render::Renderer renderer(*context, {64, 36, 1}, &typesetter());
+    auto context = gl::createOffscreenContext();
+    gl::Renderer renderer(*context, {64, 36, 1}, &typesetter());
     DrawList frame;
     frame.primitives.push_back(ArcPrim{{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, 1e7, 0.01, {}, {}});
     frame.drawnBy.push_back({"scene.yaml:4:5", 1, 0, 0, 0});
@@ -187,7 +187,7 @@ TEST(WorkBudget, RendererRefusesAnOverBudgetFrameBeforeDrawing) {
     } catch (const InputError& e) {
         EXPECT_EQ(std::string(e.what()).rfind("scene.yaml:4:5: error: the arc's angle", 0), 0u) << e.what();
     }
-    EXPECT_THROW(render::Renderer(*context, {8000, 16384, 1}, nullptr), InputError);
+    EXPECT_THROW(gl::Renderer(*context, {8000, 16384, 1}, nullptr), InputError);
 }
 
 // ---- scenes/README.md states the limits the code has ------------------------

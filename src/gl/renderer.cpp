@@ -1,12 +1,12 @@
-#include "render/renderer.hpp"
+#include "gl/renderer.hpp"
 
 #include "core/error.hpp"
 #include "core/limits.hpp"
+#include "gl/gl.hpp"
+#include "gl/gl_program.hpp"
 #include "math/camera.hpp"
 #include "render/content_rect.hpp"
 #include "render/fxaa.hpp"
-#include "render/gl.hpp"
-#include "render/gl_program.hpp"
 #include "render/mesh_builder.hpp"
 #include "render/overlay.hpp"
 #include "render/work_budget.hpp"
@@ -20,7 +20,11 @@
 #include <variant>
 #include <vector>
 
-namespace cgem::render {
+namespace cgem::gl {
+
+// The render layer's CPU half (meshes, overlays, the work budget) is what
+// this GL half draws with.
+using namespace render;
 
 namespace {
 
@@ -498,4 +502,4 @@ void Renderer::stopWhen(StopToken stop) { impl_->stop = std::move(stop); }
 
 void Renderer::measureInto(StageTimes* times) { impl_->times = times; }
 
-}  // namespace cgem::render
+}  // namespace cgem::gl

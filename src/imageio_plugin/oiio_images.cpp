@@ -1,4 +1,4 @@
-#include "imageio/still_writer.hpp"
+#include "imageio_plugin/oiio_images.hpp"
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -9,7 +9,7 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
-namespace cgem::imageio {
+namespace cgem::imageio::oiio {
 
 namespace OIIO = OIIO_NAMESPACE;
 
@@ -72,4 +72,4 @@ ImageRGBA8 readImage(const std::string& path) {
     return image;
 }
 
-}  // namespace cgem::imageio
+}  // namespace cgem::imageio::oiio

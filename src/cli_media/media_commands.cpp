@@ -1,4 +1,4 @@
-#include "cli/media_commands.hpp"
+#include "cli_media/media_commands.hpp"
 
 #include "app/build_run.hpp"
 #include "app/frame_source.hpp"
@@ -10,8 +10,8 @@
 #include "core/limits.hpp"
 #include "encode/concat.hpp"
 #include "encode/frame_sink.hpp"
-#include "imagefiles/image_files.hpp"
-#include "render/renderer.hpp"
+#include "gl/renderer.hpp"
+#include "imageio/image_files.hpp"
 #include "render/work_budget.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/numbers.hpp"
@@ -254,20 +254,20 @@ int cmdStill(const std::vector<std::string>& inputs, std::optional<double> time,
         std::filesystem::create_directories(output, ec);
         if (ec) throw RuntimeError("still: cannot create " + output + ": " + ec.message());
     }
-    imagefiles::load();  // before the frames are drawn
+    imageio::load();  // before the frames are drawn
     SignalGuard signals;
-    auto context = render::createOffscreenContext();
+    auto context = gl::createOffscreenContext();
     for (const Still& still : stills) {
         const scene::Scene& sc = still.sc;
         const auto typesetter = app::typesetterFor(sc);
-        render::Renderer renderer(*context, still.rs, typesetter.get());
+        gl::Renderer renderer(*context, still.rs, typesetter.get());
         renderer.stopWhen(stopOnSignal());
         const DrawList frame =
             app::FrameSource(sc, sc.settings.width, sc.settings.height, typesetter.get(), warnings.sink())
                 .at(still.timeSec);
         const ImageRGBA8 image = app::atTime(still.timeSec, [&] { return renderer.render(frame); });
         stopOnSignal().throwIfAsked();  // asked to stop: write nothing more
-        imagefiles::writeStill(still.file, image);
+        imageio::writeStill(still.file, image);
         warnings.flush();
         err << "wrote " << still.file << " (" << sc.settings.width << "x" << sc.settings.height
             << ", t = " << still.timeSec << " s)\n";
@@ -288,21 +288,21 @@ CLI::Validator nonEmpty(const std::string& expected) {
 // One picture of a contact sheet: an image file as it is, or a scene's frame
 // (SCENE.yaml: its middle; SCENE.yaml@T or @end: that time) rendered at twice
 // the cell width, so the sheet's downscale keeps edges smooth.
-sheet::SheetItem sheetItem(const std::string& input, int cellWidth, std::unique_ptr<render::GlContext>& context,
+sheet::SheetItem sheetItem(const std::string& input, int cellWidth, std::unique_ptr<gl::GlContext>& context,
                            WarningPrinter& warnings) {
     const SceneAt s = splitSceneAt(input);
     const std::string ext = std::filesystem::path(s.path).extension().string();
     const std::string stem = std::filesystem::path(s.path).stem().string();
     // Scaled to its cell as it is read: a 16384x16384 picture is held at
     // full size only while it is scaled, not until the sheet is put together.
-    if (ext != ".yaml" && ext != ".yml") return {sheet::fitToCell(imagefiles::readImage(input), cellWidth), stem};
+    if (ext != ".yaml" && ext != ".yml") return {sheet::fitToCell(imageio::readImage(input), cellWidth), stem};
     scene::Scene sc = loadScene(s.path, warnings);
     const double t = timeOf(s, input, sc, sc.settings.durationSec / 2);
     const int w = std::min(sc.settings.width, 2 * cellWidth);
     const int h = std::max(1, static_cast<int>(std::lround(double(sc.settings.height) * w / sc.settings.width)));
-    if (!context) context = render::createOffscreenContext();
+    if (!context) context = gl::createOffscreenContext();
     const auto typesetter = app::typesetterFor(sc);
-    render::Renderer renderer(*context, app::renderSettingsFor(app::FrameOptions{}, w, h), typesetter.get());
+    gl::Renderer renderer(*context, app::renderSettingsFor(app::FrameOptions{}, w, h), typesetter.get());
     renderer.stopWhen(stopOnSignal());
     const DrawList frame = app::FrameSource(sc, w, h, typesetter.get(), warnings.sink()).at(t);
     return {app::atTime(t, [&] { return renderer.render(frame); }), stem + " (t = " + app::exact(t) + " s)"};
@@ -314,9 +314,9 @@ constexpr std::size_t kMaxSheetPictureBytes = std::size_t{4} * kMaxFrameSide * k
 int cmdSheet(const std::vector<std::string>& inputs, const std::string& output, const sheet::SheetLayout& layout,
              std::ostream& err) {
     WarningPrinter warnings(err);
-    imagefiles::load();  // before any picture is drawn
+    imageio::load();  // before any picture is drawn
     SignalGuard signals;
-    std::unique_ptr<render::GlContext> context;
+    std::unique_ptr<gl::GlContext> context;
     std::vector<sheet::SheetItem> items;
     std::size_t heldBytes = 0;
     for (const std::string& input : inputs) {
@@ -334,7 +334,7 @@ int cmdSheet(const std::vector<std::string>& inputs, const std::string& output, 
     const text::Typesetter typesetter(text::Typesetter::defaultFonts());
     const ImageRGBA8 sheetImage = sheet::composeSheet(items, layout, typesetter);
     stopOnSignal().throwIfAsked();
-    imagefiles::writeStill(output, sheetImage);
+    imageio::writeStill(output, sheetImage);
     warnings.flush();
     err << "wrote " << output << " (" << sheetImage.width() << "x" << sheetImage.height() << ", " << items.size()
         << " pictures)\n";

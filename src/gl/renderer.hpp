@@ -5,7 +5,7 @@
 #include "core/draw_list.hpp"
 #include "core/image.hpp"
 #include "core/stage_times.hpp"
-#include "render/gl_context.hpp"
+#include "gl/gl_context.hpp"
 #include "render/projection.hpp"  // clipFromWorld, projectToScreen: part of what callers see
 #include "render/render_settings.hpp"
 #include "text/typesetter.hpp"
@@ -14,7 +14,9 @@
 #include <memory>
 #include <stdexcept>
 
-namespace cgem::render {
+namespace cgem::gl {
+
+using render::RenderSettings;
 
 class Renderer {
 public:
@@ -64,4 +66,4 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace cgem::render
+}  // namespace cgem::gl

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-namespace cgem::render {
+namespace cgem::gl {
 
 class GlContext {
 public:
@@ -20,4 +20,4 @@ public:
 // larger than 1x1. Throws RuntimeError when no such context can be made.
 std::unique_ptr<GlContext> createOffscreenContext();
 
-}  // namespace cgem::render
+}  // namespace cgem::gl

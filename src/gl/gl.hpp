@@ -8,9 +8,9 @@
 
 #include <string>
 
-namespace cgem::render {
+namespace cgem::gl {
 
 // Throws RuntimeError naming `what` if glGetError reports anything.
 void checkGl(const char* what);
 
-}  // namespace cgem::render
+}  // namespace cgem::gl

@@ -4,7 +4,7 @@
 
 #include <string>
 
-namespace cgem::imageio {
+namespace cgem::imageio::oiio {
 
 // Writes the image (RGBA8, rows top to bottom) to path; the format follows the
 // extension (.png, .tif, .exr, .jpg ...). Atomic: the file appears under its
@@ -17,4 +17,4 @@ void writeStill(const std::string& path, const ImageRGBA8& image);
 // Refuses (InputError) an image larger than a frame may be.
 ImageRGBA8 readImage(const std::string& path);
 
-}  // namespace cgem::imageio
+}  // namespace cgem::imageio::oiio

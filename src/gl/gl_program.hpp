@@ -1,9 +1,9 @@
 #pragma once
 // Compiling and linking the renderer's GLSL programs, with the driver's log
 // in the error when they fail.
-#include "render/gl.hpp"
+#include "gl/gl.hpp"
 
-namespace cgem::render {
+namespace cgem::gl {
 
 // A program from a vertex and a fragment shader's source. Throws RuntimeError
 // with the compile or link log.
@@ -13,4 +13,4 @@ GLuint linkProgram(const char* vertexShader, const char* fragmentShader);
 // throws RuntimeError naming it.
 GLint uniformLocation(GLuint program, const char* name);
 
-}  // namespace cgem::render
+}  // namespace cgem::gl

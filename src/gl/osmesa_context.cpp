@@ -1,6 +1,6 @@
 // GlContext implemented with Mesa's OSMesa (software llvmpipe, no display).
-#include "render/gl.hpp"
-#include "render/gl_context.hpp"
+#include "gl/gl.hpp"
+#include "gl/gl_context.hpp"
 
 #include "core/error.hpp"
 
@@ -8,7 +8,7 @@
 
 #include <vector>
 
-namespace cgem::render {
+namespace cgem::gl {
 
 void checkGl(const char* what) {
     GLenum err = glGetError();
@@ -71,4 +71,4 @@ private:
 
 std::unique_ptr<GlContext> createOffscreenContext() { return std::make_unique<OsMesaContext>(); }
 
-}  // namespace cgem::render
+}  // namespace cgem::gl

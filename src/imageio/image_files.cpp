@@ -1,4 +1,4 @@
-#include "imagefiles/image_files.hpp"
+#include "imageio/image_files.hpp"
 
 #include "core/error.hpp"
 #include "core/helper_paths.hpp"
@@ -8,11 +8,9 @@
 
 #include <mutex>
 
-namespace cgem::imagefiles {
+namespace cgem::imageio {
 
 namespace {
-
-namespace plugin = imageio::plugin;
 
 struct Plugin {
     plugin::WriteStillFn writeStill = nullptr;
@@ -71,4 +69,4 @@ ImageRGBA8 readImage(const std::string& path) {
     return image;
 }
 
-}  // namespace cgem::imagefiles
+}  // namespace cgem::imageio

@@ -1,10 +1,10 @@
-#include "render/gl_program.hpp"
+#include "gl/gl_program.hpp"
 
 #include "core/error.hpp"
 
 #include <string>
 
-namespace cgem::render {
+namespace cgem::gl {
 
 namespace {
 
@@ -67,4 +67,4 @@ GLint uniformLocation(GLuint program, const char* name) {
     return loc;
 }
 
-}  // namespace cgem::render
+}  // namespace cgem::gl

@@ -1,6 +1,7 @@
 #include "render/label_placement.hpp"
 
 #include "render/end_on_marks.hpp"
+#include "render/frame_texts.hpp"
 #include "render/overlay.hpp"
 #include "render/projection.hpp"
 #include "render/render_settings.hpp"
@@ -208,9 +209,10 @@ bool isAutomatic(const LabelPrim& l) { return l.autoPlace && l.material.opacity 
 // What stays put: screen text, matrices, pinned labels, and the ⊙ and ⊗
 // marks (read as shapes, so no text covers them, their own arrow's label
 // included).
-std::vector<Box> fixedBoxes(const DrawList& frame, int width, int height, const text::Typesetter& typesetter) {
+std::vector<Box> fixedBoxes(const DrawList& frame, const FrameTexts& texts, int width, int height,
+                            const text::Typesetter& typesetter) {
     std::vector<Box> fixed;
-    for (const OverlayBox& b : overlayBoxes(frame, width, height, typesetter, OverlayLabels::PinnedOnly))
+    for (const OverlayBox& b : overlayBoxes(frame, texts, width, height, typesetter, OverlayLabels::PinnedOnly))
         fixed.push_back({b.x0, b.y0, b.x1, b.y1});
     for (const EndOnMark& m : endOnMarks(frame, width, height))
         if (m.opacity >= kMinObstacleOpacity)
@@ -221,9 +223,9 @@ std::vector<Box> fixedBoxes(const DrawList& frame, int width, int height, const 
 
 // The frame's automatic labels, each with its candidates, key and the
 // candidate it had (`chosen`), as a Placing.
-template <class BoxOf>
-std::vector<Placing> placingsOf(const DrawList& frame, int width, int height, const std::vector<ScreenStroke>& strokes,
-                                const std::map<std::string, int>& chosen, BoxOf&& boxOf) {
+std::vector<Placing> placingsOf(const DrawList& frame, const FrameTexts& texts, int width, int height,
+                                const std::vector<ScreenStroke>& strokes, const std::map<std::string, int>& chosen,
+                                const text::Typesetter& typesetter) {
     const double scale = height / 720.0;
     // Sides to slide along are looked for among this many strokes at most.
     const std::vector<ScreenStroke> noSides;
@@ -240,7 +242,10 @@ std::vector<Placing> placingsOf(const DrawList& frame, int width, int height, co
         if (!isAutomatic(label)) continue;
         const ScreenPoint anchor = projectToScreen(frame.camera, label.anchor, width, height);
         if (!anchor.visible) continue;
-        const auto [w, h] = boxOf(label);
+        // The ink box: the bitmap the overlay draws, without its halo margin.
+        const FrameText& text = texts.label(i);
+        const text::TextBitmap& set = text.bitmap(typesetter);
+        const double w = set.width - 2.0 * text.haloPx(), h = set.height - 2.0 * text.haloPx();
         const ScreenPoint away = projectToScreen(frame.camera, label.awayFrom, width, height);
         Placing p{i,
                   key,
@@ -392,17 +397,6 @@ private:
 LabelPlacer::LabelPlacer(int width, int height, const text::Typesetter& typesetter, PlacementSettings settings)
     : width_(width), height_(height), typesetter_(typesetter), settings_(settings) {}
 
-LabelPlacer::Extent LabelPlacer::boxOf(const LabelPrim& label) {
-    const double px = label.sizePx * height_ / 720.0;
-    std::string key = label.markup;
-    key += '\x1f';
-    key += std::to_string(px);
-    if (auto it = extents_.find(key); it != extents_.end()) return it->second;
-    if (extents_.size() > 4096) extents_.clear();  // live numbers make new texts every frame: stay bounded
-    const text::TextBitmap b = typesetter_.layout(text::parseMarkup(label.markup), px, 0);
-    return extents_[key] = Extent{double(b.width), double(b.height)};
-}
-
 void LabelPlacer::place(DrawList& frame, bool remember) {
     // A frame with more automatic labels than settings_.maxLabels keeps them
     // where the rule puts them: placement's work stays bounded, and is
@@ -416,19 +410,18 @@ void LabelPlacer::place(DrawList& frame, bool remember) {
     // A frame over the work budget (a label a million pixels tall) is not
     // laid out: typesetting it is what the budget forbids. The renderer
     // refuses the frame with the reason.
+    std::optional<FrameTexts> texts;
     try {
-        checkFrameBudget(frame, RenderSettings{width_, height_, 1}, &typesetter_);
+        texts.emplace(frame, height_);
+        checkFrameBudget(frame, RenderSettings{width_, height_, 1}, &typesetter_, &*texts);
     } catch (const InputError&) {
         return;
     }
 
     const std::vector<ScreenStroke> strokes = screenStrokes(frame, width_, height_, kMinObstacleOpacity, 1u << 20);
-    std::vector<Placing> placing = placingsOf(frame, width_, height_, strokes, chosen_, [this](const LabelPrim& l) {
-        const Extent e = boxOf(l);
-        return std::pair{e.width, e.height};
-    });
+    std::vector<Placing> placing = placingsOf(frame, *texts, width_, height_, strokes, chosen_, typesetter_);
     if (placing.empty()) return;
-    CandidateChooser(frame, placing, fixedBoxes(frame, width_, height_, typesetter_), strokes, width_, height_,
+    CandidateChooser(frame, placing, fixedBoxes(frame, *texts, width_, height_, typesetter_), strokes, width_, height_,
                      settings_)
         .chooseAll();
 

@@ -15,7 +15,6 @@
 
 #include <map>
 #include <string>
-#include <unordered_map>
 
 namespace cgem::render {
 
@@ -43,16 +42,10 @@ public:
     static constexpr int kCandidates = 49;
 
 private:
-    struct Extent {
-        double width, height;
-    };
-    Extent boxOf(const LabelPrim& label);
-
     int width_, height_;
     const text::Typesetter& typesetter_;
     PlacementSettings settings_;
     std::map<std::string, int> chosen_;  // label key -> candidate it had
-    std::unordered_map<std::string, Extent> extents_;  // typeset sizes, by markup and pixel size
 };
 
 }  // namespace cgem::render

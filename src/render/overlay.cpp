@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "render/end_on_marks.hpp"
+#include "render/frame_texts.hpp"
 #include "render/projection.hpp"
 
 #include <algorithm>
@@ -41,38 +42,33 @@ glm::dvec2 labelRuleCenter(const LabelPrim& label, const ScreenPoint& anchor, co
 
 namespace {
 
-// A label's bitmap and where its top-left corner goes; nothing when it is not drawn.
+// A text's bitmap (the frame's texts') and where its top-left corner goes;
+// nothing when it is not drawn.
 struct PlacedText {
-    text::TextBitmap bitmap;
+    const text::TextBitmap* bitmap = nullptr;
     int x = 0, y = 0, halo = 0;
 };
 
-std::optional<PlacedText> placeLabel(const LabelPrim& label, const DrawList& frame, int width, int height,
-                                     const text::Typesetter& typesetter) {
+std::optional<PlacedText> placeLabel(const LabelPrim& label, const FrameText& set, const DrawList& frame, int width,
+                                     int height, const text::Typesetter& typesetter) {
     if (label.material.opacity <= 0 || label.markup.empty()) return std::nullopt;
     const ScreenPoint anchor = projectToScreen(frame.camera, label.anchor, width, height);
     if (!anchor.visible) return std::nullopt;
     const double scale = height / 720.0;
     PlacedText out;
-    out.halo = labelHaloPx(height);
-    out.bitmap = typesetter.layout(text::parseMarkup(label.markup), label.sizePx * scale, out.halo);
+    out.halo = set.haloPx();
+    out.bitmap = &set.bitmap(typesetter);
+    const text::TextBitmap& b = *out.bitmap;
     glm::dvec2 center;
     if (label.placedPx) {
         center = anchor.px + *label.placedPx * scale;
     } else {
         const ScreenPoint away = projectToScreen(frame.camera, label.awayFrom, width, height);
-        center = labelRuleCenter(label, anchor, away, out.bitmap.width, out.bitmap.height, scale);
+        center = labelRuleCenter(label, anchor, away, b.width, b.height, scale);
     }
-    out.x = static_cast<int>(std::lround(center.x - out.bitmap.width / 2.0));
-    out.y = static_cast<int>(std::lround(center.y - out.bitmap.height / 2.0));
+    out.x = static_cast<int>(std::lround(center.x - b.width / 2.0));
+    out.y = static_cast<int>(std::lround(center.y - b.height / 2.0));
     return out;
-}
-
-void drawLabel(ImageRGBA8& image, const LabelPrim& label, const DrawList& frame, const text::Typesetter& typesetter) {
-    const auto placed = placeLabel(label, frame, image.width(), image.height(), typesetter);
-    if (!placed) return;
-    text::blendText(image, placed->bitmap, placed->x, placed->y, label.material.color, frame.background, placed->halo,
-                    label.material.opacity);
 }
 
 void drawRect(ImageRGBA8& image, const ScreenRect& r) {
@@ -89,13 +85,14 @@ void drawRect(ImageRGBA8& image, const ScreenRect& r) {
             image.set(x, y, blendOver(image.at(x, y), r.material.color, a));
 }
 
-std::optional<PlacedText> placeText(const ScreenText& t, int width, int height, const text::Typesetter& typesetter) {
+std::optional<PlacedText> placeText(const ScreenText& t, const FrameText& set, int width, int height,
+                                    const text::Typesetter& typesetter) {
     if (t.material.opacity <= 0 || t.markup.empty()) return std::nullopt;
     const double scale = height / 720.0;
     PlacedText out;
-    out.halo = textHaloPx(height);
-    out.bitmap = typesetter.layout(text::parseMarkup(t.markup), t.sizePx * scale, out.halo);
-    const text::TextBitmap& b = out.bitmap;
+    out.halo = set.haloPx();
+    out.bitmap = &set.bitmap(typesetter);
+    const text::TextBitmap& b = *out.bitmap;
     double x = placeOnAxis(t.positionPx.x, width, scale);
     double y = placeOnAxis(t.positionPx.y, height, scale);
     // Align by the ink box without the halo margin; vertical middle is the x-height's middle.
@@ -110,11 +107,9 @@ std::optional<PlacedText> placeText(const ScreenText& t, int width, int height, 
     return out;
 }
 
-void drawText(ImageRGBA8& image, const ScreenText& t, Color background, const text::Typesetter& typesetter) {
-    const auto placed = placeText(t, image.width(), image.height(), typesetter);
-    if (!placed) return;
-    text::blendText(image, placed->bitmap, placed->x, placed->y, t.material.color, background, placed->halo,
-                    t.material.opacity);
+void blendPlaced(ImageRGBA8& image, const std::optional<PlacedText>& placed, const Material& m, Color background) {
+    if (placed)
+        text::blendText(image, *placed->bitmap, placed->x, placed->y, m.color, background, placed->halo, m.opacity);
 }
 
 bool hasText(const DrawList& frame) { return !frame.labels.empty() || !frame.texts.empty() || !frame.matrices.empty(); }
@@ -203,26 +198,30 @@ void drawOverlays(ImageRGBA8& image, const DrawList& frame, const text::Typesett
         throw RuntimeError(
             "the frame has text (labels, screen text or matrices) but the renderer was given no "
             "typesetter");
-    auto stopIfAsked = [&] { stop.throwIfAsked(); };
     for (const EndOnMark& mark : endOnMarks(frame, image.width(), image.height()))
         drawEndOnMark(image, mark, frame.background);
-    for (const LabelPrim& label : frame.labels) {
-        stopIfAsked();
-        drawLabel(image, label, frame, *typesetter);
+    const FrameTexts texts(frame, image.height());
+    const int w = image.width(), h = image.height();
+    for (std::size_t i = 0; i < frame.labels.size(); ++i) {
+        stop.throwIfAsked();
+        const LabelPrim& label = frame.labels[i];
+        blendPlaced(image, placeLabel(label, texts.label(i), frame, w, h, *typesetter), label.material,
+                    frame.background);
     }
-    std::vector<MatrixLayout> matrices;
-    matrices.reserve(frame.matrices.size());
-    for (const ScreenMatrix& m : frame.matrices) matrices.push_back(layoutMatrix(m));
     for (const ScreenRect& r : frame.rects) drawRect(image, r);
-    for (const MatrixLayout& m : matrices)
-        for (const ScreenRect& r : m.brackets) drawRect(image, r);
-    for (const ScreenText& t : frame.texts) {
-        stopIfAsked();
-        drawText(image, t, frame.background, *typesetter);
+    for (std::size_t m = 0; m < texts.matrixCount(); ++m)
+        for (const ScreenRect& r : texts.matrix(m).brackets) drawRect(image, r);
+    for (std::size_t i = 0; i < frame.texts.size(); ++i) {
+        stop.throwIfAsked();
+        const ScreenText& t = frame.texts[i];
+        blendPlaced(image, placeText(t, texts.text(i), w, h, *typesetter), t.material, frame.background);
     }
-    for (const MatrixLayout& m : matrices) {
-        stopIfAsked();
-        for (const ScreenText& t : m.texts) drawText(image, t, frame.background, *typesetter);
+    for (std::size_t m = 0; m < texts.matrixCount(); ++m) {
+        stop.throwIfAsked();
+        const std::vector<ScreenText>& entries = texts.matrix(m).texts;
+        for (std::size_t k = 0; k < entries.size(); ++k)
+            blendPlaced(image, placeText(entries[k], texts.matrixText(m, k), w, h, *typesetter), entries[k].material,
+                        frame.background);
     }
 }
 
@@ -233,25 +232,25 @@ OverlayBox inkBox(OverlayBox::Of of, std::size_t index, const PlacedText& p) {
             index,
             double(p.x + p.halo),
             double(p.y + p.halo),
-            double(p.x + p.bitmap.width - p.halo),
-            double(p.y + p.bitmap.height - p.halo)};
+            double(p.x + p.bitmap->width - p.halo),
+            double(p.y + p.bitmap->height - p.halo)};
 }
 }  // namespace
 
-std::vector<OverlayBox> overlayBoxes(const DrawList& frame, int width, int height, const text::Typesetter& typesetter,
-                                     OverlayLabels labels) {
+std::vector<OverlayBox> overlayBoxes(const DrawList& frame, const FrameTexts& texts, int width, int height,
+                                     const text::Typesetter& typesetter, OverlayLabels labels) {
     std::vector<OverlayBox> out;
     for (std::size_t i = 0; i < frame.labels.size(); ++i)
         if (labels == OverlayLabels::All || !frame.labels[i].autoPlace)
-            if (auto p = placeLabel(frame.labels[i], frame, width, height, typesetter))
+            if (auto p = placeLabel(frame.labels[i], texts.label(i), frame, width, height, typesetter))
                 out.push_back(inkBox(OverlayBox::Of::Label, i, *p));
     for (std::size_t i = 0; i < frame.texts.size(); ++i)
-        if (auto p = placeText(frame.texts[i], width, height, typesetter))
+        if (auto p = placeText(frame.texts[i], texts.text(i), width, height, typesetter))
             out.push_back(inkBox(OverlayBox::Of::Text, i, *p));
+    const double scale = height / 720.0;
     for (std::size_t i = 0; i < frame.matrices.size(); ++i) {
         if (frame.matrices[i].material.opacity <= 0) continue;
-        const MatrixLayout layout = layoutMatrix(frame.matrices[i]);
-        const double scale = height / 720.0;
+        const MatrixLayout& layout = texts.matrix(i);
         OverlayBox box{OverlayBox::Of::Matrix, i, 1e300, 1e300, -1e300, -1e300};
         auto grow = [&](double x0, double y0, double x1, double y1) {
             box.x0 = std::min(box.x0, x0), box.y0 = std::min(box.y0, y0);
@@ -261,14 +260,19 @@ std::vector<OverlayBox> overlayBoxes(const DrawList& frame, int width, int heigh
             const double x = placeOnAxis(r.topLeftPx.x, width, scale), y = placeOnAxis(r.topLeftPx.y, height, scale);
             grow(x, y, x + r.sizePx.x * scale, y + r.sizePx.y * scale);
         }
-        for (const ScreenText& t : layout.texts)
-            if (auto p = placeText(t, width, height, typesetter)) {
+        for (std::size_t k = 0; k < layout.texts.size(); ++k)
+            if (auto p = placeText(layout.texts[k], texts.matrixText(i, k), width, height, typesetter)) {
                 const OverlayBox b = inkBox(OverlayBox::Of::Matrix, i, *p);
                 grow(b.x0, b.y0, b.x1, b.y1);
             }
         out.push_back(box);
     }
     return out;
+}
+
+std::vector<OverlayBox> overlayBoxes(const DrawList& frame, int width, int height, const text::Typesetter& typesetter,
+                                     OverlayLabels labels) {
+    return overlayBoxes(frame, FrameTexts(frame, height), width, height, typesetter, labels);
 }
 
 std::string drawnBy(const DrawList& frame, const OverlayBox& box) {

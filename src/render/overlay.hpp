@@ -14,6 +14,8 @@
 
 namespace cgem::render {
 
+class FrameTexts;
+
 // What a ScreenMatrix becomes: plain rects and texts, no pixels, so tests and
 // layout checks can read where each part lands.
 struct MatrixLayout {
@@ -46,6 +48,9 @@ struct OverlayBox {
 enum class OverlayLabels { All, PinnedOnly };
 std::vector<OverlayBox> overlayBoxes(const DrawList& frame, int width, int height, const text::Typesetter& typesetter,
                                      OverlayLabels labels = OverlayLabels::All);
+// The same from the frame's texts laid out already (render/frame_texts.hpp).
+std::vector<OverlayBox> overlayBoxes(const DrawList& frame, const FrameTexts& texts, int width, int height,
+                                     const text::Typesetter& typesetter, OverlayLabels labels = OverlayLabels::All);
 
 // The object that drew a box, "file:line:column", or "" when the frame does not say.
 std::string drawnBy(const DrawList& frame, const OverlayBox& box);

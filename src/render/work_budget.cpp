@@ -1,10 +1,10 @@
 #include "render/work_budget.hpp"
 
 #include "core/error.hpp"
+#include "render/frame_texts.hpp"
 #include "render/mesh_builder.hpp"
 #include "render/overlay.hpp"
 #include "render/render_settings.hpp"
-#include "text/markup.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -84,53 +84,42 @@ double checkTriangles(const DrawList& frame) {
     return total;
 }
 
-// Every text item of the frame as the overlay will set it: its markup, its
-// size in this frame's pixels, its halo and who drew it.
+// Every text of the frame as the overlay will set it, with who drew it.
 struct TextItem {
-    const std::string* markup;
-    double sizePx;
-    int haloPx;
+    const FrameText* text;
     DrawnItem item;
     std::size_t index;
 };
 
-std::vector<TextItem> textItems(const DrawList& frame, int height) {
-    const double scale = height / 720.0;
+std::vector<TextItem> textItems(const DrawList& frame, const FrameTexts& texts) {
     std::vector<TextItem> out;
-    for (std::size_t i = 0; i < frame.labels.size(); ++i)
-        out.push_back(
-            {&frame.labels[i].markup, frame.labels[i].sizePx * scale, labelHaloPx(height), DrawnItem::Label, i});
-    for (std::size_t i = 0; i < frame.texts.size(); ++i)
-        out.push_back({&frame.texts[i].markup, frame.texts[i].sizePx * scale, textHaloPx(height), DrawnItem::Text, i});
+    for (std::size_t i = 0; i < frame.labels.size(); ++i) out.push_back({&texts.label(i), DrawnItem::Label, i});
+    for (std::size_t i = 0; i < frame.texts.size(); ++i) out.push_back({&texts.text(i), DrawnItem::Text, i});
+    // A matrix is set as its entries and its label.
+    for (std::size_t m = 0; m < texts.matrixCount(); ++m)
+        for (std::size_t k = 0; k < texts.matrix(m).texts.size(); ++k)
+            out.push_back({&texts.matrixText(m, k), DrawnItem::Matrix, m});
     return out;
 }
 
-void checkText(const DrawList& frame, int width, int height, const text::Typesetter* typesetter) {
-    std::vector<TextItem> items = textItems(frame, height);
-    // A matrix is set as its entries and its label.
-    std::vector<MatrixLayout> layouts;
-    layouts.reserve(frame.matrices.size());
-    for (std::size_t i = 0; i < frame.matrices.size(); ++i) {
-        layouts.push_back(layoutMatrix(frame.matrices[i]));
-        for (const ScreenText& t : layouts.back().texts)
-            items.push_back({&t.markup, t.sizePx * height / 720.0, textHaloPx(height), DrawnItem::Matrix, i});
-    }
-    if (items.empty()) return;
-    if (!typesetter) return;  // the renderer reports a frame with text and no fonts
+void checkText(const DrawList& frame, const FrameTexts& texts, int width, int height,
+               const text::Typesetter& typesetter) {
+    const std::vector<TextItem> items = textItems(frame, texts);
     double pixels = 0, haloWork = 0;
-    for (const TextItem& t : items) {
-        if (t.markup->empty()) continue;
-        const text::Typesetter::Extent e = typesetter->bound(text::parseMarkup(*t.markup), t.sizePx, t.haloPx);
+    for (const TextItem& item : items) {
+        const FrameText& t = *item.text;
+        if (t.markup().empty()) continue;
+        const text::Typesetter::Extent e = typesetter.bound(t.runs(), t.sizePx(), t.haloPx());
         const double area = e.width * e.height;
         pixels += area;
         // The halo is worked out for the part inside the frame only.
         const double visibleW = std::min(e.width, double(width)), visibleH = std::min(e.height, double(height));
-        haloWork += (visibleW + 2.0 * t.haloPx) * visibleH * (2.0 * t.haloPx + 1);
+        haloWork += (visibleW + 2.0 * t.haloPx()) * visibleH * (2.0 * t.haloPx() + 1);
         auto fail = [&](const std::string& why) {
-            over(frame.whereDrawn(t.item, t.index), "the text at `size` " + num(t.sizePx * 720.0 / height) + " (" +
-                                                        num(t.sizePx) + " px in a frame " + std::to_string(height) +
-                                                        " rows tall) is up to " + count(e.width) + " x " +
-                                                        count(e.height) + " px; " + why);
+            over(frame.whereDrawn(item.item, item.index), "the text at `size` " + num(t.sizePx() * 720.0 / height) +
+                                                              " (" + num(t.sizePx()) + " px in a frame " +
+                                                              std::to_string(height) + " rows tall) is up to " +
+                                                              count(e.width) + " x " + count(e.height) + " px; " + why);
         };
         if (pixels > WorkLimits::kTextPixelsPerFrame)
             fail("the frame's texts come to " + count(pixels) + " px, the limit is " +
@@ -167,11 +156,18 @@ void checkTotalWork(int width, int height, long long frames) {
     }
 }
 
-std::size_t checkFrameBudget(const DrawList& frame, const RenderSettings& settings,
-                             const text::Typesetter* typesetter) {
+std::size_t checkFrameBudget(const DrawList& frame, const RenderSettings& settings, const text::Typesetter* typesetter,
+                             const FrameTexts* texts) {
     checkPieces(frame);
     const double triangles = checkTriangles(frame);
-    checkText(frame, settings.width, settings.height, typesetter);
+    // The renderer reports a frame with text and no fonts. The texts' markup
+    // is parsed after the shapes are checked (what a frame over both limits
+    // is refused for stays the same).
+    if (!typesetter) return static_cast<std::size_t>(triangles);
+    if (texts)
+        checkText(frame, *texts, settings.width, settings.height, *typesetter);
+    else
+        checkText(frame, FrameTexts(frame, settings.height), settings.width, settings.height, *typesetter);
     return static_cast<std::size_t>(triangles);
 }
 

@@ -12,6 +12,7 @@
 namespace cgem::render {
 
 struct RenderSettings;
+class FrameTexts;
 
 struct WorkLimits {
     static constexpr double kSegmentsPerSweep = 16384;  // one arc or cone: 91 turns
@@ -38,6 +39,9 @@ void checkBufferBudget(const RenderSettings& settings);
 // and the limit when the frame asks for more than a limit. The typesetter may
 // be null for a frame without text. Returns the bound on the frame's
 // triangles it checked (MeshBuilder::maxTriangles summed), to size buffers by.
-std::size_t checkFrameBudget(const DrawList& frame, const RenderSettings& settings, const text::Typesetter* typesetter);
+// The frame's texts, when the caller has them laid out already, are used
+// rather than parsed again.
+std::size_t checkFrameBudget(const DrawList& frame, const RenderSettings& settings, const text::Typesetter* typesetter,
+                             const FrameTexts* texts = nullptr);
 
 }  // namespace cgem::render

@@ -175,6 +175,11 @@ if(CGEM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # tests/support/: the helpers the tests of every layer share (a scratch
+  # folder, whole-file reads and writes), linked by each test binary.
+  add_library(cgem_test_support STATIC tests/support/temp_dir.cpp tests/support/files.cpp)
+  target_include_directories(cgem_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  cgem_warnings(cgem_test_support)
   # One test binary per layer. Labels: "unit" (in process, the quick lane:
   # scripts/test-quick.sh), "cli" (the command line, each test running cgem),
   # "slow" (whole-lesson scripts), "system" (daemons started as root:
@@ -186,7 +191,7 @@ if(CGEM_BUILD_TESTS)
       return()
     endif()
     add_executable(test_${name} ${sources})
-    target_link_libraries(test_${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+    target_link_libraries(test_${name} PRIVATE ${ARGN} cgem_test_support GTest::gtest GTest::gtest_main)
     target_compile_definitions(test_${name} PRIVATE
       CGEM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
       CGEM_BINARY="$<TARGET_FILE:cgem>")

@@ -3,12 +3,12 @@
 // rename.
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "support/files.hpp"
+#include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cerrno>
-#include <fstream>
-#include <iterator>
 #include <set>
 #include <string>
 #include <sys/stat.h>
@@ -20,37 +20,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Scratch {
-    fs::path path;
-    Scratch() {
-        std::string pattern = (fs::temp_directory_path() / "cgem-atomic-XXXXXX").string();
-        path = ::mkdtemp(pattern.data());
-    }
-    ~Scratch() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    fs::path operator/(const std::string& name) const { return path / name; }
-    std::vector<std::string> entries() const {
-        std::set<std::string> names;
-        for (const auto& e : fs::directory_iterator(path)) names.insert(e.path().filename().string());
-        return {names.begin(), names.end()};
-    }
-};
-
-std::string readText(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void writeText(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+using test::readText;
+using test::TempDir;
+using test::writeText;
 
 void writeAll(int fd, const std::string& text) {
     ASSERT_EQ(::write(fd, text.data(), text.size()), static_cast<ssize_t>(text.size()));
 }
 
 TEST(AtomicFile, TemporaryNamesCannotBeGuessed) {
-    Scratch dir;
+    TempDir dir;
     std::set<std::string> names;
     for (int i = 0; i < 50; ++i) {
         AtomicOutputPath out(dir / "video.mp4");
@@ -70,7 +49,7 @@ TEST(AtomicFile, TemporaryNamesCannotBeGuessed) {
 // of this process (not a link, not a file someone else made), and the
 // descriptor is that file.
 TEST(AtomicFile, TheTemporaryIsMadeNewAndHeldOpen) {
-    Scratch dir;
+    TempDir dir;
     AtomicOutputPath out(dir / "a.png");
     struct stat named {
     }, held{};
@@ -89,7 +68,7 @@ TEST(AtomicFile, TheTemporaryIsMadeNewAndHeldOpen) {
 // process made, the victim is never touched, and the commit refuses to move
 // the link into the final name.
 TEST(AtomicFile, ALinkSwappedInForTheTemporaryIsNeitherWrittenNorCommitted) {
-    Scratch dir;
+    TempDir dir;
     writeText(dir / "victim", "precious");
     writeText(dir / "out.bin", "the user's old file");
     AtomicOutputPath out(dir / "out.bin");
@@ -118,7 +97,7 @@ class PlantedUnderTheName : public ::testing::TestWithParam<bool> {};
 
 TEST_P(PlantedUnderTheName, IsSkippedAndNeverWritten) {
     const bool hardLink = GetParam();
-    Scratch dir;
+    TempDir dir;
     writeText(dir / "victim", "precious");
     const fs::path planted = dir / temporaryName("out", ".tmp-planted", ".bin");
     if (hardLink)
@@ -148,7 +127,7 @@ INSTANTIATE_TEST_SUITE_P(AtomicFile, PlantedUnderTheName, ::testing::Values(fals
 // Names that are taken every time end in an error that names the file,
 // never in writing through one of them.
 TEST(AtomicFile, ADirectoryWhoseNamesAreAllTakenIsAnError) {
-    Scratch dir;
+    TempDir dir;
     writeText(dir / "victim", "precious");
     fs::create_hard_link(dir / "victim", dir / temporaryName("out", ".tmp-same", ".bin"));
     try {
@@ -166,7 +145,7 @@ TEST(AtomicFile, ADirectoryWhoseNamesAreAllTakenIsAnError) {
 // writeFileAtomically syncs the file before the rename, with the whole text
 // in it; a failing sync stops the rename and leaves no temporary.
 TEST(AtomicFile, TheFileIsSyncedCompleteBeforeTheRename) {
-    Scratch dir;
+    TempDir dir;
     const fs::path path = dir / "manifest.json";
     int syncs = 0;
     writeFileAtomically(path, reinterpret_cast<const unsigned char*>("{\"a\": 1}"), 8, "manifest", [&](int fd) {
@@ -198,7 +177,7 @@ TEST(AtomicFile, TheFileIsSyncedCompleteBeforeTheRename) {
 // A file system that cannot sync (EINVAL: some FUSE and special file
 // systems) is not an error.
 TEST(AtomicFile, ASyncThatIsNotSupportedIsNoError) {
-    Scratch dir;
+    TempDir dir;
     writeFileAtomically(dir / "a.txt", reinterpret_cast<const unsigned char*>("x"), 1, "file", [](int) {
         errno = EINVAL;
         return -1;
@@ -207,7 +186,7 @@ TEST(AtomicFile, ASyncThatIsNotSupportedIsNoError) {
 }
 
 TEST(AtomicFile, AnAbandonedTemporaryGoesAndAMissingDirectoryIsAnInputError) {
-    Scratch dir;
+    TempDir dir;
     {
         AtomicOutputPath out(dir / "x.mp4");
         writeAll(out.fd(), "half");
@@ -220,7 +199,7 @@ TEST(AtomicFile, AnAbandonedTemporaryGoesAndAMissingDirectoryIsAnInputError) {
 
 // An abandoned temporary whose name now holds someone else's file leaves that file.
 TEST(AtomicFile, AbandoningRemovesOnlyTheFileItMade) {
-    Scratch dir;
+    TempDir dir;
     fs::path temp;
     {
         AtomicOutputPath out(dir / "x.mp4");
@@ -255,7 +234,7 @@ TEST(AtomicFile, TemporaryNamesAreRecognised) {
 // goes with the writer, however it died (here, _exit: no destructor runs,
 // as under SIGKILL).
 TEST(AtomicFile, ATemporaryIsAbandonedOnlyOnceItsWriterIsGone) {
-    Scratch dir;
+    TempDir dir;
     {
         AtomicOutputPath live(dir / "live.mp4");
         EXPECT_FALSE(isAbandonedTemporary(live.tempPath(), 0)) << "its writer holds it";

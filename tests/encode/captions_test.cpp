@@ -2,6 +2,7 @@
 // (WebVTT) carry, read back with libavformat and FFmpeg's subtitle decoders.
 #include "encode/frame_sink.hpp"
 #include "encode/webvtt.hpp"
+#include "support/temp_dir.hpp"
 #include "video_test_support.hpp"
 
 extern "C" {
@@ -14,7 +15,7 @@ extern "C" {
 namespace cgem::encode {
 namespace {
 
-using test::TempDir;
+using cgem::test::TempDir;
 
 TEST(WebVtt, CuesTimesAndEscapes) {
     const Captions c = {{0, 1.5, "a < b & c > d"}, {3661.5, 3662.0004, "two\n\nlines\n"}};

@@ -3,6 +3,8 @@
 #include "core/error.hpp"
 #include "encode/frame_sink.hpp"
 #include "encode/video_formats.hpp"
+#include "support/files.hpp"
+#include "support/temp_dir.hpp"
 #include "video_test_support.hpp"
 
 extern "C" {
@@ -24,10 +26,10 @@ namespace cgem::encode {
 namespace {
 
 namespace fs = std::filesystem;
+using cgem::test::TempDir;
 using test::encodeTo;
 using test::inputErrorOf;
 using test::makeFrames;
-using test::TempDir;
 
 constexpr int kFrames = 10;
 constexpr int kFps = 24;
@@ -91,12 +93,12 @@ class EachFormat : public ::testing::TestWithParam<Format> {};
 void expectSameBytes(const TempDir& dir, const std::string& a, const std::string& b, const std::string& ext,
                      int frames) {
     if (ext != "/") {
-        EXPECT_EQ(test::readBytes(dir / (a + ext)), test::readBytes(dir / (b + ext)));
+        EXPECT_EQ(cgem::test::readBytes(dir / (a + ext)), cgem::test::readBytes(dir / (b + ext)));
         return;
     }
     for (int i = 0; i < frames; ++i) {
         const std::string name = "frame_0000" + std::to_string(i) + ".png";
-        EXPECT_EQ(test::readBytes(dir / a / name), test::readBytes(dir / b / name)) << name;
+        EXPECT_EQ(cgem::test::readBytes(dir / a / name), cgem::test::readBytes(dir / b / name)) << name;
     }
 }
 
@@ -184,7 +186,7 @@ TEST(Formats, AnH264RepeatReusesTheConvertedPicture) {
         sink->write(frames[1]);
         sink->finish();
     }
-    EXPECT_EQ(test::readBytes(dir / "a.mp4"), test::readBytes(dir / "b.mp4"));
+    EXPECT_EQ(cgem::test::readBytes(dir / "a.mp4"), cgem::test::readBytes(dir / "b.mp4"));
 }
 
 TEST(Formats, OneRenderFeedsEveryFormat) {
@@ -297,7 +299,7 @@ TEST(Formats, PngSequenceNamesFramesFromZero) {
     std::sort(names.begin(), names.end());
     EXPECT_EQ(names, (std::vector<std::string>{"frame_00000.png", "frame_00001.png", "frame_00002.png"}));
     EXPECT_TRUE(fs::exists(dir / "dflt" / "frame_00000.png"));
-    const auto head = test::readBytes(dir / "seq" / "frame_00000.png");
+    const auto head = cgem::test::readBytes(dir / "seq" / "frame_00000.png");
     ASSERT_GE(head.size(), 8u);
     EXPECT_EQ(std::string(head.begin() + 1, head.begin() + 4), "PNG");
 }
@@ -323,14 +325,14 @@ TEST(Formats, PngSequenceReplacesAPreviousSequenceWhole) {
 TEST(Formats, PngSequenceRefusesADirectoryWithOtherFiles) {
     TempDir dir;
     fs::create_directory(dir / "mine");
-    test::writeText(dir / "mine" / "notes.txt", "keep me");
-    test::writeText(dir / "mine" / "frame_00000.png", "old");
+    cgem::test::writeText(dir / "mine" / "notes.txt", "keep me");
+    cgem::test::writeText(dir / "mine" / "frame_00000.png", "old");
     const std::string msg = inputErrorOf([&] { openVideoOutput((dir / "mine/").string(), settings(32, 24)); });
     EXPECT_NE(msg.find("notes.txt"), std::string::npos) << msg;
     EXPECT_EQ(namesIn(dir / "mine"), (std::vector<std::string>{"frame_00000.png", "notes.txt"}));
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"mine"});
 
-    test::writeText(dir / "file", "a file");
+    cgem::test::writeText(dir / "file", "a file");
     EXPECT_NE(
         inputErrorOf([&] { openVideoOutput((dir / "file/").string(), settings(32, 24)); }).find("not a directory"),
         std::string::npos);
@@ -342,13 +344,13 @@ TEST(Formats, PngSequenceRefusesADirectoryWithOtherFiles) {
 TEST(Formats, AbandonedOutputsLeaveNothingBehind) {
     TempDir dir;
     fs::create_directory(dir / "old");
-    test::writeText(dir / "old" / "frame_00000.png", "previous");
+    cgem::test::writeText(dir / "old" / "frame_00000.png", "previous");
     for (const char* name : {"new/", "old/", "new.gif", "new.avi", "new.webm"}) {
         auto sink = openVideoOutput((dir / name).string(), settings(64, 64));
         for (const auto& f : makeFrames(64, 64, 2)) sink->write(f);
     }
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"old"});
-    EXPECT_EQ(test::readText(dir / "old" / "frame_00000.png"), "previous");
+    EXPECT_EQ(cgem::test::readText(dir / "old" / "frame_00000.png"), "previous");
 }
 
 TEST(Formats, PercentInADirectoryNameIsNotAPattern) {

@@ -5,6 +5,8 @@
 #include "encode/ffmpeg_video_sink.hpp"
 #include "encode/frame_sink.hpp"
 #include "encode/video_formats.hpp"
+#include "support/files.hpp"
+#include "support/temp_dir.hpp"
 #include "video_test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -12,7 +14,6 @@
 #include <cmath>
 #include <cstdio>
 #include <fcntl.h>
-#include <fstream>
 #include <iterator>
 #include <string>
 #include <unistd.h>
@@ -22,7 +23,7 @@ namespace cgem::encode {
 namespace {
 
 namespace fs = std::filesystem;
-using test::TempDir;
+using cgem::test::TempDir;
 
 constexpr int kW = 64;
 constexpr int kH = 48;
@@ -77,7 +78,7 @@ TEST(VideoOutput, Mp4RoundTrip) {
 TEST(VideoOutput, Mp4IsFastStart) {
     TempDir dir;
     encodeTo((dir / "out.mp4").string(), settings(), makeFrames(kW, kH, 3));
-    const auto bytes = test::readBytes(dir / "out.mp4");
+    const auto bytes = cgem::test::readBytes(dir / "out.mp4");
     const std::string s(bytes.begin(), bytes.end());
     const auto moov = s.find("moov");
     const auto mdat = s.find("mdat");
@@ -107,7 +108,7 @@ TEST(VideoOutput, Y4mRoundTrip) {
     encodeTo((dir / "out.y4m").string(), settings(), frames);
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.y4m"});
 
-    const std::string head = test::readText(dir / "out.y4m").substr(0, 80);
+    const std::string head = cgem::test::readText(dir / "out.y4m").substr(0, 80);
     EXPECT_EQ(head.rfind("YUV4MPEG2 W64 H48 F24:1 ", 0), 0u) << head;
     EXPECT_NE(head.find("C420mpeg2"), std::string::npos) << head;
     EXPECT_NE(head.find("XCOLORRANGE=LIMITED"), std::string::npos) << head;
@@ -130,7 +131,7 @@ TEST(VideoOutput, Y4mRoundTrip) {
     // (Mean 0.6 also catches a chroma siting mismatch, which gives ~0.66 here.)
     // Exactly header + N * ("FRAME\n" + Y + U + V): nothing but the frames.
     const auto size = fs::file_size(dir / "out.y4m");
-    const auto header = test::readText(dir / "out.y4m").find('\n') + 1;
+    const auto header = cgem::test::readText(dir / "out.y4m").find('\n') + 1;
     EXPECT_EQ(size, header + kFrames * (6 + kW * kH * 3 / 2));
 }
 
@@ -214,7 +215,7 @@ TEST(VideoOutput, Mp4IsByteIdenticalWhenReencoded) {
     const auto frames = makeFrames(128, 96, kFrames);
     encodeTo((dir / "a.mp4").string(), settings(128, 96), frames);
     encodeTo((dir / "b.mp4").string(), settings(128, 96), frames);
-    EXPECT_EQ(test::readBytes(dir / "a.mp4"), test::readBytes(dir / "b.mp4"));
+    EXPECT_EQ(cgem::test::readBytes(dir / "a.mp4"), cgem::test::readBytes(dir / "b.mp4"));
 }
 
 TEST(VideoOutput, Y4mIsByteIdenticalWhenReencoded) {
@@ -222,7 +223,7 @@ TEST(VideoOutput, Y4mIsByteIdenticalWhenReencoded) {
     const auto frames = makeFrames(kW, kH, 4);
     encodeTo((dir / "a.y4m").string(), settings(), frames);
     encodeTo((dir / "b.y4m").string(), settings(), frames);
-    EXPECT_EQ(test::readBytes(dir / "a.y4m"), test::readBytes(dir / "b.y4m"));
+    EXPECT_EQ(cgem::test::readBytes(dir / "a.y4m"), cgem::test::readBytes(dir / "b.y4m"));
 }
 
 // ---------------------------------------------------------------- settings
@@ -381,22 +382,22 @@ TEST(VideoOutput, AbandonedSinkLeavesNothingBehind) {
 
 TEST(VideoOutput, AbandonedSinkLeavesAnExistingFileUntouched) {
     TempDir dir;
-    test::writeText(dir / "keep.mp4", "the user's old video");
+    cgem::test::writeText(dir / "keep.mp4", "the user's old video");
     {
         auto sink = openVideoOutput((dir / "keep.mp4").string(), settings());
         for (const auto& f : makeFrames(kW, kH, 3)) sink->write(f);
     }
-    EXPECT_EQ(test::readText(dir / "keep.mp4"), "the user's old video");
+    EXPECT_EQ(cgem::test::readText(dir / "keep.mp4"), "the user's old video");
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"keep.mp4"});
 }
 
 TEST(VideoOutput, FinishReplacesAnExistingFileAndLeavesNoTempFiles) {
     TempDir dir;
-    test::writeText(dir / "out.mp4", "old");
+    cgem::test::writeText(dir / "out.mp4", "old");
     auto sink = openVideoOutput((dir / "out.mp4").string(), settings());
     for (const auto& f : makeFrames(kW, kH, 3)) sink->write(f);
     // While encoding, only a hidden temp file exists besides the old one.
-    EXPECT_EQ(test::readText(dir / "out.mp4"), "old");
+    EXPECT_EQ(cgem::test::readText(dir / "out.mp4"), "old");
     EXPECT_EQ(dir.entries().size(), 2u);
     sink->finish();
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.mp4"});
@@ -411,7 +412,7 @@ TEST(VideoOutput, AFailingCloseLeavesTheFinalPathUntouched) {
     for (const char* name : {"keep.mp4", "keep.y4m", "keep.avi", "keep.webm", "keep.gif"}) {
         SCOPED_TRACE(name);
         TempDir dir;
-        test::writeText(dir / name, "the user's old video");
+        cgem::test::writeText(dir / name, "the user's old video");
         VideoSettings s = settings();
         s.closeOutput = [](AVFormatContext* format) {
             closeOutputIo(format);  // the bytes are written; the close reports an error
@@ -426,7 +427,7 @@ TEST(VideoOutput, AFailingCloseLeavesTheFinalPathUntouched) {
             EXPECT_NE(std::string(e.what()).find("closing the output"), std::string::npos) << e.what();
         }
         sink.reset();
-        EXPECT_EQ(test::readText(dir / name), "the user's old video");
+        EXPECT_EQ(cgem::test::readText(dir / name), "the user's old video");
         EXPECT_EQ(dir.entries(), std::vector<std::string>{name});
     }
 }
@@ -543,7 +544,7 @@ TEST(VideoOutput, ALinkSwappedInForTheTemporaryReceivesNothing) {
     for (const char* name : {"out.mp4", "out.webm", "out.avi", "out.gif", "out.y4m"}) {
         SCOPED_TRACE(name);
         TempDir dir;
-        test::writeText(dir / "victim", "precious");
+        cgem::test::writeText(dir / "victim", "precious");
         auto sink = openVideoOutput((dir / name).string(), settings());
         const fs::path temp = temporaryBeside(dir, name);
         // Open once, by cgem: FFmpeg opened nothing by the name (had it, a
@@ -558,7 +559,7 @@ TEST(VideoOutput, ALinkSwappedInForTheTemporaryReceivesNothing) {
         } catch (const RuntimeError& e) {
             EXPECT_NE(std::string(e.what()).find("was replaced by another file"), std::string::npos) << e.what();
         }
-        EXPECT_EQ(test::readText(dir / "victim"), "precious");
+        EXPECT_EQ(cgem::test::readText(dir / "victim"), "precious");
         EXPECT_FALSE(fs::exists(fs::symlink_status(dir / name)));
     }
 }
@@ -634,7 +635,7 @@ TEST(VideoOutput, TheFileIsSyncedBeforeItIsMovedIntoPlace) {
     for (const char* name : {"keep.mp4", "keep.webm", "keep.gif"}) {
         SCOPED_TRACE(name);
         TempDir dir;
-        test::writeText(dir / name, "the user's old video");
+        cgem::test::writeText(dir / name, "the user's old video");
         VideoSettings s = settings();
         int syncs = 0;
         s.syncOutput = [&](int) {
@@ -647,7 +648,7 @@ TEST(VideoOutput, TheFileIsSyncedBeforeItIsMovedIntoPlace) {
         EXPECT_THROW(sink->finish(), RuntimeError);
         sink.reset();
         EXPECT_EQ(syncs, 1);
-        EXPECT_EQ(test::readText(dir / name), "the user's old video");
+        EXPECT_EQ(cgem::test::readText(dir / name), "the user's old video");
         EXPECT_EQ(dir.entries(), std::vector<std::string>{name});
     }
 }
@@ -656,8 +657,8 @@ TEST(VideoOutput, TheFileIsSyncedBeforeItIsMovedIntoPlace) {
 // into place, so one that fails at its close leaves the others' old files.
 TEST(VideoOutput, OneOutputFailingToCompleteLeavesEveryOtherOldFile) {
     TempDir dir;
-    test::writeText(dir / "a.mp4", "old a");
-    test::writeText(dir / "b.webm", "old b");
+    cgem::test::writeText(dir / "a.mp4", "old a");
+    cgem::test::writeText(dir / "b.webm", "old b");
     VideoSettings failing = settings();
     failing.closeOutput = [](AVFormatContext* format) {
         closeOutputIo(format);
@@ -672,8 +673,8 @@ TEST(VideoOutput, OneOutputFailingToCompleteLeavesEveryOtherOldFile) {
         pipeline.submit();
     }
     EXPECT_THROW(pipeline.finish(), RuntimeError);
-    EXPECT_EQ(test::readText(dir / "a.mp4"), "old a");
-    EXPECT_EQ(test::readText(dir / "b.webm"), "old b");
+    EXPECT_EQ(cgem::test::readText(dir / "a.mp4"), "old a");
+    EXPECT_EQ(cgem::test::readText(dir / "b.webm"), "old b");
 }
 
 // ---------------------------------------------------------------- encoder memory
@@ -697,8 +698,7 @@ TEST(VideoOutput, AnEncoderTooLargeForItsFrameSizeIsRefusedUpFront) {
               std::string::npos);
     EXPECT_TRUE(dir.entries().empty());
 
-    std::ifstream readme(std::string(CGEM_SOURCE_DIR) + "/scenes/README.md");
-    const std::string text((std::istreambuf_iterator<char>(readme)), std::istreambuf_iterator<char>());
+    const std::string text = cgem::test::readText(std::string(CGEM_SOURCE_DIR) + "/scenes/README.md");
     EXPECT_NE(
         text.find("| one output's encoder memory (bytes a pixel by codec: VP9 124, AV1 120, HEVC 28, H.264 24) | " +
                   std::to_string(kMaxEncoderBytes) + " bytes"),

@@ -7,38 +7,13 @@ extern "C" {
 }
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <cstdlib>
-#include <fstream>
-#include <iterator>
-#include <random>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace cgem::encode::test {
 
 namespace fs = std::filesystem;
-
-TempDir::TempDir() {
-    static std::atomic<unsigned> counter{0};
-    std::random_device rd;
-    path_ = fs::temp_directory_path() / ("cgem-encode-test-" + std::to_string(::getpid()) + "-" +
-                                         std::to_string(counter++) + "-" + std::to_string(rd()));
-    fs::create_directories(path_);
-}
-
-TempDir::~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-}
-
-std::vector<std::string> TempDir::entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(path_)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-}
 
 ImageRGBA8 makeFrame(int width, int height, int index) {
     ImageRGBA8 img(width, height);
@@ -210,22 +185,6 @@ PixelError compareRgb(const ImageRGBA8& a, const ImageRGBA8& b) {
     }
     e.meanAbs = sum / (double(n) * 3 / 4);
     return e;
-}
-
-std::vector<std::uint8_t> readBytes(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw std::runtime_error("cannot read " + file.string());
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void writeText(const fs::path& file, const std::string& text) {
-    std::ofstream out(file, std::ios::binary);
-    out << text;
-}
-
-std::string readText(const fs::path& file) {
-    const auto bytes = readBytes(file);
-    return {bytes.begin(), bytes.end()};
 }
 
 }  // namespace cgem::encode::test

@@ -1,7 +1,7 @@
 #pragma once
-// Test helpers: a scratch directory, synthetic frames, and an independent
-// decoder (libavformat + libavcodec + libswscale) to read the encoder's output
-// back as RGBA.
+// Test helpers: synthetic frames, and an independent decoder (libavformat +
+// libavcodec + libswscale) to read the encoder's output back as RGBA. The
+// scratch folder and file reads are tests/support/'s.
 #include "core/error.hpp"
 #include "core/image.hpp"
 #include "encode/ffmpeg_support.hpp"
@@ -15,22 +15,6 @@
 #include <vector>
 
 namespace cgem::encode::test {
-
-// A fresh directory under the system temp dir, removed with its contents.
-class TempDir {
-public:
-    TempDir();
-    ~TempDir();
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    const std::filesystem::path& path() const { return path_; }
-    std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-    // Names of the entries in the directory, sorted.
-    std::vector<std::string> entries() const;
-
-private:
-    std::filesystem::path path_;
-};
 
 // Smooth gradients that shift with the frame index plus a brighter square that
 // moves; opaque. Smooth so 4:2:0 and H.264 errors stay small and predictable.
@@ -91,9 +75,5 @@ PixelError compareRgb(const ImageRGBA8& a, const ImageRGBA8& b);
 // Every frame within maxMean / below maxAbs of the expected one.
 void expectFramesClose(const std::vector<ImageRGBA8>& expected, const std::vector<ImageRGBA8>& actual, double maxMean,
                        int maxAbs);
-
-std::vector<std::uint8_t> readBytes(const std::filesystem::path& file);
-void writeText(const std::filesystem::path& file, const std::string& text);
-std::string readText(const std::filesystem::path& file);
 
 }  // namespace cgem::encode::test

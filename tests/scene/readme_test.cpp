@@ -13,11 +13,11 @@
 #include "scene/objects/schema.hpp"
 #include "scene/operations.hpp"
 #include "scene/scene.hpp"
+#include "support/files.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -29,13 +29,7 @@ namespace {
 
 const std::string kReadme = std::string(CGEM_SOURCE_DIR) + "/scenes/README.md";
 
-std::string readme() {
-    std::ifstream in(kReadme, std::ios::binary);
-    EXPECT_TRUE(in) << "cannot open " << kReadme;
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+std::string readme() { return cgem::test::readText(kReadme); }
 
 std::vector<std::string> lines(const std::string& text) {
     std::vector<std::string> out;

@@ -176,10 +176,15 @@ if(CGEM_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   # tests/support/: the helpers the tests of every layer share (a scratch
-  # folder, whole-file reads and writes), linked by each test binary.
+  # folder, whole-file reads and writes), linked by each test binary; and
+  # cgem's command line run in process, for tests/cli/.
   add_library(cgem_test_support STATIC tests/support/temp_dir.cpp tests/support/files.cpp)
   target_include_directories(cgem_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_link_libraries(cgem_test_support PUBLIC GTest::gtest)
   cgem_warnings(cgem_test_support)
+  add_library(cgem_test_cli_run STATIC tests/support/cli_run.cpp)
+  target_link_libraries(cgem_test_cli_run PUBLIC cgem_test_support cgem_cli_media)
+  cgem_warnings(cgem_test_cli_run)
   # One test binary per layer. Labels: "unit" (in process, the quick lane:
   # scripts/test-quick.sh), "cli" (the command line, each test running cgem),
   # "slow" (whole-lesson scripts), "system" (daemons started as root:
@@ -216,7 +221,7 @@ if(CGEM_BUILD_TESTS)
   cgem_tests(app cgem_app)
   # OpenImageIO too: its own resize is the reference the sheet's resample is held to.
   cgem_tests(sheet cgem_sheet cgem_imageio PkgConfig::OIIO)
-  cgem_tests(cli cgem_cli_media cgem_imageio PkgConfig::FFMPEG)
+  cgem_tests(cli cgem_cli_media cgem_test_cli_run cgem_imageio PkgConfig::FFMPEG)
   # The CLI tests decode what a render wrote with the encode tests' decoder.
   target_sources(test_cli PRIVATE tests/encode/video_test_support.cpp)
   target_include_directories(test_cli PRIVATE tests/encode)

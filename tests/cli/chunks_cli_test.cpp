@@ -1,9 +1,10 @@
 // cgem plan, render --frames and cgem concat in-process: the plan's ranges,
 // what a part is, and every way a join can go wrong.
 #include "cli/chunk_plan.hpp"
-#include "cli/cli.hpp"
-#include "cli_media/media_commands.hpp"
 #include "encode/frame_sink.hpp"
+#include "support/cli_run.hpp"
+#include "support/files.hpp"
+#include "support/temp_dir.hpp"
 #include "video_test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -13,9 +14,6 @@
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
-#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -26,16 +24,10 @@ namespace {
 namespace fs = std::filesystem;
 using cgem::app::FrameRange;
 
-struct Result {
-    int code;
-    std::string out, err;
-};
-
-Result run(const std::vector<std::string>& args) {
-    std::ostringstream out, err;
-    const int code = cgem::cli::run(args, out, err, cgem::cli::makeMediaCommands().get());
-    return {code, out.str(), err.str()};
-}
+using Result = cgem::test::CliResult;
+constexpr auto& run = cgem::test::runCli;
+using cgem::test::readText;
+using cgem::test::writeText;
 
 TEST(ChunkPlan, CoversEveryFrameOnTheKeyframeGrid) {
     for (const long long frames : {1LL, 59LL, 60LL, 61LL, 240LL, 555LL, 5000LL})
@@ -66,11 +58,10 @@ TEST(ChunkPlan, CoversEveryFrameOnTheKeyframeGrid) {
 }
 
 TEST(ChunkPlan, TheCommandPrintsRangesAndJson) {
-    const fs::path dir = fs::temp_directory_path() / ("cgem_plan_test_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    const cgem::test::TempDir dir("cgem-plan-");
     const std::string scene = (dir / "s.yaml").string();
-    std::ofstream(scene)
-        << "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 7}\nobjects:\n  - arrow: {to: [1, 0, 0]}\n";
+    writeText(scene,
+              "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 7}\nobjects:\n  - arrow: {to: [1, 0, 0]}\n");
     Result r = run({"plan", scene, "--chunks", "3"});
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.out, "0-19\n20-39\n40-69\n");  // 4 segments of 20 frames (the last 10): 1, 1, 2
@@ -79,30 +70,21 @@ TEST(ChunkPlan, TheCommandPrintsRangesAndJson) {
     EXPECT_NE(r.out.find("\"frames\": 140, \"fps\": 20, \"keyframe_interval\": 40"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("{\"index\": 1, \"first\": 80, \"last\": 139, \"frames\": \"80-139\"}"), std::string::npos)
         << r.out;
-    fs::remove_all(dir);
 }
 
-class Parts : public ::testing::Test {
+class Parts : public cgem::test::TempDirTest {
 protected:
     void SetUp() override {
-        dir_ =
-            fs::temp_directory_path() / ("cgem_parts_" + std::to_string(::getpid()) + "_" +
-                                         std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-        std::ofstream(path("s.yaml"))
-            << "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 6}\n"
-               "values:\n  t: {track: [[0, 0], [6, 300deg]]}\n  v: {rotate: [1, 0, 0], axis: [0, 0, 1], angle: t}\n"
-               "objects:\n  - arrow: {to: v, color: red}\n";
+        write("s.yaml",
+              "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 6}\n"
+              "values:\n  t: {track: [[0, 0], [6, 300deg]]}\n  v: {rotate: [1, 0, 0], axis: [0, 0, 1], angle: t}\n"
+              "objects:\n  - arrow: {to: v, color: red}\n");
     }
-    void TearDown() override { fs::remove_all(dir_); }
-    std::string path(const std::string& name) const { return (dir_ / name).string(); }
     std::string part(const std::string& frames, const std::string& name) {
         const Result r = run({"render", path("s.yaml"), "--frames", frames, "-o", path(name)});
         EXPECT_EQ(r.code, 0) << r.err;
         return path(name);
     }
-    fs::path dir_;
 };
 
 TEST_F(Parts, APartPlaysOnItsOwnWithItsTimestamps) {
@@ -262,10 +244,6 @@ TEST_F(Parts, JoinsWhatFollowsOnAndRefusesTheRest) {
 // in any container, and an AVI that does not say which frames it holds.
 // Joined in order, the parts are the single render, byte for byte.
 TEST_F(Parts, PartsSayWhichFramesOfWhatTheyHold) {
-    auto bytes = [](const std::string& p) {
-        std::ifstream in(p, std::ios::binary);
-        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    };
     auto refused = [&](std::vector<std::string> args, const std::string& out, const std::string& why) {
         args.insert(args.begin(), "concat");
         args.insert(args.end(), {"-o", out});
@@ -277,7 +255,7 @@ TEST_F(Parts, PartsSayWhichFramesOfWhatTheyHold) {
     const std::string a = part("0-19", "a.avi"), b = part("20-39", "b.avi"), c = part("40-59", "c.avi");
     const std::string whole = part("0-59", "whole.avi");
     ASSERT_EQ(run({"concat", a, b, c, "-o", path("abc.avi")}).code, 0);
-    EXPECT_EQ(bytes(path("abc.avi")), bytes(whole));
+    EXPECT_EQ(readText(path("abc.avi")), readText(whole));
     refused({a, c}, path("bad.avi"),
             "concat: " + c + " starts at frame 40 but the part before it ended at frame 19: a part is missing");
     refused({a, b, b}, path("bad.avi"),
@@ -299,10 +277,10 @@ TEST_F(Parts, PartsSayWhichFramesOfWhatTheyHold) {
 
     // The same frames of another scene (one colour changed), and of this
     // scene with another option that changes its pictures.
-    std::ofstream(path("t.yaml"))
-        << "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 6}\n"
-           "values:\n  t: {track: [[0, 0], [6, 300deg]]}\n  v: {rotate: [1, 0, 0], axis: [0, 0, 1], angle: t}\n"
-           "objects:\n  - arrow: {to: v, color: blue}\n";
+    write("t.yaml",
+          "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 6}\n"
+          "values:\n  t: {track: [[0, 0], [6, 300deg]]}\n  v: {rotate: [1, 0, 0], axis: [0, 0, 1], angle: t}\n"
+          "objects:\n  - arrow: {to: v, color: blue}\n");
     for (const char* ext : {".avi", ".mp4", ".webm"}) {
         SCOPED_TRACE(ext);
         const std::string first = part("0-19", std::string("first") + ext);
@@ -320,15 +298,11 @@ TEST_F(Parts, PartsSayWhichFramesOfWhatTheyHold) {
 // box the muxer writes again: two of them, 20 bytes more, until concat
 // dropped the copied one).
 TEST_F(Parts, PartsWithCaptionsJoinIntoTheSingleRenderByteForByte) {
-    std::ofstream(path("c.yaml"))
-        << "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 6}\n"
-           "values:\n  t: {track: [[0, 0], [6, 300deg]]}\n  v: {rotate: [1, 0, 0], axis: [0, 0, 1], angle: t}\n"
-           "captions:\n  - {at: [0, 2.5], text: \"v turns\"}\n  - {at: [2.5, 6], text: \"and on\"}\n"
-           "objects:\n  - arrow: {to: v, color: red}\n";
-    auto bytes = [](const std::string& p) {
-        std::ifstream in(p, std::ios::binary);
-        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    };
+    write("c.yaml",
+          "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 6}\n"
+          "values:\n  t: {track: [[0, 0], [6, 300deg]]}\n  v: {rotate: [1, 0, 0], axis: [0, 0, 1], angle: t}\n"
+          "captions:\n  - {at: [0, 2.5], text: \"v turns\"}\n  - {at: [2.5, 6], text: \"and on\"}\n"
+          "objects:\n  - arrow: {to: v, color: red}\n");
     for (const char* ext : {".mp4", ".webm", ".avi"}) {
         SCOPED_TRACE(ext);
         std::vector<std::string> args = {"concat", "--whole"};
@@ -341,7 +315,7 @@ TEST_F(Parts, PartsWithCaptionsJoinIntoTheSingleRenderByteForByte) {
         ASSERT_EQ(run({"render", path("c.yaml"), "-o", whole}).code, 0);
         args.insert(args.end(), {"-o", joined});
         ASSERT_EQ(run(args).code, 0);
-        EXPECT_EQ(bytes(joined), bytes(whole));
+        EXPECT_EQ(readText(joined), readText(whole));
     }
 }
 
@@ -385,32 +359,27 @@ TEST_F(Parts, APartIsReadAsItsExtensionSaysAndOpensNothingElse) {
     };
     // An HLS playlist named .mp4 that lists a local file: FFmpeg's probe
     // would read it as HLS and join the file it names.
-    std::ofstream(path("secret.txt")) << "not for the output\n";
-    std::ofstream(path("playlist.mp4")) << "#EXTM3U\n#EXT-X-TARGETDURATION:2\n#EXTINF:2,\nfile:" << path("b.mp4")
-                                        << "\n#EXT-X-ENDLIST\n";
+    write("secret.txt", "not for the output\n");
+    write("playlist.mp4", "#EXTM3U\n#EXT-X-TARGETDURATION:2\n#EXTINF:2,\nfile:" + path("b.mp4") + "\n#EXT-X-ENDLIST\n");
     refused({a, path("playlist.mp4")}, path("joined.mp4"), "cannot read " + path("playlist.mp4") + " as mp4");
     EXPECT_FALSE(fs::exists(path("joined.mp4")));
     // A FIFO part: refused at once, never waited on.
     ASSERT_EQ(::mkfifo(path("fifo.mp4").c_str(), 0644), 0);
     refused({a, path("fifo.mp4")}, path("joined.mp4"), "not a regular file");
     // The output is one of the parts (by another name too).
-    const std::string before = [&] {
-        std::ifstream in(b, std::ios::binary);
-        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    }();
+    const std::string before = readText(b);
     refused({a, b}, b, "is also a part");
     refused({a, b}, dir_.string() + "/./b.mp4", "is also a part");
-    std::ifstream in(b, std::ios::binary);
-    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()), before);
+    EXPECT_EQ(readText(b), before);
     // Captions beside the first part that are not a WebVTT file, or a link to
     // /dev/zero: refused before anything is written.
     fs::remove(path("a.vtt"));
     fs::create_symlink("/dev/zero", path("a.vtt"));
     refused({a, b}, path("ab.mp4"), "a.vtt is not a regular file");
     fs::remove(path("a.vtt"));
-    std::ofstream(path("a.vtt")) << std::string("WEBVTT\n\n") + '\0';
+    write("a.vtt", std::string("WEBVTT\n\n") + '\0');
     refused({a, b}, path("ab.mp4"), "a.vtt is not a WebVTT file");
-    std::ofstream(path("a.vtt"), std::ios::trunc) << "1\n00:00.000 --> 00:01.000\nno header\n";
+    write("a.vtt", "1\n00:00.000 --> 00:01.000\nno header\n");
     refused({a, b}, path("ab.mp4"), "a.vtt is not a WebVTT file");
     EXPECT_FALSE(fs::exists(path("ab.mp4")));
     fs::remove(path("a.vtt"));

@@ -2,10 +2,10 @@
 // checked against an independent computation (GLM's own rotation) and against
 // the evaluator's doubles exactly (what is printed reads back as the same double).
 #include "app/value_text.hpp"
-#include "cli/cli.hpp"
-#include "cli_media/media_commands.hpp"
 #include "scene/evaluate.hpp"
 #include "scene/load_yaml.hpp"
+#include "support/cli_run.hpp"
+#include "support/temp_dir.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -14,29 +14,16 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 
-#include <unistd.h>
-
-namespace fs = std::filesystem;
-
 namespace {
 
-struct Result {
-    int code;
-    std::string out, err;
-};
-
-Result run(std::vector<std::string> args) {
-    std::ostringstream out, err;
-    const int code = cgem::cli::run(args, out, err, cgem::cli::makeMediaCommands().get());
-    return {code, out.str(), err.str()};
-}
+using Result = cgem::test::CliResult;
+constexpr auto& run = cgem::test::runCli;
 
 // Values deliberately out of dependency order: eval prints them as written.
 const char* kScene = R"(cgem: 1
@@ -50,28 +37,14 @@ values:
 )";
 const std::vector<std::string> kNames = {"Rv", "theta", "a", "v", "d"};
 
-class EvalTest : public ::testing::Test {
+class EvalTest : public cgem::test::TempDirTest {
 protected:
-    void SetUp() override {
-        dir_ =
-            fs::temp_directory_path() / ("cgem_eval_" + std::to_string(::getpid()) + "_" +
-                                         std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-        scene_ = write("s.yaml", kScene);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-    std::string write(const std::string& name, const std::string& text) {
-        const fs::path p = dir_ / name;
-        std::ofstream(p) << text;
-        return p.string();
-    }
+    void SetUp() override { scene_ = write("s.yaml", kScene); }
     // The evaluator's own doubles, for the exact comparisons.
     cgem::scene::Environment evaluated(const std::string& path, double t) {
         cgem::WarningLog log;
         return cgem::scene::evaluateValues(cgem::scene::loadSceneFile(path, log.sink()), t, log.sink());
     }
-    fs::path dir_;
     std::string scene_;
 };
 

@@ -1,5 +1,7 @@
 #include "support/temp_dir.hpp"
 
+#include "support/files.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <system_error>
@@ -27,6 +29,20 @@ std::vector<std::string> TempDir::entries() const {
     for (const auto& e : fs::directory_iterator(path_)) names.push_back(e.path().filename().string());
     std::sort(names.begin(), names.end());
     return names;
+}
+
+namespace {
+std::string currentTestName() {
+    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    return info ? std::string(info->test_suite_name()) + "." + info->name() + "-" : "test-";
+}
+}  // namespace
+
+TempDirTest::TempDirTest() : tmp_("cgem-" + currentTestName()) {}
+
+std::string TempDirTest::write(const std::string& name, const std::string& text) const {
+    writeText(dir_ / name, text);
+    return path(name);
 }
 
 }  // namespace cgem::test

@@ -4,6 +4,8 @@
 // hand, so left behind when an ASSERT returned early); this one is made by
 // mkdtemp, so no two tests, runs or processes share one, and is removed with
 // everything in it however the test ends.
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -25,6 +27,20 @@ public:
 
 private:
     std::filesystem::path path_;
+};
+
+// A fixture whose every test has a TempDir of its own, named after the test:
+// what the command-line tests' fixtures each wrote out.
+class TempDirTest : public ::testing::Test {
+protected:
+    TempDirTest();
+    // The path of `name` in the folder, as the command line takes it.
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    // Writes `text` to `name` in the folder; returns its path.
+    std::string write(const std::string& name, const std::string& text) const;
+
+    TempDir tmp_;
+    const std::filesystem::path dir_ = tmp_.path();
 };
 
 }  // namespace cgem::test

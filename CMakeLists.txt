@@ -176,9 +176,10 @@ if(CGEM_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   # tests/support/: the helpers the tests of every layer share (a scratch
-  # folder, whole-file reads and writes), linked by each test binary; and
-  # cgem's command line run in process, for tests/cli/.
-  add_library(cgem_test_support STATIC tests/support/temp_dir.cpp tests/support/files.cpp)
+  # folder, whole-file reads and writes, a shell command run), linked by each
+  # test binary; and cgem's command line run in process, for tests/cli/.
+  add_library(cgem_test_support STATIC tests/support/temp_dir.cpp tests/support/files.cpp
+              tests/support/process_run.cpp)
   target_include_directories(cgem_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   target_link_libraries(cgem_test_support PUBLIC GTest::gtest)
   cgem_warnings(cgem_test_support)

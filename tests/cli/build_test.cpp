@@ -7,6 +7,9 @@
 #include "build/sha256.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "support/files.hpp"
+#include "support/process_run.hpp"
+#include "support/temp_dir.hpp"
 #include "video_test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -24,7 +27,6 @@
 #include <sstream>
 #include <string>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <tuple>
 #include <unistd.h>
 
@@ -32,10 +34,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct BuildRun {
-    int code = -1;
-    std::string out;  // stdout and stderr together
-};
+using BuildRun = cgem::test::ShellResult;  // out: stdout and stderr together
+using cgem::test::readText;
+using cgem::test::runShell;
+using cgem::test::shellStatus;
+using cgem::test::TempDir;
+using cgem::test::writeText;
 
 std::string sceneText(const std::string& color, const std::string& output = "") {
     return "cgem: 1\nsettings: {size: [64, 48], fps: 10, duration: 0.5" +
@@ -50,34 +54,18 @@ std::string sceneText(const std::string& color, const std::string& output = "") 
            color + ", radius: 0.06}\n";
 }
 
-class Build : public ::testing::Test {
+class Build : public cgem::test::TempDirTest {
 protected:
     void SetUp() override {
-        dir_ =
-            fs::temp_directory_path() / ("cgem_build_" + std::to_string(::getpid()) + "_" +
-                                         std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(dir_);
         fs::create_directories(dir_ / "scenes");
         write("scenes/spin.yaml", sceneText("red"));
         write("scenes/turn.yaml", sceneText("blue"));
         write("scenes/figure-still.yaml", sceneText("green"));
     }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
     BuildRun build(const std::string& args = "", const fs::path& in = {}) {
         const fs::path where = in.empty() ? dir_ : in;
         const std::string jobs = args.find("-j ") == std::string::npos ? " -j 2" : "";  // two unless the test says
-        const std::string command =
-            "cd '" + where.string() + "' && " + CGEM_BINARY + " build" + jobs + " " + args + " 2>&1";
-        BuildRun r;
-        FILE* pipe = ::popen(command.c_str(), "r");
-        char buf[4096];
-        std::size_t n = 0;
-        while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-        const int status = ::pclose(pipe);
-        r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        return r;
+        return runShell("cd '" + where.string() + "' && " + CGEM_BINARY + " build" + jobs + " " + args + " 2>&1");
     }
     // "render" or "unchanged" for each output the build listed.
     static std::map<std::string, std::string> verdicts(const std::string& log) {
@@ -87,13 +75,7 @@ protected:
             v[(*it)[2]] = (*it)[1];
         return v;
     }
-    std::string bytesOf(const std::string& name) const {
-        std::ifstream in(dir_ / name, std::ios::binary);
-        std::stringstream s;
-        s << in.rdbuf();
-        return s.str();
-    }
-    fs::path dir_;
+    std::string bytesOf(const std::string& name) const { return readText(dir_ / name); }
 };
 
 // What the build makes of the three scenes (the page, index.html, is listed apart).
@@ -193,8 +175,7 @@ TEST_F(Build, FiguresAndPostersAreDrawnTogetherButOnlyWhereTheyChanged) {
     // The figure as `still --aa msaa` draws it, and the poster as `still --time` of the middle frame.
     const std::string cgem = CGEM_BINARY, d = dir_.string();
     ASSERT_EQ(
-        std::system(
-            (cgem + " still '" + d + "/scenes/figure-still.yaml' --aa msaa -o '" + d + "/f.png' 2>/dev/null").c_str()),
+        shellStatus(cgem + " still '" + d + "/scenes/figure-still.yaml' --aa msaa -o '" + d + "/f.png' 2>/dev/null"),
         0);
     EXPECT_EQ(bytesOf("f.png"), bytesOf("out/figures/figure-still.png"));
     const cgem::build::Manifest m = cgem::build::readManifest(dir_ / "out/manifest.json");
@@ -202,9 +183,8 @@ TEST_F(Build, FiguresAndPostersAreDrawnTogetherButOnlyWhereTheyChanged) {
     char middle[40];
     std::snprintf(middle, sizeof middle, "%.17g",
                   static_cast<double>(m.find("spin.mp4")->frames / 2) / m.find("spin.mp4")->fps);
-    ASSERT_EQ(std::system(
-                  (cgem + " still '" + d + "/scenes/spin.yaml' --time " + middle + " -o '" + d + "/p.png' 2>/dev/null")
-                      .c_str()),
+    ASSERT_EQ(shellStatus(cgem + " still '" + d + "/scenes/spin.yaml' --time " + middle + " -o '" + d +
+                          "/p.png' 2>/dev/null"),
               0);
     EXPECT_EQ(bytesOf("p.png"), bytesOf("out/posters/spin.png"));
     EXPECT_EQ(build("--check").code, 0);
@@ -381,7 +361,7 @@ TEST_F(Build, TemporariesAKilledRenderLeftAreReportedThenRemoved) {
         " render scenes/long.yaml -o out/spin.mp4 2>/dev/null & pid=$!; "
         "for i in $(seq 200); do ls -a out | grep -q '^[.]spin[.]tmp-' && break; sleep 0.05; done; "
         "kill -9 $pid; wait $pid 2>/dev/null; touch -d '1 minute ago' out/.spin.tmp-*; }";
-    ASSERT_EQ(std::system(kill.c_str()), 0);
+    ASSERT_EQ(shellStatus(kill), 0);
     fs::remove(dir_ / "scenes/long.yaml");
     std::vector<fs::path> left;
     for (const auto& e : fs::directory_iterator(dir_ / "out"))
@@ -396,7 +376,7 @@ TEST_F(Build, TemporariesAKilledRenderLeftAreReportedThenRemoved) {
 
     // One in a subfolder of the output too (a poster's), as a killed still leaves it.
     const fs::path poster = dir_ / "out/posters" / cgem::temporaryName("spin", cgem::unpredictableTag(), ".png");
-    std::ofstream(poster) << "half a picture";
+    writeText(poster, "half a picture");
     ASSERT_EQ(::utimensat(AT_FDCWD, poster.c_str(), old, 0), 0);
 
     const BuildRun check = build("--check");
@@ -469,11 +449,7 @@ TEST_F(Build, ABuildWaitsForAnotherIntoTheSameFolder) {
         "echo $? >rc.txt; } & sleep 2; "
         "if [ -e rc.txt ]; then echo early; fi; grep -c 'waiting for another cgem build' log.txt; "
         "flock -u 9; exec 9>&-; wait; cat rc.txt";
-    FILE* p = ::popen(("bash -c \"" + script + "\"").c_str(), "r");
-    std::string got;
-    char buf[256];
-    while (p && std::fgets(buf, sizeof buf, p)) got += buf;
-    if (p) ::pclose(p);
+    const std::string got = runShell("bash -c \"" + script + "\"").out;
     EXPECT_EQ(got, "1\n0\n") << bytesOf("log.txt");
     EXPECT_EQ(build("--check").code, 0);
 }
@@ -486,7 +462,7 @@ TEST_F(Build, TwoBuildsAtOnceLeaveAManifestThatMatchesTheFiles) {
     const std::string cgem = CGEM_BINARY;
     const std::string script = "cd '" + dir_.string() + "' && { " + cgem + " build --size 160x120 >a.txt 2>&1 & " +
                                cgem + " build --size 320x240 >b.txt 2>&1 & wait; }";
-    ASSERT_EQ(std::system(("bash -c \"" + script + "\"").c_str()), 0);
+    ASSERT_EQ(shellStatus("bash -c \"" + script + "\""), 0);
     const BuildRun check = build("--check");
     EXPECT_EQ(check.code, 0) << check.out << bytesOf("a.txt") << bytesOf("b.txt");
     const cgem::build::Manifest m = cgem::build::readManifest(dir_ / "out/manifest.json");
@@ -525,13 +501,9 @@ TEST_F(Build, AManifestNamingFilesOutsideTheFolderIsRefused) {
     ASSERT_EQ(::mkfifo((dir_ / "out/spin.mp4").c_str(), 0644), 0);
     const std::string timed =
         "cd '" + dir_.string() + "' && timeout 20 " + std::string(CGEM_BINARY) + " build --check 2>&1";
-    FILE* p = ::popen(timed.c_str(), "r");
-    std::string got;
-    char buf[512];
-    while (p && std::fgets(buf, sizeof buf, p)) got += buf;
-    const int status = p ? ::pclose(p) : -1;
-    EXPECT_EQ(WEXITSTATUS(status), 1) << got;
-    EXPECT_NE(got.find("not a regular file: spin.mp4"), std::string::npos) << got;
+    const BuildRun withFifo = runShell(timed);
+    EXPECT_EQ(withFifo.code, 1) << withFifo.out;
+    EXPECT_NE(withFifo.out.find("not a regular file: spin.mp4"), std::string::npos) << withFifo.out;
     fs::remove(dir_ / "out/spin.mp4");
     fs::create_symlink(dir_ / "scenes/spin.yaml", dir_ / "out/spin.mp4");
     const BuildRun linked = build("--check");
@@ -605,18 +577,12 @@ TEST_F(Build, AnOutputOutsideTheFolderIsRefused) {
 }
 
 TEST(ProgressJson, LinesParseAndTheLastSaysDone) {
-    const fs::path dir = fs::temp_directory_path() / ("cgem_progress_json_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    std::ofstream(dir / "s.yaml") << sceneText("red");
-    const std::string command = "cd '" + dir.string() + "' && " + CGEM_BINARY +
-                                " render s.yaml -o a.mp4 -o b.webm --progress json 2>&1 >/dev/null";
-    FILE* pipe = ::popen(command.c_str(), "r");
-    std::string text;
-    char buf[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) text.append(buf, n);
-    EXPECT_EQ(::pclose(pipe), 0) << text;
+    const TempDir dir("cgem-progress-json-");
+    writeText(dir / "s.yaml", sceneText("red"));
+    const BuildRun r = runShell("cd '" + dir.path().string() + "' && " + CGEM_BINARY +
+                                " render s.yaml -o a.mp4 -o b.webm --progress json 2>&1 >/dev/null");
+    const std::string& text = r.out;
+    EXPECT_EQ(r.code, 0) << text;
     std::istringstream lines(text);
     std::string line;
     std::vector<nlohmann::json> objects;
@@ -636,7 +602,6 @@ TEST(ProgressJson, LinesParseAndTheLastSaysDone) {
     EXPECT_TRUE(objects.back().value("done", false)) << text;
     EXPECT_EQ(objects.back().at("frame").get<long long>(), 5);
     EXPECT_EQ(text.find("frames in"), std::string::npos) << "the summary line is for people: " << text;
-    fs::remove_all(dir);
 }
 
 }  // namespace
@@ -811,9 +776,8 @@ TEST(Gallery, EveryAttributeAndTextIsEscaped) {
 // each marks itself running, waits, counts the marks, then unmarks itself
 // before it exits (so a job started only after another ended never sees it).
 int mostAtOnce(int parallel, int count) {
-    const fs::path dir =
-        fs::temp_directory_path() / ("cgem_jobs_" + std::to_string(::getpid()) + "_" + std::to_string(parallel));
-    fs::remove_all(dir);
+    const TempDir tmp("cgem-jobs-" + std::to_string(parallel) + "-");
+    const fs::path& dir = tmp.path();
     fs::create_directories(dir / "running");
     const std::string script =
         "touch \"$1/running/$0\"; sleep 0.5; ls \"$1/running\" | wc -l > \"$1/seen.$0\"; rm \"$1/running/$0\"";
@@ -837,7 +801,6 @@ int mostAtOnce(int parallel, int count) {
         EXPECT_TRUE(seen >> n) << "job " << i << " did not run";
         most = std::max(most, n);
     }
-    fs::remove_all(dir);
     return most;
 }
 

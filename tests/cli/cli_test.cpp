@@ -2,10 +2,13 @@
 // asserting exit codes, messages and outputs.
 #include "cli/cli.hpp"
 #include "cli/warnings.hpp"
-#include "cli_media/media_commands.hpp"
 #include "core/limits.hpp"
 #include "encode/frame_sink.hpp"
 #include "imageio/image_files.hpp"
+#include "support/cli_run.hpp"
+#include "support/files.hpp"
+#include "support/process_run.hpp"
+#include "support/temp_dir.hpp"
 #include "video_test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -17,7 +20,6 @@
 #include <iterator>
 #include <regex>
 #include <sstream>
-#include <sys/wait.h>
 #include <tuple>
 #include <unistd.h>
 #include <utility>
@@ -26,35 +28,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-    int code;
-    std::string out, err;
-};
+using Result = cgem::test::CliResult;
+constexpr auto& run = cgem::test::runCli;
+using cgem::test::readText;
+using cgem::test::runShell;
+using cgem::test::shellStatus;
+using cgem::test::TempDir;
+using cgem::test::writeText;
 
-Result run(std::vector<std::string> args) {
-    std::ostringstream out, err;
-    int code = cgem::cli::run(args, out, err, cgem::cli::makeMediaCommands().get());
-    return {code, out.str(), err.str()};
-}
-
-// A fresh directory per test, removed afterwards.
-class CliTest : public ::testing::Test {
+// A fresh directory per test (TempDirTest), removed afterwards.
+class CliTest : public cgem::test::TempDirTest {
 protected:
-    void SetUp() override {
-        dir_ =
-            fs::temp_directory_path() / ("cgem_cli_" + std::to_string(::getpid()) + "_" +
-                                         std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    std::string write(const std::string& name, const std::string& text) {
-        const fs::path p = dir_ / name;
-        std::ofstream(p) << text;
-        return p.string();
-    }
-    std::string path(const std::string& name) const { return (dir_ / name).string(); }
     // Frame k of a render into path("frames")/ at 10 fps equals `still --time k/10`.
     void expectFrameIsTheStill(const std::string& scene, int k) {
         const std::string still = path("still.png");
@@ -65,13 +49,6 @@ protected:
         std::snprintf(frame, sizeof frame, "/frame_%05d.png", k);
         EXPECT_TRUE(cgem::imageio::readImage(still) == cgem::imageio::readImage(path("frames") + frame)) << "k=" << k;
     }
-    std::vector<std::string> listDir() const {
-        std::vector<std::string> names;
-        for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename().string());
-        std::sort(names.begin(), names.end());
-        return names;
-    }
-    fs::path dir_;
 };
 
 const char* kTinyScene = R"(cgem: 1
@@ -280,7 +257,7 @@ TEST_F(CliTest, RenderWritesVideoAndLeavesNoTemporaries) {
     const std::string scene = write("tiny.yaml", kTinyScene);
     Result r = run({"render", scene, "-o", path("tiny.mp4"), "-o", path("tiny.y4m")});
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(listDir(), (std::vector<std::string>{"tiny.mp4", "tiny.y4m", "tiny.yaml"}));
+    EXPECT_EQ(tmp_.entries(), (std::vector<std::string>{"tiny.mp4", "tiny.y4m", "tiny.yaml"}));
     EXPECT_NE(r.err.find("5 frames"), std::string::npos) << r.err;
     // Both files decode to the scene's 5 frames of 64x48, and agree with each
     // other and with the stills of the same times.
@@ -312,10 +289,8 @@ TEST_F(CliTest, FailedRenderKeepsExistingOutput) {
     const std::string scene = write("bad.yaml", "settings: {fps: 0}\n");
     Result r = run({"render", scene, "-o", existing});
     EXPECT_EQ(r.code, 2);
-    std::ifstream in(existing);
-    std::string content((std::istreambuf_iterator<char>(in)), {});
-    EXPECT_EQ(content, "precious");
-    EXPECT_EQ(listDir(), (std::vector<std::string>{"bad.yaml", "keep.mp4"}));
+    EXPECT_EQ(readText(existing), "precious");
+    EXPECT_EQ(tmp_.entries(), (std::vector<std::string>{"bad.yaml", "keep.mp4"}));
 }
 
 TEST_F(CliTest, UnknownOutputExtensionListsChoices) {
@@ -528,11 +503,7 @@ TEST_F(CliTest, CodecPrefixPicksEachOutputsCodecFromOneRender) {
     EXPECT_NE(r.err.find("wrote " + path("a.avi")), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find("cinepak:"), std::string::npos) << "the prefix is not part of the name:\n" << r.err;
     // The AVI stream header carries the FourCC: cvid for Cinepak, DX50 for DivX.
-    auto fourccIn = [&](const std::string& file) {
-        std::ifstream in(file, std::ios::binary);
-        std::string bytes((std::istreambuf_iterator<char>(in)), {});
-        return bytes.substr(0, 4096);
-    };
+    auto fourccIn = [&](const std::string& file) { return readText(file).substr(0, 4096); };
     EXPECT_NE(fourccIn(path("a.avi")).find("cvid"), std::string::npos);
     EXPECT_NE(fourccIn(path("b.avi")).find("DX50"), std::string::npos);
 }
@@ -607,14 +578,10 @@ namespace {
 TEST(CliBinary, LostStandardOutputExitsOneNotZero) {
     if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full here";
     const std::string cgem = CGEM_BINARY;
-    auto status = [](const std::string& command) {
-        const int raw = std::system(command.c_str());
-        return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    };
-    EXPECT_EQ(status(cgem + " matrix --axis 1,0,0 --angle 90deg --json > /dev/null 2>&1"), 0);
-    EXPECT_EQ(status(cgem + " matrix --axis 1,0,0 --angle 90deg --json > /dev/full 2>/dev/null"), 1);
-    EXPECT_EQ(status(cgem + " --version > /dev/full 2>/dev/null"), 1);
-    EXPECT_EQ(status(cgem + " matrix --axis 1,0,0 --angle 90deg >&- 2>/dev/null"), 1);
+    EXPECT_EQ(shellStatus(cgem + " matrix --axis 1,0,0 --angle 90deg --json > /dev/null 2>&1"), 0);
+    EXPECT_EQ(shellStatus(cgem + " matrix --axis 1,0,0 --angle 90deg --json > /dev/full 2>/dev/null"), 1);
+    EXPECT_EQ(shellStatus(cgem + " --version > /dev/full 2>/dev/null"), 1);
+    EXPECT_EQ(shellStatus(cgem + " matrix --axis 1,0,0 --angle 90deg >&- 2>/dev/null"), 1);
 }
 
 // The light binary starts fast because it loads none of the heavy libraries:
@@ -622,15 +589,7 @@ TEST(CliBinary, LostStandardOutputExitsOneNotZero) {
 // cgem-media's do; and what cgem hands over still works, through cgem-media.
 TEST(CliBinary, TheLightBinaryLoadsNoGlCodecOrImageLibrary) {
     const std::string cgem = CGEM_BINARY;
-    auto libraries = [](const std::string& binary) {
-        std::string all;
-        FILE* pipe = ::popen(("ldd '" + binary + "' 2>&1").c_str(), "r");
-        if (!pipe) return all;
-        char buf[512];
-        while (std::fgets(buf, sizeof buf, pipe)) all += buf;
-        ::pclose(pipe);
-        return all;
-    };
+    auto libraries = [](const std::string& binary) { return runShell("ldd '" + binary + "' 2>&1").out; };
     const std::string light = libraries(cgem);
     const std::string media = libraries((fs::path(cgem).parent_path() / "cgem-media").string());
     const std::string plugin = libraries((fs::path(cgem).parent_path() / "cgem-imageio.so").string());
@@ -650,43 +609,33 @@ TEST(CliBinary, TheLightBinaryLoadsNoGlCodecOrImageLibrary) {
 // Without its image plugin cgem-media still renders video, and a still says
 // what is missing and where it looked, leaving no file.
 TEST(CliBinary, WithoutTheImagePluginVideoWorksAndStillsSayWhatIsMissing) {
-    const fs::path dir = fs::temp_directory_path() / ("cgem_noplugin_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const TempDir tmp("cgem-noplugin-");
+    const fs::path& dir = tmp.path();
     fs::copy_file(fs::path(CGEM_BINARY).parent_path() / "cgem-media", dir / "cgem-media");
-    std::ofstream(dir / "tiny.yaml") << kTinyScene;
+    writeText(dir / "tiny.yaml", kTinyScene);
     auto sh = [&](const std::string& args) {
-        const std::string command = "cd '" + dir.string() + "' && ./cgem-media " + args + " 2>err.txt";
-        const int raw = std::system(command.c_str());
-        return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+        return shellStatus("cd '" + dir.string() + "' && ./cgem-media " + args + " 2>err.txt");
     };
     EXPECT_EQ(sh("render tiny.yaml -o clip.mp4"), 0);
     EXPECT_TRUE(fs::exists(dir / "clip.mp4"));
     EXPECT_EQ(sh("still tiny.yaml -o x.png"), 1);
-    std::ifstream in(dir / "err.txt");
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string text = readText(dir / "err.txt");
     EXPECT_NE(text.find("cgem-imageio.so, which could not be loaded"), std::string::npos) << text;
     EXPECT_NE(text.find((dir / "cgem-imageio.so").string()), std::string::npos) << "names where it looked: " << text;
     EXPECT_FALSE(fs::exists(dir / "x.png"));
-    fs::remove_all(dir);
 }
 
 TEST(CliBinary, WithoutCgemMediaBesideItRenderSaysWhatIsMissing) {
-    const fs::path dir = fs::temp_directory_path() / ("cgem_alone_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const TempDir tmp("cgem-alone-");
+    const fs::path& dir = tmp.path();
     fs::copy_file(CGEM_BINARY, dir / "cgem");
     const std::string out = (dir / "out.txt").string();
-    const int raw = std::system(("'" + (dir / "cgem").string() + "' render x.yaml -o x.mp4 2>'" + out + "'").c_str());
-    EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 1);
-    std::ifstream in(out);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(shellStatus("'" + (dir / "cgem").string() + "' render x.yaml -o x.mp4 2>'" + out + "'"), 1);
+    const std::string text = readText(out);
     EXPECT_NE(text.find("cgem-media"), std::string::npos) << text;
     EXPECT_NE(text.find((dir / "cgem-media").string()), std::string::npos) << "names where it looked: " << text;
     // The light commands still work alone.
-    EXPECT_EQ(std::system(("'" + (dir / "cgem").string() + "' matrix --axis 0,0,1 --angle 90deg >/dev/null").c_str()),
-              0);
-    fs::remove_all(dir);
+    EXPECT_EQ(shellStatus("'" + (dir / "cgem").string() + "' matrix --axis 0,0,1 --angle 90deg >/dev/null"), 0);
 }
 
 // Every media command given to the light binary reaches cgem-media and does
@@ -698,16 +647,12 @@ TEST(CliBinary, TheLightBinaryHandsEveryMediaCommandToCgemMedia) {
         EXPECT_FALSE(cgem::cli::needsMediaCommands({light, "x.yaml"})) << light;
     EXPECT_FALSE(cgem::cli::needsMediaCommands({}));
 
-    const fs::path dir = fs::temp_directory_path() / ("cgem_handover_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    std::ofstream(dir / "tiny.yaml") << kTinyScene;  // 64x48, 10 fps, 0.5 s
+    const TempDir tmp("cgem-handover-");
+    const fs::path& dir = tmp.path();
+    writeText(dir / "tiny.yaml", kTinyScene);  // 64x48, 10 fps, 0.5 s
     auto light = [&](const std::string& args) {
-        const std::string command = "cd '" + dir.string() + "' && '" + CGEM_BINARY + "' " + args + " >out.txt 2>&1";
-        const int raw = std::system(command.c_str());
-        std::ifstream in(dir / "out.txt");
-        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-        return std::make_pair(WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text);
+        const int code = shellStatus("cd '" + dir.string() + "' && '" + CGEM_BINARY + "' " + args + " >out.txt 2>&1");
+        return std::make_pair(code, readText(dir / "out.txt"));
     };
     auto [code, text] = light("still tiny.yaml -o a.png");
     EXPECT_EQ(code, 0) << text;
@@ -724,7 +669,6 @@ TEST(CliBinary, TheLightBinaryHandsEveryMediaCommandToCgemMedia) {
     std::tie(code, text) = light("concat clip.mp4 -o joined.mp4");
     EXPECT_EQ(code, 0) << text;
     EXPECT_EQ(cgem::encode::test::decodeVideo(dir / "joined.mp4").frames.size(), 5u);
-    fs::remove_all(dir);
 }
 
 }  // namespace
@@ -874,7 +818,7 @@ TEST_F(CliTest, SeveralStillsAreCheckedBeforeAnyIsDrawn) {
     EXPECT_EQ(r.err.rfind("cgem: error: still: 2 scenes need -o DIR/", 0), 0u) << r.err;
     fs::create_directories(path("other"));
     const std::string twin = (fs::path(path("other")) / "a.yaml").string();
-    std::ofstream(twin) << kTinyScene;
+    writeText(twin, kTinyScene);
     r = run({"still", a, twin, "-o", path("out") + "/"});
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("two scenes would both write"), std::string::npos) << r.err;
@@ -909,28 +853,26 @@ namespace {
 // ENOSPC) must neither replace a good still with a truncated one nor exit 0,
 // for PNG and for JPEG (whose library would otherwise exit() by itself).
 TEST(CliBinary, AStillThatCannotBeWrittenLeavesTheOldFileAndExitsOne) {
-    const fs::path dir = fs::temp_directory_path() / ("cgem-full-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    const TempDir tmp("cgem-full-");
+    const fs::path& dir = tmp.path();
     const std::string scene = (dir / "s.yaml").string();
-    { std::ofstream(scene) << kTinyScene; }
+    writeText(scene, kTinyScene);
     const std::string cgem = CGEM_BINARY;
     for (const char* ext : {".png", ".jpg"}) {
         const std::string out = (dir / (std::string("keep") + ext)).string();
-        ASSERT_EQ(std::system((cgem + " still " + scene + " -o " + out + " 2>/dev/null").c_str()), 0);
+        ASSERT_EQ(shellStatus(cgem + " still " + scene + " -o " + out + " 2>/dev/null"), 0);
         const auto before = fs::file_size(out);
         const std::string limited = "bash -c 'ulimit -f 1; " + cgem + " still " + scene + " --size 640x480 -o " + out +
                                     " 2>" + (dir / "err.txt").string() + "'";
-        const int raw = std::system(limited.c_str());
-        ASSERT_TRUE(WIFEXITED(raw)) << ext;
-        EXPECT_EQ(WEXITSTATUS(raw), 1) << ext;
+        const int code = shellStatus(limited);
+        ASSERT_NE(code, -1) << ext;
+        EXPECT_EQ(code, 1) << ext;
         EXPECT_EQ(fs::file_size(out), before) << ext << ": the good file was replaced";
-        std::ifstream err(dir / "err.txt");
-        const std::string message((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+        const std::string message = readText(dir / "err.txt");
         EXPECT_NE(message.find("cannot write still " + out), std::string::npos) << message;
         for (const auto& e : fs::directory_iterator(dir))
             EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << "left " << e.path();
     }
-    fs::remove_all(dir);
 }
 
 }  // namespace
@@ -941,23 +883,19 @@ namespace {
 // reader here never reads): exit 143 at once, not when the reader goes away.
 // And SIGINT mid-render to files leaves neither the file nor a temporary.
 TEST(CliBinary, SignalsStopARenderAtOnceEvenWhenAWriteIsBlocked) {
-    const fs::path dir = fs::temp_directory_path() / ("cgem-sig-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    const TempDir tmp("cgem-sig-");
+    const fs::path& dir = tmp.path();
     const std::string scene = (dir / "long.yaml").string();
-    std::ofstream(scene) << "settings: {size: [64, 48], fps: 30, duration: 100}\n"
-                            "values:\n  theta: {track: [[0, 0], [100, 20pi]]}\n"
-                            "  Rv: {rotate: [1, 0, 0], axis: z, angle: theta}\n"
-                            "objects:\n  - arrow: {to: Rv, color: blue}\n";
+    writeText(scene,
+              "settings: {size: [64, 48], fps: 30, duration: 100}\n"
+              "values:\n  theta: {track: [[0, 0], [100, 20pi]]}\n"
+              "  Rv: {rotate: [1, 0, 0], axis: z, angle: theta}\n"
+              "objects:\n  - arrow: {to: Rv, color: blue}\n");
     const std::string cgem = CGEM_BINARY;
     auto runScript = [&](const std::string& script) {
         const std::string file = (dir / "run.sh").string();
-        std::ofstream(file) << script;
-        FILE* p = ::popen(("bash " + file).c_str(), "r");
-        std::string out;
-        char buf[256];
-        while (p && std::fgets(buf, sizeof buf, p)) out += buf;
-        if (p) ::pclose(p);
-        return out;
+        writeText(file, script);
+        return runShell("bash " + file).out;
     };
     // "RC SECONDS": cgem's exit status and how long it took to stop after the signal.
     const std::string blocked = runScript("exec 3> >(sleep 8 >/dev/null); reader=$!\n" + cgem + " render " + scene +
@@ -983,7 +921,6 @@ TEST(CliBinary, SignalsStopARenderAtOnceEvenWhenAWriteIsBlocked) {
     EXPECT_FALSE(fs::exists(seq));
     for (const auto& e : fs::directory_iterator(dir))
         EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << "left " << e.path();
-    fs::remove_all(dir);
 }
 
 }  // namespace
@@ -1072,7 +1009,7 @@ TEST_F(CliTest, CheckHoldsTheSceneToTheBudgetAtTheSizeGiven) {
         EXPECT_EQ(huge.code, 2) << args[0];
         EXPECT_NE(huge.err.find("MiB of frame buffers; the limit is 2048 MiB"), std::string::npos) << huge.err;
     }
-    EXPECT_EQ(listDir(), std::vector<std::string>{"big.yaml"});
+    EXPECT_EQ(tmp_.entries(), std::vector<std::string>{"big.yaml"});
 }
 
 // ---- faults: full disks, a read-only folder, two renders, a signal mid-frame --
@@ -1080,22 +1017,13 @@ TEST_F(CliTest, CheckHoldsTheSceneToTheBudgetAtTheSizeGiven) {
 namespace {
 
 struct Shell {
-    fs::path dir = fs::temp_directory_path() / ("cgem-faults-" + std::to_string(::getpid()));
-    Shell() {
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-        std::ofstream(dir / "s.yaml") << kTinyScene;
-    }
-    ~Shell() { fs::remove_all(dir); }
+    TempDir tmp{"cgem-faults-"};
+    const fs::path dir = tmp.path();
+    Shell() { writeText(dir / "s.yaml", kTinyScene); }
     // Runs a bash script in dir with $cgem set; returns what it prints.
     std::string run(const std::string& script) const {
-        std::ofstream(dir / "run.sh") << "cd '" << dir.string() << "'\ncgem='" << CGEM_BINARY << "'\n" << script;
-        FILE* p = ::popen(("bash '" + (dir / "run.sh").string() + "'").c_str(), "r");
-        std::string out;
-        char buf[512];
-        while (p && std::fgets(buf, sizeof buf, p)) out += buf;
-        if (p) ::pclose(p);
-        return out;
+        writeText(dir / "run.sh", "cd '" + dir.string() + "'\ncgem='" + CGEM_BINARY + "'\n" + script);
+        return runShell("bash '" + (dir / "run.sh").string() + "'").out;
     }
     std::vector<std::string> hidden() const {  // temporaries left behind
         std::vector<std::string> names;
@@ -1115,15 +1043,14 @@ TEST(CliBinary, AFullDiskFailsEveryOutputKindAndKeepsTheOldFile) {
     for (const std::string out :
          {"keep.mp4", "keep.webm", "keep.avi", "keep.gif", "keep.y4m", "keep.png", "keep.jpg"}) {
         SCOPED_TRACE(out);
-        std::ofstream(sh.dir / out) << "the user's old file";
+        writeText(sh.dir / out, "the user's old file");
         const bool still = out == "keep.png" || out == "keep.jpg";
         // At 640x480 every one of these is well over the 4 KiB the disk holds.
         const std::string cmd = (still ? "still s.yaml -o " : "render s.yaml -o ") + out + " --size 640x480";
         const std::string got = sh.run("(ulimit -f 4; $cgem " + cmd + " 2>err.txt); echo $?; cat err.txt");
         EXPECT_EQ(got.substr(0, 2), "1\n") << got;
         EXPECT_NE(got.find("File too large"), std::string::npos) << got;  // strerror(EFBIG), from cgem's message
-        std::ifstream in(sh.dir / out);
-        const std::string now((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::string now = readText(sh.dir / out);
         EXPECT_TRUE(now == "the user's old file") << "the old file was replaced (" << now.size() << " bytes now)";
         EXPECT_EQ(sh.hidden(), std::vector<std::string>{});
     }
@@ -1138,25 +1065,24 @@ TEST(CliBinary, AFullDiskFailsEveryOutputKindAndKeepsTheOldFile) {
 TEST(CliBinary, AReadOnlyFolderIsAnErrorBeforeRendering) {
     Shell sh;
     fs::create_directories(sh.dir / "ro");
-    std::ofstream(sh.dir / "ro" / "keep.mp4") << "old";
+    writeText(sh.dir / "ro" / "keep.mp4", "old");
     // Root ignores permission bits; an immutable directory stops root too.
     const bool root = ::geteuid() == 0;
-    if (root && std::system(("chattr +i '" + (sh.dir / "ro").string() + "' 2>/dev/null").c_str()) != 0)
+    if (root && shellStatus("chattr +i '" + (sh.dir / "ro").string() + "' 2>/dev/null") != 0)
         GTEST_SKIP() << "running as root on a file system without chattr +i";
     if (!root) fs::permissions(sh.dir / "ro", fs::perms::owner_read | fs::perms::owner_exec);
     const std::string got = sh.run(
         "$cgem render s.yaml -o ro/keep.mp4 2>&1; echo \"rc=$?\"; "
         "$cgem still s.yaml -o ro/x.png 2>&1; echo \"rc=$?\"");
     if (root)
-        std::system(("chattr -i '" + (sh.dir / "ro").string() + "'").c_str());
+        shellStatus("chattr -i '" + (sh.dir / "ro").string() + "'");
     else
         fs::permissions(sh.dir / "ro", fs::perms::owner_all);
     EXPECT_NE(got.find("rc=1"), std::string::npos) << got;
     EXPECT_EQ(got.find("rc=0"), std::string::npos) << got;
     EXPECT_NE(got.find("ro/keep.mp4"), std::string::npos) << got;
     EXPECT_EQ(got.find("frames in"), std::string::npos) << "rendered before finding the folder read-only:\n" << got;
-    std::ifstream in(sh.dir / "ro" / "keep.mp4");
-    EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), "old");
+    EXPECT_EQ(readText(sh.dir / "ro" / "keep.mp4"), "old");
 }
 
 // Two renders to one file at once: each writes its own temporary and renames
@@ -1202,9 +1128,10 @@ TEST(CliBinary, ASignalMidFrameOrMidGifStopsAtOnceLeavingNothing) {
     EXPECT_FALSE(fs::exists(sh.dir / "x.png"));
 
     // About 3 s of rendering here (2000 frames, 900 MiB kept for the palette).
-    std::ofstream(sh.dir / "long.yaml") << "settings: {size: [480, 360], fps: 20, duration: 100}\n"
-                                           "values:\n  theta: {track: [[0, 0], [100, 20pi]]}\n"
-                                           "objects:\n  - arrow: {to: {rotate: [1, 0, 0], axis: z, angle: theta}}\n";
+    writeText(sh.dir / "long.yaml",
+              "settings: {size: [480, 360], fps: 20, duration: 100}\n"
+              "values:\n  theta: {track: [[0, 0], [100, 20pi]]}\n"
+              "objects:\n  - arrow: {to: {rotate: [1, 0, 0], axis: z, angle: theta}}\n");
     const std::string gif = sh.run(
         "$cgem render long.yaml -o clip.gif 2>/dev/null & pid=$!\n"
         "for i in $(seq 200); do ls -a | grep -q '^\\.clip\\.tmp-' && break; sleep 0.05; done\n"
@@ -1224,8 +1151,9 @@ TEST(CliBinary, ASignalMidFrameOrMidGifStopsAtOnceLeavingNothing) {
 // with the signal sooner, up to three times.
 TEST(CliBinary, ASignalWhileAGifFinishesStopsItLeavingNothing) {
     Shell sh;
-    std::ofstream(sh.dir / "still.yaml") << "settings: {size: [480, 360], fps: 30, duration: 20}\n"
-                                            "objects:\n  - arrow: {to: [1, 0.5, 0], color: blue}\n";
+    writeText(sh.dir / "still.yaml",
+              "settings: {size: [480, 360], fps: 30, duration: 20}\n"
+              "objects:\n  - arrow: {to: [1, 0.5, 0], color: blue}\n");
     const std::string got = sh.run(
         "s=$(date +%s%N); $cgem render still.yaml -o whole.gif 2>/dev/null; e=$(date +%s%N); rm -f whole.gif\n"
         "late=$(( (e - s) * 3 / 4 / 1000000 ))\n"
@@ -1245,8 +1173,9 @@ TEST(CliBinary, ASignalWhileAGifFinishesStopsItLeavingNothing) {
 // left behind" is true. Retried sooner as above when a run beat the signal.
 TEST(CliBinary, ASignalWhileTheLastOutputFinishesKeepsEveryOldFile) {
     Shell sh;
-    std::ofstream(sh.dir / "still.yaml") << "settings: {size: [480, 360], fps: 30, duration: 20}\n"
-                                            "objects:\n  - arrow: {to: [1, 0.5, 0], color: blue}\n";
+    writeText(sh.dir / "still.yaml",
+              "settings: {size: [480, 360], fps: 30, duration: 20}\n"
+              "objects:\n  - arrow: {to: [1, 0.5, 0], color: blue}\n");
     const std::string got = sh.run(
         "s=$(date +%s%N); $cgem render still.yaml -o whole.mp4 -o whole.gif 2>/dev/null; e=$(date +%s%N)\n"
         "rm -f whole.gif whole.mp4\n"
@@ -1283,10 +1212,11 @@ TEST(CliBinary, LinksPlantedUnderTemporaryNamesAreNeverWrittenThrough) {
 // their temporaries, instead of running on as orphans.
 TEST(CliBinary, AKilledBuildLeavesNoRenderRunningAndNoTemporary) {
     Shell sh;
-    std::ofstream(sh.dir / "long.yaml") << "settings: {size: [320, 240], fps: 30, duration: 120}\n"
-                                           "values:\n  t: {track: [[0, 0], [120, 3600deg]]}\n"
-                                           "  v: {rotate: [1, 0, 0], axis: [0, 0, 1], angle: t}\n"
-                                           "objects:\n  - arrow: {to: v, color: blue}\n";
+    writeText(sh.dir / "long.yaml",
+              "settings: {size: [320, 240], fps: 30, duration: 120}\n"
+              "values:\n  t: {track: [[0, 0], [120, 3600deg]]}\n"
+              "  v: {rotate: [1, 0, 0], axis: [0, 0, 1], angle: t}\n"
+              "objects:\n  - arrow: {to: v, color: blue}\n");
     const std::string got = sh.run(
         "$cgem build long.yaml --out out -j 1 >/dev/null 2>&1 & b=$!\n"
         "for i in $(seq 100); do c=$(pgrep -P $b -f 'render' | head -1); [ -n \"$c\" ] && ls -a out | grep -q tmp && "
@@ -1343,7 +1273,7 @@ TEST_F(CliTest, SheetPutsImagesAndScenesInOneCaptionedGrid) {
     for (int y = 0; y < 48; ++y)
         for (int x = 0; x < 64; ++x) differing += !(sheet.at(24 + x, 24 + y) == still.at(x, y));
     EXPECT_LT(differing, 64 * 48 / 20) << "the first cell should be the still itself";
-    EXPECT_EQ(listDir(), (std::vector<std::string>{"a.png", "sheet.png", "tiny.yaml"}));
+    EXPECT_EQ(tmp_.entries(), (std::vector<std::string>{"a.png", "sheet.png", "tiny.yaml"}));
 
     const Result missing = run({"sheet", path("nope.png"), "-o", path("s2.png")});
     EXPECT_NE(missing.code, 0);

@@ -6,13 +6,16 @@
 #   fuzz_markup   - label text through the ${...} templates, markup, size bound
 #                   and typesetter; seeded from the lesson's label texts and
 #                   tests/fuzz/markup-corpus/;
+#   fuzz_math     - bytes as TeX math through parseTex (a math list within
+#                   the limits or a MathSyntaxError inside the input);
+#                   seeded from tests/fuzz/math-corpus/;
 #   fuzz_manifest - bytes as out/manifest.json (build and build --check read
 #                   it); seeded from tests/fuzz/manifest-corpus/;
 #   fuzz_concat   - bytes as a part given to concat (first byte: .mp4, .webm
 #                   or .avi); seeded from tests/fuzz/concat-corpus/.
 # tests/fuzz/merged/TARGET/ holds the -merge=1 minimisation of longer runs,
 # so a short run in CI starts from the coverage they reached. Usage:
-#   scripts/fuzz.sh [SECONDS]          fuzz, SECONDS (default 120) split between the four
+#   scripts/fuzz.sh [SECONDS]          fuzz, SECONDS (default 120) split between the five
 #   scripts/fuzz.sh --merge SECONDS    fuzz each for SECONDS, then merge all it reached
 #                                      into tests/fuzz/merged/ (commit that)
 # Crashes land in build-fuzz/crashes/; keep each, once fixed, under a name
@@ -26,8 +29,8 @@ need clang++ clang libclang-rt-14-dev
 flags="-fsanitize=fuzzer-no-link,address,undefined -fsanitize=float-cast-overflow -fno-sanitize-recover=all -g -O1"
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCGEM_BUILD_TESTS=OFF -DCGEM_FUZZ=ON -DCMAKE_CXX_FLAGS="$flags" >/dev/null
-cmake --build "$build" -j"$(nproc)" --target fuzz_scene fuzz_markup fuzz_manifest fuzz_concat
-each=$(( merge ? seconds : (seconds / 4 > 0 ? seconds / 4 : 1) ))
+cmake --build "$build" -j"$(nproc)" --target fuzz_scene fuzz_markup fuzz_math fuzz_manifest fuzz_concat
+each=$(( merge ? seconds : (seconds / 5 > 0 ? seconds / 5 : 1) ))
 mkdir -p "$build/crashes"
 
 # fuzz TARGET MAX_LEN [SEED...]: runs from the target's merged corpus
@@ -59,5 +62,6 @@ texts="$build/lesson-texts"
 rm -rf "$texts"; mkdir -p "$texts"
 grep -ho '"[^"]*"' "$root"/scenes/*.yaml | sort -u | awk '{ print > ("'"$texts"'/text-" NR) }'
 fuzz fuzz_markup 512 "$texts"/* "$root"/tests/fuzz/markup-corpus/*
+fuzz fuzz_math 2048 "$root"/tests/fuzz/math-corpus/*
 fuzz fuzz_manifest 16384 "$root"/tests/fuzz/manifest-corpus/*
 fuzz fuzz_concat 16384 "$root"/tests/fuzz/concat-corpus/*

@@ -1,8 +1,8 @@
 #include "scene/value_graph.hpp"
 
+#include "core/suggestions.hpp"
 #include "scene/objects/build.hpp"
 #include "scene/operations.hpp"
-#include "scene/suggestions.hpp"
 
 #include <algorithm>
 #include <functional>

@@ -1,6 +1,6 @@
+#include "core/suggestions.hpp"
 #include "scene/numbers.hpp"
 #include "scene/operations.hpp"
-#include "scene/suggestions.hpp"
 #include "scene/text_template.hpp"
 #include "scene/yaml/reader.hpp"
 #include "text/markup.hpp"

@@ -1,6 +1,6 @@
+#include "core/suggestions.hpp"
 #include "scene/objects/build.hpp"
 #include "scene/palette.hpp"
-#include "scene/suggestions.hpp"
 #include "scene/yaml/reader.hpp"
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 #include "scene/yaml/reader.hpp"
 
+#include "core/suggestions.hpp"
 #include "scene/numbers.hpp"
-#include "scene/suggestions.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,8 @@
-#include "scene/suggestions.hpp"
+#include "core/suggestions.hpp"
 
 #include <algorithm>
 
-namespace cgem::scene {
+namespace cgem {
 
 std::size_t editDistance(const std::string& a, const std::string& b) {
     std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
@@ -32,4 +32,4 @@ std::string didYouMean(const std::string& typo, const std::vector<std::string>& 
     return near.empty() ? "" : " (did you mean '" + near + "'?)";
 }
 
-}  // namespace cgem::scene
+}  // namespace cgem

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-namespace cgem::scene {
+namespace cgem {
 
 // Edit distance counting a swap of neighbours as one edit (fsp -> fps).
 std::size_t editDistance(const std::string& a, const std::string& b);
@@ -14,4 +14,4 @@ std::string closestName(const std::string& typo, const std::vector<std::string>&
 // " (did you mean 'x'?)" or "".
 std::string didYouMean(const std::string& typo, const std::vector<std::string>& allowed);
 
-}  // namespace cgem::scene
+}  // namespace cgem

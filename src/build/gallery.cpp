@@ -30,9 +30,10 @@ std::string esc(const std::string& s) {
 std::string url(const std::string& path) {
     static const char* hex = "0123456789ABCDEF";
     std::string out = "./";
-    for (const unsigned char c : path) {
+    for (const char ch : path) {
+        const auto c = static_cast<unsigned char>(ch);
         if (std::isalnum(c) || c == '/' || c == '.' || c == '-' || c == '_' || c == '~') {
-            out += static_cast<char>(c);
+            out += ch;
         } else {
             out += '%';
             out += hex[c >> 4];

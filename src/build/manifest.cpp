@@ -70,8 +70,8 @@ T integer(const json& j, const char* name, const std::string& where) {
 std::string whyNotAnOutputPath(const std::string& path) {
     if (path.empty()) return "it is empty";
     if (path.front() == '/') return "it is absolute";
-    for (const unsigned char c : path)
-        if (c < 0x20 || c == 0x7f) return "it holds a control character";
+    for (const char ch : path)
+        if (const auto c = static_cast<unsigned char>(ch); c < 0x20 || c == 0x7f) return "it holds a control character";
     std::size_t start = 0;
     for (;;) {
         const std::size_t slash = path.find('/', start);

@@ -19,12 +19,14 @@ namespace {
 // "a control character (U+0001)" for the first one in text, other than a
 // line break or a tab; "" when there is none.
 std::string controlCharacterIn(const std::string& text) {
-    for (const unsigned char c : text)
+    for (const char ch : text) {
+        const auto c = static_cast<unsigned char>(ch);
         if ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f) {
             char code[16];
             std::snprintf(code, sizeof code, "U+%04X", c);
             return std::string(c == 0 ? "a NUL character (" : "a control character (") + code + ")";
         }
+    }
     return "";
 }
 

@@ -14,9 +14,8 @@ namespace cgem {
 struct Cancelled : std::runtime_error {
     // `signal`: the signal that asked (SIGINT, SIGTERM), or 0 for none (a
     // test's or a caller's own request).
-    explicit Cancelled(int signal)
-        : std::runtime_error(signal != 0 ? "stopped by signal " + std::to_string(signal) : "stopped on request"),
-          signal(signal) {}
+    explicit Cancelled(int by)
+        : std::runtime_error(by != 0 ? "stopped by signal " + std::to_string(by) : "stopped on request"), signal(by) {}
     int signal;
 };
 

@@ -143,6 +143,11 @@ struct PlanePrim {
     friend bool operator==(const PlanePrim&, const PlanePrim&) = default;
 };
 
+// What DrawList::whereEach and whereDrawn look up (see DrawnBy below).
+// Declared before the type Primitive: GCC's -Wshadow takes a scoped
+// enumerator for a shadow of a namespace name declared ahead of it.
+enum class DrawnItem { Primitive, Label, Text, Matrix };
+
 using Primitive =
     std::variant<ArrowPrim, SegmentPrim, ConeSurfacePrim, ArcPrim, DiskPrim, PointPrim, BoxPrim, PlanePrim>;
 
@@ -216,8 +221,6 @@ struct DrawnBy {
     std::size_t primitivesEnd = 0, labelsEnd = 0, textsEnd = 0, matricesEnd = 0;
     friend bool operator==(const DrawnBy&, const DrawnBy&) = default;
 };
-
-enum class DrawnItem { Primitive, Label, Text, Matrix };
 
 // Two frames that compare equal draw the same pixels (the renderer is
 // deterministic), so a hold need not be drawn again.

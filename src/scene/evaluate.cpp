@@ -283,9 +283,9 @@ bool drawsAnother(const ObjectDef& def) {
 // times, through it. Values are evaluated once per distinct time.
 class FrameBuilder : public Builder {
 public:
-    FrameBuilder(DrawList& out, DrawList& frame, const Scene& scene, std::map<double, Environment>& envs,
+    FrameBuilder(DrawList& drawInto, DrawList& frame, const Scene& scene, std::map<double, Environment>& envs,
                  const WarningSink& warn, FrameTally& tally, int depth = 0, const ObjectDef* copier = nullptr)
-        : Builder(out),
+        : Builder(drawInto),
           frame_(frame),
           scene_(scene),
           envs_(envs),

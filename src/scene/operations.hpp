@@ -28,7 +28,7 @@ struct OperandSpec {
 };
 
 enum class ResultRule {
-    Fixed,  // always `resultType`
+    Declared,  // always `resultType` (not "Fixed": scene::Fixed is a property's fallback)
     SameAsFirst,  // the first operand's type (add, scale, ...)
 };
 
@@ -58,7 +58,7 @@ struct Operation {
     OperandForm form;
     std::vector<OperandSpec> operands;  // List: operands[0] describes every item
     std::size_t minItems = 1, maxItems = 1;  // List only
-    ResultRule rule = ResultRule::Fixed;
+    ResultRule rule = ResultRule::Declared;
     ValueType resultType = ValueType::Vector;
     bool sameTypes = false;  // every operand has the first one's type (add, subtract)
     const char* syntax;  // how it is written, for messages and the README

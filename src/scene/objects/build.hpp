@@ -72,7 +72,7 @@ private:
 // Where a kind draws, and how it reaches other objects (ghosts, copies, groups).
 class Builder {
 public:
-    explicit Builder(DrawList& out) : out(out) {}
+    explicit Builder(DrawList& drawInto) : out(drawInto) {}
     virtual ~Builder() = default;
     DrawList& out;
 
@@ -85,8 +85,9 @@ public:
 // Load-time rules a schema cannot say alone (one of two forms, an id that must exist).
 class KindCheck {
 public:
-    KindCheck(const ObjectDef& def, const Scene& scene, std::function<void(const SourceLoc&, const std::string&)> error)
-        : def(def), scene(scene), error_(std::move(error)) {}
+    KindCheck(const ObjectDef& checked, const Scene& in,
+              std::function<void(const SourceLoc&, const std::string&)> error)
+        : def(checked), scene(in), error_(std::move(error)) {}
     const ObjectDef& def;
     const Scene& scene;
     template <class T>

@@ -26,6 +26,9 @@ std::string ftError(FT_Error e) {
     return s ? s : "FreeType error " + std::to_string(e);
 }
 
+// FreeType's 26.6 fixed point (kerning, advances) in pixels.
+double pixelsOf26_6(FT_Pos v) { return static_cast<double>(v) / 64.0; }
+
 // One glyph, rasterized, with its pen position.
 struct PlacedGlyph {
     int x = 0, y = 0;  // top-left of the bitmap relative to the pen start / baseline
@@ -142,7 +145,7 @@ TextBitmap Typesetter::layoutUncached(const std::vector<Run>& runs, double sizeP
                 throw RuntimeError("FT_Set_Pixel_Sizes failed: " + ftError(e));
             if (previous && previousFace == face && FT_HAS_KERNING(face)) {
                 FT_Vector k;
-                if (!FT_Get_Kerning(face, previous, index, FT_KERNING_DEFAULT, &k)) pen += k.x / 64.0;
+                if (!FT_Get_Kerning(face, previous, index, FT_KERNING_DEFAULT, &k)) pen += pixelsOf26_6(k.x);
             }
             if (FT_Error e = FT_Load_Glyph(face, index, FT_LOAD_RENDER | FT_LOAD_TARGET_NORMAL))
                 throw RuntimeError("FT_Load_Glyph failed for U+" + std::to_string(static_cast<unsigned>(c)) + ": " +
@@ -153,12 +156,11 @@ TextBitmap Typesetter::layoutUncached(const std::vector<Run>& runs, double sizeP
             pg.y = -(g->bitmap_top + rise);  // rows below the baseline are positive
             pg.w = static_cast<int>(g->bitmap.width);
             pg.h = static_cast<int>(g->bitmap.rows);
-            pg.pixels.resize(static_cast<size_t>(pg.w) * pg.h);
+            pg.pixels.resize(static_cast<std::size_t>(pg.w) * static_cast<std::size_t>(pg.h));
             for (int r = 0; r < pg.h; ++r)
-                std::copy_n(g->bitmap.buffer + r * g->bitmap.pitch, pg.w,
-                            pg.pixels.data() + static_cast<size_t>(r) * pg.w);
+                std::copy_n(g->bitmap.buffer + r * g->bitmap.pitch, pg.w, pg.pixels.data() + byteIndex(0, r, pg.w));
             glyphs.push_back(std::move(pg));
-            pen += g->advance.x / 64.0;
+            pen += pixelsOf26_6(g->advance.x);
             previous = index;
             previousFace = face;
         }
@@ -177,13 +179,12 @@ TextBitmap Typesetter::layoutUncached(const std::vector<Run>& runs, double sizeP
     out.height = maxY - minY + 2 * marginPx;
     out.originX = marginPx - minX;
     out.baselineY = marginPx - minY;
-    out.coverage.assign(static_cast<size_t>(out.width) * out.height, 0);
+    out.coverage.assign(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height), 0);
     for (const auto& g : glyphs)
         for (int r = 0; r < g.h; ++r)
             for (int c = 0; c < g.w; ++c) {
-                auto& dst =
-                    out.coverage[static_cast<size_t>(out.baselineY + g.y + r) * out.width + out.originX + g.x + c];
-                dst = std::max(dst, g.pixels[static_cast<size_t>(r) * g.w + c]);
+                auto& dst = out.coverage[byteIndex(out.originX + g.x + c, out.baselineY + g.y + r, out.width)];
+                dst = std::max(dst, g.pixels[byteIndex(c, r, g.w)]);
             }
     return out;
 }
@@ -206,9 +207,10 @@ Typesetter::Extent Typesetter::bound(const std::vector<Run>& runs, double sizePx
             // Rounding and hinting move a glyph by a pixel or so.
             width += static_cast<double>(advance) * perUnit + 2;
             const FT_BBox& box = face->bbox;  // every glyph of the face lies inside it
-            overhang = std::max(overhang, (box.xMax - box.xMin) * perUnit);
-            above = std::max(above, box.yMax * perUnit + shiftEm * sizePx + 2);
-            below = std::max(below, -box.yMin * perUnit - shiftEm * sizePx + 2);
+            // (In font units, far inside a double's exact integers.)
+            overhang = std::max(overhang, static_cast<double>(box.xMax - box.xMin) * perUnit);
+            above = std::max(above, static_cast<double>(box.yMax) * perUnit + shiftEm * sizePx + 2);
+            below = std::max(below, static_cast<double>(-box.yMin) * perUnit - shiftEm * sizePx + 2);
         }
     }
     return {width + overhang + 2.0 * marginPx + 2, above + below + 2.0 * marginPx + 2};
@@ -238,7 +240,7 @@ void maxOverWindow(const std::uint8_t* row, int width, int w, int from, int to, 
 
 std::vector<std::uint8_t> dilateByDisc(const TextBitmap& text, int radius, int x0, int y0, int x1, int y1) {
     const int w = std::max(0, x1 - x0);
-    std::vector<std::uint8_t> out(static_cast<size_t>(w) * std::max(0, y1 - y0), 0);
+    std::vector<std::uint8_t> out(static_cast<std::size_t>(w) * static_cast<std::size_t>(std::max(0, y1 - y0)), 0);
     if (w == 0) return out;
     // The disc is a stack of rows: at height dy it reaches |dx| <= halfWidth[dy].
     std::vector<int> halfWidth(static_cast<size_t>(radius) + 1);
@@ -249,11 +251,11 @@ std::vector<std::uint8_t> dilateByDisc(const TextBitmap& text, int radius, int x
     }
     std::vector<int> queue;
     for (int y = y0; y < y1; ++y) {
-        std::uint8_t* dst = out.data() + static_cast<size_t>(y - y0) * w;
+        std::uint8_t* dst = out.data() + byteIndex(0, y - y0, w);
         for (int dy = -radius; dy <= radius; ++dy) {
             const int sy = y + dy;
             if (sy < 0 || sy >= text.height) continue;
-            maxOverWindow(text.coverage.data() + static_cast<size_t>(sy) * text.width, text.width,
+            maxOverWindow(text.coverage.data() + byteIndex(0, sy, text.width), text.width,
                           halfWidth[static_cast<size_t>(std::abs(dy))], x0, x1, dst, queue);
         }
     }
@@ -272,8 +274,7 @@ void blendText(ImageRGBA8& image, const TextBitmap& text, int x0, int y0, Color 
     const std::vector<std::uint8_t> haloCov =
         haloPx > 0 && !ownHalo ? dilateByDisc(text, haloPx, bx0, by0, bx1, by1) : std::vector<std::uint8_t>();
     auto haloAt = [&](int x, int y) {
-        return ownHalo ? text.halo[static_cast<size_t>(y) * text.width + x]
-                       : haloCov[static_cast<size_t>(y - by0) * (bx1 - bx0) + (x - bx0)];
+        return ownHalo ? text.halo[byteIndex(x, y, text.width)] : haloCov[byteIndex(x - bx0, y - by0, bx1 - bx0)];
     };
     for (int y = by0; y < by1; ++y) {
         for (int x = bx0; x < bx1; ++x) {

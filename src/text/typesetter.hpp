@@ -7,12 +7,19 @@
 #include "text/markup.hpp"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace cgem::text {
+
+// Where (x, y) is in one-byte pixels laid in rows `width` long; none of the
+// three is negative (they are ints for the arithmetic of placing glyphs).
+inline std::size_t byteIndex(int x, int y, int width) {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
+}
 
 // Coverage (0..255) of typeset text; the pen started at (originX, baselineY).
 struct TextBitmap {
@@ -26,7 +33,7 @@ struct TextBitmap {
     // set once with its text rather than every frame it is drawn in.
     int haloRadius = 0;
     std::vector<std::uint8_t> halo;
-    std::uint8_t at(int x, int y) const { return coverage[static_cast<size_t>(y) * width + x]; }
+    std::uint8_t at(int x, int y) const { return coverage[byteIndex(x, y, width)]; }
 };
 
 struct FontPaths {

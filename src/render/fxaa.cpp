@@ -89,13 +89,13 @@ void applyFxaa(ImageRGBA8& image, FxaaScratch& scratch, const PixelRect& region)
     auto pixelAt = [&](int x, int y) { return static_cast<std::size_t>(y) * stride + 4 * static_cast<std::size_t>(x); };
 
     scratch.changes.clear();
-    std::vector<std::uint8_t>& edge = scratch.edge;
-    edge.assign(static_cast<std::size_t>(w), 0);
+    scratch.edge.assign(static_cast<std::size_t>(w), 0);
+    std::uint8_t* const edge = scratch.edge.data();  // indexed by the loop's int x, as the rows are
     for (int y = 0; y < h; ++y) {
         const std::uint8_t* up = &luma[at(0, std::max(y - 1, 0))];
         const std::uint8_t* row = &luma[at(0, y)];
         const std::uint8_t* down = &luma[at(0, std::min(y + 1, h - 1))];
-        markEdges(row, up, down, edge.data(), w);
+        markEdges(row, up, down, edge, w);
         for (int x = 0; x < w; ++x) {
             if (!edge[x]) {
                 // Skip flat runs eight pixels at a time.
@@ -104,12 +104,12 @@ void applyFxaa(ImageRGBA8& image, FxaaScratch& scratch, const PixelRect& region)
                 if (x >= w || !edge[x]) continue;
             }
             const int xl = std::max(x - 1, 0), xr = std::min(x + 1, w - 1);
-            const int m = row[x], n = up[x], s = down[x], we = row[xl], e = row[xr];
-            const int hi = std::max(std::max(std::max(m, n), std::max(s, we)), e);
-            const int lo = std::min(std::min(std::min(m, n), std::min(s, we)), e);
+            const std::uint8_t m = row[x], n = up[x], s = down[x], we = row[xl], e = row[xr];
+            const std::uint8_t hi = std::max(std::max(std::max(m, n), std::max(s, we)), e);
+            const std::uint8_t lo = std::min(std::min(std::min(m, n), std::min(s, we)), e);
 
             const float lM = kByte * m, lN = kByte * n, lS = kByte * s, lW = kByte * we, lE = kByte * e;
-            const float range = kByte * (hi - lo);
+            const float range = kByte * static_cast<float>(hi - lo);
             const float lNW = kByte * up[xl], lNE = kByte * up[xr], lSW = kByte * down[xl], lSE = kByte * down[xr];
             // Thin lines and tips blend by how much the pixel differs from
             // its neighbourhood.

@@ -232,8 +232,9 @@ void MeshBuilder::addConeUnplaced(const ConeSurfacePrim& cone) {
     const int n =
         sweepSegmentsFor(cone.sweepRad, rimRadius, glm::length(detail_.eye - cone.apex) - glm::length(cone.startEdge));
     // Rim points follow the exact rotation the scene describes.
-    std::vector<glm::dvec3> rim(n + 1);
-    for (int i = 0; i <= n; ++i) rim[i] = cone.apex + math::rotateAbout(cone.startEdge, a, cone.sweepRad * i / n);
+    std::vector<glm::dvec3> rim;
+    rim.reserve(static_cast<std::size_t>(n) + 1);
+    for (int i = 0; i <= n; ++i) rim.push_back(cone.apex + math::rotateAbout(cone.startEdge, a, cone.sweepRad * i / n));
     // Shading normal of the exact cone at each rim point: perpendicular to the
     // generator and to the tangent of the rim circle.
     const double sign = cone.sweepRad >= 0 ? 1.0 : -1.0;
@@ -244,7 +245,7 @@ void MeshBuilder::addConeUnplaced(const ConeSurfacePrim& cone) {
         const double l = glm::length(nrm);
         return l > 1e-12 ? nrm / l : a;
     };
-    for (int i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i + 1 < rim.size(); ++i) {
         const glm::dvec3 e0 = rim[i] - cone.apex, e1 = rim[i + 1] - cone.apex;
         const glm::dvec3 n0 = normalAt(e0), n1 = normalAt(e1);
         addTriangle(cone.apex, rim[i], rim[i + 1], glm::normalize(n0 + n1), n0, n1);
@@ -264,9 +265,10 @@ void MeshBuilder::addArcUnplaced(const ArcPrim& arc) {
     const int n = sweepSegmentsFor(arc.sweepRad, radius, nearest);
     const int sides = sidesFor(r, nearest, kMinTubeSides, kTubeSides);
     const glm::dvec3 axis = arc.unitNormal;
-    std::vector<glm::dvec3> ring(n + 1);
-    for (int i = 0; i <= n; ++i) ring[i] = math::rotateAbout(arc.startRadial, axis, arc.sweepRad * i / n);
-    for (int i = 0; i < n; ++i) {
+    std::vector<glm::dvec3> ring;
+    ring.reserve(static_cast<std::size_t>(n) + 1);
+    for (int i = 0; i <= n; ++i) ring.push_back(math::rotateAbout(arc.startRadial, axis, arc.sweepRad * i / n));
+    for (std::size_t i = 0; i + 1 < ring.size(); ++i) {
         // A tube around the arc: a cross-section circle in the plane spanned by
         // the radial direction and the normal at each end.
         const glm::dvec3 radial0 = ring[i] / radius, radial1 = ring[i + 1] / radius;
@@ -283,8 +285,8 @@ void MeshBuilder::addArcUnplaced(const ArcPrim& arc) {
         }
     }
     // Round the ends so the growing tip looks finished.
-    add(PointPrim{arc.center + ring[0], r, arc.material});
-    add(PointPrim{arc.center + ring[n], r, arc.material});
+    add(PointPrim{arc.center + ring.front(), r, arc.material});
+    add(PointPrim{arc.center + ring.back(), r, arc.material});
 }
 
 void MeshBuilder::add(const DiskPrim& disk) {

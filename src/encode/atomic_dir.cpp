@@ -42,7 +42,7 @@ AtomicOutputDir::AtomicOutputDir(const fs::path& finalDir, const std::string& fr
     prefix_ = framePattern.substr(0, percent);
     suffix_ = framePattern.substr(d + 1);
     const std::string width = framePattern.substr(percent + 1, d - percent - 1);
-    digits_ = width.empty() ? 1 : std::max(1, std::stoi(width));
+    digits_ = width.empty() ? 1 : static_cast<std::size_t>(std::max(1, std::stoi(width)));
 
     fs::path dir = final_.parent_path();
     if (dir.empty()) dir = ".";
@@ -79,7 +79,7 @@ AtomicOutputDir::~AtomicOutputDir() {
 }
 
 bool AtomicOutputDir::isSequenceFile(const std::string& name) const {
-    if (name.size() < prefix_.size() + suffix_.size() + static_cast<std::size_t>(digits_)) return false;
+    if (name.size() < prefix_.size() + suffix_.size() + digits_) return false;
     if (name.compare(0, prefix_.size(), prefix_) != 0) return false;
     if (name.compare(name.size() - suffix_.size(), suffix_.size(), suffix_) != 0) return false;
     const auto begin = name.begin() + static_cast<std::ptrdiff_t>(prefix_.size());

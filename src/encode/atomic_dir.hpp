@@ -43,7 +43,7 @@ private:
     std::filesystem::path final_;
     std::filesystem::path temp_;
     std::string prefix_, suffix_;
-    int digits_ = 1;
+    std::size_t digits_ = 1;  // at least 1
     int fd_ = -1;
     bool committed_ = false;
 };

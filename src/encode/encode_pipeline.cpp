@@ -169,7 +169,8 @@ std::size_t EncodePipeline::buffersFor(int width, int height, std::size_t budget
 std::size_t EncodePipeline::buffersInUse() const {
     std::lock_guard lock(mutex_);
     std::size_t n = 0;
-    for (std::size_t i = 0; i < buffers_.size(); ++i) n += (uses_[i] > 0 || i == lent_ || i == last_) ? 1 : 0;
+    for (std::size_t i = 0; i < buffers_.size(); ++i)
+        if (uses_[i] > 0 || i == lent_ || i == last_) ++n;
     return n;
 }
 

@@ -14,7 +14,7 @@ constexpr std::size_t kColours = std::size_t{1} << 24;
 constexpr int kPlanCacheBits = 18;
 constexpr std::size_t kPlanCacheSize = std::size_t{1} << kPlanCacheBits;
 
-int channel(PackedRgb c, int i) { return static_cast<int>((c >> (16 - 8 * i)) & 0xFF); }
+int channel(PackedRgb c, std::size_t i) { return static_cast<int>((c >> (16 - 8 * i)) & 0xFF); }
 
 PackedRgb pack(int r, int g, int b) {
     return static_cast<PackedRgb>(r) << 16 | static_cast<PackedRgb>(g) << 8 | static_cast<PackedRgb>(b);
@@ -32,11 +32,11 @@ struct Box {
     std::uint64_t weight = 0;
     std::array<std::uint64_t, 3> sum{};  // sum of count * channel
     double error = 0;  // total squared distance to the mean
-    int axis = 0;  // channel with the largest error
+    std::size_t axis = 0;  // channel with the largest error
 
     PackedRgb mean() const {
         std::array<int, 3> m{};
-        for (int i = 0; i < 3; ++i) m[i] = static_cast<int>((sum[i] + weight / 2) / weight);
+        for (std::size_t i = 0; i < 3; ++i) m[i] = static_cast<int>((sum[i] + weight / 2) / weight);
         return pack(m[0], m[1], m[2]);
     }
 };
@@ -49,14 +49,14 @@ Box makeBox(const std::vector<Entry>& entries, std::size_t begin, std::size_t en
     for (std::size_t k = begin; k < end; ++k) {
         const Entry& e = entries[k];
         box.weight += e.count;
-        for (int i = 0; i < 3; ++i) {
+        for (std::size_t i = 0; i < 3; ++i) {
             const std::uint64_t v = static_cast<std::uint64_t>(channel(e.colour, i));
             box.sum[i] += e.count * v;
             squares[i] += e.count * v * v;
         }
     }
     double best = -1;
-    for (int i = 0; i < 3; ++i) {
+    for (std::size_t i = 0; i < 3; ++i) {
         const double s = static_cast<double>(box.sum[i]);
         const double err = static_cast<double>(squares[i]) - s * s / static_cast<double>(box.weight);
         box.error += err;
@@ -118,7 +118,7 @@ std::vector<PackedRgb> PaletteBuilder::build(std::size_t maxColours) const {
                 pick = b;
         if (pick == boxes.size()) break;
         const Box box = boxes[pick];
-        const int axis = box.axis;
+        const std::size_t axis = box.axis;
         // A strict total order (axis, then the whole colour): the same split every run.
         std::sort(entries.begin() + static_cast<std::ptrdiff_t>(box.begin),
                   entries.begin() + static_cast<std::ptrdiff_t>(box.end), [axis](const Entry& a, const Entry& b) {

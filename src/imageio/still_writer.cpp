@@ -51,15 +51,18 @@ ImageRGBA8 readImage(const std::string& path) {
     // own channels are never held whole beside the image (a 16384x16384 RGB
     // picture would take 768 MiB more at its peak).
     const int n = spec.nchannels;
+    const std::size_t pixelBytes = static_cast<std::size_t>(n);  // a byte a channel
+    const std::size_t rowBytes = static_cast<std::size_t>(spec.width) * pixelBytes;
     constexpr int kBandRows = 64;
-    std::vector<unsigned char> band(static_cast<size_t>(spec.width) * kBandRows * n);
+    std::vector<unsigned char> band(rowBytes * kBandRows);
     for (int y0 = 0; y0 < spec.height; y0 += kBandRows) {
         const int y1 = std::min(spec.height, y0 + kBandRows);
         if (!reader->read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, n, OIIO::TypeDesc::UINT8, band.data()))
             throw RuntimeError("OpenImageIO could not read " + path + ": " + reader->geterror());
         for (int y = y0; y < y1; ++y)
             for (int x = 0; x < spec.width; ++x) {
-                const unsigned char* p = &band[(static_cast<size_t>(y - y0) * spec.width + x) * n];
+                const unsigned char* p =
+                    &band[static_cast<std::size_t>(y - y0) * rowBytes + static_cast<std::size_t>(x) * pixelBytes];
                 Rgba8 c;
                 c.r = p[0];
                 c.g = n > 1 ? p[1] : p[0];

@@ -10,17 +10,17 @@
 namespace cgem::encode::cinepak {
 
 CodebookSearch::CodebookSearch(const std::vector<Point>& entries) : size_(static_cast<int>(entries.size())) {
-    for (int j = 0; j < size_; ++j)
-        for (int i = 0; i < kDims; ++i) c_[i][j] = entries[j][i];
+    for (std::size_t j = 0; j < entries.size(); ++j)
+        for (std::size_t i = 0; i < c_.size(); ++i) c_[i][j] = entries[j][i];
 }
 
 namespace {
 
 // Distances to every entry, written so the compiler runs them 8 lanes wide.
-CGEM_AVX2_CLONES void distancesTo(const std::array<std::array<std::int32_t, 256>, kDims>& c, const Point& p, int count,
-                                  std::int32_t* out) {
+CGEM_AVX2_CLONES void distancesTo(const std::array<std::array<std::int32_t, 256>, kDims>& c, const Point& p,
+                                  std::size_t count, std::int32_t* out) {
     const std::int32_t p0 = p[0], p1 = p[1], p2 = p[2], p3 = p[3], p4 = p[4], p5 = p[5];
-    for (int j = 0; j < count; ++j) {
+    for (std::size_t j = 0; j < count; ++j) {
         const std::int32_t e0 = p0 - c[0][j], e1 = p1 - c[1][j], e2 = p2 - c[2][j], e3 = p3 - c[3][j];
         const std::int32_t e4 = p4 - c[4][j], e5 = p5 - c[5][j];
         out[j] = kWeights[0] * (e0 * e0 + e1 * e1 + e2 * e2 + e3 * e3) + kWeights[4] * e4 * e4 + kWeights[5] * e5 * e5;
@@ -31,7 +31,7 @@ CGEM_AVX2_CLONES void distancesTo(const std::array<std::array<std::int32_t, 256>
 
 int CodebookSearch::nearest(const Point& p) const {
     alignas(32) std::int32_t d[256];
-    distancesTo(c_, p, size_, d);
+    distancesTo(c_, p, static_cast<std::size_t>(size_), d);
     int best = 0;
     for (int j = 1; j < size_; ++j)
         if (d[j] < d[best]) best = j;
@@ -107,7 +107,8 @@ std::vector<Point> trainCodebook(std::vector<TrainingPoint>& points, int size, i
         std::vector<std::int64_t> weight(k, 0);
         for (std::size_t i = 0; i < n; ++i) {
             const auto j = static_cast<std::size_t>(assigned[i]);
-            for (int d = 0; d < kDims; ++d) sum[j][d] += static_cast<std::int64_t>(points[i].v[d]) * points[i].weight;
+            for (std::size_t d = 0; d < sum[j].size(); ++d)
+                sum[j][d] += static_cast<std::int64_t>(points[i].v[d]) * points[i].weight;
             weight[j] += points[i].weight;
         }
         // An empty cell takes the point the codebook serves worst (largest
@@ -115,7 +116,7 @@ std::vector<Point> trainCodebook(std::vector<TrainingPoint>& points, int size, i
         std::vector<std::uint32_t> worst;
         for (std::size_t j = 0; j < k; ++j) {
             if (weight[j] > 0) {
-                for (int d = 0; d < kDims; ++d) {
+                for (std::size_t d = 0; d < sum[j].size(); ++d) {
                     const std::int64_t w = weight[j], s = sum[j][d];
                     centroids[j][d] = static_cast<std::int16_t>(s >= 0 ? (s + w / 2) / w : -((-s + w / 2) / w));
                 }

@@ -8,6 +8,7 @@
 // distance is weighted so that it is the block's RGB squared error, times 168,
 // as the decoder's colour conversion makes it (before clipping and rounding).
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -20,7 +21,7 @@ inline constexpr std::array<std::int32_t, kDims> kWeights = {56, 56, 56, 56, 3, 
 
 inline std::int32_t distance(const Point& a, const Point& b) {
     std::int32_t d = 0;
-    for (int i = 0; i < kDims; ++i) {
+    for (std::size_t i = 0; i < a.size(); ++i) {
         const std::int32_t e = a[i] - b[i];
         d += kWeights[i] * e * e;
     }

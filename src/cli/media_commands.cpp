@@ -324,7 +324,7 @@ int cmdSheet(const std::vector<std::string>& inputs, const std::string& output, 
         items.push_back(sheetItem(input, layout.cellWidth, context, warnings));
         // What the pictures hold, scaled: the sheet's own size bound, known
         // before every picture is read (each is at most a frame's size).
-        heldBytes += 4 * static_cast<std::size_t>(items.back().image.width()) * items.back().image.height();
+        heldBytes += items.back().image.sizeBytes();
         if (heldBytes > kMaxSheetPictureBytes)
             throw InputError("sheet: the pictures up to " + input + " take " + std::to_string(heldBytes >> 20) +
                              " MiB scaled to their cells; a sheet holds at most " +

@@ -7,6 +7,13 @@
 
 namespace cgem::cli {
 
+namespace {
+
+// A count of frames for a rate: exact as a double (far below 2^53).
+double frames(long long count) { return static_cast<double>(count); }
+
+}  // namespace
+
 Progress::Progress(std::string label, long long total, std::FILE* out)
     : label_(std::move(label)),
       total_(total),
@@ -24,8 +31,8 @@ Progress::Progress(std::string label, long long total, Mode mode, std::vector<st
 
 void Progress::printJson(long long done, bool finished) {
     const double elapsed = elapsedSec();
-    const double fps = elapsed > 0 ? done / elapsed : 0;
-    const double eta = fps > 0 ? (total_ - done) / fps : 0;
+    const double fps = elapsed > 0 ? frames(done) / elapsed : 0;
+    const double eta = fps > 0 ? frames(total_ - done) / fps : 0;
     std::string line = "{\"frame\": " + std::to_string(done) + ", \"frames\": " + std::to_string(total_);
     char numbers[96];
     std::snprintf(numbers, sizeof numbers, ", \"fps\": %.2f, \"eta_s\": %.2f, \"elapsed_s\": %.2f", fps, eta, elapsed);
@@ -65,8 +72,8 @@ void Progress::update(long long done) {
     if (done < total_ && now - lastDraw_ < std::chrono::milliseconds(100)) return;
     lastDraw_ = now;
     const double elapsed = elapsedSec();
-    const double fps = elapsed > 0 ? done / elapsed : 0;
-    const double eta = fps > 0 ? (total_ - done) / fps : 0;
+    const double fps = elapsed > 0 ? frames(done) / elapsed : 0;
+    const double eta = fps > 0 ? frames(total_ - done) / fps : 0;
     constexpr int kWidth = 30;
     const int filled = total_ > 0 ? static_cast<int>(kWidth * done / total_) : kWidth;
     std::string bar(static_cast<size_t>(filled), '#');
@@ -84,7 +91,7 @@ void Progress::finish() {
     const double elapsed = elapsedSec();
     if (live_) std::fputc('\n', out_);
     std::fprintf(out_, "%s: %lld frames in %.2f s (%.1f fps)\n", label_.c_str(), total_, elapsed,
-                 elapsed > 0 ? total_ / elapsed : 0.0);
+                 elapsed > 0 ? frames(total_) / elapsed : 0.0);
     std::fflush(out_);
 }
 

@@ -25,7 +25,10 @@ Color SceneReader::readColor(const YAML::Node& n) {
         auto it = palette().find(s);
         if (it != palette().end()) return it->second;
         if (s.size() == 7 && s[0] == '#' && s.find_first_not_of("0123456789abcdefABCDEF", 1) == std::string::npos) {
-            auto byte = [&](int i) { return std::stoi(s.substr(1 + 2 * i, 2), nullptr, 16) / 255.0f; };
+            // Two hex digits, 0..255: exact as a float.
+            auto byte = [&](std::size_t i) {
+                return static_cast<float>(std::stoi(s.substr(1 + 2 * i, 2), nullptr, 16)) / 255.0f;
+            };
             return {byte(0), byte(1), byte(2)};
         }
     } else if (n.IsSequence() && n.size() == 3) {

@@ -193,8 +193,9 @@ TEST_F(Parts, SegmentsOfOneOrTwoFramesRenderAndJoin) {
             EXPECT_EQ(static_cast<int>(v.frames.size()), last - first + 1);
             EXPECT_EQ(v.avgFrameRate.num, 10);
             EXPECT_EQ(v.avgFrameRate.den, 1);
-            for (std::size_t i = 0; i < v.frames.size() && first + i < 60; ++i)
-                EXPECT_LT(cgem::encode::test::compareRgb(whole.frames[first + i], v.frames[i]).meanAbs, 3.0) << i;
+            const auto start = static_cast<std::size_t>(first);  // where the part's frames are in the whole
+            for (std::size_t i = 0; i < v.frames.size() && start + i < 60; ++i)
+                EXPECT_LT(cgem::encode::test::compareRgb(whole.frames[start + i], v.frames[i]).meanAbs, 3.0) << i;
         }
         const Result alone = run({"concat", path(codec + "-0-20.mp4"), "-o", path(codec + "-alone.mp4")});
         EXPECT_EQ(alone.code, 0) << alone.err;

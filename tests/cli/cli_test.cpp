@@ -189,7 +189,7 @@ TEST_F(CliTest, MatrixJsonMatchesClosedFormAndWarnsAboutLength) {
         (1 - c) * ax * ay + s * az, c + (1 - c) * ay * ay,      (1 - c) * ay * az - s * ax,
         (1 - c) * ax * az - s * ay, (1 - c) * ay * az + s * ax, c + (1 - c) * az * az,
     };
-    for (int i = 0; i < 9; ++i) EXPECT_NEAR(n[5 + i], expected[i], 1e-15) << "entry " << i;
+    for (std::size_t i = 0; i < 9; ++i) EXPECT_NEAR(n[5 + i], expected[i], 1e-15) << "entry " << i;
 }
 
 TEST_F(CliTest, MatrixTextPrintsThreeRows) {

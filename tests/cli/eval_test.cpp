@@ -192,7 +192,7 @@ private:
             i_ += 4;
         } else if (s_.compare(i_, 4, "true") == 0 || s_.compare(i_, 5, "false") == 0) {
             v.kind = Json::Bool;
-            i_ += s_[i_] == 't' ? 4 : 5;
+            i_ += s_[i_] == 't' ? 4u : 5u;
         } else {
             // -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?
             const std::size_t start = i_;
@@ -235,6 +235,13 @@ glm::dvec3 glmRotate(const glm::dvec3& v, const glm::dvec3& axis, double angle) 
     return glm::dvec3(glm::rotate(glm::dmat4(1.0), angle, axis) * glm::dvec4(v, 0.0));
 }
 
+// GLM indexes by int (glm::length_t), the printed numbers by size_t: these
+// take the latter. entry() is by row and column (GLM's m[column][row]).
+double component(const glm::dvec3& v, std::size_t k) { return v[static_cast<glm::length_t>(k)]; }
+double entry(const glm::dmat3& m, std::size_t row, std::size_t column) {
+    return m[static_cast<glm::length_t>(column)][static_cast<glm::length_t>(row)];
+}
+
 }  // namespace
 
 TEST_F(EvalTest, PrintsEveryValueInFileOrderMatchingAnIndependentComputation) {
@@ -253,11 +260,11 @@ TEST_F(EvalTest, PrintsEveryValueInFileOrderMatchingAnIndependentComputation) {
     const std::vector<double> printedRv = doublesIn(rows[0].second);
     ASSERT_EQ(printedRv.size(), 3u) << rows[0].second;
     EXPECT_EQ(rows[0].second.front(), '(');
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(printedRv[k], rv[k], 1e-14) << "Rv[" << k << "]";
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(printedRv[k], component(rv, k), 1e-14) << "Rv[" << k << "]";
     EXPECT_NEAR(std::strtod(rows[1].second.c_str(), nullptr), theta, 1e-16);
     const std::vector<double> printedA = doublesIn(rows[2].second);
     ASSERT_EQ(printedA.size(), 3u);
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(printedA[k], a[k], 1e-16);
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(printedA[k], component(a, k), 1e-16);
     EXPECT_EQ(rows[3].second, "(0.3, -1.2, 2.5)");
     EXPECT_NEAR(std::strtod(rows[4].second.c_str(), nullptr), glm::dot(a, v), 1e-15);
     // A rotation keeps lengths: |R(v)| = |v|.
@@ -278,7 +285,8 @@ TEST_F(EvalTest, EveryPrintedNumberReadsBackAsTheEvaluatorsDouble) {
                 EXPECT_EQ(text, cgem::app::exact(v.scalar));
             } else {
                 ASSERT_EQ(n.size(), 3u) << text;
-                for (int k = 0; k < 3; ++k) EXPECT_EQ(n[k], v.vector[k]) << name << " = " << text << " at t = " << t;
+                for (std::size_t k = 0; k < 3; ++k)
+                    EXPECT_EQ(n[k], component(v.vector, k)) << name << " = " << text << " at t = " << t;
             }
         }
     }
@@ -318,7 +326,8 @@ TEST_F(EvalTest, JsonParsesAndHoldsTheSameNumbersInFileOrder) {
             EXPECT_EQ(entry.at("type").text, "vector");
             const Json& arr = entry.at("value");
             ASSERT_EQ(arr.items.size(), 3u);
-            for (int k = 0; k < 3; ++k) EXPECT_EQ(arr.items[k].number, v.vector[k]) << name << "[" << k << "]";
+            for (std::size_t k = 0; k < 3; ++k)
+                EXPECT_EQ(arr.items[k].number, component(v.vector, k)) << name << "[" << k << "]";
         }
     }
 }
@@ -388,10 +397,10 @@ TEST(ValueText, MatrixPrintsRowsExactly) {
     ASSERT_EQ(text.size(), 9u);
     const Json json = parseJson(cgem::app::valueJson(m));
     ASSERT_EQ(json.at("value").items.size(), 3u);
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) {
-            EXPECT_EQ(text[3 * r + c], rot[c][r]) << r << "," << c;
-            EXPECT_EQ(json.at("value").items[r].items[c].number, rot[c][r]) << r << "," << c;
+    for (std::size_t r = 0; r < 3; ++r)
+        for (std::size_t c = 0; c < 3; ++c) {
+            EXPECT_EQ(text[3 * r + c], entry(rot, r, c)) << r << "," << c;
+            EXPECT_EQ(json.at("value").items[r].items[c].number, entry(rot, r, c)) << r << "," << c;
         }
     // Rows, not columns: R(e_x) is the first column, so row 0 starts with R(e_x).x
     // and row 1 with R(e_x).y.

@@ -143,7 +143,7 @@ TEST_P(PlantedUnderTheName, IsSkippedAndNeverWritten) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AtomicFile, PlantedUnderTheName, ::testing::Values(false, true),
-                         [](const auto& info) { return info.param ? "AHardLink" : "ASymbolicLink"; });
+                         [](const auto& test) { return test.param ? "AHardLink" : "ASymbolicLink"; });
 
 // Names that are taken every time end in an error that names the file,
 // never in writing through one of them.

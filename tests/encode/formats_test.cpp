@@ -165,7 +165,7 @@ TEST_P(EachFormat, ARepeatedFrameGivesTheBytesOfWritingItAgain) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, EachFormat, ::testing::ValuesIn(formats()),
-                         [](const ::testing::TestParamInfo<Format>& info) { return info.param.name; });
+                         [](const ::testing::TestParamInfo<Format>& test) { return test.param.name; });
 
 // ---------------------------------------------------------------- one pass, many outputs
 

@@ -95,7 +95,7 @@ TEST(Palette, TheMixFollowsTheColourNotJustTheNearestEntry) {
 
 TEST(Palette, TheSameFramesGiveTheSamePalette) {
     std::vector<PackedRgb> pixels;
-    for (int i = 0; i < 5000; ++i) pixels.push_back(static_cast<PackedRgb>((i * 2654435761u) & 0xFFFFFF));
+    for (std::uint32_t i = 0; i < 5000; ++i) pixels.push_back((i * 2654435761u) & 0xFFFFFF);
     const auto rgb = rgbOf(pixels);
     std::vector<PackedRgb> reversed(pixels.rbegin(), pixels.rend());
     const auto rgbReversed = rgbOf(reversed);

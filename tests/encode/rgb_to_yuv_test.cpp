@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <initializer_list>
 #include <random>
 #include <string>
 #include <vector>
@@ -25,22 +26,29 @@ struct Planes {
           h(height),
           cw((width + 1) / 2),
           ch((height + 1) / 2),
-          y(std::size_t(w + kPad) * h, kSentinel),
-          u(std::size_t(cw + kPad) * ch, kSentinel),
-          v(std::size_t(cw + kPad) * ch, kSentinel) {}
+          y(planeBytes(w, h), kSentinel),
+          u(planeBytes(cw, ch), kSentinel),
+          v(planeBytes(cw, ch), kSentinel) {}
+    static std::size_t planeBytes(int width, int rows) {
+        return static_cast<std::size_t>(width + kPad) * static_cast<std::size_t>(rows);
+    }
+    // Where sample (x, row) is in a plane `width` samples wide (before its padding).
+    static std::size_t at(int x, int row, int width) {
+        return static_cast<std::size_t>(row) * static_cast<std::size_t>(width + kPad) + static_cast<std::size_t>(x);
+    }
     void convert(const ImageRGBA8& img, YuvMatrix m, ChromaSiting s) {
         std::uint8_t* planes[3] = {y.data(), u.data(), v.data()};
         const int strides[3] = {w + kPad, cw + kPad, cw + kPad};
         rgbaToYuv420(img, m, s, planes, strides);
     }
-    int luma(int x, int row) const { return y[std::size_t(row) * (w + kPad) + x]; }
-    int cb(int i, int j) const { return u[std::size_t(j) * (cw + kPad) + i]; }
-    int cr(int i, int j) const { return v[std::size_t(j) * (cw + kPad) + i]; }
+    int luma(int x, int row) const { return y[at(x, row, w)]; }
+    int cb(int i, int j) const { return u[at(i, j, cw)]; }
+    int cr(int i, int j) const { return v[at(i, j, cw)]; }
     bool paddingUntouched() const {
         auto untouched = [](const std::vector<std::uint8_t>& plane, int width, int rows) {
             for (int r = 0; r < rows; ++r)
                 for (int i = width; i < width + kPad; ++i)
-                    if (plane[std::size_t(r) * (width + kPad) + i] != kSentinel) return false;
+                    if (plane[at(i, r, width)] != kSentinel) return false;
             return true;
         };
         return untouched(y, w, h) && untouched(u, cw, ch) && untouched(v, cw, ch);
@@ -115,6 +123,7 @@ TEST(RgbToYuv, MatchesTheStandardsFormulasRoundedToTheNearestCode) {
 TEST(RgbToYuv, FlatBackgroundGivesTheCodesOfComputingIt) {
     std::mt19937 rng(11);
     auto colour = [&] { return Rgba8{std::uint8_t(rng()), std::uint8_t(rng()), std::uint8_t(rng()), 255}; };
+    auto below = [&](int bound) { return static_cast<int>(rng() % static_cast<std::mt19937::result_type>(bound)); };
     for (YuvMatrix m : {YuvMatrix::Bt709, YuvMatrix::Bt601})
         for (ChromaSiting s : {ChromaSiting::Left, ChromaSiting::Center})
             for (int w : {1, 2, 3, 7, 8, 9, 16, 17, 18, 33, 64, 67})
@@ -125,14 +134,14 @@ TEST(RgbToYuv, FlatBackgroundGivesTheCodesOfComputingIt) {
                         // Two backgrounds (left and right halves) in the last trial.
                         for (int y = 0; y < h; ++y)
                             for (int x = 0; x < w; ++x) img.set(x, y, 2 * x < w ? background : other);
-                        for (int n = 0; n < trial; ++n) img.set(int(rng() % w), int(rng() % h), colour());
+                        for (int n = 0; n < trial; ++n) img.set(below(w), below(h), colour());
                         expectTheFormulas(img, m, s);
                         if (HasFatalFailure()) return;
                     }
 }
 
 TEST(RgbToYuv, WhiteBlackAndGreyAreTheirLimitedRangeCodes) {
-    for (std::uint8_t level : {0, 128, 255}) {
+    for (const std::uint8_t level : std::initializer_list<std::uint8_t>{0, 128, 255}) {
         ImageRGBA8 img(4, 2);
         for (int x = 0; x < 4; ++x)
             for (int y = 0; y < 2; ++y) img.set(x, y, {level, level, level, 255});

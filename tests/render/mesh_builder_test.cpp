@@ -283,7 +283,7 @@ TEST(MeshBuilderDetail, AnArcsChordsStayWithinTheToleranceWhereItComesNearest) {
     double widest = 0;
     long previous = *angles.begin();
     for (long a : angles) {
-        widest = std::max(widest, (a - previous) * 1e-4);
+        widest = std::max(widest, static_cast<double>(a - previous) * 1e-4);
         previous = a;
     }
     // The chord over the widest step, seen from the nearest the circle comes

@@ -152,7 +152,7 @@ std::uint8_t bruteDilated(const text::TextBitmap& t, int r, int x, int y) {
 text::TextBitmap randomBitmap(unsigned seed, int w, int h) {
     text::TextBitmap t;
     t.width = w, t.height = h;
-    t.coverage.resize(static_cast<size_t>(w) * h);
+    t.coverage.resize(static_cast<size_t>(w) * static_cast<size_t>(h));
     for (auto& c : t.coverage) {
         seed = seed * 1103515245u + 12345u;
         // Mostly empty, like text: sparse ink of every level.
@@ -172,7 +172,7 @@ TEST(Halo, DilationEqualsTheDiscMaximumEverywhere) {
             ASSERT_EQ(d.size(), static_cast<size_t>((x1 - x0) * (y1 - y0)));
             for (int y = y0; y < y1; ++y)
                 for (int x = x0; x < x1; ++x)
-                    ASSERT_EQ(d[static_cast<size_t>(y - y0) * (x1 - x0) + (x - x0)], bruteDilated(t, r, x, y))
+                    ASSERT_EQ(d[text::byteIndex(x - x0, y - y0, x1 - x0)], bruteDilated(t, r, x, y))
                         << "r " << r << " at " << x << "," << y;
         }
     }

@@ -36,6 +36,9 @@ function(cgem_warnings target)
   # defaults on purpose (an arrow's end-on mark, a label's placement), so a
   # brace list that stops early is intended, not a slip.
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+  # Implicit narrowing and sign changes, and a name hiding another, are where
+  # index and pixel arithmetic goes quietly wrong: each is spelled out instead.
+  target_compile_options(${target} PRIVATE -Wshadow -Wconversion -Wsign-conversion)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
     # GCC 12's -Wrestrict misfires inside libstdc++'s std::string operator+ at -O2
     # (GCC bug 105329); it flags correct code, so it is off for GCC 12 and later.
@@ -45,6 +48,12 @@ function(cgem_warnings target)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
 endfunction()
+
+# TODO(warnings): being refactored. These three are exempt from the
+# conversion and shadow warnings until that work lands; then fix and drop this.
+foreach(file src/encode/cinepak/cinepak_encoder.cpp src/render/label_placement.cpp src/text/markup.cpp)
+  set_source_files_properties(${file} PROPERTIES COMPILE_OPTIONS "-Wno-conversion;-Wno-sign-conversion;-Wno-shadow")
+endforeach()
 
 # One static library per layer, so the dependency rules of the architecture are
 # enforced by the linker: math knows nothing of GL or FFmpeg, the renderer nothing

@@ -62,9 +62,9 @@ double overlapArea(const Box& a, const Box& b) {
 // the grid is rebuilt every frame).
 class SampleGrid {
 public:
-    SampleGrid(int width, int height, double cell, const std::vector<ScreenStroke>& strokes) : cell_(cell) {
-        cols_ = std::max(1, static_cast<int>(std::ceil(width / cell)));
-        rows_ = std::max(1, static_cast<int>(std::ceil(height / cell)));
+    SampleGrid(int width, int height, double cellSize, const std::vector<ScreenStroke>& strokes) : cell_(cellSize) {
+        cols_ = std::max(1, static_cast<int>(std::ceil(width / cellSize)));
+        rows_ = std::max(1, static_cast<int>(std::ceil(height / cellSize)));
         const std::size_t cells = static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_);
         std::vector<std::uint32_t> count(cells + 1, 0);
         auto inside = [&](glm::dvec2 p) { return p.x >= 0 && p.y >= 0 && p.x < cols_ * cell_ && p.y < rows_ * cell_; };

@@ -12,7 +12,7 @@ std::u32string decodeUtf8(const std::string& s) {
         if (extra < 0 || s.size() - i <= static_cast<size_t>(extra))
             throw InputError("label text is not valid UTF-8: \"" + s + "\"");
         char32_t cp = extra == 0 ? c : (c & (0x3F >> extra));
-        for (int k = 1; k <= extra; ++k) {
+        for (std::size_t k = 1; k <= static_cast<std::size_t>(extra); ++k) {
             const unsigned char cc = static_cast<unsigned char>(s[i + k]);
             if ((cc >> 6) != 0x2) throw InputError("label text is not valid UTF-8: \"" + s + "\"");
             cp = (cp << 6) | (cc & 0x3F);

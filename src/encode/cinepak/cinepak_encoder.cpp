@@ -117,7 +117,9 @@ struct Block {
 };
 
 // Pixel k of quadrant q sits at index (2*(q>>1) + (k>>1)) * 4 + 2*(q&1) + (k&1) of the block.
-constexpr int pixelOf(int q, int k) { return (2 * (q >> 1) + (k >> 1)) * 4 + 2 * (q & 1) + (k & 1); }
+constexpr std::size_t pixelOf(int q, int k) {
+    return static_cast<std::size_t>((2 * (q >> 1) + (k >> 1)) * 4 + 2 * (q & 1) + (k & 1));
+}
 
 std::int64_t squaredError(const std::uint8_t* rgba, const std::uint8_t* rgb) {
     std::int64_t e = 0;
@@ -289,7 +291,7 @@ void showDecoded(const StripJob& job, const std::vector<Block>& blocks, const Tr
         const int by = static_cast<int>(n / static_cast<std::size_t>(job.blocksX()));
         for (int q = 0; q < 4; ++q) {
             for (int k = 0; k < 4; ++k) {
-                const int i = pixelOf(q, k);
+                const int i = static_cast<int>(pixelOf(q, k));
                 const auto qs = static_cast<std::size_t>(q);
                 const std::uint8_t* rgb = b.mode == Block::Mode::V1
                                               ? v1Book.decoded[b.v1][qs].data()

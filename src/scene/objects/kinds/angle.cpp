@@ -84,7 +84,7 @@ void check(const KindCheck& c) {
             "vectors)");
 }
 
-const bool registered = (kind.check = check, kind.build = build, true);
+const bool stepsSet = (kind.check = check, kind.build = build, true);
 
 }  // namespace
 

@@ -21,7 +21,7 @@ void build(const Props& p, Builder& b) {
     b.out.primitives.push_back(ArcPrim{c, a, s, sweep, tube, p.material(), {}});
 }
 
-const bool registered = (kind.build = build, true);
+const bool stepsSet = (kind.build = build, true);
 
 }  // namespace
 

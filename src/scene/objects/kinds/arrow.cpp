@@ -32,7 +32,7 @@ void build(const Props& p, Builder& b) {
         b.out.labels.push_back(LabelPrim{p[label], tip, tail, p[offset], p[labelSize], m, !p.has(offset)});
 }
 
-const bool registered = (kind.build = build, true);
+const bool stepsSet = (kind.build = build, true);
 
 }  // namespace
 

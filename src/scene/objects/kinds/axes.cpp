@@ -32,7 +32,7 @@ void build(const Props& p, Builder& b) {
     }
 }
 
-const bool registered = (kind.defaultColor = "gray", kind.build = build, true);
+const bool stepsSet = (kind.defaultColor = "gray", kind.build = build, true);
 
 }  // namespace
 

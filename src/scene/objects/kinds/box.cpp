@@ -42,7 +42,7 @@ void check(const KindCheck& c) {
     if (c.given(edges) && c.given(matrix)) c.error(c[matrix].loc, "box takes edges or matrix, not both");
 }
 
-const bool registered = (kind.defaultOpacity = 0.35, kind.check = check, kind.build = build, true);
+const bool stepsSet = (kind.defaultOpacity = 0.35, kind.check = check, kind.build = build, true);
 
 }  // namespace
 

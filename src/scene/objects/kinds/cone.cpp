@@ -19,7 +19,7 @@ void build(const Props& p, Builder& b) {
     b.out.primitives.push_back(ConeSurfacePrim{tip, a, e, sweep, p.material(), {}});
 }
 
-const bool registered = (kind.defaultOpacity = 0.3, kind.build = build, true);
+const bool stepsSet = (kind.defaultOpacity = 0.3, kind.build = build, true);
 
 }  // namespace
 

@@ -41,7 +41,7 @@ void check(const KindCheck& c) {
         c.error(c[of].loc, "copy of '" + id + "' would draw itself: drawing '" + id + "' draws this copy again");
 }
 
-const bool registered = (kind.takesColor = false, kind.check = check, kind.build = build, true);
+const bool stepsSet = (kind.takesColor = false, kind.check = check, kind.build = build, true);
 
 }  // namespace
 

@@ -16,7 +16,7 @@ void build(const Props& p, Builder& b) {
     b.out.primitives.push_back(DiskPrim{c, n, r, p.material(), {}});
 }
 
-const bool registered = (kind.defaultOpacity = 0.2, kind.build = build, true);
+const bool stepsSet = (kind.defaultOpacity = 0.2, kind.build = build, true);
 
 }  // namespace
 

@@ -40,7 +40,7 @@ void check(const KindCheck& c) {
                                  seconds(c.scene.settings.durationSec) + ")");
 }
 
-const bool registered =
+const bool stepsSet =
     (kind.takesColor = false, kind.defaultOpacity = 0.3, kind.check = check, kind.build = build, true);
 
 }  // namespace

@@ -16,7 +16,7 @@ void build(const Props& p, Builder& b) {
     for (const ObjectDef& child : p.def().children) b.draw(child, p.time(), b.out, opacity);
 }
 
-const bool registered = (kind.takesColor = false, kind.build = build, true);
+const bool stepsSet = (kind.takesColor = false, kind.build = build, true);
 
 }  // namespace
 

@@ -19,7 +19,7 @@ void build(const Props& p, Builder& b) {
     b.out.labels.push_back(LabelPrim{p[text], where, where, p[offset], p[size], p.material(), !p.has(offset)});
 }
 
-const bool registered = (kind.build = build, true);
+const bool stepsSet = (kind.build = build, true);
 
 }  // namespace
 

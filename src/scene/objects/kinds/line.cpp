@@ -18,7 +18,7 @@ void build(const Props& p, Builder& b) {
     b.out.primitives.push_back(SegmentPrim{a, c, p[radius], d, p.material()});
 }
 
-const bool registered = (kind.build = build, true);
+const bool stepsSet = (kind.build = build, true);
 
 }  // namespace
 

@@ -47,7 +47,7 @@ void check(const KindCheck& c) {
         c.error("matrix takes either value (a matrix) or columns (three vectors, e.g. [Rx, Ry, Rz])");
 }
 
-const bool registered = (kind.drawsText = true, kind.check = check, kind.build = build, true);
+const bool stepsSet = (kind.drawsText = true, kind.check = check, kind.build = build, true);
 
 }  // namespace
 

@@ -40,7 +40,7 @@ void build(const Props& p, Builder& b) {
     }
 }
 
-const bool registered = (kind.defaultOpacity = 0.25, kind.build = build, true);
+const bool stepsSet = (kind.defaultOpacity = 0.25, kind.build = build, true);
 
 }  // namespace
 

@@ -13,7 +13,7 @@ void build(const Props& p, Builder& b) {
     b.out.primitives.push_back(PointPrim{where, p[radius], p.material()});
 }
 
-const bool registered = (kind.build = build, true);
+const bool stepsSet = (kind.build = build, true);
 
 }  // namespace
 

@@ -17,7 +17,7 @@ void build(const Props& p, Builder& b) {
     b.out.texts.push_back(ScreenText{p[text], p[position], a.h, a.v, p[size], p.material()});
 }
 
-const bool registered = (kind.build = build, true);
+const bool stepsSet = (kind.build = build, true);
 
 }  // namespace
 

@@ -118,7 +118,8 @@ struct Block {
 
 // Pixel k of quadrant q sits at index (2*(q>>1) + (k>>1)) * 4 + 2*(q&1) + (k&1) of the block.
 constexpr std::size_t pixelOf(int q, int k) {
-    return static_cast<std::size_t>((2 * (q >> 1) + (k >> 1)) * 4 + 2 * (q & 1) + (k & 1));
+    const auto uq = static_cast<std::size_t>(q), uk = static_cast<std::size_t>(k);
+    return (2 * (uq >> 1) + (uk >> 1)) * 4 + 2 * (uq & 1) + (uk & 1);
 }
 
 std::int64_t squaredError(const std::uint8_t* rgba, const std::uint8_t* rgb) {

@@ -2,6 +2,7 @@
 
 #include "core/suggestions.hpp"
 #include "core/utf8.hpp"
+#include "text/markup.hpp"
 #include "text/math/symbols.hpp"
 
 #include <algorithm>
@@ -441,15 +442,7 @@ private:
             if (c == '}' && nesting-- == 0) break;
             raw += c;
         }
-        std::u32string out;
-        for (std::size_t i = 0; i < raw.size();) {
-            const std::string rest = raw.substr(i, 4);
-            const std::size_t length = std::max<std::size_t>(1, utf8SequenceAt(rest, 0));
-            char32_t cp = static_cast<unsigned char>(raw[i]) & (length == 1 ? 0x7F : 0x7F >> length);
-            for (std::size_t k = 1; k < length; ++k) cp = (cp << 6) | (static_cast<unsigned char>(raw[i + k]) & 0x3F);
-            out.push_back(cp);
-            i += length;
-        }
+        std::u32string out = decodeUtf8(raw);  // well-formed: checkCharacters saw the whole formula
         if (++atoms_ + out.size() > MathLimits::kMaxAtoms)
             fail("the math has more than " + std::to_string(MathLimits::kMaxAtoms) + " symbols", command.at);
         atoms_ += out.size();

@@ -237,3 +237,13 @@ TEST(TexMath, EachAtomSpansItsSourceWithItsScripts) {
     EXPECT_EQ(inside[0].span.begin, 2u);
     EXPECT_EQ(inside[0].span.end, 4u);
 }
+
+TEST(TexMath, UnicodeTypedInMathIsItsSymbolAndClass) {
+    const MathList l = parseTex("α × β ≤ ∞");
+    ASSERT_EQ(l.size(), 5u);
+    EXPECT_EQ(codepointOf(l[0]), U'α');
+    EXPECT_EQ(l[1].cls, AtomClass::Bin);
+    EXPECT_EQ(codepointOf(l[2]), U'β');
+    EXPECT_EQ(l[3].cls, AtomClass::Rel);
+    EXPECT_EQ(codepointOf(l[4]), U'∞');
+}

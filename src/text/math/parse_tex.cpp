@@ -88,12 +88,9 @@ private:
 
     char32_t decodeAt(std::size_t i, std::size_t& length) const {
         const std::string text(in_.substr(i, std::min<std::size_t>(4, in_.size() - i)));
+        // Well-formed (checkCharacters): one sequence, decoded as the markup decodes.
         length = std::max<std::size_t>(1, utf8SequenceAt(text, 0));
-        const auto lead = static_cast<unsigned char>(in_[i]);
-        if (length == 1) return lead;
-        char32_t cp = lead & (0x7F >> length);
-        for (std::size_t k = 1; k < length; ++k) cp = (cp << 6) | (static_cast<unsigned char>(in_[i + k]) & 0x3F);
-        return cp;
+        return decodeUtf8(text.substr(0, length)).front();
     }
 
     Token lex() {
